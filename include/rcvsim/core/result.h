@@ -1,0 +1,56 @@
+// Result<T> for everything that can fail on bad input (files, flags, recordings).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace rcvsim {
+
+/// One problem found in an input, located as precisely as the input allows.
+struct Error {
+  std::string file;     ///< file the problem is in (empty for a command-line flag)
+  int line = 0;         ///< 1-based line, 0 when unknown
+  int column = 0;       ///< 1-based column, 0 when unknown
+  std::string field;    ///< path of the offending field, e.g. "wheels.radius"
+  std::string message;  ///< what was wrong and what was expected
+
+  /// "file:line:column: field: message", leaving out the parts that are unknown.
+  std::string describe() const;
+};
+
+/// A value or the list of every problem that prevented it.
+template <typename T>
+class Result {
+ public:
+  Result(T value) : value_(std::move(value)) {}                      // NOLINT: implicit by design
+  Result(Error error) : errors_{std::move(error)} {}                 // NOLINT
+  Result(std::vector<Error> errors) : errors_(std::move(errors)) {}  // NOLINT
+
+  bool ok() const { return value_.has_value(); }
+  explicit operator bool() const { return ok(); }
+  const T& value() const& { return *value_; }
+  T& value() & { return *value_; }
+  T&& value() && { return std::move(*value_); }
+  const T* operator->() const { return &*value_; }
+  T* operator->() { return &*value_; }
+  const std::vector<Error>& errors() const { return errors_; }
+  /// Every error on its own line.
+  std::string describeErrors() const {
+    std::string out;
+    for (const Error& e : errors_) out += e.describe() + "\n";
+    return out;
+  }
+
+ private:
+  std::optional<T> value_;
+  std::vector<Error> errors_;
+};
+
+/// Result of an operation that yields nothing but can fail.
+struct Ok {};
+using Status = Result<Ok>;
+
+}  // namespace rcvsim

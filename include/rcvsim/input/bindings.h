@@ -1,0 +1,52 @@
+// Which keys and gamepad controls drive which actions, loaded from assets/input/bindings.toml.
+#pragma once
+
+#include <SDL_gamecontroller.h>
+#include <SDL_keycode.h>
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rcvsim/core/result.h"
+#include "rcvsim/input/input_settings.h"
+
+namespace rcvsim {
+
+/// One gamepad axis feeding an AnalogTarget.
+struct AxisBinding {
+  SDL_GameControllerAxis axis = SDL_CONTROLLER_AXIS_INVALID;  ///< SDL GameController axis
+  bool inverted = false;  ///< "-lefty" in the file: stick up (SDL's negative Y) reads positive
+
+  bool operator==(const AxisBinding&) const = default;
+};
+
+/// Keys, gamepad buttons and gamepad axes for every action; any list may be empty.
+struct Bindings {
+  std::array<std::vector<SDL_Keycode>, kActionCount> keys;  ///< keyboard keys per Action
+  std::array<std::vector<SDL_GameControllerButton>, kActionCount> buttons;  ///< pad buttons
+  std::array<std::vector<AxisBinding>, kAnalogTargetCount> axes;  ///< pad axes per AnalogTarget
+
+  bool operator==(const Bindings&) const = default;
+};
+
+/// Everything a bindings file holds.
+struct InputConfig {
+  InputSettings settings;  ///< ramp times and dead zone
+  Bindings bindings;       ///< key and gamepad bindings
+
+  bool operator==(const InputConfig&) const = default;
+};
+
+/// The built-in bindings; the shipped assets/input/bindings.toml spells out the same.
+InputConfig defaultInputConfig();
+
+/// Parses bindings TOML. Whatever the text leaves out keeps its default. On failure returns every
+/// problem found, each with `file_name`, line, column and field path (e.g. keyboard.tow[1]).
+Result<InputConfig> parseInputConfig(std::string_view toml_text, std::string_view file_name);
+
+/// Reads and parses a bindings file (see parseInputConfig).
+Result<InputConfig> loadInputConfig(const std::string& path);
+
+}  // namespace rcvsim

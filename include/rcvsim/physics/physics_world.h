@@ -1,0 +1,118 @@
+// The physics world behind a small handle-based API; Bullet stays inside src/physics.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "rcvsim/core/math.h"
+#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/world/heightfield.h"
+
+namespace rcvsim {
+
+/// Handle to a body; stale handles (of destroyed bodies) are detected, never dereferenced.
+struct BodyId {
+  uint32_t index = UINT32_MAX;  ///< slot in the world
+  uint32_t generation = 0;      ///< bumped each time the slot is reused
+  bool valid() const { return index != UINT32_MAX; }
+  bool operator==(const BodyId&) const = default;
+};
+
+/// Collision groups: the vehicle's own bodies never collide with each other.
+enum CollisionGroup : int {
+  kGroupStatic = 1 << 0,   ///< terrain and fixed obstacles
+  kGroupDynamic = 1 << 1,  ///< loose bodies
+  kGroupVehicle = 1 << 2,  ///< the rig's chassis and wheels
+  kGroupAll = -1,          ///< every group
+};
+
+/// How to make a body. Defaults give a static, frictional, non-bouncy body.
+struct BodyDef {
+  BodyRole role = BodyRole::Obstacle;   ///< what the body is for
+  Pose pose;                            ///< initial pose of the body's centre of mass
+  double mass = 0.0;                    ///< kg; zero makes the body static
+  Vec3 linear_velocity = Vec3::Zero();  ///< initial velocity (m/s)
+  double friction = 0.8;                ///< Coulomb friction coefficient
+  double restitution = 0.0;             ///< bounciness
+  double rolling_friction = 0.0;        ///< Bullet's rolling friction (lets piles come to rest)
+  double spinning_friction = 0.0;       ///< Bullet's spinning friction
+  bool allow_sleep = true;              ///< may the body be put to sleep when it rests
+  int group = kGroupDynamic;            ///< collision group of the body
+  int mask = kGroupAll;                 ///< groups it collides with
+};
+
+/// Where a ray hit.
+struct RayHit {
+  bool hit = false;             ///< false when nothing was hit
+  Vec3 point = Vec3::Zero();    ///< hit point
+  Vec3 normal = Vec3::UnitZ();  ///< surface normal at the hit
+  double fraction = 1.0;        ///< 0 at `from`, 1 at `to`
+  BodyId body;                  ///< body hit
+};
+
+/// Solver and world parameters.
+struct PhysicsSettings {
+  Vec3 gravity = {0.0, 0.0, -9.81};  ///< m/s^2
+  int solver_iterations = 10;        ///< sequential-impulse iterations per step
+};
+
+/// A dynamics world owning every body and constraint in it.
+class PhysicsWorld {
+ public:
+  explicit PhysicsWorld(const PhysicsSettings& settings = {});
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /// A box with the given half sizes.
+  BodyId createBox(const BodyDef& def, const Vec3& half_extents);
+  /// A sphere.
+  BodyId createSphere(const BodyDef& def, double radius);
+  /// The convex hull of `points` (body frame, around the centre of mass).
+  BodyId createConvexHull(const BodyDef& def, const std::vector<Vec3>& points);
+  /// Static terrain from a heightfield centred on the origin.
+  BodyId createHeightfield(const Heightfield& field, double friction);
+  /// Removes a body and everything constrained to it; the id becomes stale.
+  void destroyBody(BodyId id);
+  /// Whether the id names a live body.
+  bool exists(BodyId id) const;
+
+  /// Pose of a body's centre of mass.
+  Pose pose(BodyId id) const;
+  /// Linear velocity (m/s).
+  Vec3 linearVelocity(BodyId id) const;
+  /// Angular velocity (rad/s).
+  Vec3 angularVelocity(BodyId id) const;
+  /// Moves a body and sets its velocities, waking it and dropping its stale contacts.
+  void teleport(BodyId id, const Pose& pose, const Vec3& linear_velocity,
+                const Vec3& angular_velocity);
+  /// Sets a body's linear velocity (also to non-finite values, to test the stability guard).
+  void setLinearVelocity(BodyId id, const Vec3& velocity);
+
+  /// Advances exactly one step of `dt` seconds.
+  void step(double dt);
+  /// First hit along a segment against the groups in `mask`.
+  RayHit rayCast(const Vec3& from, const Vec3& to, int mask = kGroupAll) const;
+
+  /// FNV-1a over every body's transform and velocities in creation order.
+  uint64_t stateHash() const;
+  /// Bodies whose transform or velocity is non-finite or beyond the limits.
+  std::vector<BodyId> unstableBodies(double max_linear_speed, double max_angular_speed) const;
+  /// Number of live bodies, static ones included.
+  int bodyCount() const;
+  /// Number of dynamic bodies that are awake.
+  int awakeBodyCount() const;
+  /// Appends a snapshot of every live body of the given roles.
+  void appendSnapshots(std::vector<BodySnapshot>& out, std::initializer_list<BodyRole> roles) const;
+
+  struct Impl;
+  /// Bullet-level access for src/physics and the vehicle rig only (src/physics/bullet_world.h).
+  Impl& impl() { return *impl_; }
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rcvsim

@@ -1,0 +1,66 @@
+// Drivers without a person: the paper's benchmark flip-flop and a scripted command list.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/control_frame.h"
+#include "rcvsim/core/result.h"
+
+namespace rcvsim {
+
+/// Produces a control frame for each moment of a run.
+class Autopilot {
+ public:
+  virtual ~Autopilot() = default;
+  /// The frame to apply at simulation time `time` (s); called once per step, in order.
+  virtual ControlFrame next(double time) = 0;
+};
+
+/// Timing of the flip-flop driver.
+struct FlipFlopSettings {
+  double forward_seconds = 4.0;  ///< time driving straight before each turn
+  double turn_seconds = 2.0;     ///< time turning right
+  float throttle = 1.0f;         ///< throttle throughout
+  float turn_steering = 0.9f;    ///< steering while turning; strong, so every camera sees the dust
+};
+
+/// The paper's benchmark driver: forward, then right, flipped by a delay, forever.
+class FlipFlopAutopilot : public Autopilot {
+ public:
+  explicit FlipFlopAutopilot(const FlipFlopSettings& settings = {}) : settings_(settings) {}
+  ControlFrame next(double time) override;
+
+ private:
+  FlipFlopSettings settings_;
+};
+
+/// One timed command: the fields it sets hold until a later command changes them.
+struct ScriptCommand {
+  double time = 0.0;              ///< when it takes effect (s)
+  std::optional<float> throttle;  ///< new throttle
+  std::optional<float> steering;  ///< new steering
+  std::optional<Gear> gear;       ///< new gear
+  std::optional<bool> handbrake;  ///< new handbrake state
+  uint32_t buttons = 0;           ///< buttons pressed once, at this time
+};
+
+/// Plays a list of timed commands, sorted by time.
+class ScriptedAutopilot : public Autopilot {
+ public:
+  explicit ScriptedAutopilot(std::vector<ScriptCommand> commands);
+  ControlFrame next(double time) override;
+  /// Parses a script (TOML: [[command]] tables with `at` and the fields to set).
+  static Result<ScriptedAutopilot> parse(const std::string& text, const std::string& source_name);
+  /// Reads a script file.
+  static Result<ScriptedAutopilot> load(const std::string& path);
+
+ private:
+  std::vector<ScriptCommand> commands_;
+  size_t next_index_ = 0;
+  ControlFrame held_;
+};
+
+}  // namespace rcvsim

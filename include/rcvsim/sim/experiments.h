@@ -1,0 +1,81 @@
+// Standard manoeuvres on purpose-built ground: the acceptance tests assert on them and
+// rcvsim-bench prints them, so both measure the same thing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rcvsim/vehicle/vehicle_settings.h"
+
+namespace rcvsim {
+
+/// Straight run on flat ground at full throttle.
+struct StraightResult {
+  double distance_m = 0;  ///< forward distance covered
+  double drift_m = 0;     ///< largest sideways deviation from the start line
+  double seconds = 0;     ///< time taken
+  double top_speed = 0;   ///< highest forward speed (m/s)
+};
+/// Drives `distance` metres straight ahead from rest (gives up after `timeout` s).
+StraightResult driveStraight(const TrackedVehicleSettings& vehicle, double distance,
+                             double timeout = 30);
+
+/// Pivot turn in place at full steering, zero throttle.
+struct PivotResult {
+  double seconds = 0;          ///< time to turn the angle (timeout when it didn't)
+  double centre_shift_m = 0;   ///< how far the chassis centre moved meanwhile
+  double peak_rate_deg_s = 0;  ///< highest yaw rate
+  bool turned = false;         ///< whether it reached the angle in time
+};
+/// Pivots right by `angle_deg` from rest.
+PivotResult pivotInPlace(const TrackedVehicleSettings& vehicle, double angle_deg,
+                         double timeout = 20);
+
+/// Steady turn at full throttle and partial steering.
+struct TurnResult {
+  double yaw_rate_deg_s = 0;  ///< mean yaw rate once steady
+  double speed = 0;           ///< mean forward speed once steady (m/s)
+  double radius_m = 0;        ///< speed / yaw rate
+};
+/// Drives a circle with the given steering for 8 s and measures its last 4 s.
+TurnResult steadyTurn(const TrackedVehicleSettings& vehicle, double steering);
+
+/// Crossing an obstacle from a standstill in front of it.
+struct CrossingResult {
+  bool crossed = false;   ///< the whole vehicle got past the obstacle
+  double progress_m = 0;  ///< forward distance covered
+  double seconds = 0;     ///< time taken (timeout when stuck)
+};
+/// Drives at a step `height` high, starting 1 m before it.
+CrossingResult climbStep(const TrackedVehicleSettings& vehicle, double height, double timeout = 20);
+/// Drives across `count` bars (`height` tall, `thickness` thick) spaced `spacing` apart,
+/// perpendicular, from a standstill with the front idler touching the first bar.
+CrossingResult crossBars(const TrackedVehicleSettings& vehicle, double height, double thickness,
+                         double spacing, int count, double timeout = 20);
+
+/// Standing on a slope.
+struct SlopeHoldResult {
+  double slide_m = 0;  ///< how far the chassis moved after settling
+  double seconds = 0;  ///< how long it was watched
+};
+/// Parks on a `slope_deg` incline (nose uphill) with the handbrake for `seconds`.
+SlopeHoldResult holdOnSlope(const TrackedVehicleSettings& vehicle, double slope_deg, bool handbrake,
+                            double seconds = 10);
+
+/// A front wheel's trace over a step (the paper's Fig. 3).
+struct WheelTrace {
+  std::vector<double> time, x, z;  ///< front wheel centre per step
+  std::vector<double> body_z;      ///< chassis centre of mass height per step
+  double max_step_dz_mm = 0;       ///< largest height change between consecutive steps
+  double peak_wheel_accel = 0;     ///< largest vertical acceleration of the wheel (m/s^2)
+  double peak_body_accel = 0;      ///< largest vertical acceleration of the body (m/s^2)
+  bool crossed = false;            ///< got over the step
+};
+/// Drives the sphere rig at `speed` over a `height` step and records its front road wheel.
+WheelTrace traceSphereRigOverStep(const TrackedVehicleSettings& vehicle, double speed,
+                                  double height, double step_hz = 240);
+/// The same with Bullet's btRaycastVehicle set up as a near-rigid vehicle of the same mass.
+WheelTrace traceRaycastOverStep(const TrackedVehicleSettings& vehicle, double speed, double height,
+                                double step_hz = 240);
+
+}  // namespace rcvsim

@@ -1,0 +1,89 @@
+// The headless simulation: a fixed-step world driven only by control frames.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/control_frame.h"
+#include "rcvsim/core/event.h"
+#include "rcvsim/core/result.h"
+#include "rcvsim/physics/physics_world.h"
+#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/vehicle/vehicle_settings.h"
+#include "rcvsim/world/heightfield.h"
+#include "rcvsim/world/world_def.h"
+
+namespace rcvsim {
+
+class TrackedVehicle;
+
+/// Limits past which a body counts as unstable and is reset or removed.
+struct StabilityLimits {
+  double max_linear_speed = 60.0;    ///< m/s; nothing in these worlds moves this fast
+  double max_angular_speed = 150.0;  ///< rad/s
+  double safe_pose_interval = 0.5;   ///< how often a stable vehicle pose is kept (s)
+};
+
+/// Everything needed to build a simulation; the same def and control stream give the same run.
+struct SimulationDef {
+  WorldDef world;                  ///< terrain, obstacles, debris
+  TrackedVehicleSettings vehicle;  ///< the rig
+  Pose spawn;                      ///< vehicle pose at start (z is lifted onto the ground)
+  double step_hz = 240.0;          ///< fixed physics rate (steps per second)
+  uint64_t seed = 1;               ///< seed for everything random in the run
+  StabilityLimits stability;       ///< stability guard thresholds
+};
+
+/// Runs the world one fixed step at a time. Not copyable; one per session.
+class Simulation {
+ public:
+  /// Builds the terrain the def describes, then the simulation; fails on a bad heightmap.
+  static Result<std::unique_ptr<Simulation>> create(const SimulationDef& def);
+  /// Builds a simulation on an already built terrain.
+  Simulation(const SimulationDef& def, Heightfield terrain);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one fixed step with this control frame.
+  void step(const ControlFrame& control);
+  /// Seconds per step.
+  double stepSeconds() const { return 1.0 / def_.step_hz; }
+  /// Simulation time (s).
+  double time() const;
+  /// Steps taken since start.
+  uint64_t stepCount() const { return step_count_; }
+  /// Hash over every body's transform and velocity, bit-exact.
+  uint64_t stateHash() const;
+  /// Copy of the state for views; events since the last call are moved into it.
+  SimSnapshot snapshot();
+  /// Events since the last snapshot() or takeEvents().
+  std::vector<Event> takeEvents();
+  /// The heightfield the terrain was built from.
+  const Heightfield& terrain() const { return terrain_; }
+  /// The definition this simulation was built from.
+  const SimulationDef& def() const { return def_; }
+  /// The vehicle rig (for tests and instrumentation).
+  TrackedVehicle& vehicle() { return *vehicle_; }
+  const TrackedVehicle& vehicle() const { return *vehicle_; }
+  /// Distance the chassis has travelled over the ground so far (m).
+  double distanceTravelled() const { return distance_m_; }
+  /// The physics world (for tests, benchmarks and instrumentation).
+  PhysicsWorld& physics();
+  /// Number of stability resets so far.
+  int stabilityResets() const { return stability_resets_; }
+
+ private:
+  struct Impl;
+  SimulationDef def_;
+  Heightfield terrain_;
+  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<TrackedVehicle> vehicle_;
+  uint64_t step_count_ = 0;
+  double distance_m_ = 0.0;
+  int stability_resets_ = 0;
+};
+
+}  // namespace rcvsim

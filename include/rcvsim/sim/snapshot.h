@@ -1,0 +1,57 @@
+// Read-only view of the simulation for render, HUD and audio. Nothing here touches Bullet.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rcvsim/core/control_frame.h"
+#include "rcvsim/core/event.h"
+#include "rcvsim/core/math.h"
+
+namespace rcvsim {
+
+/// Geometry kind of a body's collision shape.
+enum class ShapeKind : uint8_t { Box, Sphere, ConvexHull, Heightfield, Compound };
+
+/// What a body is for, so a renderer can pick its look.
+enum class BodyRole : uint8_t { Terrain, Obstacle, Debris, Chassis, Wheel, Prop };
+
+/// Immutable description of one body's shape (set when the body is created).
+struct ShapeInfo {
+  ShapeKind kind = ShapeKind::Box;   ///< geometry kind
+  Vec3 half_extents = Vec3::Zero();  ///< box half sizes (m)
+  double radius = 0.0;               ///< sphere radius (m)
+  std::vector<Vec3> hull_points;     ///< convex hull points in the body frame (m)
+};
+
+/// One body in one frame.
+struct BodySnapshot {
+  uint32_t id = 0;                     ///< stable id for the body's lifetime
+  BodyRole role = BodyRole::Obstacle;  ///< what the body is
+  const ShapeInfo* shape = nullptr;  ///< shape, owned by the simulation, valid while the body lives
+  Pose pose;                         ///< world pose
+  bool awake = true;                 ///< false while the body sleeps
+};
+
+/// The vehicle's state in one frame.
+struct VehicleSnapshot {
+  Pose chassis;                    ///< chassis frame (x forward, z up), origin on the contact line
+  std::vector<Pose> wheels;        ///< every wheel, left side first, front to back
+  double left_track_speed = 0.0;   ///< surface speed of the left track (m/s, + forwards)
+  double right_track_speed = 0.0;  ///< surface speed of the right track (m/s)
+  double ground_speed = 0.0;       ///< chassis speed along its forward axis (m/s)
+  Gear gear = Gear::Normal;        ///< engaged gear
+  bool handbrake = false;          ///< handbrake state
+  ControlFrame control;            ///< the control frame applied in the last step
+};
+
+/// Everything a view needs for one frame; copied out of the simulation after a step.
+struct SimSnapshot {
+  double time = 0.0;                 ///< simulation time (s)
+  uint64_t step = 0;                 ///< steps taken
+  VehicleSnapshot vehicle;           ///< the vehicle
+  std::vector<BodySnapshot> bodies;  ///< every body except the terrain and the vehicle's own
+  std::vector<Event> events;         ///< events emitted since the previous snapshot
+};
+
+}  // namespace rcvsim

@@ -1,0 +1,95 @@
+// Every parameter of the tracked-vehicle rig, with MV-3-like defaults (Jolt-style Settings).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/math.h"
+#include "rcvsim/core/result.h"
+
+namespace rcvsim {
+
+/// How the drive applies force to the wheels.
+enum class DriveMode {
+  HingeMotor,     ///< a velocity motor per wheel hinge with a torque limit (default, see rig)
+  AppliedTorque,  ///< an external torque per wheel from a throttle-to-torque curve
+};
+
+/// A camera fixed to the vehicle (vehicle frame: x forward, y left, z up).
+struct CameraMount {
+  std::string name;              ///< e.g. "front", "rear_left"
+  Vec3 position = Vec3::Zero();  ///< mount point in the chassis frame (m)
+  double yaw_deg = 0.0;          ///< heading relative to forward, positive to the right (deg)
+  double pitch_deg = 0.0;        ///< positive looks up (deg)
+  double fov_deg = 70.0;         ///< vertical field of view (deg)
+};
+
+/// Geometry, mass, drive and friction of the rig. Everything has a sensible default.
+struct TrackedVehicleSettings {
+  std::string name = "MV-3 class";  ///< display name
+
+  // body
+  double mass_kg = 5600.0;           ///< total mass including the wheels (kg)
+  Vec3 hull_size = {3.2, 1.2, 0.9};  ///< chassis box between the tracks: length, width, height (m)
+  double hull_bottom = 0.30;  ///< height of the hull's underside above the track contact line (m)
+  double com_height = 0.55;   ///< centre of mass above the contact line (m)
+  double com_forward = 0.15;  ///< centre of mass ahead of the middle (m): the front tools' weight
+
+  // tracks and wheels
+  double track_gauge = 1.6;         ///< distance between the tracks' centre lines (m)
+  double track_width = 0.40;        ///< width of one track (m)
+  int road_wheels_per_side = 6;     ///< road wheels on the ground per track
+  double road_wheel_radius = 0.20;  ///< radius of a road-wheel sphere, track included (m)
+  double road_wheel_pitch = 0.46;   ///< spacing between road-wheel centres (m)
+  double wheel_mass_kg = 40.0;      ///< mass of one wheel body (kg)
+  double idler_radius = 0.22;       ///< radius of the front and rear idler spheres (m)
+  double idler_lift = 0.14;         ///< idler's lowest point above the contact line (m)
+  double idler_offset = 0.55;  ///< idler centre ahead of (behind) the first (last) road wheel (m)
+
+  // guard: frictionless cuboids that keep thin obstacles out from between the wheels
+  bool guard_enabled = true;       ///< false only for the jamming experiment
+  bool guard_frictionless = true;  ///< false only to show why the guards must be frictionless
+  double guard_clearance = 0.03;   ///< guard's underside above the contact line (m)
+  double guard_height = 0.18;      ///< height of the guard cuboid (m)
+
+  // drive
+  DriveMode drive_mode = DriveMode::HingeMotor;  ///< how torque reaches the wheels
+  std::array<double, 2> gear_max_speed = {1.6,
+                                          0.7};  ///< track speed at full throttle per gear (m/s)
+  double steering_gain = 0.6;  ///< track-speed difference per unit steering (pivot: +-gain)
+  std::array<double, 2> gear_max_force = {60000.0,
+                                          110000.0};  ///< total tractive force limit per gear (N)
+  double brake_force = 150000.0;  ///< total holding force with the handbrake (N)
+  double rolling_resistance =
+      0.04;  ///< rolling-resistance coefficient of the tracks (force / weight)
+
+  // contact
+  double track_friction = 0.8;  ///< friction of the wheels along the track (rubber on soil)
+  double lateral_friction_scale = 0.45;  ///< sideways friction as a fraction of track_friction
+  int solver_iterations = 10;            ///< constraint solver iterations per step
+
+  // cameras: rear left, front left, front, front right, rear right, in the HUD's order
+  std::vector<CameraMount> cameras = {
+      {"rear_left", {-1.45, 0.55, 1.25}, -135.0, -8.0, 70.0},
+      {"front_left", {1.45, 0.55, 1.25}, -45.0, -8.0, 70.0},
+      {"front", {1.65, 0.0, 1.20}, 0.0, -10.0, 70.0},
+      {"front_right", {1.45, -0.55, 1.25}, 45.0, -8.0, 70.0},
+      {"rear_right", {-1.45, -0.55, 1.25}, 135.0, -8.0, 70.0},
+  };
+
+  /// Centre of mass in the chassis frame.
+  Vec3 comOffset() const { return {com_forward, 0.0, com_height}; }
+  /// Length of the track's ground contact, first to last road-wheel centre (m).
+  double contactLength() const { return road_wheel_pitch * (road_wheels_per_side - 1); }
+  /// Checks every value; returns one error per bad field (file left empty).
+  std::vector<Error> validate() const;
+};
+
+/// Reads a vehicle file (TOML); keys absent from the file keep their defaults.
+Result<TrackedVehicleSettings> loadVehicleSettings(const std::string& path);
+/// Parses vehicle TOML text; `source_name` is used in error messages.
+Result<TrackedVehicleSettings> parseVehicleSettings(const std::string& text,
+                                                    const std::string& source_name);
+
+}  // namespace rcvsim

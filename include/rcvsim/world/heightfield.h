@@ -1,0 +1,53 @@
+// A regular grid of terrain heights, the ground of every world.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/math.h"
+#include "rcvsim/core/result.h"
+
+namespace rcvsim {
+
+/// Heights on a grid of columns (x) by rows (y), centred on the world origin.
+struct Heightfield {
+  int columns = 0;              ///< samples along x
+  int rows = 0;                 ///< samples along y
+  double spacing = 1.0;         ///< distance between samples (m)
+  std::vector<double> heights;  ///< row-major: heights[row * columns + column] (m)
+
+  double width() const { return spacing * (columns - 1); }  ///< extent along x (m)
+  double depth() const { return spacing * (rows - 1); }     ///< extent along y (m)
+  double minX() const { return -0.5 * width(); }            ///< x of column 0
+  double minY() const { return -0.5 * depth(); }            ///< y of row 0
+  double at(int column, int row) const { return heights[size_t(row) * columns + column]; }
+  /// Height at a world point, bilinear between samples; clamped at the edges.
+  double heightAt(double x, double y) const;
+  /// Lowest and highest sample.
+  std::pair<double, double> range() const;
+};
+
+/// Procedural terrain: fractal value noise, flattened into a level yard around the origin.
+struct ProceduralTerrainDef {
+  int columns = 257;           ///< samples along x
+  int rows = 257;              ///< samples along y
+  double spacing = 0.5;        ///< metres between samples
+  double amplitude = 2.5;      ///< peak height of the hills (m)
+  double feature_size = 40.0;  ///< wavelength of the largest hills (m)
+  int octaves = 4;             ///< noise octaves
+  double flat_radius = 35.0;   ///< radius of the level yard at the centre (m)
+  uint64_t seed = 1;           ///< noise seed
+};
+
+/// Builds a heightfield from a procedural description; the same def gives the same heights.
+Heightfield makeProceduralTerrain(const ProceduralTerrainDef& def);
+/// Flat ground at height zero.
+Heightfield makeFlatTerrain(int columns, int rows, double spacing);
+/// Tilted plane rising along +x at `slope_deg`.
+Heightfield makeSlopeTerrain(int columns, int rows, double spacing, double slope_deg);
+/// Loads a grey-scale PNG (8 or 16 bit): black is `min_height`, white `max_height`.
+Result<Heightfield> loadHeightmapImage(const std::string& path, double spacing, double min_height,
+                                       double max_height);
+
+}  // namespace rcvsim

@@ -1,0 +1,83 @@
+#include "options.h"
+
+#include <charconv>
+
+namespace rcvsim {
+
+namespace {
+
+template <typename T>
+bool parseNumber(const std::string& text, T& out) {
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end;
+}
+
+}  // namespace
+
+const char* appUsage() {
+  return "usage: rcvsim [--headless] [--seconds S] [--autopilot flipflop|none|script:FILE]\n"
+         "              [--vehicle FILE] [--seed N] [--step-hz HZ] [--json FILE]\n"
+         "              [--record FILE | --replay FILE] [--quiet]\n"
+         "  Drives the default training world and prints distance, final pose and state hash.\n"
+         "  --record writes the control frames with the seed; --replay runs them again and\n"
+         "  checks that the run ends on the recorded state hash.\n";
+}
+
+Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
+  AppOptions options;
+  std::vector<Error> errors;
+  auto fail = [&](const std::string& flag, const std::string& message) {
+    errors.push_back(Error{"", 0, 0, flag, message});
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& flag = args[i];
+    auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size()) {
+        fail(flag, "needs a value");
+        return std::nullopt;
+      }
+      return args[++i];
+    };
+    if (flag == "--headless") {
+      options.headless = true;
+    } else if (flag == "--quiet") {
+      options.quiet = true;
+    } else if (flag == "--help" || flag == "-h") {
+      options.help = true;
+    } else if (flag == "--seconds") {
+      if (auto v = value(); v && (!parseNumber(*v, options.seconds) || !(options.seconds > 0) ||
+                                  options.seconds > 86400))
+        fail(flag, "expected seconds in (0, 86400], got '" + *v + "'");
+    } else if (flag == "--step-hz") {
+      if (auto v = value(); v && (!parseNumber(*v, options.step_hz) || options.step_hz < 30 ||
+                                  options.step_hz > 2000))
+        fail(flag, "expected a rate in [30, 2000] Hz, got '" + *v + "'");
+    } else if (flag == "--seed") {
+      if (auto v = value(); v && !parseNumber(*v, options.seed))
+        fail(flag, "expected a non-negative integer, got '" + *v + "'");
+    } else if (flag == "--autopilot") {
+      if (auto v = value()) {
+        options.autopilot = *v;
+        if (*v != "flipflop" && *v != "none" && v->rfind("script:", 0) != 0)
+          fail(flag, "expected flipflop, none or script:FILE, got '" + *v + "'");
+      }
+    } else if (flag == "--json") {
+      if (auto v = value()) options.json_path = *v;
+    } else if (flag == "--record") {
+      if (auto v = value()) options.record_path = *v;
+    } else if (flag == "--replay") {
+      if (auto v = value()) options.replay_path = *v;
+    } else if (flag == "--vehicle") {
+      if (auto v = value()) options.vehicle_path = *v;
+    } else {
+      fail(flag, "unknown option (see --help)");
+    }
+  }
+  if (options.record_path && options.replay_path)
+    fail("--replay", "cannot be combined with --record");
+  if (!errors.empty()) return errors;
+  return options;
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,194 @@
+#include "toml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rcvsim {
+
+namespace {
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const std::string& candidate : candidates) {
+    const size_t d = editDistance(word, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+TomlTable::TomlTable(const toml::table* table, std::string path, std::string file,
+                     std::vector<Error>& errors)
+    : table_(table), path_(std::move(path)), file_(std::move(file)), errors_(errors) {}
+
+std::string TomlTable::pathOf(const char* key) const {
+  if (!key) return path_;
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void TomlTable::fail(const char* key, const std::string& message) {
+  const toml::node* node = key && table_ ? table_->get(key) : table_;
+  const toml::source_region region = node ? node->source() : toml::source_region{};
+  errors_.push_back(
+      Error{file_, int(region.begin.line), int(region.begin.column), pathOf(key), message});
+}
+
+const toml::node* TomlTable::find(const char* key) {
+  known_.emplace_back(key);
+  return table_ ? table_->get(key) : nullptr;
+}
+
+void TomlTable::number(const char* key, double& out, double lo, double hi) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  const std::optional<double> value = node->value<double>();
+  if (!value || !(node->is_integer() || node->is_floating_point())) {
+    fail(key, "expected a number");
+  } else if (!std::isfinite(*value) || *value < lo || *value > hi) {
+    fail(key, "value " + formatNumber(*value) + " is out of range [" + formatNumber(lo) + ", " +
+                  formatNumber(hi) + "]");
+  } else {
+    out = *value;
+  }
+}
+
+void TomlTable::integer(const char* key, int& out, int lo, int hi) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  if (!node->is_integer()) return fail(key, "expected an integer");
+  const int64_t value = *node->value<int64_t>();
+  if (value < lo || value > hi)
+    return fail(key, "value " + std::to_string(value) + " is out of range [" + std::to_string(lo) +
+                         ", " + std::to_string(hi) + "]");
+  out = static_cast<int>(value);
+}
+
+void TomlTable::boolean(const char* key, bool& out) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  if (!node->is_boolean()) return fail(key, "expected true or false");
+  out = *node->value<bool>();
+}
+
+bool TomlTable::readString(const char* key, std::string& out) {
+  const toml::node* node = find(key);
+  if (!node) return false;
+  if (!node->is_string()) {
+    fail(key, "expected a string");
+    return false;
+  }
+  out = *node->value<std::string>();
+  return true;
+}
+
+void TomlTable::string(const char* key, std::string& out) {
+  readString(key, out);
+}
+
+void TomlTable::vec3(const char* key, Vec3& out, double lo, double hi) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  const toml::array* array = node->as_array();
+  if (!array || array->size() != 3) return fail(key, "expected an array of 3 numbers");
+  Vec3 value;
+  for (size_t i = 0; i < 3; ++i) {
+    const std::optional<double> v = (*array)[i].value<double>();
+    if (!v || !((*array)[i].is_integer() || (*array)[i].is_floating_point()))
+      return fail(key, "element " + std::to_string(i) + " is not a number");
+    if (!std::isfinite(*v) || *v < lo || *v > hi)
+      return fail(key, "element " + std::to_string(i) + " = " + formatNumber(*v) +
+                           " is out of range [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+    value[int(i)] = *v;
+  }
+  out = value;
+}
+
+void TomlTable::table(const char* key, const std::function<void(TomlTable&)>& read) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  const toml::table* sub = node->as_table();
+  if (!sub) return fail(key, "expected a table");
+  TomlTable child(sub, pathOf(key), file_, errors_);
+  read(child);
+  child.finish();
+}
+
+void TomlTable::tables(const char* key, const std::function<void(TomlTable&, size_t)>& read) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  const toml::array* array = node->as_array();
+  if (!array) return fail(key, "expected an array of tables ([[" + pathOf(key) + "]])");
+  for (size_t i = 0; i < array->size(); ++i) {
+    const toml::table* sub = (*array)[i].as_table();
+    const std::string path = pathOf(key) + "[" + std::to_string(i) + "]";
+    if (!sub) {
+      const toml::source_region region = (*array)[i].source();
+      errors_.push_back(
+          Error{file_, int(region.begin.line), int(region.begin.column), path, "expected a table"});
+      continue;
+    }
+    TomlTable child(sub, path, file_, errors_);
+    read(child, i);
+    child.finish();
+  }
+}
+
+void TomlTable::finish() {
+  if (!table_) return;
+  for (const auto& [key, node] : *table_) {
+    const std::string name(key.str());
+    if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
+    const toml::source_region region = key.source();
+    errors_.push_back(Error{file_, int(region.begin.line), int(region.begin.column),
+                            pathOf(name.c_str()), "unknown key" + suggestion(name, known_)});
+  }
+}
+
+std::string TomlTable::suggestion(const std::string& word, const std::vector<std::string>& names) {
+  const std::string match = closestMatch(word, names);
+  return match.empty() ? "" : " (did you mean `" + match + "`?)";
+}
+
+std::string TomlTable::joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+Result<toml::table> parseToml(const std::string& text, const std::string& file) {
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    return Error{file, int(e.source().begin.line), int(e.source().begin.column), "",
+                 std::string(e.description())};
+  }
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,286 @@
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "bullet_world.h"
+#include "rcvsim/core/hash.h"
+
+namespace rcvsim {
+
+namespace {
+
+bool finite(const btVector3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+bool finite(const btTransform& t) {
+  const btMatrix3x3& b = t.getBasis();
+  return finite(t.getOrigin()) && finite(b[0]) && finite(b[1]) && finite(b[2]);
+}
+
+// Small pieces need a small collision margin or they float visibly above the ground.
+double hullMargin(const std::vector<Vec3>& points) {
+  Eigen::AlignedBox3d box;
+  for (const Vec3& p : points) box.extend(p);
+  return std::clamp(0.1 * box.sizes().minCoeff(), 0.002, 0.04);
+}
+
+}  // namespace
+
+PhysicsWorld::Impl::Impl(const PhysicsSettings& settings) {
+  world.setGravity(toBt(settings.gravity));
+  world.getSolverInfo().m_numIterations = settings.solver_iterations;
+}
+
+PhysicsWorld::Impl::~Impl() {
+  for (auto& c : constraints) world.removeConstraint(c.get());
+  for (Slot& s : slots)
+    if (s.body) world.removeRigidBody(s.body.get());
+}
+
+std::unique_ptr<btRigidBody> PhysicsWorld::Impl::makeBody(const BodyDef& def,
+                                                          btCollisionShape* shape) {
+  btVector3 inertia(0, 0, 0);
+  if (def.mass > 0) shape->calculateLocalInertia(def.mass, inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(def.mass, nullptr, shape, inertia);
+  info.m_startWorldTransform = toBt(def.pose);
+  info.m_friction = def.friction;
+  info.m_restitution = def.restitution;
+  info.m_rollingFriction = def.rolling_friction;
+  info.m_spinningFriction = def.spinning_friction;
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setLinearVelocity(toBt(def.linear_velocity));
+  if (!def.allow_sleep) body->setActivationState(DISABLE_DEACTIVATION);
+  return body;
+}
+
+BodyId PhysicsWorld::Impl::adopt(std::unique_ptr<btRigidBody> body,
+                                 std::unique_ptr<btCollisionShape> shape,
+                                 std::vector<std::unique_ptr<btCollisionShape>> children,
+                                 ShapeInfo info, BodyRole role, int group, int mask) {
+  uint32_t index;
+  if (!free_slots.empty()) {
+    index = free_slots.back();
+    free_slots.pop_back();
+  } else {
+    index = static_cast<uint32_t>(slots.size());
+    slots.emplace_back();
+  }
+  Slot& slot = slots[index];
+  body->setUserIndex(static_cast<int>(index));
+  world.addRigidBody(body.get(), group, mask);
+  slot.body = std::move(body);
+  slot.shape = std::move(shape);
+  slot.child_shapes = std::move(children);
+  slot.info = std::move(info);
+  slot.role = role;
+  return BodyId{index, slot.generation};
+}
+
+btTypedConstraint* PhysicsWorld::Impl::addConstraint(std::unique_ptr<btTypedConstraint> constraint,
+                                                     bool disable_collisions) {
+  world.addConstraint(constraint.get(), disable_collisions);
+  constraints.push_back(std::move(constraint));
+  return constraints.back().get();
+}
+
+btRigidBody* PhysicsWorld::Impl::rigidBody(BodyId id) const {
+  if (id.index >= slots.size()) return nullptr;
+  const Slot& slot = slots[id.index];
+  return slot.generation == id.generation ? slot.body.get() : nullptr;
+}
+
+PhysicsWorld::PhysicsWorld(const PhysicsSettings& settings)
+    : impl_(std::make_unique<Impl>(settings)) {}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+BodyId PhysicsWorld::createBox(const BodyDef& def, const Vec3& half_extents) {
+  auto shape = std::make_unique<btBoxShape>(toBt(half_extents));
+  ShapeInfo info{ShapeKind::Box, half_extents, 0.0, {}};
+  auto body = Impl::makeBody(def, shape.get());
+  return impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role, def.group,
+                      def.mask);
+}
+
+BodyId PhysicsWorld::createSphere(const BodyDef& def, double radius) {
+  auto shape = std::make_unique<btSphereShape>(radius);
+  ShapeInfo info{ShapeKind::Sphere, Vec3::Constant(radius), radius, {}};
+  auto body = Impl::makeBody(def, shape.get());
+  return impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role, def.group,
+                      def.mask);
+}
+
+BodyId PhysicsWorld::createConvexHull(const BodyDef& def, const std::vector<Vec3>& points) {
+  auto shape = std::make_unique<btConvexHullShape>();
+  for (const Vec3& p : points) shape->addPoint(toBt(p), false);
+  shape->recalcLocalAabb();
+  shape->setMargin(hullMargin(points));
+  ShapeInfo info{ShapeKind::ConvexHull, Vec3::Zero(), 0.0, points};
+  auto body = Impl::makeBody(def, shape.get());
+  return impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role, def.group,
+                      def.mask);
+}
+
+BodyId PhysicsWorld::createHeightfield(const Heightfield& field, double friction) {
+  auto [lo, hi] = field.range();
+  // Bullet centres a heightfield on the middle of its height range, so the body sits there.
+  std::vector<double> heights = field.heights;
+  auto shape = std::make_unique<btHeightfieldTerrainShape>(field.columns, field.rows,
+                                                           heights.data(), lo, hi, 2, false);
+  shape->setLocalScaling(btVector3(field.spacing, field.spacing, 1.0));
+  shape->buildAccelerator();
+  BodyDef def;
+  def.role = BodyRole::Terrain;
+  def.friction = friction;
+  def.group = kGroupStatic;
+  def.mask = kGroupAll;  // static pairs are skipped anyway; queries of any group hit it
+  def.pose.position = Vec3(0, 0, 0.5 * (lo + hi));
+  auto body = Impl::makeBody(def, shape.get());
+  ShapeInfo info{
+      ShapeKind::Heightfield, Vec3(field.width() / 2, field.depth() / 2, (hi - lo) / 2), 0.0, {}};
+  BodyId id = impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role,
+                           def.group, def.mask);
+  impl_->slots[id.index].heights = std::move(heights);
+  return id;
+}
+
+void PhysicsWorld::destroyBody(BodyId id) {
+  btRigidBody* body = impl_->rigidBody(id);
+  if (!body) return;
+  auto& constraints = impl_->constraints;
+  for (auto it = constraints.begin(); it != constraints.end();) {
+    if (&(*it)->getRigidBodyA() == body || &(*it)->getRigidBodyB() == body) {
+      impl_->world.removeConstraint(it->get());
+      it = constraints.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  impl_->world.removeRigidBody(body);
+  Impl::Slot& slot = impl_->slots[id.index];
+  const uint32_t next_generation = slot.generation + 1;
+  slot = Impl::Slot();
+  slot.generation = next_generation;
+  impl_->free_slots.push_back(id.index);
+}
+
+bool PhysicsWorld::exists(BodyId id) const {
+  return impl_->rigidBody(id) != nullptr;
+}
+
+Pose PhysicsWorld::pose(BodyId id) const {
+  const btRigidBody* body = impl_->rigidBody(id);
+  return body ? fromBt(body->getWorldTransform()) : Pose{};
+}
+
+Vec3 PhysicsWorld::linearVelocity(BodyId id) const {
+  const btRigidBody* body = impl_->rigidBody(id);
+  return body ? fromBt(body->getLinearVelocity()) : Vec3::Zero();
+}
+
+Vec3 PhysicsWorld::angularVelocity(BodyId id) const {
+  const btRigidBody* body = impl_->rigidBody(id);
+  return body ? fromBt(body->getAngularVelocity()) : Vec3::Zero();
+}
+
+void PhysicsWorld::teleport(BodyId id, const Pose& pose, const Vec3& linear_velocity,
+                            const Vec3& angular_velocity) {
+  btRigidBody* body = impl_->rigidBody(id);
+  if (!body) return;
+  body->setWorldTransform(toBt(pose));
+  body->setInterpolationWorldTransform(body->getWorldTransform());
+  body->setLinearVelocity(toBt(linear_velocity));
+  body->setAngularVelocity(toBt(angular_velocity));
+  body->setInterpolationLinearVelocity(body->getLinearVelocity());
+  body->setInterpolationAngularVelocity(body->getAngularVelocity());
+  body->clearForces();
+  body->activate(true);
+  // contacts computed at the old pose would push the body on the next step
+  impl_->world.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+      body->getBroadphaseHandle(), &impl_->dispatcher);
+  impl_->world.updateSingleAabb(body);
+}
+
+void PhysicsWorld::setLinearVelocity(BodyId id, const Vec3& velocity) {
+  if (btRigidBody* body = impl_->rigidBody(id)) {
+    body->setLinearVelocity(toBt(velocity));
+    body->activate(true);
+  }
+}
+
+void PhysicsWorld::step(double dt) {
+  // maxSubSteps = 0 makes Bullet take exactly one step of dt: no accumulator, no interpolation
+  impl_->world.stepSimulation(dt, 0);
+}
+
+RayHit PhysicsWorld::rayCast(const Vec3& from, const Vec3& to, int mask) const {
+  btCollisionWorld::ClosestRayResultCallback callback(toBt(from), toBt(to));
+  callback.m_collisionFilterMask = mask;
+  callback.m_collisionFilterGroup = kGroupAll;
+  impl_->world.rayTest(toBt(from), toBt(to), callback);
+  RayHit hit;
+  if (!callback.hasHit()) return hit;
+  hit.hit = true;
+  hit.point = fromBt(callback.m_hitPointWorld);
+  hit.normal = fromBt(callback.m_hitNormalWorld);
+  hit.fraction = callback.m_closestHitFraction;
+  const auto index = static_cast<uint32_t>(callback.m_collisionObject->getUserIndex());
+  if (index < impl_->slots.size()) hit.body = BodyId{index, impl_->slots[index].generation};
+  return hit;
+}
+
+uint64_t PhysicsWorld::stateHash() const {
+  StateHasher hasher;
+  for (const Impl::Slot& slot : impl_->slots) {
+    if (!slot.body) continue;
+    const btTransform& t = slot.body->getWorldTransform();
+    for (int i = 0; i < 3; ++i) {
+      hasher.add(t.getOrigin()[i]);
+      for (int j = 0; j < 3; ++j) hasher.add(t.getBasis()[i][j]);
+      hasher.add(slot.body->getLinearVelocity()[i]);
+      hasher.add(slot.body->getAngularVelocity()[i]);
+    }
+  }
+  return hasher.value();
+}
+
+std::vector<BodyId> PhysicsWorld::unstableBodies(double max_linear_speed,
+                                                 double max_angular_speed) const {
+  std::vector<BodyId> out;
+  for (uint32_t i = 0; i < impl_->slots.size(); ++i) {
+    const Impl::Slot& slot = impl_->slots[i];
+    if (!slot.body || slot.body->isStaticObject()) continue;
+    const btVector3& v = slot.body->getLinearVelocity();
+    const btVector3& w = slot.body->getAngularVelocity();
+    // the negated comparisons are also true for NaN
+    if (!finite(slot.body->getWorldTransform()) || !finite(v) || !finite(w) ||
+        !(v.length() <= max_linear_speed) || !(w.length() <= max_angular_speed))
+      out.push_back(BodyId{i, slot.generation});
+  }
+  return out;
+}
+
+int PhysicsWorld::bodyCount() const {
+  return static_cast<int>(impl_->slots.size() - impl_->free_slots.size());
+}
+
+int PhysicsWorld::awakeBodyCount() const {
+  int awake = 0;
+  for (const Impl::Slot& slot : impl_->slots)
+    if (slot.body && !slot.body->isStaticObject() && slot.body->isActive()) ++awake;
+  return awake;
+}
+
+void PhysicsWorld::appendSnapshots(std::vector<BodySnapshot>& out,
+                                   std::initializer_list<BodyRole> roles) const {
+  for (uint32_t i = 0; i < impl_->slots.size(); ++i) {
+    const Impl::Slot& slot = impl_->slots[i];
+    if (!slot.body || std::find(roles.begin(), roles.end(), slot.role) == roles.end()) continue;
+    out.push_back(BodySnapshot{i, slot.role, &slot.info, fromBt(slot.body->getWorldTransform()),
+                               slot.body->isActive()});
+  }
+}
+
+}  // namespace rcvsim

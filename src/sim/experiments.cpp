@@ -1,0 +1,241 @@
+#include "rcvsim/sim/experiments.h"
+
+#include <cmath>
+#include <functional>
+
+#include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/raycast_reference.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+#include "rcvsim/world/world_builder.h"
+
+namespace rcvsim {
+
+namespace {
+
+// flat ground 60 m x 20 m, the vehicle on the x axis, obstacles added by the caller
+SimulationDef flatGround(const TrackedVehicleSettings& vehicle, double spawn_x) {
+  SimulationDef def;
+  def.vehicle = vehicle;
+  def.world.terrain.procedural.amplitude = 0;
+  def.spawn.position = Vec3(spawn_x, 0, 0);
+  return def;
+}
+
+Heightfield flatField() {
+  return makeFlatTerrain(121, 41, 0.5);
+}
+
+ObstacleDef box(ObstacleKind kind, double x, Vec3 size) {
+  ObstacleDef def;
+  def.kind = kind;
+  def.pose.position = Vec3(x, 0, 0);
+  def.size = size;
+  return def;
+}
+
+// runs until `done` or the timeout, with a fixed control frame
+double runUntil(Simulation& sim, const ControlFrame& control, double timeout,
+                const std::function<bool()>& done) {
+  while (sim.time() < timeout && !done()) sim.step(control);
+  return sim.time();
+}
+
+void fillAccelerations(WheelTrace& trace, double dt) {
+  for (size_t i = 1; i < trace.z.size(); ++i)
+    trace.max_step_dz_mm =
+        std::max(trace.max_step_dz_mm, 1000 * std::abs(trace.z[i] - trace.z[i - 1]));
+  for (size_t i = 2; i < trace.z.size(); ++i) {
+    const double wheel = (trace.z[i] - 2 * trace.z[i - 1] + trace.z[i - 2]) / (dt * dt);
+    const double body =
+        (trace.body_z[i] - 2 * trace.body_z[i - 1] + trace.body_z[i - 2]) / (dt * dt);
+    trace.peak_wheel_accel = std::max(trace.peak_wheel_accel, std::abs(wheel));
+    trace.peak_body_accel = std::max(trace.peak_body_accel, std::abs(body));
+  }
+}
+
+double rearmostX(const TrackedVehicleSettings& v, const Pose& chassis) {
+  return chassis.position.x() - 0.5 * v.contactLength() - v.idler_offset - v.idler_radius;
+}
+
+}  // namespace
+
+StraightResult driveStraight(const TrackedVehicleSettings& vehicle, double distance,
+                             double timeout) {
+  SimulationDef def = flatGround(vehicle, -20);
+  Simulation sim(def, flatField());
+  StraightResult result;
+  ControlFrame control;
+  control.throttle = 1;
+  result.seconds = runUntil(sim, control, timeout, [&] {
+    const Pose p = sim.vehicle().chassisPose();
+    result.drift_m = std::max(result.drift_m, std::abs(p.position.y()));
+    result.top_speed = std::max(result.top_speed, sim.vehicle().forwardSpeed());
+    result.distance_m = p.position.x() + 20;
+    return result.distance_m >= distance;
+  });
+  return result;
+}
+
+PivotResult pivotInPlace(const TrackedVehicleSettings& vehicle, double angle_deg, double timeout) {
+  Simulation sim(flatGround(vehicle, 0), flatField());
+  PivotResult result;
+  ControlFrame settle;
+  runUntil(sim, settle, 0.5, [] { return false; });
+  const Vec3 start = sim.vehicle().chassisPose().position;
+  const double start_yaw = sim.vehicle().chassisPose().yaw();
+  ControlFrame control;
+  control.steering = 1;
+  double turned = 0, previous_yaw = start_yaw;
+  const double end = runUntil(sim, control, 0.5 + timeout, [&] {
+    const Pose p = sim.vehicle().chassisPose();
+    turned += wrapAngle(previous_yaw - p.yaw());  // right turns reduce the yaw
+    previous_yaw = p.yaw();
+    result.centre_shift_m = std::max(result.centre_shift_m, (p.position - start).head<2>().norm());
+    result.peak_rate_deg_s =
+        std::max(result.peak_rate_deg_s, -sim.vehicle().yawRate() * 180 / M_PI);
+    return turned >= angle_deg * M_PI / 180;
+  });
+  result.turned = turned >= angle_deg * M_PI / 180;
+  result.seconds = end - 0.5;
+  return result;
+}
+
+TurnResult steadyTurn(const TrackedVehicleSettings& vehicle, double steering) {
+  Simulation sim(flatGround(vehicle, -15), flatField());
+  ControlFrame control;
+  control.throttle = 1;
+  control.steering = float(steering);
+  runUntil(sim, control, 4, [] { return false; });
+  double yaw = 0, speed = 0;
+  int samples = 0;
+  runUntil(sim, control, 8, [&] {
+    yaw += sim.vehicle().yawRate();
+    speed += sim.vehicle().forwardSpeed();
+    ++samples;
+    return false;
+  });
+  TurnResult result;
+  result.yaw_rate_deg_s = std::abs(yaw / samples) * 180 / M_PI;
+  result.speed = speed / samples;
+  result.radius_m = std::abs(result.speed / (yaw / samples));
+  return result;
+}
+
+CrossingResult climbStep(const TrackedVehicleSettings& vehicle, double height, double timeout) {
+  // the step's edge is at x = 0; the vehicle's front idler starts 1 m before it
+  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  SimulationDef def = flatGround(vehicle, -1.0 - front);
+  def.world.obstacles.push_back(box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));
+  Simulation sim(def, flatField());
+  CrossingResult result;
+  ControlFrame control;
+  control.throttle = 1;
+  const double start = sim.vehicle().chassisPose().position.x();
+  result.seconds = runUntil(sim, control, timeout, [&] {
+    const Pose p = sim.vehicle().chassisPose();
+    result.progress_m = p.position.x() - start;
+    // across: the rear idler is past the edge and the chassis stands on the step
+    return rearmostX(vehicle, p) > 0.2 && p.position.z() > height - 0.05;
+  });
+  result.crossed = result.seconds < timeout;
+  return result;
+}
+
+CrossingResult crossBars(const TrackedVehicleSettings& vehicle, double height, double thickness,
+                         double spacing, int count, double timeout) {
+  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  SimulationDef def = flatGround(vehicle, -front - 0.05);
+  for (int i = 0; i < count; ++i)
+    def.world.obstacles.push_back(
+        box(ObstacleKind::Bar, thickness / 2 + i * spacing, {thickness, 6.0, height}));
+  Simulation sim(def, flatField());
+  CrossingResult result;
+  ControlFrame control;
+  control.throttle = 1;
+  const double start = sim.vehicle().chassisPose().position.x();
+  const double last_bar = (count - 1) * spacing + thickness;
+  result.seconds = runUntil(sim, control, timeout, [&] {
+    const Pose p = sim.vehicle().chassisPose();
+    result.progress_m = p.position.x() - start;
+    return rearmostX(vehicle, p) > last_bar + 0.1;
+  });
+  result.crossed = result.seconds < timeout;
+  return result;
+}
+
+SlopeHoldResult holdOnSlope(const TrackedVehicleSettings& vehicle, double slope_deg, bool handbrake,
+                            double seconds) {
+  SimulationDef def = flatGround(vehicle, 0);
+  const double slope = slope_deg * M_PI / 180;
+  // nose uphill: the slope rises along +x; pitch the spawn to lie on it
+  def.spawn.orientation = Quat(Eigen::AngleAxisd(-slope, Vec3::UnitY()));
+  Simulation sim(def, makeSlopeTerrain(121, 41, 0.5, slope_deg));
+  ControlFrame control;
+  control.handbrake = handbrake;
+  runUntil(sim, control, 1.0, [] { return false; });
+  const Vec3 settled = sim.vehicle().chassisPose().position;
+  runUntil(sim, control, 1.0 + seconds, [] { return false; });
+  SlopeHoldResult result;
+  result.slide_m = (sim.vehicle().chassisPose().position - settled).norm();
+  result.seconds = seconds;
+  return result;
+}
+
+WheelTrace traceSphereRigOverStep(const TrackedVehicleSettings& vehicle, double speed,
+                                  double height, double step_hz) {
+  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  SimulationDef def = flatGround(vehicle, -3.0 - front);
+  def.step_hz = step_hz;
+  def.world.obstacles.push_back(box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));
+  TrackedVehicleSettings v = vehicle;
+  // the experiment drives at about 1.5 m/s: cap the gear's speed there, at full throttle
+  v.gear_max_speed[0] = speed;
+  def.vehicle = v;
+  Simulation sim(def, flatField());
+  WheelTrace trace;
+  ControlFrame control;
+  control.throttle = 1;
+  const double timeout = 12;
+  while (sim.time() < timeout) {
+    sim.step(control);
+    const Vec3 wheel = sim.vehicle().frontWheelPosition();
+    trace.time.push_back(sim.time());
+    trace.x.push_back(wheel.x());
+    trace.z.push_back(wheel.z());
+    trace.body_z.push_back(sim.physics().pose(sim.vehicle().chassis()).position.z());
+    if (rearmostX(v, sim.vehicle().chassisPose()) > 0.5) break;
+  }
+  trace.crossed = sim.time() < timeout;
+  fillAccelerations(trace, 1.0 / step_hz);
+  return trace;
+}
+
+WheelTrace traceRaycastOverStep(const TrackedVehicleSettings& vehicle, double speed, double height,
+                                double step_hz) {
+  PhysicsWorld physics;
+  const Heightfield field = flatField();
+  physics.createHeightfield(field, 0.8);
+  addObstacle(physics, box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));
+  Pose spawn;
+  spawn.position = Vec3(-3.0 - 0.5 * vehicle.contactLength() - vehicle.idler_offset, 0, 0);
+  RaycastReferenceVehicle car(physics, vehicle, spawn);
+  WheelTrace trace;
+  const double dt = 1.0 / step_hz;
+  for (double t = 0; t < 12; t += dt) {
+    car.drive(speed);
+    physics.step(dt);
+    const Vec3 wheel = car.frontWheelPosition();
+    trace.time.push_back(t + dt);
+    trace.x.push_back(wheel.x());
+    trace.z.push_back(wheel.z());
+    trace.body_z.push_back(car.chassisPose().position.z());
+    if (car.chassisPose().position.x() - 0.5 * vehicle.contactLength() > 0.5) {
+      trace.crossed = true;
+      break;
+    }
+  }
+  fillAccelerations(trace, dt);
+  return trace;
+}
+
+}  // namespace rcvsim

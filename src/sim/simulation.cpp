@@ -1,0 +1,116 @@
+#include "rcvsim/sim/simulation.h"
+
+#include <cmath>
+
+#include "rcvsim/vehicle/tracked_vehicle.h"
+#include "rcvsim/world/world_builder.h"
+
+namespace rcvsim {
+
+struct Simulation::Impl {
+  PhysicsWorld physics;
+  WorldBodies world;
+  std::vector<Event> events;
+  Pose safe_pose;
+  double last_safe_time = 0.0;
+  ControlFrame previous_control;
+};
+
+Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def) {
+  Result<Heightfield> terrain = buildTerrain(def.world.terrain);
+  if (!terrain) return terrain.errors();
+  return std::make_unique<Simulation>(def, std::move(terrain).value());
+}
+
+Simulation::Simulation(const SimulationDef& def, Heightfield terrain)
+    : def_(def), terrain_(std::move(terrain)), impl_(std::make_unique<Impl>()) {
+  // the run's seed varies everything random in the world, the same seed repeats it exactly
+  WorldDef world = def_.world;
+  for (DebrisFieldDef& field : world.debris) field.seed ^= def_.seed * 0x9E3779B97F4A7C15ull;
+  impl_->world = buildWorld(impl_->physics, world, terrain_);
+  Pose spawn = def_.spawn;
+  // the spawn's height is taken from the ground, with a centimetre to drop onto it
+  spawn.position.z() = terrain_.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;
+  vehicle_ = std::make_unique<TrackedVehicle>(impl_->physics, def_.vehicle, spawn);
+  impl_->safe_pose = spawn;
+}
+
+Simulation::~Simulation() {
+  // the vehicle's bodies live in the physics world, so it goes first
+  vehicle_.reset();
+}
+
+double Simulation::time() const {
+  return double(step_count_) / def_.step_hz;
+}
+
+PhysicsWorld& Simulation::physics() {
+  return impl_->physics;
+}
+
+void Simulation::step(const ControlFrame& control) {
+  const double dt = stepSeconds();
+  const double now = time();
+  auto emit = [&](EventKind kind, const Vec3& where, std::string detail) {
+    impl_->events.push_back(Event{kind, now, where, std::move(detail)});
+  };
+  const Pose before = vehicle_->chassisPose();
+  if (control.gear != impl_->previous_control.gear)
+    emit(EventKind::GearChanged, before.position, control.gear == Gear::Low ? "low" : "normal");
+  if (control.handbrake != impl_->previous_control.handbrake)
+    emit(EventKind::HandbrakeChanged, before.position, control.handbrake ? "set" : "released");
+  impl_->previous_control = control;
+
+  vehicle_->applyControls(control, dt);
+  impl_->physics.step(dt);
+  ++step_count_;
+
+  // stability guard: a non-finite or absurd body must not poison the rest of the run
+  const StabilityLimits& limits = def_.stability;
+  bool reset_vehicle = false;
+  for (BodyId id :
+       impl_->physics.unstableBodies(limits.max_linear_speed, limits.max_angular_speed)) {
+    if (vehicle_->owns(id)) {
+      reset_vehicle = true;
+    } else {
+      emit(EventKind::BodyRemoved, before.position, "unstable body " + std::to_string(id.index));
+      impl_->physics.destroyBody(id);
+    }
+  }
+  if (reset_vehicle) {
+    ++stability_resets_;
+    Pose target = impl_->safe_pose;
+    target.position.z() += 0.05;
+    vehicle_->resetTo(target);
+    emit(EventKind::StabilityReset, target.position,
+         "vehicle reset to its pose at t=" + std::to_string(impl_->last_safe_time) + " s");
+    return;
+  }
+  const Pose after = vehicle_->chassisPose();
+  distance_m_ += (after.position - before.position).head<2>().norm();
+  if (time() - impl_->last_safe_time >= limits.safe_pose_interval) {
+    impl_->safe_pose = after;
+    impl_->last_safe_time = time();
+  }
+}
+
+uint64_t Simulation::stateHash() const {
+  return impl_->physics.stateHash();
+}
+
+std::vector<Event> Simulation::takeEvents() {
+  return std::exchange(impl_->events, {});
+}
+
+SimSnapshot Simulation::snapshot() {
+  SimSnapshot snap;
+  snap.time = time();
+  snap.step = step_count_;
+  vehicle_->fillSnapshot(snap.vehicle);
+  impl_->physics.appendSnapshots(snap.bodies,
+                                 {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Prop});
+  snap.events = takeEvents();
+  return snap;
+}
+
+}  // namespace rcvsim

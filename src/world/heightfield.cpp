@@ -1,0 +1,119 @@
+#include "rcvsim/world/heightfield.h"
+
+// static linkage keeps stb_image private to this file, whatever else links stb
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb_image.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rcvsim {
+
+namespace {
+
+// integer hash to [0, 1): deterministic on every platform, unlike std::hash or rand()
+double latticeValue(int64_t x, int64_t y, uint64_t seed) {
+  uint64_t h = seed * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(x) * 0xBF58476D1CE4E5B9ull ^
+               static_cast<uint64_t>(y) * 0x94D049BB133111EBull;
+  h ^= h >> 31;
+  h *= 0xD6E8FEB86659FD93ull;
+  h ^= h >> 32;
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+double smoothstep(double t) {
+  return t * t * (3.0 - 2.0 * t);
+}
+
+double valueNoise(double x, double y, uint64_t seed) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const auto ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
+  const double tx = smoothstep(x - fx), ty = smoothstep(y - fy);
+  const double a = latticeValue(ix, iy, seed), b = latticeValue(ix + 1, iy, seed);
+  const double c = latticeValue(ix, iy + 1, seed), d = latticeValue(ix + 1, iy + 1, seed);
+  return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
+}
+
+Heightfield makeGrid(int columns, int rows, double spacing) {
+  Heightfield field;
+  field.columns = columns;
+  field.rows = rows;
+  field.spacing = spacing;
+  field.heights.assign(size_t(columns) * rows, 0.0);
+  return field;
+}
+
+}  // namespace
+
+double Heightfield::heightAt(double x, double y) const {
+  const double u = std::clamp((x - minX()) / spacing, 0.0, double(columns - 1));
+  const double v = std::clamp((y - minY()) / spacing, 0.0, double(rows - 1));
+  const int c = std::min(int(u), columns - 2), r = std::min(int(v), rows - 2);
+  const double tu = u - c, tv = v - r;
+  const double h0 = at(c, r) + (at(c + 1, r) - at(c, r)) * tu;
+  const double h1 = at(c, r + 1) + (at(c + 1, r + 1) - at(c, r + 1)) * tu;
+  return h0 + (h1 - h0) * tv;
+}
+
+std::pair<double, double> Heightfield::range() const {
+  auto [lo, hi] = std::minmax_element(heights.begin(), heights.end());
+  return {*lo, *hi};
+}
+
+Heightfield makeProceduralTerrain(const ProceduralTerrainDef& def) {
+  Heightfield field = makeGrid(def.columns, def.rows, def.spacing);
+  for (int r = 0; r < def.rows; ++r) {
+    for (int c = 0; c < def.columns; ++c) {
+      const double x = field.minX() + c * def.spacing, y = field.minY() + r * def.spacing;
+      double sum = 0, amplitude = 1, norm = 0, frequency = 1.0 / def.feature_size;
+      for (int o = 0; o < def.octaves; ++o) {
+        sum += amplitude * valueNoise(x * frequency, y * frequency, def.seed + o);
+        norm += amplitude;
+        amplitude *= 0.5;
+        frequency *= 2.0;
+      }
+      // the yard in the middle is level; hills rise smoothly over 15 m beyond it
+      const double distance = std::hypot(x, y);
+      const double rise = smoothstep(std::clamp((distance - def.flat_radius) / 15.0, 0.0, 1.0));
+      field.heights[size_t(r) * def.columns + c] = def.amplitude * rise * (sum / norm);
+    }
+  }
+  return field;
+}
+
+Heightfield makeFlatTerrain(int columns, int rows, double spacing) {
+  return makeGrid(columns, rows, spacing);
+}
+
+Heightfield makeSlopeTerrain(int columns, int rows, double spacing, double slope_deg) {
+  Heightfield field = makeGrid(columns, rows, spacing);
+  const double gradient = std::tan(slope_deg * M_PI / 180.0);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c)
+      field.heights[size_t(r) * columns + c] = (field.minX() + c * spacing) * gradient;
+  return field;
+}
+
+Result<Heightfield> loadHeightmapImage(const std::string& path, double spacing, double min_height,
+                                       double max_height) {
+  int width = 0, height = 0, channels = 0;
+  stbi_us* pixels = stbi_load_16(path.c_str(), &width, &height, &channels, 1);
+  if (!pixels)
+    return Error{path, 0, 0, "", std::string("cannot read heightmap: ") + stbi_failure_reason()};
+  if (width < 2 || height < 2) {
+    stbi_image_free(pixels);
+    return Error{path, 0, 0, "", "heightmap must be at least 2x2 pixels"};
+  }
+  Heightfield field = makeGrid(width, height, spacing);
+  // image rows run top to bottom (north to south); the grid's rows run south to north
+  for (int r = 0; r < height; ++r)
+    for (int c = 0; c < width; ++c)
+      field.heights[size_t(r) * width + c] =
+          min_height +
+          (max_height - min_height) * pixels[size_t(height - 1 - r) * width + c] / 65535.0;
+  stbi_image_free(pixels);
+  return field;
+}
+
+}  // namespace rcvsim

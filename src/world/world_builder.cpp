@@ -1,0 +1,95 @@
+#include "rcvsim/world/world_builder.h"
+
+#include <random>
+
+namespace rcvsim {
+
+namespace {
+
+// a wedge rising along local +x: run along x, width along y, rise along z, base at z = 0
+std::vector<Vec3> wedgePoints(const Vec3& size) {
+  const double hx = size.x() / 2, hy = size.y() / 2, h = size.z();
+  return {{-hx, -hy, 0}, {hx, -hy, 0}, {-hx, hy, 0}, {hx, hy, 0}, {hx, -hy, h}, {hx, hy, h}};
+}
+
+// a rough convex lump: points on an ellipsoid with random radii. std::mt19937_64 and our own
+// uniform mapping are used because std::uniform_real_distribution differs between libraries.
+std::vector<Vec3> rubblePoints(std::mt19937_64& rng, const Vec3& extent, int count) {
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  std::vector<Vec3> points;
+  for (int i = 0; i < count; ++i) {
+    const double z = uniform(-1, 1), a = uniform(0, 2 * M_PI), s = std::sqrt(1 - z * z);
+    const double scale = uniform(0.7, 1.0);
+    points.emplace_back(0.5 * extent.x() * s * std::cos(a) * scale,
+                        0.5 * extent.y() * s * std::sin(a) * scale, 0.5 * extent.z() * z * scale);
+  }
+  return points;
+}
+
+}  // namespace
+
+BodyId addObstacle(PhysicsWorld& physics, const ObstacleDef& obstacle) {
+  BodyDef def;
+  def.role = BodyRole::Obstacle;
+  def.friction = obstacle.friction;
+  def.group = kGroupStatic;
+  def.mask = kGroupAll;  // static pairs are skipped anyway; queries of any group hit it
+  def.pose = obstacle.pose;
+  if (obstacle.kind == ObstacleKind::Ramp)
+    return physics.createConvexHull(def, wedgePoints(obstacle.size));
+  def.pose.position.z() += obstacle.size.z() / 2;
+  return physics.createBox(def, obstacle.size / 2);
+}
+
+std::vector<BodyId> addDebrisField(PhysicsWorld& physics, const DebrisFieldDef& field,
+                                   const Heightfield& terrain) {
+  std::mt19937_64 rng(field.seed);
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
+  std::vector<BodyId> bodies;
+  // pieces start on a loose grid of layers so none overlap at spawn; they settle into a pile
+  const double cell = field.max_size * 1.05;
+  const int per_side = std::max(1, int(2 * field.radius / cell));
+  for (int i = 0; i < field.count; ++i) {
+    const int layer = i / (per_side * per_side), slot = i % (per_side * per_side);
+    const double x = field.centre.x() - field.radius + (slot % per_side + 0.5) * cell;
+    const double y = field.centre.y() - field.radius + (slot / per_side + 0.5) * cell;
+    const Vec3 extent(uniform(field.min_size, field.max_size),
+                      uniform(field.min_size, field.max_size),
+                      uniform(field.min_size, field.max_size));
+    BodyDef def;
+    def.role = BodyRole::Debris;
+    def.mass =
+        field.density * extent.prod() * 0.5;  // an ellipsoid-ish lump fills about half its box
+    def.friction = 0.7;
+    // a little rolling and spinning friction lets a pile come to rest and sleep (otherwise a few
+    // rocking pieces keep the whole island awake; measured in rcvsim-bench physics)
+    def.rolling_friction = 0.02;
+    def.spinning_friction = 0.02;
+    def.pose.position = Vec3(x, y, terrain.heightAt(x, y) + 0.5 * cell + layer * cell);
+    def.pose.orientation = Quat(Eigen::AngleAxisd(uniform(0, 2 * M_PI), Vec3::UnitZ()));
+    bodies.push_back(physics.createConvexHull(def, rubblePoints(rng, extent, field.hull_points)));
+  }
+  return bodies;
+}
+
+WorldBodies buildWorld(PhysicsWorld& physics, const WorldDef& def, const Heightfield& terrain) {
+  WorldBodies bodies;
+  bodies.terrain = physics.createHeightfield(terrain, def.terrain.friction);
+  for (const ObstacleDef& obstacle : def.obstacles) {
+    ObstacleDef placed = obstacle;
+    placed.pose.position.z() +=
+        terrain.heightAt(obstacle.pose.position.x(), obstacle.pose.position.y());
+    bodies.obstacles.push_back(addObstacle(physics, placed));
+  }
+  for (const DebrisFieldDef& field : def.debris) {
+    auto pieces = addDebrisField(physics, field, terrain);
+    bodies.debris.insert(bodies.debris.end(), pieces.begin(), pieces.end());
+  }
+  return bodies;
+}
+
+}  // namespace rcvsim

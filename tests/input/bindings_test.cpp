@@ -1,0 +1,191 @@
+#include "rcvsim/input/bindings.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace rcvsim {
+namespace {
+
+const std::string kShipped = std::string(RCVSIM_SOURCE_DIR) + "/assets/input/bindings.toml";
+
+std::size_t index(Action action) {
+  return static_cast<std::size_t>(action);
+}
+std::size_t index(AnalogTarget target) {
+  return static_cast<std::size_t>(target);
+}
+
+// The error on `line`, or a failure naming all errors.
+const Error* errorOnLine(const Result<InputConfig>& result, int line) {
+  for (const Error& e : result.errors()) {
+    if (e.line == line) return &e;
+  }
+  ADD_FAILURE() << "no error on line " << line << "; got:\n" << result.describeErrors();
+  return nullptr;
+}
+
+TEST(Bindings, ShippedFileLoadsAndSpellsOutTheDefaults) {
+  const Result<InputConfig> config = loadInputConfig(kShipped);
+  ASSERT_TRUE(config.ok()) << config.describeErrors();
+  EXPECT_EQ(config.value().settings, InputSettings{});
+  EXPECT_EQ(config.value().bindings, defaultInputConfig().bindings);
+}
+
+TEST(Bindings, DefaultsAreTheDocumentedOnes) {
+  const InputConfig config = defaultInputConfig();
+  const Bindings& b = config.bindings;
+  EXPECT_EQ(b.keys[index(Action::ThrottleForward)], (std::vector<SDL_Keycode>{SDLK_w, SDLK_UP}));
+  EXPECT_EQ(b.keys[index(Action::SteerRight)], (std::vector<SDL_Keycode>{SDLK_d, SDLK_RIGHT}));
+  EXPECT_EQ(b.keys[index(Action::HandbrakeToggle)], (std::vector<SDL_Keycode>{SDLK_SPACE}));
+  EXPECT_EQ(b.keys[index(Action::NextCamera)], (std::vector<SDL_Keycode>{SDLK_c, SDLK_TAB}));
+  EXPECT_EQ(b.keys[index(Action::Quit)], (std::vector<SDL_Keycode>{SDLK_ESCAPE}));
+  EXPECT_EQ(b.buttons[index(Action::HandbrakeToggle)],
+            (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_A}));
+  EXPECT_EQ(b.axes[index(AnalogTarget::ThrottleForward)],
+            (std::vector<AxisBinding>{{SDL_CONTROLLER_AXIS_TRIGGERRIGHT, false}}));
+  EXPECT_EQ(b.axes[index(AnalogTarget::Throttle)],
+            (std::vector<AxisBinding>{{SDL_CONTROLLER_AXIS_LEFTY, true}}));
+  EXPECT_EQ(config.settings.throttle, (RampTimes{1.0, 0.5}));
+  EXPECT_EQ(config.settings.steering, (RampTimes{0.5, 0.3}));
+  EXPECT_FLOAT_EQ(config.settings.dead_zone, 0.15f);
+}
+
+TEST(Bindings, ValuesInTheFileReplaceOnlyWhatTheyName) {
+  const Result<InputConfig> config = parseInputConfig(R"(
+[ramp]
+throttle_rise = 2      # an integer is fine
+[keyboard]
+tow = ["Left Shift", "k"]
+mute = []
+[gamepad]
+dead_zone = 0.25
+[gamepad.axes]
+steering = ["-rightx"]
+[gamepad.buttons]
+tow = ["dpup"]
+)",
+                                                      "test.toml");
+  ASSERT_TRUE(config.ok()) << config.describeErrors();
+  const InputConfig& c = config.value();
+  EXPECT_EQ(c.settings.throttle.rise_s, 2.0);
+  EXPECT_EQ(c.settings.throttle.fall_s, 0.5);
+  EXPECT_FLOAT_EQ(c.settings.dead_zone, 0.25f);
+  EXPECT_EQ(c.bindings.keys[index(Action::Tow)], (std::vector<SDL_Keycode>{SDLK_LSHIFT, SDLK_k}));
+  EXPECT_TRUE(c.bindings.keys[index(Action::Mute)].empty());
+  EXPECT_EQ(c.bindings.keys[index(Action::Quit)], (std::vector<SDL_Keycode>{SDLK_ESCAPE}));
+  EXPECT_EQ(c.bindings.axes[index(AnalogTarget::Steering)],
+            (std::vector<AxisBinding>{{SDL_CONTROLLER_AXIS_RIGHTX, true}}));
+  EXPECT_EQ(c.bindings.buttons[index(Action::Tow)],
+            (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_DPAD_UP}));
+}
+
+TEST(Bindings, BrokenFileReportsEveryProblemWithLineFieldAndSuggestion) {
+  const Result<InputConfig> result = parseInputConfig(R"([ramp]
+throttle_rise = -1
+[keyboard]
+throtle_forward = ["W"]
+tow = ["T", "Escpae"]
+[gamepad]
+dead_zone = 1.5
+[gamepad.buttons]
+carry = ["yy", "b"]
+[keybord]
+)",
+                                                      "broken.toml");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.errors().size(), 7u) << result.describeErrors();
+
+  if (const Error* e = errorOnLine(result, 2)) {
+    EXPECT_EQ(e->field, "ramp.throttle_rise");
+    EXPECT_NE(e->message.find("between 0 and 10"), std::string::npos) << e->message;
+  }
+  if (const Error* e = errorOnLine(result, 4)) {
+    EXPECT_EQ(e->file, "broken.toml");
+    EXPECT_EQ(e->column, 1);
+    EXPECT_EQ(e->field, "keyboard.throtle_forward");
+    EXPECT_NE(e->message.find("did you mean `throttle_forward`?"), std::string::npos) << e->message;
+  }
+  if (const Error* e = errorOnLine(result, 5)) {
+    EXPECT_EQ(e->field, "keyboard.tow[1]");
+    EXPECT_EQ(e->column, 13);
+    EXPECT_NE(e->message.find("`Escpae`"), std::string::npos) << e->message;
+    EXPECT_NE(e->message.find("did you mean `Escape`?"), std::string::npos) << e->message;
+  }
+  if (const Error* e = errorOnLine(result, 7)) {
+    EXPECT_EQ(e->field, "gamepad.dead_zone");
+    EXPECT_NE(e->message.find("between 0 and 0.95"), std::string::npos) << e->message;
+  }
+  if (const Error* e = errorOnLine(result, 9)) {
+    // the bad name is reported; "b" is also gear_toggle's default button, reported next to it
+    EXPECT_EQ(e->field, "gamepad.buttons.carry[0]");
+    EXPECT_NE(e->message.find("did you mean `y`?"), std::string::npos) << e->message;
+  }
+  if (const Error* e = errorOnLine(result, 10)) {
+    EXPECT_EQ(e->field, "keybord");
+    EXPECT_NE(e->message.find("did you mean `keyboard`?"), std::string::npos) << e->message;
+  }
+  // every problem on line 9: the bad name and the button already taken
+  int on_line_9 = 0;
+  for (const Error& e : result.errors()) on_line_9 += e.line == 9 ? 1 : 0;
+  EXPECT_EQ(on_line_9, 2) << result.describeErrors();
+  // errors come in file order and describe() carries the location
+  EXPECT_EQ(result.errors().front().describe().rfind("broken.toml:2:", 0), 0u)
+      << result.errors().front().describe();
+}
+
+TEST(Bindings, KeyBoundTwiceIsReportedOnTheLaterEntry) {
+  const Result<InputConfig> result = parseInputConfig(R"([keyboard]
+tow = ["T"]
+carry = ["t"]
+quit = ["W"]
+)",
+                                                      "twice.toml");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 2u) << result.describeErrors();
+  EXPECT_EQ(result.errors()[0].field, "keyboard.carry[0]");
+  EXPECT_NE(result.errors()[0].message.find("already bound to `tow`"), std::string::npos);
+  EXPECT_EQ(result.errors()[1].field, "keyboard.quit[0]");
+  EXPECT_NE(result.errors()[1].message.find("set `keyboard.throttle_forward` to free it"),
+            std::string::npos)
+      << result.errors()[1].message;
+}
+
+TEST(Bindings, WrongTypesAreErrors) {
+  const Result<InputConfig> result = parseInputConfig(R"(keyboard = 3
+[ramp]
+steering_fall = "fast"
+[gamepad.axes]
+steering = "leftx"
+throttle = ["stick", 4]
+tow = ["a"]
+)",
+                                                      "types.toml");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 6u) << result.describeErrors();
+  EXPECT_EQ(result.errors()[0].field, "keyboard");
+  EXPECT_EQ(result.errors()[1].field, "ramp.steering_fall");
+  EXPECT_EQ(result.errors()[2].field, "gamepad.axes.steering");
+  EXPECT_EQ(result.errors()[3].field, "gamepad.axes.throttle[0]");
+  EXPECT_EQ(result.errors()[4].field, "gamepad.axes.throttle[1]");
+  EXPECT_EQ(result.errors()[5].field, "gamepad.axes.tow");
+  EXPECT_NE(result.errors()[5].message.find("analog target"), std::string::npos);
+}
+
+TEST(Bindings, TomlSyntaxErrorHasItsLocation) {
+  const Result<InputConfig> result = parseInputConfig("[keyboard]\ntow = [\"T\"\n", "syntax.toml");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 1u);
+  EXPECT_EQ(result.errors()[0].file, "syntax.toml");
+  EXPECT_GE(result.errors()[0].line, 2);
+  EXPECT_FALSE(result.errors()[0].message.empty());
+}
+
+TEST(Bindings, MissingFileIsAnError) {
+  const Result<InputConfig> result = loadInputConfig("/nonexistent/bindings.toml");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.errors()[0].file, "/nonexistent/bindings.toml");
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -1,0 +1,6 @@
+add_executable(rcvsim_sim_tests determinism_test.cpp recording_test.cpp)
+target_link_libraries(rcvsim_sim_tests PRIVATE rcvsim_sim GTest::gtest_main)
+target_compile_definitions(rcvsim_sim_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           RCVSIM_APP="$<TARGET_FILE:rcvsim>")
+add_dependencies(rcvsim_sim_tests rcvsim)
+gtest_discover_tests(rcvsim_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

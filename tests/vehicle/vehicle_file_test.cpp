@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "rcvsim/vehicle/vehicle_settings.h"
+
+namespace rcvsim {
+namespace {
+
+TEST(VehicleFile, ShippedFileLoadsAndMatchesTheDefaults) {
+  Result<TrackedVehicleSettings> loaded =
+      loadVehicleSettings(RCVSIM_SOURCE_DIR "/assets/vehicles/mv3.toml");
+  ASSERT_TRUE(loaded.ok()) << loaded.describeErrors();
+  const TrackedVehicleSettings defaults;
+  // the file documents the defaults; if one drifts from the other, this says which
+  EXPECT_EQ(loaded->mass_kg, defaults.mass_kg);
+  EXPECT_EQ(loaded->com_forward, defaults.com_forward);
+  EXPECT_EQ(loaded->road_wheels_per_side, defaults.road_wheels_per_side);
+  EXPECT_EQ(loaded->idler_lift, defaults.idler_lift);
+  EXPECT_EQ(loaded->gear_max_speed, defaults.gear_max_speed);
+  EXPECT_EQ(loaded->gear_max_force, defaults.gear_max_force);
+  EXPECT_EQ(loaded->steering_gain, defaults.steering_gain);
+  EXPECT_EQ(loaded->lateral_friction_scale, defaults.lateral_friction_scale);
+  EXPECT_EQ(loaded->solver_iterations, defaults.solver_iterations);
+  ASSERT_EQ(loaded->cameras.size(), defaults.cameras.size());
+  for (size_t i = 0; i < defaults.cameras.size(); ++i) {
+    EXPECT_EQ(loaded->cameras[i].name, defaults.cameras[i].name);
+    EXPECT_EQ(loaded->cameras[i].yaw_deg, defaults.cameras[i].yaw_deg);
+    EXPECT_EQ(loaded->cameras[i].position, defaults.cameras[i].position);
+  }
+}
+
+TEST(VehicleFile, BadValuesNameFileLineAndField) {
+  const std::string text =
+      "name = \"test\"\n"
+      "[body]\n"
+      "mass_kg = -5\n"
+      "[tracks]\n"
+      "road_wheel = 6\n"
+      "gauge = \"wide\"\n"
+      "[drive]\n"
+      "mode = \"hinge_motr\"\n";
+  Result<TrackedVehicleSettings> parsed = parseVehicleSettings(text, "bad.toml");
+  ASSERT_FALSE(parsed.ok());
+  const auto& errors = parsed.errors();
+  ASSERT_EQ(errors.size(), 4u) << parsed.describeErrors();
+  EXPECT_EQ(errors[0].describe().substr(0, 24), "bad.toml:3:11: body.mass");
+  EXPECT_EQ(errors[0].field, "body.mass_kg");
+  EXPECT_NE(errors[0].message.find("out of range"), std::string::npos);
+  EXPECT_EQ(errors[1].field, "tracks.gauge");
+  EXPECT_EQ(errors[1].line, 6);
+  EXPECT_EQ(errors[2].field, "tracks.road_wheel");
+  EXPECT_NE(errors[2].message.find("did you mean `road_wheels`"), std::string::npos);
+  EXPECT_EQ(errors[3].field, "drive.mode");
+  EXPECT_NE(errors[3].message.find("hinge_motor"), std::string::npos);
+}
+
+TEST(VehicleFile, SyntaxErrorAndInconsistentValuesAreReported) {
+  Result<TrackedVehicleSettings> syntax =
+      parseVehicleSettings("[body\nmass_kg = 1\n", "syntax.toml");
+  ASSERT_FALSE(syntax.ok());
+  EXPECT_EQ(syntax.errors()[0].line, 1);
+  Result<TrackedVehicleSettings> overlap =
+      parseVehicleSettings("[tracks]\nroad_wheel_radius = 0.4\nroad_wheel_pitch = 0.3\n", "o.toml");
+  ASSERT_FALSE(overlap.ok());
+  EXPECT_EQ(overlap.errors()[0].field, "tracks.road_wheel_pitch");
+  EXPECT_EQ(overlap.errors()[0].file, "o.toml");
+  Result<TrackedVehicleSettings> missing = loadVehicleSettings("/nonexistent/vehicle.toml");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.errors()[0].file, "/nonexistent/vehicle.toml");
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -1,0 +1,2 @@
+add_subdirectory(assetgen)
+add_subdirectory(bench)

@@ -1,0 +1,13 @@
+// Subcommands of rcvsim-bench.
+#pragma once
+
+namespace rcvsim::bench {
+
+/// `rig`: the rig's design choices measured side by side.
+int runRigBench(int argc, char** argv);
+/// `tracks`: the track-collision experiment (sphere rig vs ray-cast vehicle, bar jamming).
+int runTracksBench(int argc, char** argv);
+/// `physics`: microseconds per step, rig alone and among debris.
+int runPhysicsBench(int argc, char** argv);
+
+}  // namespace rcvsim::bench

@@ -1,0 +1,31 @@
+// rcvsim-bench: benchmarks and experiments that print figures and write them to files.
+#include <cstdio>
+#include <cstring>
+
+#include "benches.h"
+
+namespace {
+
+void usage() {
+  std::printf(
+      "usage: rcvsim-bench COMMAND [flags]\n"
+      "  rig                      the rig's design choices, side by side\n"
+      "  tracks  [--out DIR] [--json FILE]   track-collision experiment (paper Fig. 3)\n"
+      "  physics [--json FILE] [--seconds S] [--repeats N]   microseconds per 1/240 s step\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage();
+    return argc < 2 ? 2 : 0;
+  }
+  const char* command = argv[1];
+  if (!std::strcmp(command, "rig")) return rcvsim::bench::runRigBench(argc, argv);
+  if (!std::strcmp(command, "tracks")) return rcvsim::bench::runTracksBench(argc, argv);
+  if (!std::strcmp(command, "physics")) return rcvsim::bench::runPhysicsBench(argc, argv);
+  std::fprintf(stderr, "rcvsim-bench: unknown command '%s'\n", command);
+  usage();
+  return 2;
+}

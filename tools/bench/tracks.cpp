@@ -1,0 +1,78 @@
+// rcvsim-bench tracks: the paper's track-collision experiment (section VII-A, Fig. 3).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "bench_util.h"
+#include "benches.h"
+#include "rcvsim/sim/experiments.h"
+
+namespace rcvsim::bench {
+
+namespace {
+
+bool writeTrace(const std::filesystem::path& path, const WheelTrace& trace) {
+  std::ofstream out(path);
+  out << "time_s,wheel_x_m,wheel_z_m,body_z_m\n";
+  for (size_t i = 0; i < trace.time.size(); ++i)
+    out << trace.time[i] << "," << trace.x[i] << "," << trace.z[i] << "," << trace.body_z[i]
+        << "\n";
+  return bool(out);
+}
+
+}  // namespace
+
+int runTracksBench(int argc, char** argv) {
+  Flags flags(argc, argv, 2);
+  if (!flags.check({"out", "json", "speed", "step"})) return 2;
+  const double speed = flags.number("speed", 1.5), height = flags.number("step", 0.10);
+  const TrackedVehicleSettings vehicle;
+  const WheelTrace sphere = traceSphereRigOverStep(vehicle, speed, height);
+  const WheelTrace raycast = traceRaycastOverStep(vehicle, speed, height);
+  // the jamming case: bars as tall as half a wheel radius, one per wheel gap, from a standstill
+  TrackedVehicleSettings unguarded = vehicle;
+  unguarded.guard_enabled = false;
+  const double bar_height = 0.10, bar_thickness = 0.04;
+  const CrossingResult with_guard =
+      crossBars(vehicle, bar_height, bar_thickness, vehicle.road_wheel_pitch, 8);
+  const CrossingResult without_guard =
+      crossBars(unguarded, bar_height, bar_thickness, vehicle.road_wheel_pitch, 8);
+  auto verdict = [](const CrossingResult& r) { return r.crossed ? "crossed" : "stuck"; };
+
+  const std::string out_dir = flags.text("out", "bench-out/tracks");
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (!writeTrace(std::filesystem::path(out_dir) / "sphere_trace.csv", sphere) ||
+      !writeTrace(std::filesystem::path(out_dir) / "raycast_trace.csv", raycast)) {
+    std::fprintf(stderr, "rcvsim-bench tracks: cannot write CSVs into %s\n", out_dir.c_str());
+    return 1;
+  }
+  if (flags.has("json")) {
+    std::ofstream json(flags.text("json"));
+    json << "{\n  \"speed_m_s\": " << speed << ",\n  \"step_m\": " << height << ",\n";
+    for (auto [name, t] : {std::pair{"sphere", &sphere}, std::pair{"raycast", &raycast}})
+      json << "  \"" << name << "\": {\"max_step_dz_mm\": " << t->max_step_dz_mm
+           << ", \"peak_wheel_accel_m_s2\": " << t->peak_wheel_accel
+           << ", \"peak_body_accel_m_s2\": " << t->peak_body_accel
+           << ", \"crossed\": " << (t->crossed ? "true" : "false") << "},\n";
+    json << "  \"jam\": {\"with_guard\": \"" << verdict(with_guard) << "\", \"without_guard\": \""
+         << verdict(without_guard) << "\"}\n}\n";
+    if (!json) {
+      std::fprintf(stderr, "rcvsim-bench tracks: cannot write %s\n", flags.text("json").c_str());
+      return 1;
+    }
+  }
+  std::printf("track-collision experiment: %.2f m/s over a %.0f mm step, CSVs in %s\n", speed,
+              height * 1000, out_dir.c_str());
+  std::printf("%-10s %16s %18s %18s %8s\n", "model", "max_step_dz_mm", "peak_wheel_m_s2",
+              "peak_body_m_s2", "crossed");
+  for (auto [name, t] : {std::pair{"sphere", &sphere}, std::pair{"raycast", &raycast}})
+    std::printf("%-10s %16.2f %18.1f %18.1f %8s\n", name, t->max_step_dz_mm, t->peak_wheel_accel,
+                t->peak_body_accel, t->crossed ? "yes" : "no");
+  std::printf(
+      "jamming: %d bars %.0f mm tall at the %.2f m wheel pitch: with guard %s, without %s\n", 8,
+      bar_height * 1000, vehicle.road_wheel_pitch, verdict(with_guard), verdict(without_guard));
+  return 0;
+}
+
+}  // namespace rcvsim::bench
