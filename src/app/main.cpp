@@ -1,5 +1,9 @@
-// rcvsim: the simulator's entry point. For now every run is headless: it drives the default
-// world with an autopilot or a recording and prints a summary with the state hash.
+// rcvsim: the simulator's entry point. It drives the default world with the operator's input
+// in a window, or headless with an autopilot or a recording, and prints a summary with the
+// state hash. Physics runs at its fixed rate; frames are drawn from snapshots in between.
+#include <SDL.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +11,10 @@
 
 #include "options.h"
 #include "rcvsim/core/hash.h"
+#include "rcvsim/hud/hud.h"
+#include "rcvsim/input/bindings.h"
+#include "rcvsim/input/control_input.h"
+#include "rcvsim/render/renderer.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/recording.h"
 #include "rcvsim/sim/simulation.h"
@@ -16,10 +24,30 @@ namespace rcvsim {
 
 namespace {
 
-std::string defaultVehiclePath() {
-  if (const char* assets = std::getenv("RCVSIM_ASSETS"))
-    return std::string(assets) + "/vehicles/mv3.toml";
-  return std::string(RCVSIM_ASSETS_DIR) + "/vehicles/mv3.toml";
+const auto kProcessStart = std::chrono::steady_clock::now();
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// peak resident memory from the kernel's own bookkeeping (kB in /proc/self/status)
+double peakRssMb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+
+std::string assetsDir() {
+  if (const char* assets = std::getenv("RCVSIM_ASSETS")) return assets;
+  return RCVSIM_ASSETS_DIR;
 }
 
 int printErrors(const std::vector<Error>& errors) {
@@ -27,7 +55,7 @@ int printErrors(const std::vector<Error>& errors) {
   return 2;
 }
 
-// replays recorded frames, then holds the last one (never reached: the run stops at the end)
+// replays recorded frames in order
 class RecordedDriver : public Autopilot {
  public:
   explicit RecordedDriver(const std::vector<ControlFrame>& frames) : frames_(frames) {}
@@ -45,7 +73,8 @@ class IdleDriver : public Autopilot {
   ControlFrame next(double) override { return {}; }
 };
 
-Status writeJson(const std::string& path, const Simulation& sim, const Pose& pose, int events) {
+Status writeJson(const std::string& path, const Simulation& sim, const Pose& pose, int events,
+                 double median_frame_ms) {
   std::ofstream out(path);
   out.precision(17);
   out << "{\n  \"distance_m\": " << sim.distanceTravelled() << ",\n  \"state_hash\": \""
@@ -54,21 +83,34 @@ Status writeJson(const std::string& path, const Simulation& sim, const Pose& pos
       << ",\n  \"final_pose\": {\"x\": " << pose.position.x() << ", \"y\": " << pose.position.y()
       << ", \"z\": " << pose.position.z() << ", \"yaw_deg\": " << pose.yaw() * 180 / M_PI
       << "},\n  \"stability_resets\": " << sim.stabilityResets() << ",\n  \"events\": " << events
-      << "\n}\n";
+      << ",\n  \"median_frame_ms\": " << median_frame_ms << "\n}\n";
   if (!out) return Error{path, 0, 0, "", "cannot write JSON summary"};
   return Ok{};
 }
 
+Result<std::unique_ptr<Autopilot>> makeDriver(const std::string& autopilot,
+                                              const std::optional<Recording>& replay) {
+  if (replay) return std::unique_ptr<Autopilot>(new RecordedDriver(replay->frames));
+  if (autopilot.empty()) return std::unique_ptr<Autopilot>();  // the operator drives
+  if (autopilot == "flipflop") return std::unique_ptr<Autopilot>(new FlipFlopAutopilot());
+  if (autopilot == "none") return std::unique_ptr<Autopilot>(new IdleDriver());
+  Result<ScriptedAutopilot> script = ScriptedAutopilot::load(autopilot.substr(7));
+  if (!script) return script.errors();
+  return std::unique_ptr<Autopilot>(new ScriptedAutopilot(std::move(script).value()));
+}
+
 int run(const AppOptions& options) {
-  Recording recording;
+  std::optional<Recording> replay;
   if (options.replay_path) {
     Result<Recording> loaded = readRecording(*options.replay_path);
     if (!loaded) return printErrors(loaded.errors());
-    recording = std::move(loaded).value();
-    if (recording.world != "default")
+    replay = std::move(loaded).value();
+    if (replay->world != "default")
       return printErrors(
-          {Error{*options.replay_path, 0, 0, "world", "unknown world '" + recording.world + "'"}});
-  } else {
+          {Error{*options.replay_path, 0, 0, "world", "unknown world '" + replay->world + "'"}});
+  }
+  Recording recording = replay.value_or(Recording{});
+  if (!replay) {
     recording.seed = options.seed;
     recording.step_hz = options.step_hz;
     recording.vehicle = options.vehicle_path;
@@ -79,48 +121,117 @@ int run(const AppOptions& options) {
   def.seed = recording.seed;
   def.step_hz = recording.step_hz;
   const std::string vehicle_path =
-      recording.vehicle.empty() ? defaultVehiclePath() : recording.vehicle;
+      recording.vehicle.empty() ? assetsDir() + "/vehicles/mv3.toml" : recording.vehicle;
   Result<TrackedVehicleSettings> vehicle = loadVehicleSettings(vehicle_path);
   if (!vehicle) return printErrors(vehicle.errors());
   def.vehicle = vehicle.value();
 
-  std::unique_ptr<Autopilot> driver;
-  if (options.replay_path) {
-    driver = std::make_unique<RecordedDriver>(recording.frames);
-  } else if (options.autopilot == "flipflop") {
-    driver = std::make_unique<FlipFlopAutopilot>();
-  } else if (options.autopilot == "none") {
-    driver = std::make_unique<IdleDriver>();
-  } else {
-    Result<ScriptedAutopilot> script = ScriptedAutopilot::load(options.autopilot.substr(7));
-    if (!script) return printErrors(script.errors());
-    driver = std::make_unique<ScriptedAutopilot>(std::move(script).value());
-  }
+  // in a window with no autopilot the operator drives; without a window an autopilot must
+  const bool windowed = !options.headless && !options.no_render;
+  const std::string autopilot =
+      options.autopilot.empty() && !windowed ? "flipflop" : options.autopilot;
+  Result<std::unique_ptr<Autopilot>> made_driver = makeDriver(autopilot, replay);
+  if (!made_driver) return printErrors(made_driver.errors());
+  std::unique_ptr<Autopilot> driver = std::move(made_driver).value();
 
   Result<std::unique_ptr<Simulation>> created = Simulation::create(def);
   if (!created) return printErrors(created.errors());
   Simulation& sim = *created.value();
-  const uint64_t steps = options.replay_path
-                             ? recording.frames.size()
+
+  // the view side: a window, or EGL with no display; the renderer only ever sees snapshots
+  std::unique_ptr<GlContext> context;
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<ControlInput> input;
+  if (!options.no_render) {
+    Result<std::unique_ptr<GlContext>> made =
+        windowed ? createWindowContext("rcvsim", options.width, options.height, true)
+                 : createHeadlessContext();
+    if (!made) return printErrors(made.errors());
+    context = std::move(made).value();
+    RendererSettings settings;
+    settings.width = options.width;
+    settings.height = options.height;
+    settings.assets_dir = assetsDir() + "/models";
+    Result<std::unique_ptr<Renderer>> built =
+        Renderer::create(*context, settings, sim.terrain(), def.vehicle);
+    if (!built) return printErrors(built.errors());
+    renderer = std::move(built).value();
+    if (!options.quiet) std::printf("rendering with %s\n", context->rendererName().c_str());
+  }
+  if (windowed && !driver) {
+    SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER);
+    Result<InputConfig> bindings = loadInputConfig(assetsDir() + "/input/bindings.toml");
+    if (!bindings) return printErrors(bindings.errors());
+    input = std::make_unique<ControlInput>(bindings.value());
+  }
+
+  const uint64_t steps = replay
+                             ? replay->frames.size()
                              : static_cast<uint64_t>(std::llround(options.seconds * def.step_hz));
+  HudState hud;
+  const int views = viewCount(int(def.vehicle.cameras.size()));
   std::vector<ControlFrame> recorded;
+  std::vector<Event> frame_events;
+  std::vector<double> frame_ms;
+  double first_frame_s = 0;
   int event_count = 0;
-  const auto wall_start = std::chrono::steady_clock::now();
-  while (sim.stepCount() < steps) {
-    const ControlFrame control = driver->next(sim.time());
+  bool quit = false;
+  auto stepOnce = [&](const ControlFrame& control) {
     if (options.record_path) recorded.push_back(control);
+    applyHudButtons(hud, control.buttons, views);
+    quit |= (control.buttons & kButtonQuit) != 0;
     sim.step(control);
-    for (const Event& e : sim.takeEvents()) {
+    for (Event& e : sim.takeEvents()) {
       ++event_count;
       if (!options.quiet)
         std::printf("[t=%7.3f] %s: %s\n", e.time, eventKindName(e.kind), e.detail.c_str());
+      frame_events.push_back(std::move(e));
+    }
+  };
+  auto drawFrame = [&] {
+    SimSnapshot snapshot = sim.snapshot();
+    snapshot.events = std::exchange(frame_events, {});
+    const auto start = std::chrono::steady_clock::now();
+    renderer->render(snapshot, hud);
+    renderer->finish();
+    frame_ms.push_back(1000 * secondsSince(start));
+    if (frame_ms.size() == 1) first_frame_s = secondsSince(kProcessStart);
+  };
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (windowed) {
+    // real time: as many fixed steps as the wall clock asks for, then one frame
+    auto last = std::chrono::steady_clock::now();
+    double pending = 0;
+    while (!quit && sim.stepCount() < steps) {
+      SDL_Event event;
+      while (SDL_PollEvent(&event)) {
+        if (input && input->handleEvent(event)) continue;
+        quit |= event.type == SDL_QUIT;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      pending = std::min(pending + std::chrono::duration<double>(now - last).count(), 0.25);
+      last = now;
+      for (; pending >= sim.stepSeconds() && sim.stepCount() < steps; pending -= sim.stepSeconds())
+        stepOnce(input ? input->frame(sim.stepSeconds()) : driver->next(sim.time()));
+      drawFrame();
+    }
+  } else {
+    const auto steps_per_frame = std::max<uint64_t>(1, std::llround(def.step_hz / options.fps));
+    while (sim.stepCount() < steps) {
+      stepOnce(driver->next(sim.time()));
+      if (renderer && (sim.stepCount() % steps_per_frame == 0 || sim.stepCount() == steps))
+        drawFrame();
     }
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall = secondsSince(wall_start);
+
   const Pose pose = sim.vehicle().chassisPose();
   const uint64_t hash = sim.stateHash();
-  std::printf("rcvsim: %.2f s simulated in %llu steps of 1/%g s (%.2f s wall, %.0fx real time)\n",
+  std::vector<double> sorted = frame_ms;
+  std::sort(sorted.begin(), sorted.end());
+  const double median_ms = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+  std::printf("rcvsim: %.2f s simulated in %llu steps of 1/%g s (%.2f s wall, %.1fx real time)\n",
               sim.time(), static_cast<unsigned long long>(sim.stepCount()), def.step_hz, wall,
               wall > 0 ? sim.time() / wall : 0.0);
   std::printf("distance_m   %.3f\n", sim.distanceTravelled());
@@ -128,9 +239,21 @@ int run(const AppOptions& options) {
               pose.position.y(), pose.position.z(), pose.yaw() * 180 / M_PI);
   std::printf("resets       %d\n", sim.stabilityResets());
   std::printf("state_hash   %s\n", hashToHex(hash).c_str());
+  if (!sorted.empty())
+    std::printf(
+        "frames       %zu at %dx%d: median %.2f ms, p90 %.2f ms; first frame %.2f s "
+        "after start\n",
+        sorted.size(), options.width, options.height, median_ms, sorted[sorted.size() * 9 / 10],
+        first_frame_s);
+  std::printf("peak_rss_mb  %.0f\n", peakRssMb());
 
+  if (options.screenshot_path) {
+    if (Status s = writePng(*options.screenshot_path, renderer->readFramebuffer()); !s)
+      return printErrors(s.errors());
+    std::printf("screenshot   %s\n", options.screenshot_path->c_str());
+  }
   if (options.json_path)
-    if (Status s = writeJson(*options.json_path, sim, pose, event_count); !s)
+    if (Status s = writeJson(*options.json_path, sim, pose, event_count, median_ms); !s)
       return printErrors(s.errors());
   if (options.record_path) {
     recording.frames = std::move(recorded);
@@ -140,14 +263,12 @@ int run(const AppOptions& options) {
     std::printf("recorded     %zu frames to %s\n", recording.frames.size(),
                 options.record_path->c_str());
   }
-  if (options.replay_path) {
-    if (hash != recording.final_hash) {
-      std::fprintf(stderr, "rcvsim: replay diverged: state hash %s, recording says %s\n",
-                   hashToHex(hash).c_str(), hashToHex(recording.final_hash).c_str());
-      return 1;
-    }
-    std::printf("replay       matches the recorded state hash\n");
+  if (replay && hash != replay->final_hash) {
+    std::fprintf(stderr, "rcvsim: replay diverged: state hash %s, recording says %s\n",
+                 hashToHex(hash).c_str(), hashToHex(replay->final_hash).c_str());
+    return 1;
   }
+  if (replay) std::printf("replay       matches the recorded state hash\n");
   return 0;
 }
 

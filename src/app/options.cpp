@@ -16,12 +16,15 @@ bool parseNumber(const std::string& text, T& out) {
 }  // namespace
 
 const char* appUsage() {
-  return "usage: rcvsim [--headless] [--seconds S] [--autopilot flipflop|none|script:FILE]\n"
+  return "usage: rcvsim [--headless | --no-render] [--seconds S] [--size WxH] [--fps F]\n"
+         "              [--autopilot flipflop|none|script:FILE] [--screenshot FILE.png]\n"
          "              [--vehicle FILE] [--seed N] [--step-hz HZ] [--json FILE]\n"
          "              [--record FILE | --replay FILE] [--quiet]\n"
-         "  Drives the default training world and prints distance, final pose and state hash.\n"
-         "  --record writes the control frames with the seed; --replay runs them again and\n"
-         "  checks that the run ends on the recorded state hash.\n";
+         "  Without --headless a window opens and the operator drives with keyboard or gamepad\n"
+         "  (bindings in assets/input/bindings.toml) until Escape or --seconds.\n"
+         "  --headless renders through EGL with no display; --no-render runs physics only.\n"
+         "  Every run prints distance, final pose and the state hash. --record writes the\n"
+         "  control frames with the seed; --replay runs them again and checks the hash.\n";
 }
 
 Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
@@ -41,6 +44,22 @@ Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
     };
     if (flag == "--headless") {
       options.headless = true;
+    } else if (flag == "--no-render") {
+      options.no_render = true;
+    } else if (flag == "--size") {
+      if (auto v = value()) {
+        const size_t x = v->find('x');
+        if (x == std::string::npos || !parseNumber(v->substr(0, x), options.width) ||
+            !parseNumber(v->substr(x + 1), options.height) || options.width < 160 ||
+            options.height < 90 || options.width > 7680 || options.height > 4320)
+          fail(flag, "expected WxH between 160x90 and 7680x4320, got '" + *v + "'");
+      }
+    } else if (flag == "--fps") {
+      if (auto v = value();
+          v && (!parseNumber(*v, options.fps) || options.fps < 1 || options.fps > 240))
+        fail(flag, "expected frames per second in [1, 240], got '" + *v + "'");
+    } else if (flag == "--screenshot") {
+      if (auto v = value()) options.screenshot_path = *v;
     } else if (flag == "--quiet") {
       options.quiet = true;
     } else if (flag == "--help" || flag == "-h") {
@@ -74,6 +93,10 @@ Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
       fail(flag, "unknown option (see --help)");
     }
   }
+  if (options.headless && options.no_render)
+    fail("--no-render", "cannot be combined with --headless");
+  if (options.screenshot_path && options.no_render)
+    fail("--screenshot", "needs rendering (drop --no-render)");
   if (options.record_path && options.replay_path)
     fail("--replay", "cannot be combined with --record");
   if (!errors.empty()) return errors;

@@ -12,17 +12,22 @@ namespace rcvsim {
 
 /// What the user asked the app to do.
 struct AppOptions {
-  bool headless = false;                   ///< no window (the only mode until the renderer lands)
-  double seconds = 10.0;                   ///< simulated time to run
-  std::string autopilot = "flipflop";      ///< "flipflop", "none" or "script:FILE"
-  std::optional<std::string> json_path;    ///< write the summary as JSON here
-  std::optional<std::string> record_path;  ///< write the control stream here
-  std::optional<std::string> replay_path;  ///< replay this recording instead of driving
-  std::string vehicle_path;                ///< vehicle file; empty: the shipped default
-  uint64_t seed = 1;                       ///< run seed
-  double step_hz = 240.0;                  ///< fixed physics rate
-  bool quiet = false;                      ///< print only the summary
-  bool help = false;                       ///< print usage and stop
+  bool headless = false;                       ///< render through EGL with no display at all
+  bool no_render = false;                      ///< physics only: no GL context, no frames
+  int width = 1280;                            ///< HUD frame width (px)
+  int height = 720;                            ///< HUD frame height (px)
+  double fps = 30.0;                           ///< headless frames per simulated second
+  double seconds = 10.0;                       ///< simulated time to run
+  std::string autopilot;                       ///< flipflop, none, script:FILE; empty: operator
+  std::optional<std::string> screenshot_path;  ///< PNG of the final HUD frame
+  std::optional<std::string> json_path;        ///< write the summary as JSON here
+  std::optional<std::string> record_path;      ///< write the control stream here
+  std::optional<std::string> replay_path;      ///< replay this recording instead of driving
+  std::string vehicle_path;                    ///< vehicle file; empty: the shipped default
+  uint64_t seed = 1;                           ///< run seed
+  double step_hz = 240.0;                      ///< fixed physics rate
+  bool quiet = false;                          ///< print only the summary
+  bool help = false;                           ///< print usage and stop
 };
 
 /// Parses argv; every bad flag or value is reported.

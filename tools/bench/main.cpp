@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "benches.h"
+#include "cameras.h"
 
 namespace {
 
@@ -11,7 +12,8 @@ void usage() {
       "usage: rcvsim-bench COMMAND [flags]\n"
       "  rig                      the rig's design choices, side by side\n"
       "  tracks  [--out DIR] [--json FILE]   track-collision experiment (paper Fig. 3)\n"
-      "  physics [--json FILE] [--seconds S] [--repeats N]   microseconds per 1/240 s step\n");
+      "  physics [--json FILE] [--seconds S] [--repeats N]   microseconds per 1/240 s step\n"
+      "  cameras [--quick] [--out DIR] [--json FILE]   frame time vs cameras (paper Fig. 4)\n");
 }
 
 }  // namespace
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(command, "rig")) return rcvsim::bench::runRigBench(argc, argv);
   if (!std::strcmp(command, "tracks")) return rcvsim::bench::runTracksBench(argc, argv);
   if (!std::strcmp(command, "physics")) return rcvsim::bench::runPhysicsBench(argc, argv);
+  if (!std::strcmp(command, "cameras")) return rcvsim::bench::runCamerasBench(argc, argv);
   std::fprintf(stderr, "rcvsim-bench: unknown command '%s'\n", command);
   usage();
   return 2;

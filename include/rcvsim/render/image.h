@@ -1,0 +1,32 @@
+// CPU images for screenshots, golden tests and the benchmark plot.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/result.h"
+
+namespace rcvsim {
+
+/// 8-bit RGBA pixels, top row first.
+struct Image {
+  int width = 0;              ///< pixels per row
+  int height = 0;             ///< rows
+  std::vector<uint8_t> rgba;  ///< width * height * 4 bytes
+
+  /// Pointer to pixel (x, y).
+  uint8_t* at(int x, int y) { return rgba.data() + (size_t(y) * width + x) * 4; }
+  const uint8_t* at(int x, int y) const { return rgba.data() + (size_t(y) * width + x) * 4; }
+  /// The rectangle at (x, y) of size w x h, clipped to the image.
+  Image crop(int x, int y, int w, int h) const;
+};
+
+/// Writes a PNG; the error names the file.
+Status writePng(const std::string& path, const Image& image);
+/// Reads a PNG as RGBA; the error names the file.
+Result<Image> readPng(const std::string& path);
+/// Peak signal-to-noise ratio over RGB in dB (infinity when identical, 0 on a size mismatch).
+double psnr(const Image& a, const Image& b);
+
+}  // namespace rcvsim

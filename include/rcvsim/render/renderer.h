@@ -1,0 +1,87 @@
+// Draws every view of the simulation and composes the operator's HUD. Reads only snapshots and
+// the static terrain; never touches the physics.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/math.h"
+#include "rcvsim/core/result.h"
+#include "rcvsim/hud/hud.h"
+#include "rcvsim/render/gl_context.h"
+#include "rcvsim/render/image.h"
+#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/vehicle/vehicle_settings.h"
+#include "rcvsim/world/heightfield.h"
+
+namespace rcvsim {
+
+/// How the renderer looks and how much it may spend.
+struct RendererSettings {
+  int width = 1280;                      ///< HUD frame width (px)
+  int height = 720;                      ///< HUD frame height (px)
+  int camera_width = 0;                  ///< small-window width (px); 0 = width / 5
+  int camera_height = 0;                 ///< small-window height (px); 0 = screen aspect
+  std::string assets_dir;                ///< folder with vehicle.gltf, operator.gltf; empty = boxes
+  Vec3 sun_direction{0.45, 0.35, 0.82};  ///< towards the sun (world frame, normalised on use)
+  double fog_distance = 150.0;           ///< distance at which fog hides 98 % of a surface (m)
+  double terrain_pixel_error = 1.0;      ///< terrain height error allowed on screen (px), sets LOD
+  double small_view_far = 80.0;  ///< far plane of the small windows (m); their pixels are big
+  Vec3 operator_position{-9.0, 7.0, 0.0};    ///< where the operator stands (z taken from terrain)
+  Vec3 third_person_offset{-9.0, 0.0, 4.5};  ///< third-person eye in the vehicle's heading frame
+};
+
+/// Cost of one render pass.
+struct ViewStats {
+  int view = 0;            ///< view index (see hud.h)
+  bool main = false;       ///< true for the full-screen pass
+  int draw_calls = 0;      ///< GL draw calls
+  int64_t triangles = 0;   ///< triangles submitted after culling and LOD
+  double submit_ms = 0.0;  ///< wall time to submit the pass (llvmpipe bins on this thread)
+};
+
+/// Cost of one frame.
+struct FrameStats {
+  int passes = 0;                ///< view render passes (the HUD composition is not counted)
+  int draw_calls = 0;            ///< all GL draw calls, HUD included
+  int64_t triangles = 0;         ///< all triangles, HUD included
+  double submit_ms = 0.0;        ///< wall time of render() (without waiting for the rasteriser)
+  std::vector<ViewStats> views;  ///< one entry per pass, the main view first
+};
+
+/// The renderer. Create it with a current context; one per context.
+class Renderer {
+ public:
+  /// Builds GPU resources; fails with a message naming the file if an asset is bad.
+  static Result<std::unique_ptr<Renderer>> create(GlContext& context,
+                                                  const RendererSettings& settings,
+                                                  const Heightfield& terrain,
+                                                  const TrackedVehicleSettings& vehicle);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws one HUD frame. Small windows show the images their cameras took in the previous
+  /// frame (like a video feed), so the rasteriser never stalls the next pass. A window
+  /// context is presented.
+  FrameStats render(const SimSnapshot& snapshot, const HudState& hud);
+  /// Blocks until every submitted pass is rasterised (for timing).
+  void finish();
+  /// The last HUD frame.
+  Image readFramebuffer();
+  /// The image the HUD currently shows in `view`'s small window.
+  Image readSlotImage(int view);
+  /// Display name of every view, index as in hud.h.
+  const std::vector<std::string>& viewNames() const;
+  /// Where each view appears on screen.
+  const HudLayout& layout() const;
+
+ private:
+  struct Impl;
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rcvsim

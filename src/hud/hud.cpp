@@ -1,0 +1,142 @@
+#include "rcvsim/hud/hud.h"
+
+#include <stb_easy_font.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace rcvsim {
+
+int cycleView(int active, int step, int views) {
+  if (views <= 0) return 0;
+  return ((active + step) % views + views) % views;
+}
+
+void applyHudButtons(HudState& state, uint32_t buttons, int views) {
+  if (buttons & kButtonNextCamera) state.active_view = cycleView(state.active_view, 1, views);
+  if (buttons & kButtonPrevCamera) state.active_view = cycleView(state.active_view, -1, views);
+  if (buttons & kButtonToggleStats) state.show_frame_time = !state.show_frame_time;
+}
+
+uint32_t setupSlotMask(const std::string& setup, int cameras) {
+  const int front = cameras / 2;
+  auto span = [&](int half) {
+    uint32_t mask = 0;
+    for (int i = std::max(0, front - half); i <= std::min(cameras - 1, front + half); ++i)
+      mask |= 1u << i;
+    return mask;
+  };
+  if (setup == "1") return span(0);
+  if (setup == "3") return span(1);
+  if (setup == "5") return span(2);
+  if (setup == "5+third") return span(2) | 1u << thirdPersonView(cameras);
+  return 0;
+}
+
+HudLayout layoutHud(int screen_w, int screen_h, int slot_w, int slot_h, int cameras) {
+  HudLayout layout;
+  layout.screen = {0, 0, screen_w, screen_h};
+  layout.slots.resize(viewCount(cameras));
+  const int row_x = (screen_w - cameras * slot_w) / 2;
+  for (int i = 0; i < cameras; ++i) layout.slots[i] = {row_x + i * slot_w, 0, slot_w, slot_h};
+  layout.slots[thirdPersonView(cameras)] = {0, screen_h - slot_h, slot_w, slot_h};
+  layout.slots[operatorView(cameras)] = {screen_w - slot_w, screen_h - slot_h, slot_w, slot_h};
+  return layout;
+}
+
+void appendText(std::vector<HudQuad>& out, const std::string& text, float x, float y, float scale,
+                uint32_t rgba) {
+  // stb_easy_font emits axis-aligned quads of 64 bytes; '8' and '0' take up to 14 each.
+  std::vector<char> buffer(text.size() * 1024 + 64);
+  std::string copy = text;
+  const int quads = stb_easy_font_print(0, 0, copy.data(), nullptr, buffer.data(),
+                                        static_cast<int>(buffer.size()));
+  for (int q = 0; q < quads; ++q) {
+    const float* v0 = reinterpret_cast<const float*>(buffer.data() + q * 64);
+    const float* v2 = reinterpret_cast<const float*>(buffer.data() + q * 64 + 32);
+    out.push_back(
+        {x + v0[0] * scale, y + v0[1] * scale, x + v2[0] * scale, y + v2[1] * scale, rgba});
+  }
+}
+
+float textWidth(const std::string& text, float scale) {
+  std::string copy = text;
+  return static_cast<float>(stb_easy_font_width(copy.data())) * scale;
+}
+
+namespace {
+
+constexpr uint32_t kPanel = 0x99000000u;  // translucent black behind text
+constexpr uint32_t kText = 0xffffffffu;
+constexpr uint32_t kWarning = 0xff3050ffu;  // handbrake in red
+constexpr uint32_t kSlotFrame = 0xff202020u;
+constexpr uint32_t kActiveVeil = 0x59ffffffu;  // 35 % white over the main view
+
+void frameRect(std::vector<HudQuad>& out, const Rect& r, float t, uint32_t rgba) {
+  const float x0 = r.x, y0 = r.y, x1 = r.x + r.w, y1 = r.y + r.h;
+  out.push_back({x0, y0, x1, y0 + t, rgba});
+  out.push_back({x0, y1 - t, x1, y1, rgba});
+  out.push_back({x0, y0 + t, x0 + t, y1 - t, rgba});
+  out.push_back({x1 - t, y0 + t, x1, y1 - t, rgba});
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (char& c : s)
+    if (c == '_') c = ' ';
+  return s;
+}
+
+}  // namespace
+
+std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& state,
+                                     const std::vector<std::string>& names,
+                                     const HudReadout& readout) {
+  std::vector<HudQuad> out;
+  for (size_t v = 0; v < layout.slots.size(); ++v) {
+    const Rect& r = layout.slots[v];
+    if (r.empty() || !(state.slot_mask & (1u << v))) continue;
+    if (static_cast<int>(v) == state.active_view) {
+      out.push_back({float(r.x), float(r.y), float(r.x + r.w), float(r.y + r.h), kActiveVeil});
+      frameRect(out, r, 2, kActiveSlotBorder);
+    } else {
+      frameRect(out, r, 1, kSlotFrame);
+    }
+    const float label_y = float(r.y + r.h - kSlotLabelHeight);
+    const std::string label = v < names.size() ? upper(names[v]) : "";
+    out.push_back({float(r.x + 1), label_y, float(r.x) + textWidth(label, 1) + 5,
+                   float(r.y + r.h - 1), kPanel});
+    appendText(out, label, float(r.x + 3), label_y + 2, 1, kText);
+  }
+
+  // readout panel, bottom centre: camera | speed | gear | brake | clock (+ frame time)
+  const float scale = std::max(1.0f, std::round(layout.screen.h / 360.0f));
+  char line[160];
+  const int minutes = static_cast<int>(readout.time_s / 60.0);
+  std::snprintf(line, sizeof line, "%s   %5.1f km/h   GEAR %s   %02d:%04.1f",
+                state.active_view >= 0 && size_t(state.active_view) < names.size()
+                    ? upper(names[state.active_view]).c_str()
+                    : "?",
+                readout.speed_mps * 3.6, readout.gear == Gear::Low ? "LOW" : "NORMAL", minutes,
+                readout.time_s - 60.0 * minutes);
+  std::string text = line;
+  const std::string brake = readout.handbrake ? "   HANDBRAKE" : "";
+  if (state.show_frame_time) {
+    std::snprintf(line, sizeof line, "   %.1f ms", readout.frame_ms);
+    text += line;
+  }
+  const float pad = 4 * scale;
+  const float w = textWidth(text + brake, scale) + 2 * pad;
+  const float h = 7 * scale + 2 * pad;
+  const float x = 0.5f * (layout.screen.w - w);
+  const float y = layout.screen.h - h - 2 * scale;
+  out.push_back({x, y, x + w, y + h, kPanel});
+  appendText(out, text, x + pad, y + pad, scale, kText);
+  if (!brake.empty())
+    appendText(out, brake, x + pad + textWidth(text, scale), y + pad, scale, kWarning);
+  return out;
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,60 @@
+#include "rcvsim/render/image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+// Static so another target's own stb implementation cannot clash with these at link time.
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb_image_write.h>
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb_image.h>
+
+namespace rcvsim {
+
+Image Image::crop(int x, int y, int w, int h) const {
+  Image out;
+  const int x0 = std::clamp(x, 0, width), y0 = std::clamp(y, 0, height);
+  out.width = std::clamp(x + w, 0, width) - x0;
+  out.height = std::clamp(y + h, 0, height) - y0;
+  out.rgba.resize(size_t(out.width) * out.height * 4);
+  for (int row = 0; row < out.height; ++row)
+    std::copy_n(at(x0, y0 + row), size_t(out.width) * 4, out.at(0, row));
+  return out;
+}
+
+Status writePng(const std::string& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0)
+    return Error{path, 0, 0, "", "cannot write an empty image"};
+  if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(),
+                      image.width * 4))
+    return Error{path, 0, 0, "", "cannot write PNG (does the folder exist?)"};
+  return Ok{};
+}
+
+Result<Image> readPng(const std::string& path) {
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  if (!data) return Error{path, 0, 0, "", std::string("cannot read PNG: ") + stbi_failure_reason()};
+  Image image{w, h, std::vector<uint8_t>(data, data + size_t(w) * h * 4)};
+  stbi_image_free(data);
+  return image;
+}
+
+double psnr(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgba.empty()) return 0.0;
+  double sum = 0.0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double d = double(a.rgba[i]) - double(b.rgba[i]);
+    sum += d * d;
+  }
+  const double mse = sum / (double(a.rgba.size()) * 0.75);
+  if (mse == 0.0) return std::numeric_limits<double>::infinity();
+  return 10.0 * std::log10(255.0 * 255.0 / mse);
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,593 @@
+#include "rcvsim/render/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <unordered_map>
+
+#include "gl_util.h"
+#include "rcvsim/render/model.h"
+#include "scene_batch.h"
+#include "shaders.h"
+#include "terrain_mesh.h"
+#include "view.h"
+
+namespace rcvsim {
+
+using render::Placement;
+using render::ViewCamera;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+constexpr uint32_t rgba(int r, int g, int b) {
+  return uint32_t(r) | uint32_t(g) << 8 | uint32_t(b) << 16 | 0xff000000u;
+}
+
+// How a model part follows the rig.
+enum class Binding { Chassis, LeftBelt, RightBelt, Wheel };
+
+struct BoundPart {
+  ModelPart part;  // wheels and idlers: positions relative to their axle centre
+  Binding binding = Binding::Chassis;
+  int side = 0;  // 0 left, 1 right
+  int road = 0;  // road wheel from the front; -1 front idler, road_wheels_per_side rear idler
+};
+
+// Vehicle parts by their names in assets/models/README.md; wheels and idlers follow the
+// physics pose of their wheel body.
+std::vector<BoundPart> bindVehicleParts(const ModelData& model, int road_wheels) {
+  std::vector<BoundPart> out;
+  for (const ModelPart& part : model.parts) {
+    BoundPart b{part};
+    if (part.name == "track_left") b.binding = Binding::LeftBelt;
+    if (part.name == "track_right") b.binding = Binding::RightBelt;
+    for (int side = 0; side < 2; ++side) {
+      const std::string name = side ? "right" : "left";
+      const std::string wheel = "wheel_" + name + "_", idler = "idler_" + name + "_";
+      if (part.name.rfind(wheel, 0) == 0)
+        b.road = std::atoi(part.name.c_str() + wheel.size());
+      else if (part.name == idler + "front")
+        b.road = -1;
+      else if (part.name == idler + "rear")
+        b.road = road_wheels;
+      else
+        continue;
+      b.binding = Binding::Wheel;
+      b.side = side;
+      for (auto& p : b.part.positions) p -= part.origin.cast<float>();
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+struct Target {
+  GLuint fbo = 0, color = 0, depth = 0;
+  int width = 0, height = 0;
+};
+
+Target makeTarget(int w, int h) {
+  Target t{0, 0, 0, w, h};
+  glCreateTextures(GL_TEXTURE_2D, 1, &t.color);
+  glTextureStorage2D(t.color, 1, GL_RGBA8, w, h);
+  glCreateRenderbuffers(1, &t.depth);
+  glNamedRenderbufferStorage(t.depth, GL_DEPTH_COMPONENT24, w, h);
+  glCreateFramebuffers(1, &t.fbo);
+  glNamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, t.color, 0);
+  glNamedFramebufferRenderbuffer(t.fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+  const float black[4] = {0, 0, 0, 1};
+  glClearNamedFramebufferfv(t.fbo, GL_COLOR, 0, black);
+  return t;
+}
+
+void destroyTarget(Target& t) {
+  glDeleteFramebuffers(1, &t.fbo);
+  glDeleteTextures(1, &t.color);
+  glDeleteRenderbuffers(1, &t.depth);
+}
+
+Image readTexture(GLuint texture, int w, int h) {
+  Image image{w, h, std::vector<uint8_t>(size_t(w) * h * 4)};
+  std::vector<uint8_t> flipped(image.rgba.size());
+  glGetTextureImage(texture, 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(flipped.size()), flipped.data());
+  for (int y = 0; y < h; ++y)  // GL's first row is the bottom one
+    std::copy_n(flipped.data() + size_t(h - 1 - y) * w * 4, size_t(w) * 4, image.at(0, y));
+  return image;
+}
+
+// Each vehicle camera sits in a housing about 0.2 m across; the near plane clears it.
+constexpr float kMountNearPlane = 0.25f;
+
+Eigen::Matrix3f toMatrix(const Quat& q) {
+  return q.toRotationMatrix().cast<float>();
+}
+Eigen::Vector3f toVector(const Vec3& v) {
+  return v.cast<float>();
+}
+
+struct QuadVertex {
+  float x, y;
+  uint32_t rgba;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  GlContext* context = nullptr;
+  RendererSettings settings;
+  TrackedVehicleSettings vehicle;
+  int cameras = 0;
+  std::vector<std::string> names;
+  HudLayout layout;
+
+  std::optional<render::TerrainMesh> terrain;
+  std::optional<render::SceneBatch> batch;
+  ModelPart cube = render::makeCube();
+  ModelPart sphere = render::makeSphere();
+  struct Hull {
+    size_t points = 0;
+    ModelPart mesh;
+  };
+  std::unordered_map<const ShapeInfo*, Hull> hulls;
+  std::vector<BoundPart> vehicle_parts;  // empty: boxes from the settings
+  std::optional<ModelData> operator_model;
+  Eigen::Vector3f operator_feet = Eigen::Vector3f::Zero();
+
+  GLuint lit = 0, sky = 0, quad = 0, image = 0;
+  GLuint quad_vao = 0, quad_vbo = 0, empty_vao = 0;
+  Target screen;
+  // Every small view renders into its own region of one atlas per frame parity: llvmpipe
+  // finishes all pending work whenever a texture it rendered into gets bound for sampling,
+  // so one atlas costs one such wait per frame instead of one per camera.
+  std::array<Target, 2> atlas;
+  std::array<std::vector<int64_t>, 2> rendered_frame;  // [parity][view]: frame last drawn in
+  int cam_w = 0, cam_h = 0;
+  int64_t frame = 0;
+
+  double last_time = std::nan("");
+  float belt_left = 0, belt_right = 0;
+  std::optional<Clock::time_point> last_start;
+  double frame_ms = 0.0;
+
+  ~Impl() {
+    destroyTarget(screen);
+    for (Target& t : atlas) destroyTarget(t);
+    for (GLuint p : {lit, sky, quad, image}) glDeleteProgram(p);
+    glDeleteVertexArrays(1, &quad_vao);
+    glDeleteVertexArrays(1, &empty_vao);
+    glDeleteBuffers(1, &quad_vbo);
+  }
+
+  ViewCamera cameraFor(int view, const SimSnapshot& snap, int w, int h, bool small) const;
+  void placeScene(const SimSnapshot& snap);
+  /// GL viewport (lower-left origin) of a view's region in the atlas.
+  Rect atlasRegion(int view) const { return {view * cam_w, 0, cam_w, cam_h}; }
+  /// GL rectangle (lower-left origin) of a top-left-origin screen rectangle.
+  Rect glRect(const Rect& r) const { return {r.x, settings.height - r.y - r.h, r.w, r.h}; }
+  bool hasSlot(const HudState& hud, int view) const {
+    return view != hud.active_view && !layout.slots[view].empty() && (hud.slot_mask & (1u << view));
+  }
+  std::vector<int> composeSlots(const HudState& hud, render::DrawCounters& counters);
+  void drawView(const ViewCamera& camera, const Rect& viewport, const std::vector<int>& keep,
+                render::DrawCounters& counters);
+  void drawOverlay(const HudState& hud, const SimSnapshot& snap, render::DrawCounters& counters);
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
+                                                   const RendererSettings& settings,
+                                                   const Heightfield& terrain,
+                                                   const TrackedVehicleSettings& vehicle) {
+  if (settings.width <= 0 || settings.height <= 0)
+    return Error{"", 0, 0, "renderer.size", "frame size must be positive"};
+  if (terrain.columns < 2 || terrain.rows < 2 ||
+      terrain.heights.size() != size_t(terrain.columns) * terrain.rows)
+    return Error{"", 0, 0, "renderer.terrain", "heightfield is empty or inconsistent"};
+  auto impl = std::make_unique<Impl>();
+  impl->context = &context;
+  impl->settings = settings;
+  impl->vehicle = vehicle;
+  impl->cameras = int(vehicle.cameras.size());
+
+  if (!settings.assets_dir.empty()) {
+    const std::filesystem::path dir(settings.assets_dir);
+    auto model = loadModel((dir / "vehicle.gltf").string());
+    if (!model) return model.errors();
+    impl->vehicle_parts = bindVehicleParts(model.value(), vehicle.road_wheels_per_side);
+    auto op = loadModel((dir / "operator.gltf").string());
+    if (!op) return op.errors();
+    impl->operator_model = std::move(op.value());
+  }
+
+  std::vector<Error> errors;
+  auto program = [&](const char* name, const char* vs, const char* fs) -> GLuint {
+    auto p = render::buildProgram(name, vs, fs);
+    if (p) return p.value();
+    errors.insert(errors.end(), p.errors().begin(), p.errors().end());
+    return 0;
+  };
+  namespace s = render::shaders;
+  impl->lit = program("lit", s::kLitVertex, s::kLitFragment);
+  impl->sky = program("sky", s::kSkyVertex, s::kSkyFragment);
+  impl->quad = program("hud", s::kQuadVertex, s::kQuadFragment);
+  impl->image = program("hud_image", s::kQuadVertex, s::kImageFragment);
+  if (!errors.empty()) return errors;
+
+  const int cam_w = settings.camera_width > 0 ? settings.camera_width : settings.width / 5;
+  const int cam_h = settings.camera_height > 0 ? settings.camera_height
+                                               : cam_w * settings.height / settings.width;
+  impl->layout = layoutHud(settings.width, settings.height, cam_w, cam_h, impl->cameras);
+  for (const CameraMount& m : vehicle.cameras) impl->names.push_back(m.name);
+  impl->names.push_back("third_person");
+  impl->names.push_back("operator");
+
+  impl->terrain.emplace(terrain);
+  const float cell = float(render::TerrainMesh::kChunkQuads * terrain.spacing);
+  impl->batch.emplace(float(terrain.minX()), float(terrain.minY()), cell,
+                      int(std::ceil(terrain.width() / cell)),
+                      int(std::ceil(terrain.depth() / cell)));
+  const Vec3& op = settings.operator_position;
+  impl->operator_feet = {float(op.x()), float(op.y()),
+                         render::nearestSampleHeight(terrain, op.x(), op.y())};
+
+  impl->cam_w = cam_w;
+  impl->cam_h = cam_h;
+  impl->screen = makeTarget(settings.width, settings.height);
+  for (Target& t : impl->atlas) t = makeTarget(cam_w * viewCount(impl->cameras), cam_h);
+  for (auto& r : impl->rendered_frame) r.assign(viewCount(impl->cameras), -1);
+
+  glCreateVertexArrays(1, &impl->empty_vao);
+  glCreateBuffers(1, &impl->quad_vbo);
+  glCreateVertexArrays(1, &impl->quad_vao);
+  glVertexArrayVertexBuffer(impl->quad_vao, 0, impl->quad_vbo, 0, sizeof(QuadVertex));
+  glEnableVertexArrayAttrib(impl->quad_vao, 0);
+  glVertexArrayAttribFormat(impl->quad_vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(impl->quad_vao, 0, 0);
+  glEnableVertexArrayAttrib(impl->quad_vao, 1);
+  glVertexArrayAttribFormat(impl->quad_vao, 1, 4, GL_UNSIGNED_BYTE, GL_TRUE, 8);
+  glVertexArrayAttribBinding(impl->quad_vao, 1, 0);
+
+  const Eigen::Vector3f sun = settings.sun_direction.normalized().cast<float>();
+  const Eigen::Vector3f fog(0.72f, 0.78f, 0.84f);
+  // exp(-(d k)^2) = 2 % at the fog distance
+  const float density = 1.978f / float(std::max(1.0, settings.fog_distance));
+  for (GLuint p : {impl->lit, impl->sky}) {
+    glProgramUniform3fv(p, glGetUniformLocation(p, "u_sun_dir"), 1, sun.data());
+    glProgramUniform3fv(p, glGetUniformLocation(p, "u_fog_color"), 1, fog.data());
+  }
+  glProgramUniform1f(impl->lit, glGetUniformLocation(impl->lit, "u_fog_density"), density);
+  for (GLuint p : {impl->quad, impl->image})
+    glProgramUniform2f(p, glGetUniformLocation(p, "u_screen"), float(settings.width),
+                       float(settings.height));
+  if (glGetError() != GL_NO_ERROR)
+    return Error{"", 0, 0, "renderer", "OpenGL error while creating GPU resources"};
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+ViewCamera Renderer::Impl::cameraFor(int view, const SimSnapshot& snap, int w, int h,
+                                     bool small) const {
+  const Pose& chassis = snap.vehicle.chassis;
+  const float aspect = float(w) / float(h);
+  const float far_plane = small ? float(settings.small_view_far) : 400.0f;
+  if (view < cameras) {
+    const CameraMount& m = vehicle.cameras[view];
+    // yaw + is to the right (a negative turn about z), pitch + looks up (negative about y)
+    const Quat q = chassis.orientation *
+                   Quat(Eigen::AngleAxisd(-m.yaw_deg * M_PI / 180.0, Vec3::UnitZ())) *
+                   Quat(Eigen::AngleAxisd(-m.pitch_deg * M_PI / 180.0, Vec3::UnitY()));
+    return ViewCamera::look(toVector(chassis.transformPoint(m.position)),
+                            toVector(q * Vec3::UnitX()), toVector(q * Vec3::UnitZ()),
+                            float(m.fov_deg), aspect, kMountNearPlane, far_plane, h);
+  }
+  const Eigen::Vector3f target = toVector(chassis.position) + Eigen::Vector3f(0, 0, 0.8f);
+  const Eigen::Vector3f eye =
+      view == thirdPersonView(cameras)
+          ? toVector(chassis.position + yawRotation(chassis.yaw()) * settings.third_person_offset)
+          : operator_feet + Eigen::Vector3f(0, 0, 1.65f);
+  return ViewCamera::look(eye, target - eye, Eigen::Vector3f::UnitZ(),
+                          view == thirdPersonView(cameras) ? 60.0f : 45.0f, aspect, 0.1f, far_plane,
+                          h);
+}
+
+void Renderer::Impl::placeScene(const SimSnapshot& snap) {
+  batch->clear();
+  const VehicleSnapshot& v = snap.vehicle;
+  const Eigen::Matrix3f chassis_r = toMatrix(v.chassis.orientation);
+  const Eigen::Vector3f chassis_t = toVector(v.chassis.position);
+  auto onChassis = [&](const ModelPart* mesh, const Eigen::Vector3f& centre,
+                       const Eigen::Vector3f& size, uint32_t color) {
+    batch->add({mesh, chassis_r, chassis_r * centre + chassis_t, size, color});
+  };
+  if (vehicle_parts.empty()) {
+    const TrackedVehicleSettings& s = vehicle;
+    onChassis(&cube, {0, 0, float(s.hull_bottom + 0.5 * s.hull_size.z())}, toVector(s.hull_size),
+              rgba(168, 150, 62));
+    const float length = float(s.contactLength() + 2 * (s.idler_offset + s.idler_radius));
+    const float height =
+        float(std::max(2 * s.road_wheel_radius, s.idler_lift + 2 * s.idler_radius));
+    for (int side = 0; side < 2; ++side) {
+      Placement track{
+          &cube, chassis_r, {}, {length, float(s.track_width), height}, rgba(52, 50, 46)};
+      track.translation = chassis_r * Eigen::Vector3f(0, float((side ? -0.5 : 0.5) * s.track_gauge),
+                                                      0.5f * height) +
+                          chassis_t;
+      track.belt = true;
+      track.belt_offset = -(side ? belt_right : belt_left);
+      batch->add(track);
+    }
+    for (const CameraMount& m : s.cameras)
+      onChassis(&cube, toVector(m.position), Eigen::Vector3f::Constant(0.14f), rgba(25, 25, 28));
+  } else {
+    for (const BoundPart& b : vehicle_parts) {
+      Placement p{&b.part, chassis_r, chassis_t};
+      if (b.binding == Binding::Wheel) {
+        // the snapshot lists per side: front idler, road wheels front to back, rear idler
+        const int per_side = int(v.wheels.size() / 2);
+        const bool idlers = per_side == vehicle.road_wheels_per_side + 2;
+        const int index = b.side * per_side + b.road + (idlers ? 1 : 0);
+        if (b.road >= (idlers ? -1 : 0) && index < (b.side + 1) * per_side) {
+          p.rotation = toMatrix(v.wheels[index].orientation);
+          p.translation = toVector(v.wheels[index].position);
+        } else {
+          p.translation += chassis_r * b.part.origin.cast<float>();
+        }
+      }
+      p.belt = b.binding == Binding::LeftBelt || b.binding == Binding::RightBelt;
+      // the belt's u grows the way the belt moves when driving forwards: shade u - travel
+      p.belt_offset = -(b.binding == Binding::LeftBelt ? belt_left : belt_right);
+      batch->add(p);
+    }
+  }
+
+  // the operator stands still and turns to face the vehicle
+  const Eigen::Vector3f to_vehicle = chassis_t - operator_feet;
+  const Eigen::Matrix3f facing =
+      Eigen::AngleAxisf(std::atan2(to_vehicle.y(), to_vehicle.x()), Eigen::Vector3f::UnitZ())
+          .toRotationMatrix();
+  if (operator_model) {
+    for (const ModelPart& part : operator_model->parts) batch->add({&part, facing, operator_feet});
+  } else {
+    const uint32_t vest = rgba(240, 110, 20), trousers = rgba(40, 48, 70);
+    batch->add({&cube,
+                facing,
+                operator_feet + Eigen::Vector3f(0, 0, 0.43f),
+                {0.22f, 0.34f, 0.86f},
+                trousers});
+    batch->add(
+        {&cube, facing, operator_feet + Eigen::Vector3f(0, 0, 1.16f), {0.26f, 0.42f, 0.6f}, vest});
+    batch->add({&sphere, facing, operator_feet + Eigen::Vector3f(0, 0, 1.6f),
+                Eigen::Vector3f::Constant(0.12f), rgba(220, 180, 150)});
+  }
+
+  for (const BodySnapshot& body : snap.bodies) {
+    if (!body.shape) continue;
+    uint32_t color = rgba(150, 146, 138);  // concrete
+    if (body.role == BodyRole::Debris) {
+      const int shade = 100 + int(body.id * 2654435761u >> 27);  // 100 .. 131, stable per body
+      color = rgba(shade + 12, shade + 4, shade - 6);
+    } else if (body.role == BodyRole::Prop) {
+      color = rgba(140, 100, 60);
+    } else if (body.role != BodyRole::Obstacle) {
+      continue;  // terrain and the vehicle's own bodies are drawn from their own data
+    }
+    Placement p{nullptr, toMatrix(body.pose.orientation), toVector(body.pose.position)};
+    p.rgba = color;
+    const ShapeInfo& shape = *body.shape;
+    if (shape.kind == ShapeKind::Box) {
+      p.mesh = &cube;
+      p.scale = 2.0f * toVector(shape.half_extents);
+    } else if (shape.kind == ShapeKind::Sphere) {
+      p.mesh = &sphere;
+      p.scale = Eigen::Vector3f::Constant(float(shape.radius));
+    } else if (shape.kind == ShapeKind::ConvexHull) {
+      Hull& hull = hulls[&shape];
+      // the address may be reused by a later shape: rebuild when the point count changes
+      if (hull.mesh.indices.empty() || hull.points != shape.hull_points.size()) {
+        std::vector<Eigen::Vector3f> points;
+        for (const Vec3& q : shape.hull_points) points.push_back(toVector(q));
+        hull = {shape.hull_points.size(), render::makeConvexHull(points)};
+      }
+      p.mesh = &hull.mesh;
+    }
+    batch->add(p);
+  }
+  batch->upload();
+}
+
+void Renderer::Impl::drawView(const ViewCamera& camera, const Rect& viewport,
+                              const std::vector<int>& keep, render::DrawCounters& counters) {
+  glViewport(viewport.x, viewport.y, viewport.w, viewport.h);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(viewport.x, viewport.y, viewport.w, viewport.h);
+  glDepthMask(GL_TRUE);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);  // the sky covers every pixel the geometry leaves
+  // slots already holding a camera image get depth 0, so this view draws around them
+  glClearDepth(0.0);
+  for (int v : keep) {
+    const Rect r = glRect(layout.slots[v]);
+    glScissor(r.x, r.y, r.w, r.h);
+    glClear(GL_DEPTH_BUFFER_BIT);
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+
+  glUseProgram(lit);
+  glUniformMatrix4fv(glGetUniformLocation(lit, "u_view_proj"), 1, GL_FALSE,
+                     camera.view_proj.data());
+  glUniform3fv(glGetUniformLocation(lit, "u_eye"), 1, camera.eye.data());
+  batch->draw(camera, counters);  // the vehicle first: it hides much of the ground behind it
+  terrain->draw(camera, float(settings.terrain_pixel_error), counters);
+
+  glUseProgram(sky);
+  const Eigen::Matrix4f inverse = camera.view_proj.inverse();
+  glUniformMatrix4fv(glGetUniformLocation(sky, "u_inverse_view_proj"), 1, GL_FALSE, inverse.data());
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glBindVertexArray(empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  counters.draw_calls += 1;
+  counters.triangles += 1;
+}
+
+namespace {
+
+void pushQuad(std::vector<QuadVertex>& out, const HudQuad& q) {
+  for (const auto& [x, y] : {std::pair{q.x0, q.y0},
+                             {q.x1, q.y0},
+                             {q.x1, q.y1},
+                             {q.x0, q.y0},
+                             {q.x1, q.y1},
+                             {q.x0, q.y1}})
+    out.push_back({x, y, q.rgba});
+}
+
+}  // namespace
+
+std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, render::DrawCounters& counters) {
+  const int shown = int((frame + 1) % 2);  // the atlas the previous frame drew
+  std::vector<int> views;
+  std::vector<QuadVertex> vertices;
+  for (int v = 0; v < int(layout.slots.size()); ++v) {
+    // a view that was active last frame has no fresh image yet: its slot shows the main view
+    if (!hasSlot(hud, v) || rendered_frame[shown][v] != frame - 1) continue;
+    const Rect& r = layout.slots[v];
+    views.push_back(v);
+    pushQuad(vertices, {float(r.x), float(r.y), float(r.x + r.w), float(r.y + r.h), 0});
+  }
+  if (views.empty()) return views;
+  glNamedBufferData(quad_vbo, GLsizeiptr(vertices.size() * sizeof(QuadVertex)), vertices.data(),
+                    GL_STREAM_DRAW);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glViewport(0, 0, settings.width, settings.height);
+  glBindVertexArray(quad_vao);
+  glUseProgram(image);
+  glBindTextureUnit(0, atlas[shown].color);
+  const GLint offset = glGetUniformLocation(image, "u_offset");
+  for (size_t i = 0; i < views.size(); ++i) {
+    const Rect slot = glRect(layout.slots[views[i]]);
+    const Rect region = atlasRegion(views[i]);
+    glUniform2i(offset, region.x - slot.x, region.y - slot.y);
+    glDrawArrays(GL_TRIANGLES, GLint(i * 6), 6);
+  }
+  counters.draw_calls += int(views.size());
+  counters.triangles += int64_t(views.size() * 2);
+  return views;
+}
+
+void Renderer::Impl::drawOverlay(const HudState& hud, const SimSnapshot& snap,
+                                 render::DrawCounters& counters) {
+  const HudReadout readout{snap.time, snap.vehicle.ground_speed, snap.vehicle.gear,
+                           snap.vehicle.handbrake, frame_ms};
+  std::vector<QuadVertex> vertices;
+  for (const HudQuad& q : buildHudOverlay(layout, hud, names, readout)) pushQuad(vertices, q);
+  // respecifying orphans the slot quads' storage, which their queued draws keep using
+  glNamedBufferData(quad_vbo, GLsizeiptr(vertices.size() * sizeof(QuadVertex)), vertices.data(),
+                    GL_STREAM_DRAW);
+  glViewport(0, 0, settings.width, settings.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(quad_vao);
+  glUseProgram(quad);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size()));
+  counters.draw_calls += 1;
+  counters.triangles += int64_t(vertices.size() / 3);
+}
+
+FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in) {
+  Impl& m = *impl_;
+  const Clock::time_point start = Clock::now();
+  if (m.last_start)
+    m.frame_ms = std::chrono::duration<double, std::milli>(start - *m.last_start).count();
+  m.last_start = start;
+  const double dt = std::isnan(m.last_time) ? 0.0 : std::clamp(snap.time - m.last_time, 0.0, 0.25);
+  m.last_time = snap.time;
+  m.belt_left += float(snap.vehicle.left_track_speed * dt);
+  m.belt_right += float(snap.vehicle.right_track_speed * dt);
+
+  HudState hud = hud_in;
+  hud.active_view = cycleView(hud.active_view, 0, viewCount(m.cameras));
+  m.placeScene(snap);
+
+  FrameStats stats;
+  render::DrawCounters hud_counters;
+  auto pass = [&](int view, bool main, const Rect& viewport, const std::vector<int>& keep) {
+    const Clock::time_point t0 = Clock::now();
+    render::DrawCounters c;
+    m.drawView(m.cameraFor(view, snap, viewport.w, viewport.h, !main), viewport, keep, c);
+    stats.views.push_back({view, main, c.draw_calls, c.triangles, msSince(t0)});
+    stats.passes += 1;
+    stats.draw_calls += c.draw_calls;
+    stats.triangles += c.triangles;
+  };
+  // Screen first: the previous frame's camera images, then the main view around them, then
+  // the overlay. Its rasterisation then overlaps the binning of the small views.
+  glBindFramebuffer(GL_FRAMEBUFFER, m.screen.fbo);
+  const std::vector<int> shown = m.composeSlots(hud, hud_counters);
+  pass(hud.active_view, true, {0, 0, m.settings.width, m.settings.height}, shown);
+  m.drawOverlay(hud, snap, hud_counters);
+  stats.draw_calls += hud_counters.draw_calls;
+  stats.triangles += hud_counters.triangles;
+
+  const int current = int(m.frame % 2);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.atlas[current].fbo);
+  for (int v = 0; v < int(m.layout.slots.size()); ++v) {
+    if (!m.hasSlot(hud, v)) continue;
+    pass(v, false, m.atlasRegion(v), {});
+    m.rendered_frame[current][v] = m.frame;
+  }
+  if (m.context->hasWindow()) {
+    int w = 0, h = 0;
+    m.context->drawableSize(w, h);
+    glBlitNamedFramebuffer(m.screen.fbo, 0, 0, 0, m.settings.width, m.settings.height, 0, 0, w, h,
+                           GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    m.context->swapBuffers();
+  }
+  ++m.frame;
+  stats.submit_ms = msSince(start);
+  return stats;
+}
+
+void Renderer::finish() {
+  glFinish();
+}
+
+Image Renderer::readFramebuffer() {
+  return readTexture(impl_->screen.color, impl_->settings.width, impl_->settings.height);
+}
+
+Image Renderer::readSlotImage(int view) {
+  const Impl& m = *impl_;
+  const Target& atlas = m.atlas[m.frame % 2];  // the one the last frame showed
+  const Rect r = m.atlasRegion(cycleView(view, 0, viewCount(m.cameras)));
+  return readTexture(atlas.color, atlas.width, atlas.height)
+      .crop(r.x, atlas.height - r.y - r.h, r.w, r.h);
+}
+
+const std::vector<std::string>& Renderer::viewNames() const {
+  return impl_->names;
+}
+const HudLayout& Renderer::layout() const {
+  return impl_->layout;
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,100 @@
+// GLSL sources (internal). Lighting is per vertex and the fragment work minimal: llvmpipe
+// shades pixels on the CPU, so every fragment instruction costs at full resolution.
+#pragma once
+
+namespace rcvsim::render::shaders {
+
+inline constexpr const char* kLitVertex = R"(#version 450 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+layout(location = 3) in float a_belt;
+uniform mat4 u_view_proj;
+uniform vec3 u_eye;
+uniform vec3 u_sun_dir;
+uniform float u_fog_density;
+out vec3 v_color;
+out float v_fog;
+out float v_belt;
+out float v_is_belt;
+void main() {
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+  vec3 n = normalize(a_normal);
+  float sun = max(dot(n, u_sun_dir), 0.0);
+  float sky = 0.7 + 0.3 * n.z;  // hemisphere ambient: the sky is brighter than the ground
+  v_color = a_color.rgb * (vec3(0.80, 0.76, 0.68) * sun + vec3(0.56, 0.60, 0.68) * sky);
+  float d = distance(a_position, u_eye) * u_fog_density;
+  v_fog = 1.0 - exp(-d * d);
+  v_belt = a_belt;
+  v_is_belt = 1.0 - a_color.a;
+}
+)";
+
+inline constexpr const char* kLitFragment = R"(#version 450 core
+in vec3 v_color;
+in float v_fog;
+in float v_belt;
+in float v_is_belt;
+uniform vec3 u_fog_color;
+out vec4 o_color;
+void main() {
+  // track links every 0.15 m: dark grooves that move with the belt
+  float link = step(0.3, fract(v_belt * 6.6667));
+  vec3 c = v_color * mix(1.0, 0.45 + 0.55 * link, v_is_belt);
+  o_color = vec4(mix(c, u_fog_color, v_fog), 1.0);
+}
+)";
+
+inline constexpr const char* kSkyVertex = R"(#version 450 core
+uniform mat4 u_inverse_view_proj;
+out vec3 v_direction;
+void main() {
+  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2) * 2.0 - 1.0;  // full-screen triangle
+  vec4 far_point = u_inverse_view_proj * vec4(p, 1.0, 1.0);
+  vec4 near_point = u_inverse_view_proj * vec4(p, -1.0, 1.0);
+  v_direction = far_point.xyz / far_point.w - near_point.xyz / near_point.w;
+  gl_Position = vec4(p, 1.0, 1.0);
+}
+)";
+
+inline constexpr const char* kSkyFragment = R"(#version 450 core
+in vec3 v_direction;
+uniform vec3 u_sun_dir;
+uniform vec3 u_fog_color;
+out vec4 o_color;
+void main() {
+  vec3 d = normalize(v_direction);
+  vec3 zenith = vec3(0.25, 0.45, 0.80);
+  vec3 c = mix(u_fog_color, zenith, sqrt(clamp(d.z, 0.0, 1.0)));
+  c += vec3(1.0, 0.9, 0.7) * pow(max(dot(d, u_sun_dir), 0.0), 600.0);
+  o_color = vec4(c, 1.0);
+}
+)";
+
+// HUD: quads in screen pixels (top-left origin); images are copied texel for texel.
+inline constexpr const char* kQuadVertex = R"(#version 450 core
+layout(location = 0) in vec2 a_position;
+layout(location = 1) in vec4 a_color;
+uniform vec2 u_screen;
+out vec4 v_color;
+void main() {
+  gl_Position = vec4(a_position.x / u_screen.x * 2.0 - 1.0, 1.0 - a_position.y / u_screen.y * 2.0,
+                     0.0, 1.0);
+  v_color = a_color;
+}
+)";
+
+inline constexpr const char* kQuadFragment = R"(#version 450 core
+in vec4 v_color;
+out vec4 o_color;
+void main() { o_color = v_color; }
+)";
+
+inline constexpr const char* kImageFragment = R"(#version 450 core
+uniform sampler2D u_image;
+uniform ivec2 u_offset;  // atlas texel minus screen pixel, so the copy is exact
+out vec4 o_color;
+void main() { o_color = texelFetch(u_image, ivec2(gl_FragCoord.xy) + u_offset, 0); }
+)";
+
+}  // namespace rcvsim::render::shaders

@@ -1,0 +1,381 @@
+// Renderer and HUD tests; all run headless on llvmpipe through EGL.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "rcvsim/hud/hud.h"
+#include "rcvsim/render/model.h"
+#include "rcvsim/render/renderer.h"
+#include "scene_fixture.h"
+
+namespace rcvsim {
+namespace {
+
+constexpr int kWidth = 640, kHeight = 360;
+
+// One headless context for the whole binary: creating EGL displays repeatedly is slow.
+GlContext& context() {
+  static std::unique_ptr<GlContext> ctx = [] {
+    auto c = createHeadlessContext();
+    if (!c) ADD_FAILURE() << c.describeErrors();
+    return c ? std::move(c.value()) : nullptr;
+  }();
+  return *ctx;
+}
+
+std::unique_ptr<Renderer> makeRenderer(const Heightfield& terrain,
+                                       const TrackedVehicleSettings& vehicle = {},
+                                       RendererSettings settings = {}) {
+  settings.width = settings.width == 1280 ? kWidth : settings.width;
+  settings.height = settings.height == 720 ? kHeight : settings.height;
+  auto r = Renderer::create(context(), settings, terrain, vehicle);
+  EXPECT_TRUE(r.ok()) << r.describeErrors();
+  return r ? std::move(r.value()) : nullptr;
+}
+
+// Mean absolute difference per channel between two equally sized images.
+double meanDifference(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return 255.0;
+  double sum = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) sum += std::abs(int(a.rgba[i]) - int(b.rgba[i]));
+  return sum / double(a.rgba.size());
+}
+
+// Box-filters `image` down by an integer factor.
+Image shrink(const Image& image, int factor) {
+  Image out{image.width / factor, image.height / factor, {}};
+  out.rgba.resize(size_t(out.width) * out.height * 4);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        int sum = 0;
+        for (int dy = 0; dy < factor; ++dy)
+          for (int dx = 0; dx < factor; ++dx) sum += image.at(x * factor + dx, y * factor + dy)[c];
+        out.at(x, y)[c] = uint8_t(sum / (factor * factor));
+      }
+  return out;
+}
+
+// The part of a slot the view's image shows: inside the 2-px frame, above the label strip.
+Image slotPicture(const Image& image, const Rect& r) {
+  return image.crop(r.x + 2, r.y + 2, r.w - 4, r.h - 4 - kSlotLabelHeight);
+}
+
+uint32_t pixel(const Image& image, int x, int y) {
+  const uint8_t* p = image.at(x, y);
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
+TEST(Hud, CycleWrapsBothWays) {
+  EXPECT_EQ(cycleView(6, 1, 7), 0);
+  EXPECT_EQ(cycleView(0, -1, 7), 6);
+  EXPECT_EQ(cycleView(2, 0, 7), 2);
+  HudState s;
+  applyHudButtons(s, kButtonNextCamera | kButtonToggleStats, 7);
+  EXPECT_EQ(s.active_view, 3);
+  EXPECT_TRUE(s.show_frame_time);
+}
+
+TEST(Hud, LayoutPutsCamerasOnTopAndThirdPersonBottomLeft) {
+  const HudLayout l = layoutHud(1280, 720, 256, 144, 5);
+  ASSERT_EQ(l.slots.size(), 7u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(l.slots[i].y, 0);
+    EXPECT_EQ(l.slots[i].x, 256 * i);
+  }
+  EXPECT_EQ(l.slots[thirdPersonView(5)].x, 0);
+  EXPECT_EQ(l.slots[thirdPersonView(5)].y, 720 - 144);
+  EXPECT_EQ(setupSlotMask("1", 5), 0b100u);
+  EXPECT_EQ(setupSlotMask("3", 5), 0b1110u);
+  EXPECT_EQ(setupSlotMask("5+third", 5), 0b111111u);
+  EXPECT_EQ(setupSlotMask("7", 5), 0u);
+}
+
+TEST(Headless, ContextIsGl45CoreOnAnyDriver) {
+  const std::string name = context().rendererName();
+  EXPECT_FALSE(name.empty());
+  EXPECT_FALSE(context().hasWindow());
+}
+
+TEST(HudFrame, SlotsShowTheirCamerasAndTheActivePassIsSkipped) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  HudState hud;  // front active, 5 cameras + third person in slots
+  FrameStats stats;
+  for (int i = 0; i < 2; ++i) stats = renderer->render(scene->snapshot, hud);
+  const Image frame = renderer->readFramebuffer();
+  ASSERT_EQ(frame.width, kWidth);
+  ASSERT_EQ(frame.height, kHeight);
+
+  // the front camera fills the screen, so its small pass is not rendered at all
+  EXPECT_EQ(stats.passes, 6);
+  ASSERT_EQ(stats.views.size(), 6u);
+  EXPECT_TRUE(stats.views[0].main);
+  EXPECT_EQ(stats.views[0].view, 2);
+  for (size_t i = 1; i < stats.views.size(); ++i) {
+    EXPECT_NE(stats.views[i].view, 2);
+    EXPECT_FALSE(stats.views[i].main);
+    EXPECT_GT(stats.views[i].triangles, 0);
+  }
+
+  const HudLayout& layout = renderer->layout();
+  std::vector<Image> pictures;
+  for (int v : {0, 1, 3, 4, thirdPersonView(5)}) {
+    const Image shown = slotPicture(frame, layout.slots[v]);
+    const Image own =
+        slotPicture(renderer->readSlotImage(v), {0, 0, layout.slots[v].w, layout.slots[v].h});
+    EXPECT_EQ(meanDifference(shown, own), 0.0) << "slot of view " << v;
+    for (const Image& other : pictures)
+      EXPECT_GT(meanDifference(shown, other), 3.0) << "slot of view " << v << " repeats another";
+    pictures.push_back(shown);
+  }
+
+  // the active slot carries the marker border, the others do not
+  const Rect& active = layout.slots[2];
+  EXPECT_EQ(pixel(frame, active.x + active.w / 2, active.y), kActiveSlotBorder);
+  for (int v : {0, 1, 3, 4})
+    EXPECT_NE(pixel(frame, layout.slots[v].x + layout.slots[v].w / 2, layout.slots[v].y),
+              kActiveSlotBorder);
+}
+
+TEST(HudFrame, SetupsRenderOnePassPerVisibleView) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  for (const auto& [setup, passes] :
+       {std::pair{"1", 1}, std::pair{"3", 3}, std::pair{"5", 5}, std::pair{"5+third", 6}}) {
+    HudState hud;
+    hud.slot_mask = setupSlotMask(setup, 5);
+    EXPECT_EQ(renderer->render(scene->snapshot, hud).passes, passes) << setup;
+  }
+}
+
+TEST(HudFrame, CyclingChangesTheFullScreenViewAndTheMarkedSlot) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  HudState hud;
+  for (int i = 0; i < 2; ++i) renderer->render(scene->snapshot, hud);
+  std::vector<Image> small;  // every camera's image, taken while the front one was active
+  for (int v = 0; v < 5; ++v) small.push_back(renderer->readSlotImage(v));
+
+  applyHudButtons(hud, kButtonNextCamera, viewCount(5));
+  ASSERT_EQ(hud.active_view, 3);
+  FrameStats stats;
+  for (int i = 0; i < 2; ++i) stats = renderer->render(scene->snapshot, hud);
+  EXPECT_EQ(stats.views[0].view, 3);
+  const Image frame = renderer->readFramebuffer();
+  const HudLayout& layout = renderer->layout();
+
+  // the full screen, shrunk to slot size, looks like the front-right camera's small image
+  const Image screen = shrink(frame, 5);
+  const Rect middle{0, screen.height / 4, screen.width, screen.height / 2};  // below the slot row
+  auto band = [&](const Image& i) { return i.crop(middle.x, middle.y, middle.w, middle.h); };
+  const double to_front_right = meanDifference(band(screen), band(small[3]));
+  for (int v : {0, 1, 4})
+    EXPECT_LT(to_front_right, meanDifference(band(screen), band(small[v]))) << "view " << v;
+
+  EXPECT_EQ(pixel(frame, layout.slots[3].x + 10, layout.slots[3].y), kActiveSlotBorder);
+  EXPECT_NE(pixel(frame, layout.slots[2].x + 10, layout.slots[2].y), kActiveSlotBorder);
+  // the front camera's slot is live again
+  EXPECT_EQ(meanDifference(slotPicture(frame, layout.slots[2]),
+                           slotPicture(renderer->readSlotImage(2),
+                                       {0, 0, layout.slots[2].w, layout.slots[2].h})),
+            0.0);
+}
+
+TEST(HudFrame, StatsCountDrawCallsAndTriangles) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  const FrameStats stats = renderer->render(scene->snapshot, HudState{});
+  int64_t triangles = 0;
+  for (const ViewStats& v : stats.views) {
+    EXPECT_GT(v.draw_calls, 0);
+    EXPECT_GE(v.submit_ms, 0.0);
+    triangles += v.triangles;
+  }
+  EXPECT_GT(stats.triangles, triangles);  // the HUD's own quads come on top
+  EXPECT_GT(stats.draw_calls, stats.passes);
+}
+
+TEST(Screenshot, WritesAndReadsBackAPng) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  renderer->render(scene->snapshot, HudState{});
+  const Image frame = renderer->readFramebuffer();
+  const std::string path = (std::filesystem::temp_directory_path() / "rcvsim_shot.png").string();
+  ASSERT_TRUE(writePng(path, frame).ok());
+  auto back = readPng(path);
+  ASSERT_TRUE(back.ok()) << back.describeErrors();
+  EXPECT_EQ(psnr(frame, back.value()), std::numeric_limits<double>::infinity());
+  const Status bad = writePng("/nonexistent-dir/x.png", frame);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.describeErrors().find("/nonexistent-dir/x.png"), std::string::npos);
+}
+
+// ---- assets ----
+
+std::filesystem::path scratchDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("rcvsim_render_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(Assets, MissingModelIsAnErrorNamingTheFile) {
+  const auto path = scratchDir("missing") / "vehicle.gltf";
+  auto model = loadModel(path.string());
+  ASSERT_FALSE(model.ok());
+  EXPECT_NE(model.describeErrors().find(path.string()), std::string::npos)
+      << model.describeErrors();
+
+  RendererSettings settings;
+  settings.assets_dir = path.parent_path().string();
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = Renderer::create(context(), settings, terrain, {});
+  ASSERT_FALSE(renderer.ok());
+  EXPECT_NE(renderer.describeErrors().find("vehicle.gltf"), std::string::npos);
+}
+
+TEST(Assets, TruncatedModelIsAnErrorNamingTheFile) {
+  const auto path = scratchDir("truncated") / "crate.gltf";
+  std::ofstream(path) << R"({"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attri)";
+  auto model = loadModel(path.string());
+  ASSERT_FALSE(model.ok());
+  EXPECT_NE(model.describeErrors().find(path.string()), std::string::npos)
+      << model.describeErrors();
+}
+
+TEST(Assets, ShippedModelsLoadWhenPresent) {
+  const std::filesystem::path dir = std::filesystem::path(RCVSIM_SOURCE_DIR) / "assets/models";
+  if (!std::filesystem::exists(dir / "vehicle.gltf")) GTEST_SKIP() << "no assets/models yet";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".gltf") continue;
+    auto model = loadModel(entry.path().string());
+    EXPECT_TRUE(model.ok()) << model.describeErrors();
+  }
+  RendererSettings settings;
+  settings.assets_dir = dir.string();
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain, {}, settings);
+  ASSERT_TRUE(renderer);
+  auto scene = test::testScene();
+  HudState hud;
+  hud.active_view = thirdPersonView(5);
+  EXPECT_GT(renderer->render(scene->snapshot, hud).triangles, 0);
+}
+
+}  // namespace
+}  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+// ---- golden image ----
+// Regenerate with: RCVSIM_UPDATE_GOLDEN=1 build/tests/render/rcvsim_render_tests
+// --gtest_filter='Golden.*'
+
+constexpr double kGoldenPsnr = 38.0;  // dB: a re-render scores ~54, a 2-degree turn ~30
+
+Image renderGolden(const TrackedVehicleSettings& vehicle, const RendererSettings& settings,
+                   const SimSnapshot& snapshot) {
+  const Heightfield terrain = test::testTerrain();
+  auto r = Renderer::create(context(), settings, terrain, vehicle);
+  EXPECT_TRUE(r.ok()) << r.describeErrors();
+  if (!r) return {};
+  for (int i = 0; i < 2; ++i) r.value()->render(snapshot, HudState{});  // slots lag one frame
+  return r.value()->readFramebuffer();
+}
+
+RendererSettings goldenSettings() {
+  RendererSettings s;
+  s.width = 320;
+  s.height = 180;
+  return s;
+}
+
+const Image& golden() {
+  static const Image image = [] {
+    const std::string path = std::string(RCVSIM_GOLDEN_DIR) + "/hud_320x180.png";
+    auto loaded = readPng(path);
+    EXPECT_TRUE(loaded.ok()) << loaded.describeErrors()
+                             << "(regenerate: RCVSIM_UPDATE_GOLDEN=1 rcvsim_render_tests)";
+    return loaded ? loaded.value() : Image{};
+  }();
+  return image;
+}
+
+TEST(Golden, FixedSceneMatchesTheCheckedInImage) {
+  auto scene = test::testScene();
+  const Image frame = renderGolden({}, goldenSettings(), scene->snapshot);
+  const std::string path = std::string(RCVSIM_GOLDEN_DIR) + "/hud_320x180.png";
+  if (std::getenv("RCVSIM_UPDATE_GOLDEN")) {
+    ASSERT_TRUE(writePng(path, frame).ok());
+    GTEST_SKIP() << "rewrote " << path;
+  }
+  const double db = psnr(frame, golden());
+  EXPECT_GE(db, kGoldenPsnr) << "write the frame with RCVSIM_UPDATE_GOLDEN=1 to inspect it";
+}
+
+TEST(Golden, TurnedCameraFailsTheComparison) {
+  if (std::getenv("RCVSIM_UPDATE_GOLDEN")) GTEST_SKIP();
+  auto scene = test::testScene();
+  TrackedVehicleSettings turned;
+  turned.cameras[2].yaw_deg += 2.0;  // the front camera fills the screen
+  EXPECT_LT(psnr(renderGolden(turned, goldenSettings(), scene->snapshot), golden()), kGoldenPsnr);
+  TrackedVehicleSettings tilted;
+  tilted.cameras[2].pitch_deg -= 2.0;
+  EXPECT_LT(psnr(renderGolden(tilted, goldenSettings(), scene->snapshot), golden()), kGoldenPsnr);
+}
+
+TEST(Golden, MovedVehicleFailsTheComparison) {
+  if (std::getenv("RCVSIM_UPDATE_GOLDEN")) GTEST_SKIP();
+  auto scene = test::testScene();
+  scene->snapshot.vehicle.chassis.position.x() += 0.3;
+  EXPECT_LT(psnr(renderGolden({}, goldenSettings(), scene->snapshot), golden()), kGoldenPsnr);
+}
+
+TEST(Golden, ChangedLightingFailsTheComparison) {
+  if (std::getenv("RCVSIM_UPDATE_GOLDEN")) GTEST_SKIP();
+  auto scene = test::testScene();
+  RendererSettings settings = goldenSettings();
+  settings.sun_direction = {-0.45, 0.35, 0.82};
+  EXPECT_LT(psnr(renderGolden({}, settings, scene->snapshot), golden()), kGoldenPsnr);
+}
+
+// ---- window ----
+
+TEST(WindowContext, OpensRendersAndClosesUnderX) {
+  if (!std::getenv("DISPLAY"))
+    GTEST_SKIP() << "no DISPLAY; CTest runs this test again under xvfb-run (render_window_xvfb)";
+  auto window = createWindowContext("rcvsim window test", 320, 180, false);
+  ASSERT_TRUE(window.ok()) << window.describeErrors();
+  EXPECT_TRUE(window.value()->hasWindow());
+  int w = 0, h = 0;
+  window.value()->drawableSize(w, h);
+  EXPECT_EQ(w, 320);
+  EXPECT_EQ(h, 180);
+  {
+    const Heightfield terrain = test::testTerrain();
+    auto scene = test::testScene();
+    auto renderer = Renderer::create(*window.value(), goldenSettings(), terrain, {});
+    ASSERT_TRUE(renderer.ok()) << renderer.describeErrors();
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(renderer.value()->render(scene->snapshot, HudState{}).passes, 6);
+    renderer.value()->finish();
+  }  // the renderer goes before its context
+  window.value().reset();
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -1,0 +1,298 @@
+// rcvsim-bench cameras: the paper's Fig. 4 matrix. Main view 1280x720 and 1920x1080, setups
+// "1" (front only, which is active, so 1 pass), "3", "5", "5+third", camera views from
+// 128x72 to 512x288. The vehicle drives the flip-flop autopilot in the default world; the
+// snapshots are recorded once after the warm-up and replayed for every configuration, and the
+// configurations are interleaved in small blocks because this machine's timings drift.
+#include "cameras.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "bench_util.h"
+#include "rcvsim/hud/hud.h"
+#include "rcvsim/render/renderer.h"
+#include "rcvsim/sim/autopilot.h"
+#include "rcvsim/sim/simulation.h"
+
+namespace rcvsim::bench {
+
+namespace {
+
+struct Size {
+  int w, h;
+  std::string text() const { return std::to_string(w) + "x" + std::to_string(h); }
+};
+
+struct Config {
+  Size main, camera;
+  std::string setup;
+  Renderer* renderer = nullptr;
+  int passes = 0;
+  std::vector<std::vector<double>> ms;  // [repetition][frame]
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(p * double(v.size())))];
+}
+
+const char* kSetups[] = {"1", "3", "5", "5+third"};
+
+// ---- plot: drawn into our own image buffer ----
+
+struct Canvas {
+  Image image;
+  Canvas(int w, int h) : image{w, h, std::vector<uint8_t>(size_t(w) * h * 4, 255)} {}
+  void dot(int x, int y, uint32_t c) {
+    if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+    uint8_t* p = image.at(x, y);
+    p[0] = c & 0xff, p[1] = c >> 8 & 0xff, p[2] = c >> 16 & 0xff, p[3] = 255;
+  }
+  void fill(float x0, float y0, float x1, float y1, uint32_t c) {
+    for (int y = int(y0); y < int(std::ceil(y1)); ++y)
+      for (int x = int(x0); x < int(std::ceil(x1)); ++x) dot(x, y, c);
+  }
+  // a line `width` px thick; `dash` > 0 draws `dash` px on, `dash` px off
+  void line(float x0, float y0, float x1, float y1, uint32_t c, int width, int dash = 0) {
+    const int steps = int(std::max(std::abs(x1 - x0), std::abs(y1 - y0))) + 1;
+    for (int i = 0; i <= steps; ++i) {
+      if (dash > 0 && (i / dash) % 2) continue;
+      const float t = float(i) / float(steps);
+      const float x = x0 + t * (x1 - x0), y = y0 + t * (y1 - y0);
+      fill(x - width / 2.0f, y - width / 2.0f, x + width / 2.0f, y + width / 2.0f, c);
+    }
+  }
+  void text(const std::string& s, float x, float y, uint32_t c, float scale = 2) {
+    std::vector<HudQuad> quads;
+    appendText(quads, s, x, y, scale, c);
+    for (const HudQuad& q : quads) fill(q.x0, q.y0, q.x1, q.y1, c);
+  }
+};
+
+Image plot(const std::vector<Config>& configs, const std::vector<Size>& mains,
+           const std::vector<Size>& cameras, const std::vector<double>& medians) {
+  const int panel_w = 620, panel_h = 460, margin = 70;
+  Canvas canvas(panel_w * int(mains.size()), panel_h + 40);
+  const uint32_t colors[] = {0xff2060d0u, 0xff20a040u, 0xff1080f0u, 0xffa03090u};
+  double y_max = 40;
+  for (double m : medians) y_max = std::max(y_max, m * 1.1);
+  const double x_max = double(cameras.back().w) * cameras.back().h * 1.05;
+  for (size_t p = 0; p < mains.size(); ++p) {
+    const float left = float(p * panel_w + margin), right = float((p + 1) * panel_w - 20);
+    const float top = 40, bottom = float(panel_h - 30);
+    auto px = [&](double pixels) { return left + float(pixels / x_max) * (right - left); };
+    auto py = [&](double ms) { return bottom - float(ms / y_max) * (bottom - top); };
+    canvas.text("main view " + mains[p].text(), left + 150, 10, 0xff000000u);
+    canvas.line(left, top, left, bottom, 0xff000000u, 2);
+    canvas.line(left, bottom, right, bottom, 0xff000000u, 2);
+    for (double ms = 0; ms <= y_max; ms += 10) {
+      canvas.line(left - 5, py(ms), left, py(ms), 0xff000000u, 1);
+      canvas.text(std::to_string(int(ms)), left - 40, py(ms) - 6, 0xff000000u);
+    }
+    for (const Size& c : cameras) {
+      canvas.line(px(c.w * c.h), bottom, px(c.w * c.h), bottom + 5, 0xff000000u, 1);
+      canvas.text(c.text(), px(c.w * c.h) - 30, bottom + 10, 0xff000000u, 1.5f);
+    }
+    for (const auto& [fps, label] :
+         {std::pair{30.0, "30 FPS"}, {60.0, "60 FPS"}, {90.0, "90 FPS"}}) {
+      if (1000.0 / fps > y_max) continue;
+      canvas.line(left, py(1000.0 / fps), right, py(1000.0 / fps), 0xff808080u, 1, 4);
+      canvas.text(label, right - 70, py(1000.0 / fps) - 16, 0xff606060u);
+    }
+    canvas.text("ms per frame", float(p * panel_w + 4), top - 24, 0xff000000u);
+    canvas.text("pixels per camera view", left + 150, bottom + 26, 0xff000000u);
+    for (int s = 0; s < 4; ++s) {
+      float lx = 0, ly = 0;
+      bool first = true;
+      for (size_t i = 0; i < configs.size(); ++i) {
+        const Config& c = configs[i];
+        if (c.main.w != mains[p].w || c.setup != kSetups[s]) continue;
+        const float x = px(c.camera.w * c.camera.h), y = py(medians[i]);
+        if (!first) canvas.line(lx, ly, x, y, colors[s], 3);
+        canvas.fill(x - 4, y - 4, x + 4, y + 4, colors[s]);
+        lx = x, ly = y, first = false;
+      }
+      canvas.fill(left + 20, top + 10 + s * 22, left + 44, top + 14 + s * 22, colors[s]);
+      canvas.text(std::string("setup ") + kSetups[s], left + 52, top + 6 + s * 22, 0xff000000u);
+    }
+  }
+  return canvas.image;
+}
+
+void usage() {
+  std::printf(
+      "usage: rcvsim-bench cameras [--frames N] [--warmup S] [--reps R] [--block B]\n"
+      "                            [--out DIR] [--json FILE] [--quick] [--assets DIR]\n"
+      "  --frames N   timed frames per configuration and repetition (default 40; paper 1000)\n"
+      "  --warmup S   simulated seconds driven before recording (default 5, as the paper)\n"
+      "  --reps R     repetitions (default 3; paper 5)\n"
+      "  --block B    frames per configuration before switching to the next (default 5)\n"
+      "  --out DIR    writes cameras.csv and cameras.png there (default out/bench)\n"
+      "  --json FILE  rows and marginal_fraction as JSON\n"
+      "  --quick      1280x720 only, 30 frames, 2 repetitions: about 10 s here\n"
+      "  --assets DIR models folder (default assets/models; 'none' draws boxes)\n");
+}
+
+}  // namespace
+
+int runCamerasBench(int argc, char** argv) {
+  Flags flags(argc, argv, 2);
+  if (flags.has("help")) return usage(), 0;
+  if (!flags.check({"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "help"}))
+    return usage(), 2;
+  const bool quick = flags.has("quick");
+  const int frames = std::max(1, int(flags.number("frames", quick ? 30 : 40)));
+  const double warmup = flags.number("warmup", quick ? 2 : 5);
+  const int reps = std::max(1, int(flags.number("reps", quick ? 2 : 3)));
+  const int block = std::max(1, int(flags.number("block", 5)));
+  const std::string out_dir = flags.text("out", "out/bench");
+  std::string assets = flags.text("assets", std::string(RCVSIM_SOURCE_DIR) + "/assets/models");
+  if (assets == "none") assets.clear();
+  const std::vector<Size> mains =
+      quick ? std::vector<Size>{{1280, 720}} : std::vector<Size>{{1280, 720}, {1920, 1080}};
+  const std::vector<Size> cameras = {{128, 72}, {256, 144}, {384, 216}, {512, 288}};
+
+  const auto t_start = std::chrono::steady_clock::now();
+  auto context = createHeadlessContext();
+  if (!context) return std::fprintf(stderr, "%s", context.describeErrors().c_str()), 1;
+  SimulationDef def;
+  def.world = defaultWorld();
+  auto sim = Simulation::create(def);
+  if (!sim) return std::fprintf(stderr, "%s", sim.describeErrors().c_str()), 1;
+  Simulation& s = *sim.value();
+
+  // renderers first, so the start-up time covers context, shaders and the first frame
+  std::vector<std::unique_ptr<Renderer>> renderers;
+  std::vector<Config> configs;
+  double startup_ms = 0;
+  for (const Size& m : mains)
+    for (const Size& c : cameras) {
+      RendererSettings rs;
+      rs.width = m.w, rs.height = m.h, rs.camera_width = c.w, rs.camera_height = c.h;
+      rs.assets_dir = assets;
+      auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle);
+      if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
+      if (renderers.empty()) {
+        r.value()->render(s.snapshot(), HudState{});
+        r.value()->finish();
+        startup_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start)
+                .count();
+      }
+      renderers.push_back(std::move(r.value()));
+      for (const char* setup : kSetups)
+        configs.push_back({m, c, setup, renderers.back().get(), 0, {}});
+    }
+
+  FlipFlopAutopilot driver;
+  while (s.time() < warmup) s.step(driver.next(s.time()));
+  std::vector<SimSnapshot> snapshots;  // 30 Hz, as a operator would see them
+  const int steps_per_frame = std::max(1, int(std::lround(def.step_hz / 30.0)));
+  for (int f = 0; f < frames; ++f) {
+    for (int i = 0; i < steps_per_frame; ++i) s.step(driver.next(s.time()));
+    snapshots.push_back(s.snapshot());
+  }
+
+  auto hudFor = [&](const Config& c) {
+    HudState hud;
+    hud.slot_mask = setupSlotMask(c.setup, int(def.vehicle.cameras.size()));
+    return hud;
+  };
+  for (Config& c : configs) {  // untimed: llvmpipe compiles its shader variants lazily
+    for (int i = 0; i < 3; ++i) c.passes = c.renderer->render(snapshots[0], hudFor(c)).passes;
+    c.ms.resize(reps);
+  }
+  for (int r = 0; r < reps; ++r) {
+    for (int first = 0; first < frames; first += block) {
+      for (size_t k = 0; k < configs.size(); ++k) {
+        Config& c = configs[(k + size_t(r) * 7) % configs.size()];  // rotate the order per rep
+        const HudState hud = hudFor(c);
+        for (int f = first; f < std::min(frames, first + block); ++f) {
+          const auto t0 = std::chrono::steady_clock::now();
+          c.renderer->render(snapshots[f], hud);
+          c.renderer->finish();
+          c.ms[r].push_back(
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                  .count());
+        }
+      }
+    }
+    std::printf("repetition %d of %d done\n", r + 1, reps);
+    std::fflush(stdout);
+  }
+
+  std::filesystem::create_directories(out_dir);
+  std::ofstream csv(out_dir + "/cameras.csv");
+  csv << "main,setup,camera,repetition,median_ms,p90_ms,passes\n";
+  std::vector<double> medians, p90s;
+  for (const Config& c : configs) {
+    std::vector<double> all;
+    for (int r = 0; r < reps; ++r) {
+      csv << c.main.text() << ',' << c.setup << ',' << c.camera.text() << ',' << r << ','
+          << median(c.ms[r]) << ',' << percentile(c.ms[r], 0.9) << ',' << c.passes << '\n';
+      all.insert(all.end(), c.ms[r].begin(), c.ms[r].end());
+    }
+    medians.push_back(median(all));
+    p90s.push_back(percentile(all, 0.9));
+  }
+
+  // marginal cost of a camera: least-squares slope of median time over passes
+  std::printf("\nmarginal cost per added camera (slope over setups 1/3/5/5+third):\n");
+  std::printf("%-10s %-8s %10s %10s %10s %10s %10s\n", "main", "camera", "main_ms", "1->3", "3->5",
+              "5->+third", "fit");
+  double marginal_fraction = std::nan("");
+  for (size_t i = 0; i + 3 < configs.size(); i += 4) {
+    const double m1 = medians[i];
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double x = configs[i + k].passes, y = medians[i + k];
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double slope = (4 * sxy - sx * sy) / std::max(1e-9, 4 * sxx - sx * sx);
+    const double steps[3] = {(medians[i + 1] - m1) / 2, (medians[i + 2] - medians[i + 1]) / 2,
+                             medians[i + 3] - medians[i + 2]};
+    std::printf("%-10s %-8s %10.2f", configs[i].main.text().c_str(),
+                configs[i].camera.text().c_str(), m1);
+    for (double d : steps) std::printf(" %4.2f(%3.0f%%)", d, 100 * d / m1);
+    std::printf(" %4.2f(%3.0f%%)\n", slope, 100 * slope / m1);
+    if (configs[i].main.w == 1280 && configs[i].camera.w == 256) marginal_fraction = slope / m1;
+  }
+
+  std::printf("\n%-10s %-8s %-8s %8s %10s %8s\n", "main", "setup", "camera", "passes", "median_ms",
+              "p90_ms");
+  for (size_t i = 0; i < configs.size(); ++i)
+    std::printf("%-10s %-8s %-8s %8d %10.2f %8.2f\n", configs[i].main.text().c_str(),
+                configs[i].setup.c_str(), configs[i].camera.text().c_str(), configs[i].passes,
+                medians[i], p90s[i]);
+  std::printf("\nstart to first frame: %.0f ms; %d frames x %d reps per configuration\n",
+              startup_ms, frames, reps);
+
+  const Status png = writePng(out_dir + "/cameras.png", plot(configs, mains, cameras, medians));
+  if (!png) std::fprintf(stderr, "%s", png.describeErrors().c_str());
+  if (flags.has("json")) {
+    std::ofstream json(flags.text("json"));
+    json << "{\n  \"frames\": " << frames << ",\n  \"repetitions\": " << reps
+         << ",\n  \"startup_ms\": " << startup_ms << ",\n  \"marginal_fraction\": "
+         << (std::isnan(marginal_fraction) ? std::string("null")
+                                           : std::to_string(marginal_fraction))
+         << ",\n  \"rows\": [\n";
+    for (size_t i = 0; i < configs.size(); ++i)
+      json << "    {\"main\": \"" << configs[i].main.text() << "\", \"setup\": \""
+           << configs[i].setup << "\", \"camera\": \"" << configs[i].camera.text()
+           << "\", \"median_ms\": " << medians[i] << ", \"p90_ms\": " << p90s[i]
+           << ", \"passes\": " << configs[i].passes << "}"
+           << (i + 1 < configs.size() ? ",\n" : "\n");
+    json << "  ]\n}\n";
+    if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;
+  }
+  return csv && png ? 0 : 1;
+}
+
+}  // namespace rcvsim::bench
