@@ -34,7 +34,7 @@ uint64_t runFlipFlop(const SimulationDef& def, double seconds) {
 
 std::string appHash(const std::string& json_path) {
   const std::string command = std::string(RCVSIM_APP) +
-                              " --headless --quiet --seconds 60 --autopilot flipflop --json " +
+                              " --no-render --quiet --seconds 60 --autopilot flipflop --json " +
                               json_path + " > /dev/null";
   EXPECT_EQ(std::system(command.c_str()), 0);
   std::ifstream in(json_path);
