@@ -51,10 +51,11 @@ std::vector<BodyId> addDebrisField(PhysicsWorld& physics, const DebrisFieldDef& 
   };
   std::vector<BodyId> bodies;
   // pieces start on a loose grid of layers so none overlap at spawn; they settle into a pile
-  const double cell = field.max_size * 1.05;
+  const double cell = field.max_size * field.spacing;
   const int per_side = std::max(1, int(2 * field.radius / cell));
   for (int i = 0; i < field.count; ++i) {
     const int layer = i / (per_side * per_side), slot = i % (per_side * per_side);
+    if (layer >= field.max_layers) break;
     const double x = field.centre.x() - field.radius + (slot % per_side + 0.5) * cell;
     const double y = field.centre.y() - field.radius + (slot / per_side + 0.5) * cell;
     const Vec3 extent(uniform(field.min_size, field.max_size),

@@ -56,36 +56,54 @@ int runPhysicsBench(int argc, char** argv) {
   SimulationDef alone;
   alone.world = defaultWorld();
   alone.world.debris.clear();
-  // through the pile: straight ahead into 300 pieces heaped 6-10 m in front of the spawn
+  // rubble where it drives: 300 pieces in front of the spawn, either as a loose single layer
+  // over 12 m (most pieces rest apart and sleep) or heaped four layers deep over 5 m (one
+  // touching island that the rig keeps awake)
   SimulationDef piled = alone;
   DebrisFieldDef pile;
   pile.count = debris;
-  pile.centre = Vec3(9, 0, 0);
-  pile.radius = 2.5;
+  pile.centre = Vec3(12, 0, 0);
+  pile.radius = 6.3;
+  pile.spacing = 1.4;
   piled.world.debris.push_back(pile);
+  SimulationDef heaped = alone;
+  pile.radius = 2.5;
+  pile.spacing = 1.05;
+  pile.centre = Vec3(9, 0, 0);
+  heaped.world.debris.push_back(pile);
 
-  std::vector<double> alone_us, piled_us;
-  StepTiming last_alone, last_piled;
-  // interleaved so both cases see the same machine load
+  std::vector<double> alone_us, piled_us, heaped_us;
+  // the rig waits while the rubble settles and falls asleep, then drives straight through it
+  const double settle = 3.0;
+  auto straight = [&] {
+    return ScriptedAutopilot(
+        {ScriptCommand{0.0, 0.0f, 0.0f, {}, {}, 0}, ScriptCommand{settle, 1.0f, 0.0f, {}, {}, 0}});
+  };
+  // interleaved so every case sees the same machine load
   for (int r = 0; r < repeats; ++r) {
     FlipFlopAutopilot flipflop;
-    last_alone = timeRun(alone, flipflop, 1.0, seconds);
-    ScriptedAutopilot straight({ScriptCommand{0.0, 1.0f, 0.0f, {}, {}, 0}});
-    last_piled = timeRun(piled, straight, 1.0, seconds);
-    alone_us.push_back(last_alone.median_us);
-    piled_us.push_back(last_piled.median_us);
+    const StepTiming a = timeRun(alone, flipflop, 1.0, seconds);
+    ScriptedAutopilot through = straight();
+    const StepTiming p = timeRun(piled, through, settle, seconds);
+    ScriptedAutopilot into = straight();
+    const StepTiming h = timeRun(heaped, into, settle, seconds);
+    alone_us.push_back(a.median_us);
+    piled_us.push_back(p.median_us);
+    heaped_us.push_back(h.median_us);
     std::printf(
-        "repeat %d: rig alone %.1f us (p90 %.1f), rig + %d debris %.1f us (p90 %.1f, %d of %d "
-        "bodies awake)\n",
-        r + 1, last_alone.median_us, last_alone.p90_us, debris, last_piled.median_us,
-        last_piled.p90_us, last_piled.awake_at_end, last_piled.bodies);
+        "repeat %d: rig alone %.1f us (p90 %.1f); %d debris loose %.1f us (p90 %.1f, %d of "
+        "%d bodies awake at the end); heaped %.1f us (p90 %.1f, %d awake)\n",
+        r + 1, a.median_us, a.p90_us, debris, p.median_us, p.p90_us, p.awake_at_end, p.bodies,
+        h.median_us, h.p90_us, h.awake_at_end);
     std::fflush(stdout);
   }
-  const double alone_median = median(alone_us), piled_median = median(piled_us);
+  const double alone_median = median(alone_us), piled_median = median(piled_us),
+               heaped_median = median(heaped_us);
   if (flags.has("json")) {
     std::ofstream json(flags.text("json"));
     json << "{\n  \"rig_alone_us\": " << alone_median << ",\n  \"rig_debris" << debris
-         << "_us\": " << piled_median << ",\n  \"repeats\": " << repeats
+         << "_us\": " << piled_median << ",\n  \"rig_debris" << debris
+         << "_heaped_us\": " << heaped_median << ",\n  \"repeats\": " << repeats
          << ",\n  \"seconds_per_repeat\": " << seconds << "\n}\n";
     if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;
   }
@@ -95,6 +113,8 @@ int runPhysicsBench(int argc, char** argv) {
               1e6 / 240 / alone_median);
   std::printf("%-24s %10.1f %10d %14.1f\n", ("rig + " + std::to_string(debris) + " debris").c_str(),
               piled_median, 1000, 1e6 / 240 / piled_median);
+  std::printf("%-24s %10.1f %10s %14.1f\n", "  same, heaped 4 deep", heaped_median, "-",
+              1e6 / 240 / heaped_median);
   return 0;
 }
 

@@ -36,6 +36,8 @@ struct DebrisFieldDef {
   double max_size = 0.5;       ///< largest piece extent (m)
   double density = 1800.0;     ///< kg/m^3 (broken concrete)
   int hull_points = 8;         ///< points per convex piece; few points keep contacts cheap
+  double spacing = 1.05;       ///< grid cell per piece, in largest piece sizes (>1 leaves gaps)
+  int max_layers = 8;          ///< pieces beyond this many full layers are not placed
   uint64_t seed = 7;           ///< shapes and placement
 };
 
