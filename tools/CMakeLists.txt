@@ -1,2 +1,3 @@
 add_subdirectory(assetgen)
 add_subdirectory(bench)
+add_subdirectory(soundgen)
