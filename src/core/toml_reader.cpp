@@ -160,6 +160,14 @@ void TomlTable::tables(const char* key, const std::function<void(TomlTable&, siz
   }
 }
 
+bool TomlTable::require(const char* key) {
+  if (find(key)) return true;
+  const toml::source_region region = table_ ? table_->source() : toml::source_region{};
+  errors_.push_back(Error{file_, int(region.begin.line), int(region.begin.column), pathOf(key),
+                          std::string("missing required key `") + key + "`"});
+  return false;
+}
+
 void TomlTable::finish() {
   if (!table_) return;
   for (const auto& [key, node] : *table_) {

@@ -55,6 +55,8 @@ class TomlTable {
   void tables(const char* key, const std::function<void(TomlTable&, size_t)>& read);
   /// Whether the key is present (it also becomes known).
   bool has(const char* key) { return find(key) != nullptr; }
+  /// Reports `key` as missing when absent, located at this table; returns whether it is present.
+  bool require(const char* key);
   /// Reports every key of the table that no reader asked for.
   void finish();
   /// Adds an error located at a key of this table (or at the table itself when key is null).

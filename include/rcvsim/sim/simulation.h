@@ -10,31 +10,14 @@
 #include "rcvsim/core/event.h"
 #include "rcvsim/core/result.h"
 #include "rcvsim/physics/physics_world.h"
+#include "rcvsim/scenario/simulation_def.h"
 #include "rcvsim/sim/snapshot.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 #include "rcvsim/world/heightfield.h"
-#include "rcvsim/world/world_def.h"
 
 namespace rcvsim {
 
 class TrackedVehicle;
-
-/// Limits past which a body counts as unstable and is reset or removed.
-struct StabilityLimits {
-  double max_linear_speed = 60.0;    ///< m/s; nothing in these worlds moves this fast
-  double max_angular_speed = 150.0;  ///< rad/s
-  double safe_pose_interval = 0.5;   ///< how often a stable vehicle pose is kept (s)
-};
-
-/// Everything needed to build a simulation; the same def and control stream give the same run.
-struct SimulationDef {
-  WorldDef world;                  ///< terrain, obstacles, debris
-  TrackedVehicleSettings vehicle;  ///< the rig
-  Pose spawn;                      ///< vehicle pose at start (z is lifted onto the ground)
-  double step_hz = 240.0;          ///< fixed physics rate (steps per second)
-  uint64_t seed = 1;               ///< seed for everything random in the run
-  StabilityLimits stability;       ///< stability guard thresholds
-};
 
 /// Runs the world one fixed step at a time. Not copyable; one per session.
 class Simulation {

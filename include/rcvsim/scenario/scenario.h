@@ -1,0 +1,70 @@
+// A training scenario: the world, the vehicle and its tools, the props and the objectives, read
+// from a scenario file (TOML). See scenarios/REFERENCE.md for every key.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/math.h"
+#include "rcvsim/core/result.h"
+#include "rcvsim/scenario/simulation_def.h"
+
+namespace rcvsim {
+
+/// A named ground surface and how it behaves.
+struct SurfaceLayer {
+  std::string name;                       ///< e.g. "gravel"
+  double friction = 0.8;                  ///< friction against the tracks
+  Vec3 dust_colour = {0.55, 0.48, 0.38};  ///< linear RGB of the dust it throws up, each 0..1
+};
+
+/// Dust thrown up by the tracks.
+struct DustSettings {
+  bool enabled = true;   ///< whether dust is drawn
+  double density = 1.0;  ///< relative amount of dust (1 = normal)
+};
+
+/// Light and visibility.
+struct EnvironmentSettings {
+  double fog_density = 0.0;        ///< exponential fog coefficient (1/m); 0 = clear
+  double time_of_day_h = 12.0;     ///< local solar time (hours, 0..24)
+  double sun_azimuth_deg = 135.0;  ///< compass bearing of the sun (deg, clockwise from north)
+};
+
+/// How the operator station starts.
+struct CameraSetup {
+  std::string active = "front";  ///< the vehicle camera shown large at start
+  int resolution_divisor = 1;    ///< camera images are rendered at 1/N of the window size
+};
+
+/// A complete scenario, ready to build a Simulation from `sim`.
+struct Scenario {
+  std::string name;                    ///< shown to the trainee
+  std::string description;             ///< briefing text
+  std::string source_path;             ///< the file it was read from (or the source name)
+  SimulationDef sim;                   ///< world, vehicle, props, tools, objectives, seed
+  std::string vehicle_path;            ///< resolved path of the vehicle file
+  std::vector<SurfaceLayer> surfaces;  ///< ground surfaces
+  DustSettings dust;                   ///< track dust
+  EnvironmentSettings environment;     ///< fog and sun
+  CameraSetup cameras;                 ///< operator station at start
+
+  /// The prop with this name, or null.
+  const PropDef* findProp(const std::string& prop_name) const;
+};
+
+/// Reads and checks a scenario file; every problem in it is reported, none is fatal alone.
+/// Asset paths resolve against the file's folder first, then `assets_dir`.
+Result<Scenario> loadScenario(const std::string& path, const std::string& assets_dir);
+/// Parses scenario text; `source_name` appears in errors, `base_dir` is its folder.
+Result<Scenario> parseScenario(const std::string& text, const std::string& source_name,
+                               const std::string& base_dir, const std::string& assets_dir);
+/// Every key path the loader reads, e.g. "props[].breakable.threshold", sorted.
+std::vector<std::string> scenarioKeyPaths();
+/// Name of a prop kind as written in scenario files ("barrel").
+const char* propKindName(PropKind kind);
+/// Name of an objective kind as written in scenario files ("reach_zone").
+const char* objectiveKindName(ObjectiveKind kind);
+
+}  // namespace rcvsim

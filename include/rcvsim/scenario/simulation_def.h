@@ -1,0 +1,99 @@
+// What a run is made of: world, vehicle and tools, props, objectives. Scenario files fill it;
+// the simulation runs it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/math.h"
+#include "rcvsim/vehicle/vehicle_settings.h"
+#include "rcvsim/world/world_def.h"
+
+namespace rcvsim {
+
+/// What a prop is; each kind has a default mesh, size and mass.
+enum class PropKind { Wall, Crate, Barrel, Rock, Tree, Car, Stretcher, Post };
+
+/// What a breakable prop is made of; each material has a default break threshold.
+enum class Material { Glass, Wood, Brick, Concrete };
+
+/// A prop that breaks when hit hard enough.
+struct Breakable {
+  Material material = Material::Wood;  ///< what it is made of
+  double threshold_j = 1500.0;         ///< impact energy that breaks it (J)
+};
+
+/// A prop the vehicle can tow with a line from its tow eye.
+struct Towable {
+  Vec3 anchor = Vec3::Zero();  ///< where the tow line attaches, in the prop's frame (m)
+};
+
+/// A loose or fixed object placed in the world.
+struct PropDef {
+  std::string name;                    ///< unique within the scenario; objectives refer to it
+  PropKind kind = PropKind::Crate;     ///< what it is
+  std::string mesh;                    ///< resolved path of its glTF model; empty: drawn as a box
+  Pose pose;                           ///< footprint centre (z: height above the ground), yaw
+  Vec3 size = {1.0, 1.0, 1.0};         ///< extent along its local x, y, z (m)
+  double mass_kg = 0.0;                ///< mass (kg); 0 means fixed in place
+  std::optional<Breakable> breakable;  ///< set when it can be broken
+  std::optional<Towable> towable;      ///< set when it can be towed
+  bool carryable = false;              ///< whether the vehicle can carry it on its rear deck
+};
+
+/// Tools fitted to the vehicle.
+struct FittedTools {
+  bool spike = false;   ///< the pointed ram at the front
+  bool shield = false;  ///< the armour plate on the rear deck
+};
+
+/// What an objective asks of the operator.
+enum class ObjectiveKind {
+  ReachZone,
+  TowIntoZone,
+  CarryIntoZone,
+  BreakThrough,
+  MaxSpeed,
+  AvoidHit
+};
+
+/// A circle on the ground.
+struct Zone {
+  double x = 0.0;       ///< centre (m)
+  double y = 0.0;       ///< centre (m)
+  double radius = 3.0;  ///< radius (m)
+};
+
+/// One thing to achieve (or to avoid) within the time limit.
+struct Objective {
+  ObjectiveKind kind = ObjectiveKind::ReachZone;  ///< what is asked
+  std::string description;   ///< what the trainee is told; empty: generated from the kind
+  std::optional<Zone> zone;  ///< reach_zone, tow_into_zone, carry_into_zone: where to go
+  std::string target;      ///< prop name: tow/carry/break_through (required), avoid_hit (optional)
+  double speed_mps = 0.0;  ///< max_speed: the speed not to exceed (m/s)
+};
+
+/// Limits past which a body counts as unstable and is reset or removed.
+struct StabilityLimits {
+  double max_linear_speed = 60.0;    ///< m/s; nothing in these worlds moves this fast
+  double max_angular_speed = 150.0;  ///< rad/s
+  double safe_pose_interval = 0.5;   ///< how often a stable vehicle pose is kept (s)
+};
+
+/// Everything needed to build a simulation; the same def and control stream give the same run.
+struct SimulationDef {
+  WorldDef world;                     ///< terrain, obstacles, debris
+  TrackedVehicleSettings vehicle;     ///< the rig
+  Pose spawn;                         ///< vehicle pose at start (z is lifted onto the ground)
+  double step_hz = 240.0;             ///< fixed physics rate (steps per second)
+  uint64_t seed = 1;                  ///< seed for everything random in the run
+  StabilityLimits stability;          ///< stability guard thresholds
+  std::vector<PropDef> props;         ///< placed objects
+  FittedTools tools;                  ///< tools fitted to the vehicle
+  std::vector<Objective> objectives;  ///< what the run asks of the operator
+  double time_limit_s = 0.0;          ///< the run ends in a time-out after this (s); 0: none
+};
+
+}  // namespace rcvsim

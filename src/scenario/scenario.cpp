@@ -1,0 +1,672 @@
+#include "rcvsim/scenario/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+#include "toml_reader.h"
+
+namespace rcvsim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kWorld = 5000.0;  // |x|, |y| of anything placed (m)
+constexpr size_t kMaxFileBytes = 4u << 20;
+
+/// Wraps a TomlTable: the same reads, plus, in schema mode, every key path noted and every
+/// sub-table visited (with no data), so scenarioKeyPaths() lists exactly what is read.
+class Reader {
+ public:
+  Reader(TomlTable& table, std::string schema_path, std::vector<std::string>* keys)
+      : t_(table), schema_path_(std::move(schema_path)), keys_(keys) {}
+
+  bool schema() const { return keys_ != nullptr; }
+  TomlTable& raw() { return t_; }
+
+  void number(const char* key, double& out, double lo, double hi) {
+    note(key);
+    t_.number(key, out, lo, hi);
+  }
+  void integer(const char* key, int& out, int lo, int hi) {
+    note(key);
+    t_.integer(key, out, lo, hi);
+  }
+  void boolean(const char* key, bool& out) {
+    note(key);
+    t_.boolean(key, out);
+  }
+  void string(const char* key, std::string& out) {
+    note(key);
+    t_.string(key, out);
+  }
+  void vec3(const char* key, Vec3& out, double lo, double hi) {
+    note(key);
+    t_.vec3(key, out, lo, hi);
+  }
+  template <typename T>
+  void choice(const char* key, T& out, std::initializer_list<std::pair<const char*, T>> choices) {
+    note(key);
+    t_.choice(key, out, choices);
+  }
+  bool has(const char* key) { return t_.has(key); }
+  bool require(const char* key) { return t_.require(key); }
+  void fail(const char* key, const std::string& message) { t_.fail(key, message); }
+  const std::string& file() const { return t_.file(); }
+
+  void table(const char* key, const std::function<void(Reader&)>& read) {
+    if (schema()) {
+      std::vector<Error> scratch;
+      TomlTable child(nullptr, t_.pathOf(key), t_.file(), scratch);
+      Reader r(child, join(key), keys_);
+      read(r);
+      return;
+    }
+    t_.table(key, [&](TomlTable& child) {
+      Reader r(child, join(key), nullptr);
+      read(r);
+    });
+  }
+  void tables(const char* key, const std::function<void(Reader&, size_t)>& read) {
+    if (schema()) {
+      std::vector<Error> scratch;
+      TomlTable child(nullptr, t_.pathOf(key), t_.file(), scratch);
+      Reader r(child, join(key) + "[]", keys_);
+      read(r, 0);
+      return;
+    }
+    t_.tables(key, [&](TomlTable& child, size_t i) {
+      Reader r(child, join(key) + "[]", nullptr);
+      read(r, i);
+    });
+  }
+
+ private:
+  std::string join(const char* key) const {
+    return schema_path_.empty() ? key : schema_path_ + "." + key;
+  }
+  void note(const char* key) {
+    if (keys_) keys_->push_back(join(key));
+  }
+
+  TomlTable& t_;
+  std::string schema_path_;
+  std::vector<std::string>* keys_;
+};
+
+/// Reads a string key: empty when absent or not a string (the latter is reported).
+std::optional<std::string> readString(Reader& t, const char* key) {
+  static const std::string unset = "\x01unset";
+  std::string value = unset;
+  t.string(key, value);
+  if (value == unset) return std::nullopt;
+  return value;
+}
+
+fs::path normalRoot(const std::string& dir) {
+  fs::path p = fs::absolute(dir.empty() ? fs::path(".") : fs::path(dir)).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
+bool inside(const fs::path& p, const fs::path& root) {
+  auto r = root.begin();
+  auto q = p.begin();
+  for (; r != root.end(); ++r, ++q)
+    if (q == p.end() || *q != *r) return false;
+  return true;
+}
+
+/// Where the loader looks for files.
+struct Context {
+  std::string source;
+  fs::path base;               // the scenario file's folder
+  fs::path assets;             // the assets folder
+  std::vector<Error>* errors;  // this file's problems
+  std::vector<Error>* extra;   // problems in files it refers to (the vehicle file)
+};
+
+/// Resolves an asset path written at `key`: the scenario's folder, then assets/<sub>, then
+/// assets; a path leading outside both folders is refused. Reports and returns empty on failure.
+std::string resolveAsset(Reader& t, const char* key, const std::string& text, const char* sub,
+                         const Context& ctx) {
+  if (t.schema()) return {};
+  if (text.empty()) {
+    t.fail(key, "expected a file name");
+    return {};
+  }
+  const fs::path p(text);
+  if (p.is_absolute() || p.has_root_name() || p.has_root_directory()) {
+    t.fail(key,
+           "absolute path `" + text +
+               "` refused; give a path relative to the scenario's folder or the assets folder");
+    return {};
+  }
+  bool any_inside = false;
+  std::string looked;
+  for (const fs::path& root : {ctx.base, ctx.assets / sub, ctx.assets}) {
+    const fs::path candidate = (root / p).lexically_normal();
+    if (!inside(candidate, ctx.base) && !inside(candidate, ctx.assets)) continue;
+    any_inside = true;
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    looked += (looked.empty() ? "" : ", ") + candidate.string();
+  }
+  if (!any_inside) {
+    t.fail(key, "path `" + text +
+                    "` leads outside the scenario's folder and the assets folder; refused");
+  } else {
+    t.fail(key, "file `" + text + "` not found (looked for " + looked + ")");
+  }
+  return {};
+}
+
+Vec3 defaultSize(PropKind kind) {
+  switch (kind) {
+    case PropKind::Wall:
+      return {4.0, 0.2, 2.2};
+    case PropKind::Crate:
+      return {1.0, 1.0, 1.0};
+    case PropKind::Barrel:
+      return {0.6, 0.6, 0.9};
+    case PropKind::Rock:
+      return {1.0, 0.9, 0.7};
+    case PropKind::Tree:
+      return {0.4, 0.4, 6.0};
+    case PropKind::Car:
+      return {4.2, 1.8, 1.5};
+    case PropKind::Stretcher:
+      return {2.0, 0.6, 0.35};
+    case PropKind::Post:
+      return {0.15, 0.15, 1.2};
+  }
+  return {1.0, 1.0, 1.0};
+}
+
+double defaultMass(PropKind kind) {
+  switch (kind) {
+    case PropKind::Crate:
+      return 80.0;
+    case PropKind::Barrel:
+      return 60.0;
+    case PropKind::Rock:
+      return 1200.0;
+    case PropKind::Car:
+      return 1200.0;
+    case PropKind::Stretcher:
+      return 95.0;  // with the casualty
+    default:
+      return 0.0;  // walls, trees and posts stand fixed
+  }
+}
+
+double defaultThreshold(Material m) {
+  switch (m) {
+    case Material::Glass:
+      return 200.0;
+    case Material::Wood:
+      return 1500.0;
+    case Material::Brick:
+      return 8000.0;
+    case Material::Concrete:
+      return 20000.0;
+  }
+  return 1500.0;
+}
+
+std::string defaultMesh(const PropDef& p) {
+  switch (p.kind) {
+    case PropKind::Wall:
+      if (p.breakable && p.breakable->material == Material::Glass) return "wall_glass.gltf";
+      if (p.breakable && p.breakable->material == Material::Wood) return "wall_wood.gltf";
+      return "wall_brick.gltf";
+    case PropKind::Crate:
+      return "crate.gltf";
+    case PropKind::Barrel:
+      return "barrel.gltf";
+    case PropKind::Rock:
+      return "rock.gltf";
+    case PropKind::Tree:
+      return "tree.gltf";
+    case PropKind::Car:
+      return "car.gltf";
+    case PropKind::Stretcher:
+      return "stretcher.gltf";
+    case PropKind::Post:
+      return "";  // drawn as its box
+  }
+  return "";
+}
+
+const std::initializer_list<std::pair<const char*, PropKind>> kPropKinds = {
+    {"wall", PropKind::Wall},           {"crate", PropKind::Crate}, {"barrel", PropKind::Barrel},
+    {"rock", PropKind::Rock},           {"tree", PropKind::Tree},   {"car", PropKind::Car},
+    {"stretcher", PropKind::Stretcher}, {"post", PropKind::Post}};
+
+const std::initializer_list<std::pair<const char*, ObjectiveKind>> kObjectiveKinds = {
+    {"reach_zone", ObjectiveKind::ReachZone},
+    {"tow_into_zone", ObjectiveKind::TowIntoZone},
+    {"carry_into_zone", ObjectiveKind::CarryIntoZone},
+    {"break_through", ObjectiveKind::BreakThrough},
+    {"max_speed", ObjectiveKind::MaxSpeed},
+    {"avoid_hit", ObjectiveKind::AvoidHit}};
+
+void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
+  TerrainDef& terrain = s.sim.world.terrain;
+  root.table("terrain", [&](Reader& t) {
+    const std::optional<std::string> heightmap = readString(t, "heightmap");
+    const bool has_heightmap = t.has("heightmap");
+    if (heightmap) {
+      const std::string path = resolveAsset(t, "heightmap", *heightmap, "terrain", ctx);
+      if (!path.empty()) terrain.heightmap_path = path;
+    }
+    t.number("spacing", terrain.heightmap_spacing, 0.05, 20.0);
+    t.number("min_height", terrain.heightmap_min, -1000.0, 1000.0);
+    t.number("max_height", terrain.heightmap_max, -1000.0, 1000.0);
+    t.number("friction", terrain.friction, 0.05, 3.0);
+    if (!has_heightmap) {
+      for (const char* key : {"spacing", "min_height", "max_height"})
+        if (t.has(key)) t.fail(key, "only used with `heightmap`");
+    } else if (terrain.heightmap_max <= terrain.heightmap_min) {
+      t.fail("max_height", "must be above min_height");
+    }
+    if (terrain.heightmap_path && terrain.heightmap_max > terrain.heightmap_min) {
+      Result<Heightfield> image =
+          loadHeightmapImage(*terrain.heightmap_path, terrain.heightmap_spacing,
+                             terrain.heightmap_min, terrain.heightmap_max);
+      if (!image) {
+        t.fail("heightmap",
+               "cannot use `" + *heightmap + "` as a heightmap: " + image.errors().front().message);
+        terrain.heightmap_path.reset();
+      }
+    }
+    ProceduralTerrainDef& p = terrain.procedural;
+    t.table("procedural", [&](Reader& g) {
+      if (has_heightmap)
+        g.fail(nullptr, "give either `heightmap` or [terrain.procedural], not both");
+      int seed = static_cast<int>(p.seed);
+      g.integer("columns", p.columns, 17, 2049);
+      g.integer("rows", p.rows, 17, 2049);
+      g.number("spacing", p.spacing, 0.05, 10.0);
+      g.number("amplitude", p.amplitude, 0.0, 50.0);
+      g.number("feature_size", p.feature_size, 1.0, 1000.0);
+      g.integer("octaves", p.octaves, 1, 8);
+      g.number("flat_radius", p.flat_radius, 0.0, 500.0);
+      g.integer("seed", seed, 0, std::numeric_limits<int>::max());
+      p.seed = static_cast<uint64_t>(seed);
+    });
+  });
+}
+
+void readSurfaces(Reader& root, Scenario& s) {
+  root.tables("surfaces", [&](Reader& t, size_t) {
+    SurfaceLayer layer;
+    t.require("name");
+    t.string("name", layer.name);
+    t.number("friction", layer.friction, 0.05, 3.0);
+    t.vec3("dust_colour", layer.dust_colour, 0.0, 1.0);
+    for (const SurfaceLayer& other : s.surfaces)
+      if (!layer.name.empty() && other.name == layer.name)
+        t.fail("name", "duplicate surface name \"" + layer.name + "\"");
+    s.surfaces.push_back(layer);
+  });
+}
+
+void readObstacles(Reader& root, Scenario& s) {
+  root.tables("obstacles", [&](Reader& t, size_t) {
+    ObstacleDef o;
+    t.require("kind");
+    t.choice("kind", o.kind,
+             {{"step", ObstacleKind::Step},
+              {"bar", ObstacleKind::Bar},
+              {"ramp", ObstacleKind::Ramp},
+              {"block", ObstacleKind::Block}});
+    double x = 0, y = 0, yaw_deg = 0;
+    t.number("x", x, -kWorld, kWorld);
+    t.number("y", y, -kWorld, kWorld);
+    t.number("yaw_deg", yaw_deg, -360.0, 360.0);
+    t.vec3("size", o.size, 0.01, 100.0);
+    t.number("friction", o.friction, 0.05, 3.0);
+    o.pose.position = Vec3(x, y, 0.0);
+    o.pose.orientation = yawRotation(yaw_deg * kDeg);
+    s.sim.world.obstacles.push_back(o);
+  });
+  root.tables("debris", [&](Reader& t, size_t) {
+    DebrisFieldDef d;
+    double x = 0, y = 0;
+    int seed = static_cast<int>(d.seed);
+    t.integer("count", d.count, 1, 5000);
+    t.number("x", x, -kWorld, kWorld);
+    t.number("y", y, -kWorld, kWorld);
+    t.number("radius", d.radius, 0.1, 100.0);
+    t.number("min_size", d.min_size, 0.02, 5.0);
+    t.number("max_size", d.max_size, 0.02, 5.0);
+    t.number("density", d.density, 100.0, 20000.0);
+    t.integer("hull_points", d.hull_points, 4, 64);
+    t.integer("seed", seed, 0, std::numeric_limits<int>::max());
+    if (d.max_size < d.min_size) t.fail("max_size", "must be at least min_size");
+    d.centre = Vec3(x, y, 0.0);
+    d.seed = static_cast<uint64_t>(seed);
+    s.sim.world.debris.push_back(d);
+  });
+}
+
+void readProps(Reader& root, Scenario& s, const Context& ctx) {
+  root.tables("props", [&](Reader& t, size_t) {
+    PropDef p;
+    t.require("name");
+    const std::optional<std::string> name = readString(t, "name");
+    if (name) p.name = *name;
+    if (name && name->empty()) t.fail("name", "must not be empty");
+    if (!p.name.empty() && s.findProp(p.name))
+      t.fail("name", "duplicate prop name \"" + p.name + "\"; prop names must be unique");
+    t.require("kind");
+    t.choice("kind", p.kind, kPropKinds);
+    p.size = defaultSize(p.kind);
+    p.mass_kg = defaultMass(p.kind);
+    double x = 0, y = 0, z = 0, yaw_deg = 0;
+    t.number("x", x, -kWorld, kWorld);
+    t.number("y", y, -kWorld, kWorld);
+    t.number("z", z, -50.0, 100.0);
+    t.number("yaw_deg", yaw_deg, -360.0, 360.0);
+    p.pose.position = Vec3(x, y, z);
+    p.pose.orientation = yawRotation(yaw_deg * kDeg);
+    t.vec3("size", p.size, 0.01, 100.0);
+    t.number("mass", p.mass_kg, 0.0, 100000.0);
+    t.table("breakable", [&](Reader& b) {
+      Breakable brk;
+      b.require("material");
+      b.choice("material", brk.material,
+               {{"glass", Material::Glass},
+                {"wood", Material::Wood},
+                {"brick", Material::Brick},
+                {"concrete", Material::Concrete}});
+      double threshold = -1.0;
+      b.number("threshold", threshold, 1.0, 1e9);
+      brk.threshold_j = threshold > 0 ? threshold : defaultThreshold(brk.material);
+      p.breakable = brk;
+    });
+    t.table("towable", [&](Reader& w) {
+      Towable tow;
+      w.vec3("anchor", tow.anchor, -50.0, 50.0);
+      p.towable = tow;
+    });
+    t.boolean("carryable", p.carryable);
+    const std::optional<std::string> mesh = readString(t, "mesh");
+    if (t.has("mesh")) {
+      if (mesh) p.mesh = resolveAsset(t, "mesh", *mesh, "models", ctx);
+    } else if (!t.schema()) {
+      const std::string fallback = defaultMesh(p);
+      if (!fallback.empty()) {
+        const fs::path path = ctx.assets / "models" / fallback;
+        std::error_code ec;
+        if (fs::is_regular_file(path, ec))
+          p.mesh = path.string();
+        else
+          t.fail("kind", "the default model `" + path.string() + "` is missing; set `mesh`");
+      }
+    }
+    s.sim.props.push_back(p);
+  });
+}
+
+void readObjectives(Reader& root, Scenario& s) {
+  std::vector<std::string> names;
+  for (const PropDef& p : s.sim.props) names.push_back(p.name);
+  root.tables("objectives", [&](Reader& t, size_t) {
+    Objective o;
+    t.require("kind");
+    const auto unset = static_cast<ObjectiveKind>(-1);
+    o.kind = unset;
+    t.choice("kind", o.kind, kObjectiveKinds);
+    const bool has_kind = o.kind != unset;  // present and valid
+    if (!has_kind) o.kind = ObjectiveKind::ReachZone;
+    t.string("description", o.description);
+    t.table("zone", [&](Reader& z) {
+      Zone zone;
+      z.require("x");
+      z.require("y");
+      z.number("x", zone.x, -kWorld, kWorld);
+      z.number("y", zone.y, -kWorld, kWorld);
+      z.number("radius", zone.radius, 0.5, 200.0);
+      o.zone = zone;
+    });
+    t.string("target", o.target);
+    t.number("speed", o.speed_mps, 0.1, 30.0);
+    if (t.schema() || !has_kind) {
+      s.sim.objectives.push_back(o);
+      return;
+    }
+    const bool zoned = o.kind == ObjectiveKind::ReachZone || o.kind == ObjectiveKind::TowIntoZone ||
+                       o.kind == ObjectiveKind::CarryIntoZone;
+    const bool targeted = o.kind == ObjectiveKind::TowIntoZone ||
+                          o.kind == ObjectiveKind::CarryIntoZone ||
+                          o.kind == ObjectiveKind::BreakThrough;
+    const std::string kind = objectiveKindName(o.kind);
+    if (zoned)
+      t.require("zone");
+    else if (t.has("zone"))
+      t.fail("zone", "not used by " + kind);
+    if (targeted)
+      t.require("target");
+    else if (t.has("target") && o.kind != ObjectiveKind::AvoidHit)
+      t.fail("target", "not used by " + kind);
+    if (o.kind == ObjectiveKind::MaxSpeed)
+      t.require("speed");
+    else if (t.has("speed"))
+      t.fail("speed", "only used by max_speed");
+    if (!t.has("target")) {
+      s.sim.objectives.push_back(o);
+      return;
+    }
+    const PropDef* prop = s.findProp(o.target);
+    if (!prop) {
+      const std::string match = closestMatch(o.target, names);
+      t.fail("target", "no prop named \"" + o.target + "\"" +
+                           (match.empty() ? "" : " (did you mean `" + match + "`?)"));
+    } else if (o.kind == ObjectiveKind::TowIntoZone && !prop->towable) {
+      t.fail("target", "prop \"" + o.target + "\" is not towable (give it `towable = {}`)");
+    } else if (o.kind == ObjectiveKind::CarryIntoZone && !prop->carryable) {
+      t.fail("target", "prop \"" + o.target + "\" is not carryable (give it `carryable = true`)");
+    } else if (o.kind == ObjectiveKind::BreakThrough && !prop->breakable) {
+      t.fail("target", "prop \"" + o.target + "\" is not breakable (give it `breakable = {...}`)");
+    }
+    s.sim.objectives.push_back(o);
+  });
+}
+
+/// Reads every key of a scenario into `s`; in schema mode only notes the key paths.
+void readScenario(Reader& root, Scenario& s, const Context& ctx) {
+  root.require("name");
+  root.string("name", s.name);
+  root.string("description", s.description);
+  root.number("time_limit_s", s.sim.time_limit_s, 10.0, 86400.0);
+  int seed = static_cast<int>(s.sim.seed);
+  root.integer("seed", seed, 0, std::numeric_limits<int>::max());
+  s.sim.seed = static_cast<uint64_t>(seed);
+  root.number("step_hz", s.sim.step_hz, 30.0, 2000.0);
+
+  // the vehicle first: the camera set-up is checked against its cameras
+  bool vehicle_given = false;
+  bool vehicle_ok = false;
+  auto loadVehicle = [&](Reader* at, const std::string& file) {
+    Result<TrackedVehicleSettings> vehicle = loadVehicleSettings(s.vehicle_path);
+    if (vehicle) {
+      s.sim.vehicle = vehicle.value();
+      vehicle_ok = true;
+      return;
+    }
+    const std::string message = "vehicle file `" + file + "` has " +
+                                std::to_string(vehicle.errors().size()) +
+                                " problem(s), listed after this file's";
+    if (at)
+      at->fail("file", message);
+    else
+      ctx.errors->push_back(Error{ctx.source, 0, 0, "vehicle.file", message});
+    for (Error e : vehicle.errors()) {
+      if (e.file.empty()) e.file = s.vehicle_path;
+      ctx.extra->push_back(std::move(e));
+    }
+  };
+  root.table("vehicle", [&](Reader& t) {
+    const std::optional<std::string> file = readString(t, "file");
+    if (!t.has("file") || t.schema()) return;
+    vehicle_given = true;
+    if (!file) return;
+    s.vehicle_path = resolveAsset(t, "file", *file, "vehicles", ctx);
+    if (!s.vehicle_path.empty()) loadVehicle(&t, *file);
+  });
+  if (!vehicle_given && !root.schema()) {
+    const fs::path fallback = ctx.assets / "vehicles" / "mv3.toml";
+    std::error_code ec;
+    if (fs::is_regular_file(fallback, ec)) {
+      s.vehicle_path = fallback.string();
+      loadVehicle(nullptr, fallback.string());
+    } else {
+      ctx.errors->push_back(Error{ctx.source, 0, 0, "vehicle.file",
+                                  "the default vehicle file `" + fallback.string() +
+                                      "` is missing; check the assets folder or set vehicle.file"});
+    }
+  }
+
+  root.table("spawn", [&](Reader& t) {
+    double x = 0, y = 0, yaw_deg = 0;
+    t.number("x", x, -kWorld, kWorld);
+    t.number("y", y, -kWorld, kWorld);
+    t.number("yaw_deg", yaw_deg, -360.0, 360.0);
+    s.sim.spawn.position = Vec3(x, y, 0.0);
+    s.sim.spawn.orientation = yawRotation(yaw_deg * kDeg);
+  });
+  root.table("tools", [&](Reader& t) {
+    t.boolean("spike", s.sim.tools.spike);
+    t.boolean("shield", s.sim.tools.shield);
+  });
+  root.table("dust", [&](Reader& t) {
+    t.boolean("enabled", s.dust.enabled);
+    t.number("density", s.dust.density, 0.0, 10.0);
+  });
+  root.table("environment", [&](Reader& t) {
+    t.number("fog_density", s.environment.fog_density, 0.0, 0.5);
+    t.number("time_of_day_h", s.environment.time_of_day_h, 0.0, 24.0);
+    t.number("sun_azimuth_deg", s.environment.sun_azimuth_deg, 0.0, 360.0);
+  });
+  root.table("cameras", [&](Reader& t) {
+    t.string("active", s.cameras.active);
+    t.integer("resolution_divisor", s.cameras.resolution_divisor, 1, 16);
+    if (t.schema() || !t.has("active") || !vehicle_ok) return;
+    std::vector<std::string> names;
+    for (const CameraMount& c : s.sim.vehicle.cameras) names.push_back(c.name);
+    if (std::find(names.begin(), names.end(), s.cameras.active) != names.end()) return;
+    const std::string match = closestMatch(s.cameras.active, names);
+    std::string all;
+    for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
+    t.fail("active", "the vehicle has no camera \"" + s.cameras.active + "\"" +
+                         (match.empty() ? "" : " (did you mean `" + match + "`?)") + "; it has " +
+                         all);
+  });
+
+  readTerrain(root, s, ctx);
+  readSurfaces(root, s);
+  readObstacles(root, s);
+  readProps(root, s, ctx);
+  readObjectives(root, s);  // after the props: targets are checked against them
+
+  if (root.schema()) return;
+  const TerrainDef& terrain = s.sim.world.terrain;
+  if (!terrain.heightmap_path) {
+    const ProceduralTerrainDef& p = terrain.procedural;
+    const double half_x = 0.5 * p.spacing * (p.columns - 1);
+    const double half_y = 0.5 * p.spacing * (p.rows - 1);
+    auto on = [&](double x, double y) { return std::abs(x) < half_x && std::abs(y) < half_y; };
+    const Vec3 spawn = s.sim.spawn.position;
+    if (!on(spawn.x(), spawn.y()))
+      ctx.errors->push_back(Error{ctx.source, 0, 0, "spawn", "the spawn lies off the terrain"});
+    for (size_t i = 0; i < s.sim.props.size(); ++i) {
+      const Vec3 q = s.sim.props[i].pose.position;
+      if (!on(q.x(), q.y()))
+        ctx.errors->push_back(Error{ctx.source, 0, 0, "props[" + std::to_string(i) + "]",
+                                    "prop \"" + s.sim.props[i].name + "\" lies off the terrain"});
+    }
+  }
+}
+
+}  // namespace
+
+const PropDef* Scenario::findProp(const std::string& prop_name) const {
+  for (const PropDef& p : sim.props)
+    if (p.name == prop_name) return &p;
+  return nullptr;
+}
+
+const char* propKindName(PropKind kind) {
+  for (const auto& [name, value] : kPropKinds)
+    if (value == kind) return name;
+  return "?";
+}
+
+const char* objectiveKindName(ObjectiveKind kind) {
+  for (const auto& [name, value] : kObjectiveKinds)
+    if (value == kind) return name;
+  return "?";
+}
+
+Result<Scenario> parseScenario(const std::string& text, const std::string& source_name,
+                               const std::string& base_dir, const std::string& assets_dir) {
+  Result<toml::table> parsed = parseToml(text, source_name);
+  if (!parsed) return parsed.errors();
+  std::vector<Error> errors, extra;
+  Context ctx{source_name, normalRoot(base_dir), normalRoot(assets_dir), &errors, &extra};
+  Scenario s;
+  s.source_path = source_name;
+  s.sim.time_limit_s = 600.0;  // a scenario always ends; ten minutes unless it says otherwise
+  TomlTable table(&parsed.value(), "", source_name, errors);
+  Reader root(table, "", nullptr);
+  readScenario(root, s, ctx);
+  table.finish();
+  // this file's problems in reading order (unlocated ones last), then the vehicle file's
+  std::stable_sort(errors.begin(), errors.end(), [](const Error& a, const Error& b) {
+    auto key = [](const Error& e) {
+      return std::pair(e.line > 0 ? e.line : std::numeric_limits<int>::max(), e.column);
+    };
+    return key(a) < key(b);
+  });
+  errors.insert(errors.end(), extra.begin(), extra.end());
+  if (!errors.empty()) return errors;
+  return s;
+}
+
+Result<Scenario> loadScenario(const std::string& path, const std::string& assets_dir) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return Error{path, 0, 0, "", "is a folder, not a scenario file"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, 0, 0, "", "cannot open scenario file"};
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, size_t(in.gcount()));
+    if (text.size() > kMaxFileBytes)
+      return Error{path, 0, 0, "", "file is larger than 4 MiB; not a scenario file"};
+  }
+  return parseScenario(text, path, fs::path(path).parent_path().string(), assets_dir);
+}
+
+std::vector<std::string> scenarioKeyPaths() {
+  std::vector<std::string> keys;
+  std::vector<Error> scratch, extra;
+  TomlTable table(nullptr, "", "", scratch);
+  Reader root(table, "", &keys);
+  Context ctx{"", fs::path("."), fs::path("."), &scratch, &extra};
+  Scenario s;
+  readScenario(root, s, ctx);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+}  // namespace rcvsim
