@@ -10,11 +10,14 @@
 #include <memory>
 
 #include "options.h"
+#include "rcvsim/audio/audio_engine.h"
+#include "rcvsim/audio/wav.h"
 #include "rcvsim/core/hash.h"
 #include "rcvsim/hud/hud.h"
 #include "rcvsim/input/bindings.h"
 #include "rcvsim/input/control_input.h"
 #include "rcvsim/render/renderer.h"
+#include "rcvsim/scenario/scenario.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/recording.h"
 #include "rcvsim/sim/simulation.h"
@@ -99,15 +102,45 @@ Result<std::unique_ptr<Autopilot>> makeDriver(const std::string& autopilot,
   return std::unique_ptr<Autopilot>(new ScriptedAutopilot(std::move(script).value()));
 }
 
+// where the active view looks from: the listener of the sound follows it
+Pose activeViewPose(const SimSnapshot& snapshot, const HudState& hud,
+                    const TrackedVehicleSettings& vehicle) {
+  const Pose chassis = snapshot.vehicle.chassis;
+  const int cameras = int(vehicle.cameras.size());
+  if (hud.active_view < cameras) {
+    const CameraMount& mount = vehicle.cameras[size_t(hud.active_view)];
+    return {chassis.transformPoint(mount.position),
+            chassis.orientation * yawRotation(-mount.yaw_deg * M_PI / 180)};
+  }
+  const RendererSettings defaults;
+  const Quat heading = yawRotation(chassis.yaw());
+  if (hud.active_view == thirdPersonView(cameras))
+    return {chassis.position + heading * defaults.third_person_offset, heading};
+  return {defaults.operator_position + Vec3(0, 0, 1.7), heading};
+}
+
+int checkScenarios(const std::vector<std::string>& paths) {
+  int failed = 0;
+  for (const std::string& path : paths) {
+    Result<Scenario> scenario = loadScenario(path, assetsDir());
+    if (scenario) {
+      std::printf("ok      %s (%s)\n", path.c_str(), scenario->name.c_str());
+    } else {
+      ++failed;
+      std::printf("invalid %s\n", path.c_str());
+      printErrors(scenario.errors());
+    }
+  }
+  std::printf("%zu checked, %d invalid\n", paths.size(), failed);
+  return failed ? 1 : 0;
+}
+
 int run(const AppOptions& options) {
   std::optional<Recording> replay;
   if (options.replay_path) {
     Result<Recording> loaded = readRecording(*options.replay_path);
     if (!loaded) return printErrors(loaded.errors());
     replay = std::move(loaded).value();
-    if (replay->world != "default")
-      return printErrors(
-          {Error{*options.replay_path, 0, 0, "world", "unknown world '" + replay->world + "'"}});
   }
   Recording recording = replay.value_or(Recording{});
   if (!replay) {
@@ -116,15 +149,26 @@ int run(const AppOptions& options) {
     recording.vehicle = options.vehicle_path;
   }
 
-  SimulationDef def;
-  def.world = defaultWorld();
-  def.seed = recording.seed;
+  // the run's world, vehicle, props and objectives come from a scenario file
+  const std::string scenario_path =
+      replay ? replay->world
+             : (options.scenario_path.empty()
+                    ? std::string(RCVSIM_SOURCE_DIR) + "/scenarios/training_yard.toml"
+                    : options.scenario_path);
+  Result<Scenario> scenario = loadScenario(scenario_path, assetsDir());
+  if (!scenario) return printErrors(scenario.errors());
+  SimulationDef def = scenario->sim;
+  if (!replay) recording.world = scenario_path;
+  def.seed = replay || options.seed_given ? recording.seed : def.seed;
+  recording.seed = def.seed;
   def.step_hz = recording.step_hz;
-  const std::string vehicle_path =
-      recording.vehicle.empty() ? assetsDir() + "/vehicles/mv3.toml" : recording.vehicle;
-  Result<TrackedVehicleSettings> vehicle = loadVehicleSettings(vehicle_path);
-  if (!vehicle) return printErrors(vehicle.errors());
-  def.vehicle = vehicle.value();
+  if (!recording.vehicle.empty()) {
+    Result<TrackedVehicleSettings> vehicle = loadVehicleSettings(recording.vehicle);
+    if (!vehicle) return printErrors(vehicle.errors());
+    def.vehicle = vehicle.value();
+  }
+  if (!options.quiet)
+    std::printf("scenario     %s (%s)\n", scenario->name.c_str(), scenario_path.c_str());
 
   // in a window with no autopilot the operator drives; without a window an autopilot must
   const bool windowed = !options.headless && !options.no_render;
@@ -165,6 +209,32 @@ int run(const AppOptions& options) {
     input = std::make_unique<ControlInput>(bindings.value());
   }
 
+  // sound: a device in a window (none available: one warning, then silence); headless only when
+  // asked to write what the listener heard
+  std::unique_ptr<AudioEngine> audio;
+  std::unique_ptr<WavRecorder> wav;
+  if (windowed || options.audio_wav_path) {
+    AudioSettings settings;
+    settings.sounds_dir = assetsDir() + "/sounds";
+    settings.output = options.audio_wav_path ? AudioOutput::Loopback : AudioOutput::Device;
+    settings.volume = options.volume;
+    settings.muted = options.mute;
+    Result<std::unique_ptr<AudioEngine>> engine = AudioEngine::create(settings);
+    if (engine) {
+      audio = std::move(engine).value();
+    } else if (options.audio_wav_path) {
+      return printErrors(engine.errors());
+    } else {
+      std::fprintf(stderr, "rcvsim: warning: %s\n", engine.errors()[0].message.c_str());
+    }
+    if (options.audio_wav_path) {
+      Result<std::unique_ptr<WavRecorder>> recorder =
+          WavRecorder::open(*options.audio_wav_path, audio->sampleRate());
+      if (!recorder) return printErrors(recorder.errors());
+      wav = std::move(recorder).value();
+    }
+  }
+
   const uint64_t steps = replay
                              ? replay->frames.size()
                              : static_cast<uint64_t>(std::llround(options.seconds * def.step_hz));
@@ -176,9 +246,11 @@ int run(const AppOptions& options) {
   double first_frame_s = 0;
   int event_count = 0;
   bool quit = false;
+  uint32_t frame_buttons = 0;  // buttons pressed since the last view update
   auto stepOnce = [&](const ControlFrame& control) {
     if (options.record_path) recorded.push_back(control);
     applyHudButtons(hud, control.buttons, views);
+    frame_buttons |= control.buttons;
     quit |= (control.buttons & kButtonQuit) != 0;
     sim.step(control);
     for (Event& e : sim.takeEvents()) {
@@ -188,9 +260,19 @@ int run(const AppOptions& options) {
       frame_events.push_back(std::move(e));
     }
   };
-  auto drawFrame = [&] {
+  double audio_time = 0;
+  // one view update: the sound heard since the last one, then (when rendering) a frame
+  auto present = [&](bool draw) {
     SimSnapshot snapshot = sim.snapshot();
     snapshot.events = std::exchange(frame_events, {});
+    if (audio) {
+      const double dt = sim.time() - audio_time;
+      audio_time = sim.time();
+      audio->handleButtons(std::exchange(frame_buttons, 0));
+      audio->update(snapshot, activeViewPose(snapshot, hud, def.vehicle), dt);
+      if (wav) wav->append(audio->renderLoopbackFor(dt));
+    }
+    if (!draw) return;
     const auto start = std::chrono::steady_clock::now();
     renderer->render(snapshot, hud);
     renderer->finish();
@@ -214,14 +296,16 @@ int run(const AppOptions& options) {
       last = now;
       for (; pending >= sim.stepSeconds() && sim.stepCount() < steps; pending -= sim.stepSeconds())
         stepOnce(input ? input->frame(sim.stepSeconds()) : driver->next(sim.time()));
-      drawFrame();
+      present(true);
     }
   } else {
     const auto steps_per_frame = std::max<uint64_t>(1, std::llround(def.step_hz / options.fps));
-    while (sim.stepCount() < steps) {
+    // a headless run ends with the scenario's result, or at --seconds
+    while (sim.stepCount() < steps && (replay || sim.runState() == RunState::Running)) {
       stepOnce(driver->next(sim.time()));
-      if (renderer && (sim.stepCount() % steps_per_frame == 0 || sim.stepCount() == steps))
-        drawFrame();
+      if (sim.stepCount() % steps_per_frame == 0 || sim.stepCount() == steps ||
+          sim.runState() != RunState::Running)
+        present(renderer != nullptr);
     }
   }
   const double wall = secondsSince(wall_start);
@@ -246,6 +330,19 @@ int run(const AppOptions& options) {
         sorted.size(), options.width, options.height, median_ms, sorted[sorted.size() * 9 / 10],
         first_frame_s);
   std::printf("peak_rss_mb  %.0f\n", peakRssMb());
+  static const char* kRunStates[] = {"running (time up before the objectives were settled)",
+                                     "success", "failure", "time-out"};
+  std::printf("result       %s\n", kRunStates[int(sim.runState())]);
+  for (const ObjectiveSnapshot& o : sim.snapshot().objectives)
+    std::printf("  [%s] %s\n",
+                o.done     ? "done"
+                : o.failed ? "FAILED"
+                           : "    ",
+                o.description.c_str());
+  if (wav) {
+    if (Status s = wav->finish(); !s) return printErrors(s.errors());
+    std::printf("audio        %s\n", options.audio_wav_path->c_str());
+  }
 
   if (options.screenshot_path) {
     if (Status s = writePng(*options.screenshot_path, renderer->readFramebuffer()); !s)
@@ -287,5 +384,6 @@ int main(int argc, char** argv) {
     std::fputs(rcvsim::appUsage(), stdout);
     return 0;
   }
+  if (!options->check_paths.empty()) return rcvsim::checkScenarios(options->check_paths);
   return rcvsim::run(options.value());
 }

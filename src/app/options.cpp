@@ -16,10 +16,15 @@ bool parseNumber(const std::string& text, T& out) {
 }  // namespace
 
 const char* appUsage() {
-  return "usage: rcvsim [--headless | --no-render] [--seconds S] [--size WxH] [--fps F]\n"
+  return "usage: rcvsim [--scenario FILE] [--headless | --no-render] [--seconds S] [--size WxH]\n"
+         "              [--fps F] [--audio-wav FILE] [--volume V] [--mute]\n"
          "              [--autopilot flipflop|none|script:FILE] [--screenshot FILE.png]\n"
          "              [--vehicle FILE] [--seed N] [--step-hz HZ] [--json FILE]\n"
          "              [--record FILE | --replay FILE] [--quiet]\n"
+         "       rcvsim --check FILE...     validate scenario files and exit\n"
+         "  Without --scenario the training yard (scenarios/training_yard.toml) is loaded.\n"
+         "  A headless run ends when the scenario's objectives are met or failed, or at "
+         "--seconds.\n"
          "  Without --headless a window opens and the operator drives with keyboard or gamepad\n"
          "  (bindings in assets/input/bindings.toml) until Escape or --seconds.\n"
          "  --headless renders through EGL with no display; --no-render runs physics only.\n"
@@ -75,6 +80,7 @@ Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
     } else if (flag == "--seed") {
       if (auto v = value(); v && !parseNumber(*v, options.seed))
         fail(flag, "expected a non-negative integer, got '" + *v + "'");
+      options.seed_given = true;
     } else if (flag == "--autopilot") {
       if (auto v = value()) {
         options.autopilot = *v;
@@ -87,6 +93,21 @@ Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
       if (auto v = value()) options.record_path = *v;
     } else if (flag == "--replay") {
       if (auto v = value()) options.replay_path = *v;
+    } else if (flag == "--scenario") {
+      if (auto v = value()) options.scenario_path = *v;
+    } else if (flag == "--check") {
+      // every following argument up to the next flag is a file to check
+      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
+        options.check_paths.push_back(args[++i]);
+      if (options.check_paths.empty()) fail(flag, "needs at least one scenario file");
+    } else if (flag == "--audio-wav") {
+      if (auto v = value()) options.audio_wav_path = *v;
+    } else if (flag == "--volume") {
+      if (auto v = value();
+          v && (!parseNumber(*v, options.volume) || options.volume < 0 || options.volume > 1))
+        fail(flag, "expected a volume in [0, 1], got '" + *v + "'");
+    } else if (flag == "--mute") {
+      options.mute = true;
     } else if (flag == "--vehicle") {
       if (auto v = value()) options.vehicle_path = *v;
     } else {
@@ -97,6 +118,8 @@ Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
     fail("--no-render", "cannot be combined with --headless");
   if (options.screenshot_path && options.no_render)
     fail("--screenshot", "needs rendering (drop --no-render)");
+  if (options.audio_wav_path && !options.headless && !options.no_render)
+    fail("--audio-wav", "is for headless runs (add --headless or --no-render)");
   if (options.record_path && options.replay_path)
     fail("--replay", "cannot be combined with --record");
   if (!errors.empty()) return errors;

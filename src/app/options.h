@@ -23,8 +23,14 @@ struct AppOptions {
   std::optional<std::string> json_path;        ///< write the summary as JSON here
   std::optional<std::string> record_path;      ///< write the control stream here
   std::optional<std::string> replay_path;      ///< replay this recording instead of driving
-  std::string vehicle_path;                    ///< vehicle file; empty: the shipped default
-  uint64_t seed = 1;                           ///< run seed
+  std::string vehicle_path;                    ///< vehicle file; empty: the scenario's
+  std::string scenario_path;                   ///< scenario file; empty: the training yard
+  std::vector<std::string> check_paths;        ///< only validate these scenario files
+  std::optional<std::string> audio_wav_path;   ///< write what the listener heard (headless)
+  double volume = 1.0;                         ///< master volume 0..1
+  bool mute = false;                           ///< start muted
+  uint64_t seed = 1;                           ///< run seed (with seed_given)
+  bool seed_given = false;                     ///< --seed overrides the scenario's seed
   double step_hz = 240.0;                      ///< fixed physics rate
   bool quiet = false;                          ///< print only the summary
   bool help = false;                           ///< print usage and stop

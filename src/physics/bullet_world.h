@@ -44,6 +44,8 @@ struct PhysicsWorld::Impl {
     ShapeInfo info;               ///< shape description for snapshots
     BodyRole role = BodyRole::Obstacle;
     uint32_t generation = 0;
+    int group = 0, mask = 0;  ///< collision filter, restored after carrying
+    double mass = 0;          ///< restored after carrying
   };
 
   explicit Impl(const PhysicsSettings& settings);
@@ -69,6 +71,7 @@ struct PhysicsWorld::Impl {
   std::vector<Slot> slots;
   std::vector<uint32_t> free_slots;
   std::vector<std::unique_ptr<btTypedConstraint>> constraints;
+  std::vector<btTypedConstraint*> ropes;  ///< owned by `constraints`; null where removed
 };
 
 }  // namespace rcvsim

@@ -5,6 +5,7 @@
 
 #include "bullet_world.h"
 #include "rcvsim/core/hash.h"
+#include "rope_constraint.h"
 
 namespace rcvsim {
 
@@ -75,6 +76,9 @@ BodyId PhysicsWorld::Impl::adopt(std::unique_ptr<btRigidBody> body,
   slot.child_shapes = std::move(children);
   slot.info = std::move(info);
   slot.role = role;
+  slot.group = group;
+  slot.mask = mask;
+  slot.mass = slot.body->getMass();
   return BodyId{index, slot.generation};
 }
 
@@ -158,6 +162,8 @@ void PhysicsWorld::destroyBody(BodyId id) {
       ++it;
     }
   }
+  for (btTypedConstraint*& rope : impl_->ropes)
+    if (rope && (&rope->getRigidBodyA() == body || &rope->getRigidBodyB() == body)) rope = nullptr;
   impl_->world.removeRigidBody(body);
   Impl::Slot& slot = impl_->slots[id.index];
   const uint32_t next_generation = slot.generation + 1;
@@ -229,6 +235,136 @@ RayHit PhysicsWorld::rayCast(const Vec3& from, const Vec3& to, int mask) const {
   const auto index = static_cast<uint32_t>(callback.m_collisionObject->getUserIndex());
   if (index < impl_->slots.size()) hit.body = BodyId{index, impl_->slots[index].generation};
   return hit;
+}
+
+namespace {
+
+BodyId idOf(const PhysicsWorld::Impl& impl, const btCollisionObject* object) {
+  const auto index = static_cast<uint32_t>(object->getUserIndex());
+  return index < impl.slots.size() ? BodyId{index, impl.slots[index].generation} : BodyId{};
+}
+
+}  // namespace
+
+std::vector<ContactImpulse> PhysicsWorld::contactImpulses(double min_impulse) const {
+  std::vector<ContactImpulse> out;
+  const int manifolds = impl_->dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* manifold = impl_->dispatcher.getManifoldByIndexInternal(m);
+    ContactImpulse contact;
+    double largest = -1;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      contact.impulse += point.getAppliedImpulse();
+      if (point.getAppliedImpulse() > largest) {
+        largest = point.getAppliedImpulse();
+        contact.point = fromBt(point.getPositionWorldOnB());
+        contact.child_a = point.m_index0;
+        contact.child_b = point.m_index1;
+      }
+    }
+    if (manifold->getNumContacts() == 0 || contact.impulse < min_impulse) continue;
+    contact.a = idOf(*impl_, manifold->getBody0());
+    contact.b = idOf(*impl_, manifold->getBody1());
+    out.push_back(contact);
+  }
+  return out;
+}
+
+std::vector<BodyId> PhysicsWorld::overlapBox(const Pose& pose, const Vec3& half_extents,
+                                             int mask) const {
+  btBoxShape shape(toBt(half_extents));
+  btCollisionObject probe;
+  probe.setCollisionShape(&shape);
+  probe.setWorldTransform(toBt(pose));
+  struct Collector : btCollisionWorld::ContactResultCallback {
+    const PhysicsWorld::Impl* impl;
+    std::vector<BodyId> found;
+    btScalar addSingleResult(btManifoldPoint&, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      for (const btCollisionObjectWrapper* w : {a, b}) {
+        const BodyId id = idOf(*impl, w->getCollisionObject());
+        if (id.valid() && std::find(found.begin(), found.end(), id) == found.end())
+          found.push_back(id);
+      }
+      return 0;
+    }
+  } collector;
+  collector.impl = impl_.get();
+  collector.m_collisionFilterGroup = kGroupAll;
+  collector.m_collisionFilterMask = mask;
+  impl_->world.contactTest(&probe, collector);
+  return collector.found;
+}
+
+RopeId PhysicsWorld::createRope(BodyId a, const Vec3& anchor_a, BodyId b, const Vec3& anchor_b,
+                                double length) {
+  btRigidBody* body_a = impl_->rigidBody(a);
+  btRigidBody* body_b = impl_->rigidBody(b);
+  if (!body_a || !body_b) return {};
+  // anchors are given in the bodies' frames, which are their centres of mass here
+  auto rope =
+      std::make_unique<RopeConstraint>(*body_a, toBt(anchor_a), *body_b, toBt(anchor_b), length);
+  body_a->activate(true);
+  body_b->activate(true);
+  impl_->ropes.push_back(impl_->addConstraint(std::move(rope), false));
+  return RopeId{static_cast<uint32_t>(impl_->ropes.size() - 1)};
+}
+
+void PhysicsWorld::destroyRope(RopeId id) {
+  if (id.index >= impl_->ropes.size() || !impl_->ropes[id.index]) return;
+  btTypedConstraint* rope = impl_->ropes[id.index];
+  impl_->world.removeConstraint(rope);
+  auto& owned = impl_->constraints;
+  owned.erase(std::find_if(owned.begin(), owned.end(), [&](auto& c) { return c.get() == rope; }));
+  impl_->ropes[id.index] = nullptr;
+}
+
+RopeState PhysicsWorld::ropeState(RopeId id) const {
+  RopeState state;
+  if (id.index >= impl_->ropes.size() || !impl_->ropes[id.index]) return state;
+  const auto* rope = static_cast<const RopeConstraint*>(impl_->ropes[id.index]);
+  state.anchor_a = fromBt(rope->worldAnchorA());
+  state.anchor_b = fromBt(rope->worldAnchorB());
+  state.length = rope->length();
+  state.distance = (state.anchor_b - state.anchor_a).norm();
+  // the solver's impulse of the last step over that step's length is the rope's pull
+  state.tension = rope->getAppliedImpulse() * impl_->world.getSolverInfo().m_timeStep > 0
+                      ? rope->getAppliedImpulse() / impl_->world.getSolverInfo().m_timeStep
+                      : 0.0;
+  return state;
+}
+
+void PhysicsWorld::setCarried(BodyId id, bool carried) {
+  btRigidBody* body = impl_->rigidBody(id);
+  if (!body) return;
+  Impl::Slot& slot = impl_->slots[id.index];
+  // Bullet files a body as static, dynamic or kinematic when it is added: re-add it to change
+  impl_->world.removeRigidBody(body);
+  if (carried) {
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT |
+                            btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    body->setMassProps(0, btVector3(0, 0, 0));
+    body->setLinearVelocity(btVector3(0, 0, 0));
+    body->setAngularVelocity(btVector3(0, 0, 0));
+    body->setActivationState(DISABLE_DEACTIVATION);
+    impl_->world.addRigidBody(body, slot.group, 0);
+  } else {
+    body->setCollisionFlags(
+        body->getCollisionFlags() &
+        ~(btCollisionObject::CF_KINEMATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE));
+    btVector3 inertia(0, 0, 0);
+    if (slot.mass > 0) slot.shape->calculateLocalInertia(slot.mass, inertia);
+    body->setMassProps(slot.mass, inertia);
+    body->updateInertiaTensor();
+    body->forceActivationState(ACTIVE_TAG);
+    impl_->world.addRigidBody(body, slot.group, slot.mask);
+  }
+}
+
+double PhysicsWorld::mass(BodyId id) const {
+  const btRigidBody* body = impl_->rigidBody(id);
+  return body ? body->getMass() : 0.0;
 }
 
 uint64_t PhysicsWorld::stateHash() const {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "interactions.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
 #include "rcvsim/world/world_builder.h"
 
@@ -14,6 +15,7 @@ struct Simulation::Impl {
   Pose safe_pose;
   double last_safe_time = 0.0;
   ControlFrame previous_control;
+  std::unique_ptr<Interactions> interactions;
 };
 
 Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def) {
@@ -31,12 +33,15 @@ Simulation::Simulation(const SimulationDef& def, Heightfield terrain)
   Pose spawn = def_.spawn;
   // the spawn's height is taken from the ground, with a centimetre to drop onto it
   spawn.position.z() = terrain_.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;
-  vehicle_ = std::make_unique<TrackedVehicle>(impl_->physics, def_.vehicle, spawn);
+  vehicle_ = std::make_unique<TrackedVehicle>(impl_->physics, def_.vehicle, spawn, def_.tools);
+  impl_->interactions = std::make_unique<Interactions>(impl_->physics, *vehicle_, def_, terrain_,
+                                                       impl_->world.terrain, def_.seed);
   impl_->safe_pose = spawn;
 }
 
 Simulation::~Simulation() {
-  // the vehicle's bodies live in the physics world, so it goes first
+  // the props' and the vehicle's bodies live in the physics world, so they go first
+  impl_->interactions.reset();
   vehicle_.reset();
 }
 
@@ -61,9 +66,11 @@ void Simulation::step(const ControlFrame& control) {
     emit(EventKind::HandbrakeChanged, before.position, control.handbrake ? "set" : "released");
   impl_->previous_control = control;
 
+  impl_->interactions->beforeStep(control, now, impl_->events);
   vehicle_->applyControls(control, dt);
   impl_->physics.step(dt);
   ++step_count_;
+  impl_->interactions->afterStep(time(), dt, impl_->events);
 
   // stability guard: a non-finite or absurd body must not poison the rest of the run
   const StabilityLimits& limits = def_.stability;
@@ -94,6 +101,18 @@ void Simulation::step(const ControlFrame& control) {
   }
 }
 
+RunState Simulation::runState() const {
+  return impl_->interactions->runState();
+}
+
+const PropState* Simulation::prop(const std::string& name) const {
+  return impl_->interactions->prop(name);
+}
+
+RopeState Simulation::rope() const {
+  return impl_->interactions->rope();
+}
+
 uint64_t Simulation::stateHash() const {
   return impl_->physics.stateHash();
 }
@@ -107,8 +126,9 @@ SimSnapshot Simulation::snapshot() {
   snap.time = time();
   snap.step = step_count_;
   vehicle_->fillSnapshot(snap.vehicle);
-  impl_->physics.appendSnapshots(snap.bodies,
-                                 {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Prop});
+  impl_->physics.appendSnapshots(
+      snap.bodies, {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Prop, BodyRole::Fragment});
+  impl_->interactions->fillSnapshot(snap);
   snap.events = takeEvents();
   return snap;
 }

@@ -61,7 +61,7 @@ class ChassisShape : public btCompoundShape {
 }  // namespace
 
 TrackedVehicle::TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings,
-                               const Pose& spawn)
+                               const Pose& spawn, const FittedTools& tools)
     : physics_(physics), settings_(settings) {
   gContactAddedCallback = zeroGuardFriction;
   physics_.impl().world.getSolverInfo().m_numIterations = settings.solver_iterations;
@@ -70,7 +70,7 @@ TrackedVehicle::TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettin
   // creep a fixed Gauss-Seidel order gives a pivot turn (measured: 0.18 m -> 0.01 m per 90 deg)
   physics_.impl().world.getSolverInfo().m_solverMode |=
       SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_RANDMIZE_ORDER;
-  buildChassis(spawn);
+  buildChassis(spawn, tools);
   const TrackedVehicleSettings& s = settings_;
   const double first_x = 0.5 * s.contactLength();
   for (Side side : {Side::Left, Side::Right}) {
@@ -89,7 +89,7 @@ TrackedVehicle::~TrackedVehicle() {
   for (auto it = bodies_.rbegin(); it != bodies_.rend(); ++it) physics_.destroyBody(*it);
 }
 
-void TrackedVehicle::buildChassis(const Pose& spawn) {
+void TrackedVehicle::buildChassis(const Pose& spawn, const FittedTools& tools) {
   const TrackedVehicleSettings& s = settings_;
   const int wheel_count = 2 * (s.road_wheels_per_side + 2);
   chassis_mass_ = s.mass_kg - wheel_count * s.wheel_mass_kg;
@@ -124,6 +124,30 @@ void TrackedVehicle::buildChassis(const Pose& spawn) {
       compound->addChildShape(btTransform::getIdentity(), guard.get());
       children.push_back(std::move(guard));
     }
+  }
+
+  const double hull_top = s.hull_bottom + s.hull_size.z();
+  if (tools.spike) {
+    // a pointed ram ahead of the hull at bumper height, as in the model: a contact through it
+    // concentrates the load on a small area (see the simulation's break rule)
+    auto spike = std::make_unique<btConvexHullShape>();
+    const double front = s.hull_size.x() / 2, z = 0.60, r = 0.10;
+    for (double dy : {-r, r})
+      for (double dz : {-r, r}) spike->addPoint(btVector3(front, dy, z + dz) - com, false);
+    spike->addPoint(btVector3(front + 0.9, 0, z) - com, false);
+    spike->recalcLocalAabb();
+    spike->setMargin(0.005);
+    spike_child_ = compound->getNumChildShapes();
+    compound->addChildShape(btTransform::getIdentity(), spike.get());
+    children.push_back(std::move(spike));
+  }
+  if (tools.shield) {
+    // an armour plate standing across the deck in front of the carried load
+    auto shield = std::make_unique<btBoxShape>(btVector3(0.03, s.hull_size.y() / 2, 0.30));
+    compound->addChildShape(
+        btTransform(btQuaternion::getIdentity(), btVector3(-0.25, 0, hull_top + 0.30) - com),
+        shield.get());
+    children.push_back(std::move(shield));
   }
 
   BodyDef def;
@@ -290,6 +314,14 @@ double TrackedVehicle::trackSpeed(Side side) const {
     ++count;
   }
   return count ? sum / count : 0.0;
+}
+
+Vec3 TrackedVehicle::carrySocket() const {
+  return Vec3(-0.9, 0, settings_.hull_bottom + settings_.hull_size.z());
+}
+
+Vec3 TrackedVehicle::towAnchor() const {
+  return Vec3(-settings_.hull_size.x() / 2 - 0.13, 0, 0.55);
 }
 
 Vec3 TrackedVehicle::frontWheelPosition() const {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "rcvsim/core/hash.h"
+#include "rcvsim/scenario/scenario.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
@@ -13,14 +14,13 @@
 namespace rcvsim {
 namespace {
 
+// open ground with rubble and loose props and no objectives, so a run lasts as long as asked
+constexpr const char* kOpenGround = RCVSIM_SOURCE_DIR "/tests/scenarios/open_ground.toml";
+
 SimulationDef appWorld() {
-  SimulationDef def;
-  def.world = defaultWorld();
-  Result<TrackedVehicleSettings> vehicle =
-      loadVehicleSettings(RCVSIM_SOURCE_DIR "/assets/vehicles/mv3.toml");
-  EXPECT_TRUE(vehicle.ok()) << vehicle.describeErrors();
-  if (vehicle) def.vehicle = vehicle.value();
-  return def;
+  Result<Scenario> scenario = loadScenario(kOpenGround, RCVSIM_SOURCE_DIR "/assets");
+  EXPECT_TRUE(scenario.ok()) << scenario.describeErrors();
+  return scenario ? scenario->sim : SimulationDef{};
 }
 
 uint64_t runFlipFlop(const SimulationDef& def, double seconds) {
@@ -33,7 +33,7 @@ uint64_t runFlipFlop(const SimulationDef& def, double seconds) {
 }
 
 std::string appHash(const std::string& json_path) {
-  const std::string command = std::string(RCVSIM_APP) +
+  const std::string command = std::string(RCVSIM_APP) + " --scenario " + kOpenGround +
                               " --no-render --quiet --seconds 60 --autopilot flipflop --json " +
                               json_path + " > /dev/null";
   EXPECT_EQ(std::system(command.c_str()), 0);

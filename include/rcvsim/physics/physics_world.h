@@ -51,6 +51,29 @@ struct RayHit {
   BodyId body;                  ///< body hit
 };
 
+/// Contact between two bodies in the last step, summed over its contact points.
+struct ContactImpulse {
+  BodyId a, b;                     ///< the two bodies
+  int child_a = -1, child_b = -1;  ///< compound child index on each side, -1 when not compound
+  double impulse = 0;              ///< sum of the normal impulses of the step (N s)
+  Vec3 point = Vec3::Zero();       ///< a contact point (the one with the largest impulse)
+};
+
+/// Handle to a rope (a maximum-distance constraint between two anchors).
+struct RopeId {
+  uint32_t index = UINT32_MAX;  ///< slot in the world
+  bool valid() const { return index != UINT32_MAX; }
+};
+
+/// A rope's state after a step.
+struct RopeState {
+  Vec3 anchor_a = Vec3::Zero();  ///< world position of the anchor on body a
+  Vec3 anchor_b = Vec3::Zero();  ///< world position of the anchor on body b
+  double length = 0;             ///< the rope's length: the anchors' largest allowed distance (m)
+  double distance = 0;           ///< the anchors' distance now (m)
+  double tension = 0;            ///< the rope's pull in the last step (N); zero while slack
+};
+
 /// Solver and world parameters.
 struct PhysicsSettings {
   Vec3 gravity = {0.0, 0.0, -9.81};  ///< m/s^2
@@ -94,6 +117,21 @@ class PhysicsWorld {
   void step(double dt);
   /// First hit along a segment against the groups in `mask`.
   RayHit rayCast(const Vec3& from, const Vec3& to, int mask = kGroupAll) const;
+
+  /// Every contact of the last step with a total normal impulse of at least `min_impulse`.
+  std::vector<ContactImpulse> contactImpulses(double min_impulse) const;
+  /// Live bodies whose shape overlaps a box at `pose` with the given half sizes.
+  std::vector<BodyId> overlapBox(const Pose& pose, const Vec3& half_extents, int mask) const;
+  /// Ties two anchors (in their bodies' frames) so they stay at most `length` apart.
+  RopeId createRope(BodyId a, const Vec3& anchor_a, BodyId b, const Vec3& anchor_b, double length);
+  /// Removes a rope; the id becomes invalid.
+  void destroyRope(RopeId id);
+  /// A live rope's state.
+  RopeState ropeState(RopeId id) const;
+  /// Carried bodies are kinematic and collide with nothing; released ones are dynamic again.
+  void setCarried(BodyId id, bool carried);
+  /// Mass of a body (kg; zero for static ones).
+  double mass(BodyId id) const;
 
   /// FNV-1a over every body's transform and velocities in creation order.
   uint64_t stateHash() const;

@@ -43,12 +43,6 @@ struct PropDef {
   bool carryable = false;              ///< whether the vehicle can carry it on its rear deck
 };
 
-/// Tools fitted to the vehicle.
-struct FittedTools {
-  bool spike = false;   ///< the pointed ram at the front
-  bool shield = false;  ///< the armour plate on the rear deck
-};
-
 /// What an objective asks of the operator.
 enum class ObjectiveKind {
   ReachZone,

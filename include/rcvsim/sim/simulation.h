@@ -18,6 +18,7 @@
 namespace rcvsim {
 
 class TrackedVehicle;
+struct PropState;
 
 /// Runs the world one fixed step at a time. Not copyable; one per session.
 class Simulation {
@@ -55,6 +56,12 @@ class Simulation {
   double distanceTravelled() const { return distance_m_; }
   /// The physics world (for tests, benchmarks and instrumentation).
   PhysicsWorld& physics();
+  /// How the scenario's objectives stand.
+  RunState runState() const;
+  /// A prop's state by name (null when there is none); see src/sim/interactions.h.
+  const PropState* prop(const std::string& name) const;
+  /// The tow rope (zero length while none is tied).
+  RopeState rope() const;
   /// Number of stability resets so far.
   int stabilityResets() const { return stability_resets_; }
 

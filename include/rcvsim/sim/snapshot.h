@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
@@ -14,7 +15,7 @@ namespace rcvsim {
 enum class ShapeKind : uint8_t { Box, Sphere, ConvexHull, Heightfield, Compound };
 
 /// What a body is for, so a renderer can pick its look.
-enum class BodyRole : uint8_t { Terrain, Obstacle, Debris, Chassis, Wheel, Prop };
+enum class BodyRole : uint8_t { Terrain, Obstacle, Debris, Chassis, Wheel, Prop, Fragment };
 
 /// Immutable description of one body's shape (set when the body is created).
 struct ShapeInfo {
@@ -45,6 +46,24 @@ struct VehicleSnapshot {
   ControlFrame control;            ///< the control frame applied in the last step
 };
 
+/// A tow rope between the vehicle and a towed prop.
+struct RopeSnapshot {
+  Vec3 anchor_vehicle = Vec3::Zero();  ///< the vehicle's tow eye (world)
+  Vec3 anchor_load = Vec3::Zero();     ///< the towed prop's anchor (world)
+  double length = 0.0;                 ///< rope length (m); slack while the anchors are closer
+  double tension = 0.0;                ///< pull (N), zero while slack
+};
+
+/// How the run stands.
+enum class RunState : uint8_t { Running, Success, Failure, TimeOut };
+
+/// One objective's standing.
+struct ObjectiveSnapshot {
+  std::string description;  ///< what the trainee is asked
+  bool done = false;        ///< met (for limits such as max speed: not yet broken at the end)
+  bool failed = false;      ///< failed for good
+};
+
 /// Everything a view needs for one frame; copied out of the simulation after a step.
 struct SimSnapshot {
   double time = 0.0;                 ///< simulation time (s)
@@ -52,6 +71,9 @@ struct SimSnapshot {
   VehicleSnapshot vehicle;           ///< the vehicle
   std::vector<BodySnapshot> bodies;  ///< every body except the terrain and the vehicle's own
   std::vector<Event> events;         ///< events emitted since the previous snapshot
+  std::vector<RopeSnapshot> ropes;   ///< tow ropes in use
+  std::vector<ObjectiveSnapshot> objectives;  ///< the scenario's objectives, in file order
+  RunState run_state = RunState::Running;     ///< how the run stands
 };
 
 }  // namespace rcvsim

@@ -25,7 +25,8 @@ struct GuardContactReport {
 class TrackedVehicle {
  public:
   /// Builds the rig at `spawn` (chassis frame: origin on the track contact line, x forward).
-  TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings, const Pose& spawn);
+  TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings, const Pose& spawn,
+                 const FittedTools& tools = {});
   ~TrackedVehicle();
   TrackedVehicle(const TrackedVehicle&) = delete;
   TrackedVehicle& operator=(const TrackedVehicle&) = delete;
@@ -61,6 +62,12 @@ class TrackedVehicle {
   const TrackedVehicleSettings& settings() const { return settings_; }
   /// Contacts on the guard cuboids right now (for the frictionless-guard test).
   GuardContactReport guardContacts() const;
+  /// Compound child index of the spike on the chassis, -1 when none is fitted.
+  int spikeChild() const { return spike_child_; }
+  /// Where a carried load sits, in the chassis frame (on the rear deck).
+  Vec3 carrySocket() const;
+  /// The tow eye at the rear, in the chassis frame.
+  Vec3 towAnchor() const;
   /// The control frame applied last.
   const ControlFrame& lastControl() const { return last_control_; }
 
@@ -72,7 +79,7 @@ class TrackedVehicle {
     Vec3 offset;  ///< centre in the chassis frame
     void* hinge;  ///< btHingeConstraint*, owned by the physics world
   };
-  void buildChassis(const Pose& spawn);
+  void buildChassis(const Pose& spawn, const FittedTools& tools);
   void addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn);
   std::vector<bool> wheelsInContact() const;
 
@@ -81,7 +88,8 @@ class TrackedVehicle {
   std::vector<BodyId> bodies_;
   std::vector<Wheel> wheels_;
   double chassis_mass_ = 0;
-  int guard_children_ = 0;  ///< a bit per guard child index of the chassis compound
+  int guard_children_ = 0;
+  int spike_child_ = -1;  ///< a bit per guard child index of the chassis compound
   ControlFrame last_control_;
 };
 

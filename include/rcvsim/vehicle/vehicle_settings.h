@@ -25,6 +25,12 @@ struct CameraMount {
   double fov_deg = 70.0;         ///< vertical field of view (deg)
 };
 
+/// Tools fitted to the vehicle.
+struct FittedTools {
+  bool spike = false;   ///< the pointed ram at the front
+  bool shield = false;  ///< the armour plate on the rear deck
+};
+
 /// Geometry, mass, drive and friction of the rig. Everything has a sensible default.
 struct TrackedVehicleSettings {
   std::string name = "MV-3 class";  ///< display name

@@ -1,0 +1,389 @@
+#include "interactions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rcvsim {
+
+namespace {
+
+// pieces a material breaks into, and its density for the pieces of a fixed (massless) prop
+struct MaterialInfo {
+  const char* name;
+  int pieces;
+  double density;
+};
+
+MaterialInfo materialInfo(Material m) {
+  switch (m) {
+    case Material::Glass:
+      return {"glass", 30, 2500};
+    case Material::Wood:
+      return {"wood", 16, 600};
+    case Material::Brick:
+      return {"brick", 20, 1900};
+    case Material::Concrete:
+      return {"concrete", 24, 2400};
+  }
+  return {"unknown", 16, 1000};
+}
+
+double uniform(uint64_t& state, double lo, double hi) {
+  // splitmix64: the same sequence on every platform, unlike the std distributions
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+bool inZone(const Vec3& p, const Zone& zone) {
+  return std::hypot(p.x() - zone.x, p.y() - zone.y) <= zone.radius;
+}
+
+std::string describe(const Objective& o) {
+  if (!o.description.empty()) return o.description;
+  switch (o.kind) {
+    case ObjectiveKind::ReachZone:
+      return "reach the zone";
+    case ObjectiveKind::TowIntoZone:
+      return "tow " + o.target + " into the zone";
+    case ObjectiveKind::CarryIntoZone:
+      return "carry " + o.target + " into the zone";
+    case ObjectiveKind::BreakThrough:
+      return "break through " + o.target;
+    case ObjectiveKind::MaxSpeed:
+      return "stay below " + std::to_string(o.speed_mps) + " m/s";
+    case ObjectiveKind::AvoidHit:
+      return o.target.empty() ? "hit nothing" : "do not hit " + o.target;
+  }
+  return "objective";
+}
+
+// limits (max speed, avoid hit) are met by not failing until the end; goals by happening
+bool isLimit(ObjectiveKind kind) {
+  return kind == ObjectiveKind::MaxSpeed || kind == ObjectiveKind::AvoidHit;
+}
+
+}  // namespace
+
+Interactions::Interactions(PhysicsWorld& physics, TrackedVehicle& vehicle, const SimulationDef& def,
+                           const Heightfield& terrain, BodyId terrain_body, uint64_t seed,
+                           InteractionSettings settings)
+    : physics_(physics),
+      vehicle_(vehicle),
+      def_(def),
+      terrain_(terrain),
+      terrain_body_(terrain_body),
+      settings_(settings),
+      seed_(seed) {
+  props_.reserve(def.props.size());
+  for (const PropDef& p : def.props) {
+    PropState state;
+    state.def = &p;
+    BodyDef body;
+    body.role = BodyRole::Prop;
+    body.mass = p.mass_kg;
+    body.group = p.mass_kg > 0 ? kGroupDynamic : kGroupStatic;
+    body.mask = kGroupAll;
+    body.pose = p.pose;
+    const Vec3 at = p.pose.position;
+    body.pose.position.z() = terrain.heightAt(at.x(), at.y()) + at.z() + p.size.z() / 2;
+    state.body = physics.createBox(body, p.size / 2);
+    if (p.breakable) {
+      // cut once at load, so a break costs only the bodies it spawns
+      FractureSettings cut;
+      cut.pieces = materialInfo(p.breakable->material).pieces;
+      cut.seed = seed ^ std::hash<std::string>{}(p.name);
+      state.cells = fractureBox(p.size / 2, cut);
+    }
+    props_.push_back(std::move(state));
+  }
+  for (const Objective& o : def.objectives) objectives_.push_back({describe(o), false, false});
+}
+
+const PropState* Interactions::prop(const std::string& name) const {
+  for (const PropState& p : props_)
+    if (p.def->name == name) return &p;
+  return nullptr;
+}
+
+PropState* Interactions::propOfBody(BodyId id) {
+  for (PropState& p : props_)
+    if (!p.broken && p.body == id) return &p;
+  return nullptr;
+}
+
+RopeState Interactions::rope() const {
+  return physics_.ropeState(rope_);
+}
+
+std::vector<BodyId> Interactions::inReach() const {
+  // the query volume: the vehicle's footprint grown by the reach on every side
+  const TrackedVehicleSettings& s = vehicle_.settings();
+  const double length = s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
+  const Vec3 half(length / 2 + settings_.reach,
+                  (s.track_gauge + s.track_width) / 2 + settings_.reach, 2.0);
+  Pose volume = vehicle_.chassisPose();
+  volume.position += volume.orientation * Vec3(0, 0, 1.0);
+  return physics_.overlapBox(volume, half, kGroupDynamic | kGroupStatic);
+}
+
+void Interactions::beforeStep(const ControlFrame& control, double time,
+                              std::vector<Event>& events) {
+  if (control.buttons & kButtonTow) toggleTow(events, time);
+  if (control.buttons & kButtonCarry) toggleCarry(events, time);
+}
+
+void Interactions::toggleTow(std::vector<Event>& events, double time) {
+  const Pose chassis = vehicle_.chassisPose();
+  if (towed_) {
+    physics_.destroyRope(rope_);
+    rope_ = {};
+    towed_->towed = false;
+    events.push_back({EventKind::Release, time, chassis.transformPoint(vehicle_.towAnchor()),
+                      "tow rope released from " + towed_->def->name});
+    towed_ = nullptr;
+    return;
+  }
+  const Vec3 eye = chassis.transformPoint(vehicle_.towAnchor());
+  PropState* best = nullptr;
+  double best_distance = settings_.rope_length;
+  for (BodyId id : inReach()) {
+    PropState* p = propOfBody(id);
+    if (!p || !p->def->towable || p->carried) continue;
+    const double d = (physics_.pose(p->body).transformPoint(p->def->towable->anchor) - eye).norm();
+    if (d <= best_distance) best = p, best_distance = d;
+  }
+  if (!best) return;
+  // anchors in the bodies' own frames (centres of mass) for the constraint
+  const Pose com = physics_.pose(vehicle_.chassis());
+  const Vec3 eye_local = com.orientation.inverse() * (eye - com.position);
+  rope_ = physics_.createRope(vehicle_.chassis(), eye_local, best->body, best->def->towable->anchor,
+                              settings_.rope_length);
+  best->towed = true;
+  towed_ = best;
+  rope_was_taut_ = false;
+  events.push_back({EventKind::Attach, time, eye, "tow rope tied to " + best->def->name});
+}
+
+void Interactions::toggleCarry(std::vector<Event>& events, double time) {
+  const Pose chassis = vehicle_.chassisPose();
+  if (carried_) {
+    // set it down to the vehicle's right, on the first patch of free ground
+    const TrackedVehicleSettings& s = vehicle_.settings();
+    const Vec3 half = carried_->def->size / 2;
+    const double side = (s.track_gauge + s.track_width) / 2 + half.y() + 0.3;
+    for (double extra : {0.0, 0.5, 1.0, 1.5, 2.5}) {
+      Pose target;
+      target.orientation = chassis.orientation;
+      target.position = chassis.transformPoint(Vec3(0, -(side + extra), 0));
+      target.position.z() =
+          terrain_.heightAt(target.position.x(), target.position.y()) + half.z() + 0.02;
+      bool blocked = false;
+      for (BodyId id : physics_.overlapBox(target, half * 0.95, kGroupAll))
+        blocked |= id != carried_->body && id != terrain_body_;
+      if (blocked) continue;
+      physics_.setCarried(carried_->body, false);
+      physics_.teleport(carried_->body, target, vehicle_.velocity(), Vec3::Zero());
+      carried_->carried = false;
+      events.push_back(
+          {EventKind::Release, time, target.position, carried_->def->name + " set down"});
+      carried_ = nullptr;
+      return;
+    }
+    return;  // no free ground on the right: keep carrying
+  }
+  PropState* best = nullptr;
+  double best_distance = 1e9;
+  for (BodyId id : inReach()) {
+    PropState* p = propOfBody(id);
+    if (!p || !p->def->carryable || p->towed) continue;
+    const double d = (physics_.pose(p->body).position - chassis.position).norm();
+    if (d < best_distance) best = p, best_distance = d;
+  }
+  if (!best) return;
+  // the paper found the attachment unstable with physics on: the load becomes kinematic and
+  // collides with nothing while it rides on the deck
+  physics_.setCarried(best->body, true);
+  best->carried = true;
+  carried_ = best;
+  events.push_back({EventKind::Attach, time, physics_.pose(best->body).position,
+                    best->def->name + " picked up"});
+}
+
+void Interactions::shatter(PropState& prop, const Vec3& where, double energy, double time,
+                           std::vector<Event>& events) {
+  const Pose pose = physics_.pose(prop.body);
+  const Vec3 velocity = physics_.linearVelocity(prop.body);
+  const MaterialInfo material = materialInfo(prop.def->breakable->material);
+  const double box_volume = prop.def->size.prod();
+  const double density = prop.def->mass_kg > 0 ? prop.def->mass_kg / box_volume : material.density;
+  physics_.destroyBody(prop.body);
+  prop.body = {};
+  prop.broken = true;
+  uint64_t lifetime_rng = seed_ ^ std::hash<std::string>{}(prop.def->name) ^ 0x5bd1e995;
+  for (const Fragment& cell : prop.cells) {
+    BodyDef def;
+    def.role = BodyRole::Fragment;
+    def.mass = density * cell.volume;
+    def.pose = {pose.transformPoint(cell.centroid), pose.orientation};
+    def.linear_velocity = velocity;
+    def.friction = 0.6;
+    def.rolling_friction = 0.02;
+    def.spinning_friction = 0.02;
+    const BodyId id = physics_.createConvexHull(def, cell.points);
+    const double death =
+        time + uniform(lifetime_rng, settings_.fragment_life_min, settings_.fragment_life_max);
+    prop.fragments.emplace_back(id, death);
+  }
+  Event e{EventKind::Break, time, where, std::string(material.name) + " " + prop.def->name};
+  e.value = energy;
+  events.push_back(std::move(e));
+}
+
+void Interactions::afterStep(double time, double dt, std::vector<Event>& events) {
+  const size_t window = std::max<size_t>(1, size_t(std::lround(settings_.break_window / dt)));
+  const int spike = vehicle_.spikeChild();
+  std::vector<double> step_impulse(props_.size(), 0.0);
+  std::vector<Vec3> step_point(props_.size(), Vec3::Zero());
+  impacted_this_step_ = false;
+  for (const ContactImpulse& c : physics_.contactImpulses(1.0)) {
+    const bool vehicle_a = vehicle_.owns(c.a), vehicle_b = vehicle_.owns(c.b);
+    if (!vehicle_a && !vehicle_b) continue;
+    const BodyId other = vehicle_a ? c.b : c.a;
+    if (c.impulse / dt > settings_.impact_force && time - last_impact_time_ > 0.5) {
+      last_impact_time_ = time;
+      impacted_this_step_ = true;
+      events.push_back({EventKind::Impact, time, c.point, "vehicle hit something hard"});
+    }
+    PropState* p = propOfBody(other);
+    if (!p) continue;
+    p->hit = true;
+    if (!p->def->breakable) continue;
+    // a hit through the spike puts the load on a point; the hull spreads it over its front
+    const int child = vehicle_a ? c.child_a : c.child_b;
+    const bool through_spike =
+        spike >= 0 && child == spike && (vehicle_a ? c.a : c.b) == vehicle_.chassis();
+    const size_t index = size_t(p - props_.data());
+    step_impulse[index] += c.impulse * (through_spike ? 1.0 : settings_.blunt_share);
+    step_point[index] = c.point;
+  }
+  for (size_t i = 0; i < props_.size(); ++i) {
+    PropState& p = props_[i];
+    if (p.broken || !p.def->breakable) continue;
+    p.impulses.push_back(step_impulse[i]);
+    if (p.impulses.size() > window) p.impulses.pop_front();
+    double sum = 0;
+    for (double j : p.impulses) sum += j;
+    // the energy the summed impulse takes out of the vehicle: J^2 / 2m
+    const double energy = sum * sum / (2 * vehicle_.settings().mass_kg);
+    if (energy >= p.def->breakable->threshold_j) shatter(p, step_point[i], energy, time, events);
+  }
+
+  // fragments live a random while, so a scene full of them keeps its speed
+  for (PropState& p : props_) {
+    if (p.fragments.empty()) continue;
+    auto expired = [&](const std::pair<BodyId, double>& f) {
+      if (f.second > time) return false;
+      physics_.destroyBody(f.first);
+      return true;
+    };
+    p.fragments.erase(std::remove_if(p.fragments.begin(), p.fragments.end(), expired),
+                      p.fragments.end());
+    if (p.fragments.empty())
+      events.push_back({EventKind::FragmentsExpired, time, Vec3::Zero(), p.def->name});
+  }
+
+  if (carried_) {
+    const Vec3 lift(0, 0, carried_->def->size.z() / 2 + 0.01);
+    Pose on_deck = vehicle_.chassisPose();
+    on_deck.position = on_deck.transformPoint(vehicle_.carrySocket() + lift);
+    physics_.teleport(carried_->body, on_deck, Vec3::Zero(), Vec3::Zero());
+  }
+  if (towed_) {
+    const RopeState r = physics_.ropeState(rope_);
+    const bool taut = r.distance >= r.length - 0.02;
+    if (taut && !rope_was_taut_)
+      events.push_back(
+          {EventKind::RopeTaut, time, r.anchor_b, "tow rope taut on " + towed_->def->name});
+    rope_was_taut_ = taut;
+  }
+  scoreObjectives(time, events);
+}
+
+void Interactions::scoreObjectives(double time, std::vector<Event>& events) {
+  if (run_state_ != RunState::Running || def_.objectives.empty()) return;
+  const Vec3 position = vehicle_.chassisPose().position;
+  for (size_t i = 0; i < def_.objectives.size(); ++i) {
+    const Objective& o = def_.objectives[i];
+    ObjectiveSnapshot& state = objectives_[i];
+    if (state.done || state.failed) continue;
+    const PropState* target = o.target.empty() ? nullptr : prop(o.target);
+    const Vec3 target_at =
+        target && !target->broken ? physics_.pose(target->body).position : Vec3::Zero();
+    bool done = false, failed = false;
+    switch (o.kind) {
+      case ObjectiveKind::ReachZone:
+        done = o.zone && inZone(position, *o.zone);
+        break;
+      case ObjectiveKind::TowIntoZone:
+        done = target && target->towed && o.zone && inZone(target_at, *o.zone);
+        break;
+      case ObjectiveKind::CarryIntoZone:
+        done = target && !target->broken && o.zone && inZone(target_at, *o.zone);
+        break;
+      case ObjectiveKind::BreakThrough:
+        done = target && target->broken;
+        break;
+      case ObjectiveKind::MaxSpeed:
+        failed = vehicle_.velocity().norm() > o.speed_mps;
+        break;
+      case ObjectiveKind::AvoidHit:
+        failed = target ? target->hit : impacted_this_step_;
+        break;
+    }
+    if (done && !isLimit(o.kind)) {
+      state.done = true;
+      events.push_back({EventKind::ObjectiveDone, time, position, state.description});
+    }
+    if (failed) {
+      state.failed = true;
+      events.push_back({EventKind::ObjectiveFailed, time, position, state.description});
+    }
+  }
+  const bool any_failed =
+      std::any_of(objectives_.begin(), objectives_.end(), [](auto& s) { return s.failed; });
+  bool goals_left = false, has_goal = false;
+  for (size_t i = 0; i < def_.objectives.size(); ++i) {
+    if (isLimit(def_.objectives[i].kind)) continue;
+    has_goal = true;
+    goals_left |= !objectives_[i].done;
+  }
+  const bool timed_out = def_.time_limit_s > 0 && time >= def_.time_limit_s;
+  RunState next = RunState::Running;
+  if (any_failed)
+    next = RunState::Failure;
+  else if (has_goal && !goals_left)
+    next = RunState::Success;
+  else if (timed_out)
+    next = has_goal ? RunState::TimeOut : RunState::Success;
+  if (next == RunState::Running) return;
+  run_state_ = next;
+  if (next == RunState::Success)
+    for (size_t i = 0; i < objectives_.size(); ++i)
+      if (isLimit(def_.objectives[i].kind)) objectives_[i].done = true;
+  static const char* names[] = {"running", "success", "failure", "time-out"};
+  events.push_back({EventKind::RunFinished, time, position, names[int(next)]});
+}
+
+void Interactions::fillSnapshot(SimSnapshot& out) const {
+  if (towed_) {
+    const RopeState r = physics_.ropeState(rope_);
+    out.ropes.push_back({r.anchor_a, r.anchor_b, r.length, r.tension});
+  }
+  out.objectives = objectives_;
+  out.run_state = run_state_;
+}
+
+}  // namespace rcvsim

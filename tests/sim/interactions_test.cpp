@@ -1,0 +1,156 @@
+// End to end, headless, with scripted commands: breaking through, fragments, towing, carrying.
+#include <gtest/gtest.h>
+
+#include "interactions.h"
+#include "rcvsim/sim/autopilot.h"
+#include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+
+namespace rcvsim {
+namespace {
+
+SimulationDef flatYard() {
+  SimulationDef def;
+  def.world.terrain.procedural.amplitude = 0;
+  return def;
+}
+
+PropDef woodWall(double x) {
+  PropDef wall;
+  wall.name = "door";
+  wall.kind = PropKind::Wall;
+  wall.pose.position = Vec3(x, 0, 0);
+  wall.pose.orientation = yawRotation(M_PI / 2);  // its length across the vehicle's path
+  wall.size = {2.0, 0.05, 2.0};
+  wall.breakable = Breakable{Material::Wood, 1500.0};
+  return wall;
+}
+
+int countRole(const SimSnapshot& snap, BodyRole role) {
+  return int(std::count_if(snap.bodies.begin(), snap.bodies.end(),
+                           [&](const BodySnapshot& b) { return b.role == role; }));
+}
+
+// drives at full throttle into a wood wall 5 m ahead; returns how far the vehicle got
+double ramWall(bool spike, SimulationDef def = flatYard()) {
+  def.props.push_back(woodWall(5.0));
+  def.tools.spike = spike;
+  Simulation sim(def, makeFlatTerrain(81, 41, 0.5));
+  ControlFrame go;
+  go.throttle = 1;
+  while (sim.time() < 8) sim.step(go);
+  EXPECT_EQ(sim.prop("door")->broken, spike);
+  return sim.vehicle().chassisPose().position.x();
+}
+
+TEST(Breach, SpikeBreaksAWoodWallThatStopsTheVehicleWithoutIt) {
+  EXPECT_GT(ramWall(true), 8.0) << "through the wall";
+  EXPECT_LT(ramWall(false), 5.0) << "held by the wall";
+}
+
+TEST(Breach, FragmentsDisappearAfterTheirLifetimes) {
+  SimulationDef def = flatYard();
+  def.props.push_back(woodWall(5.0));
+  def.tools.spike = true;
+  Simulation sim(def, makeFlatTerrain(81, 41, 0.5));
+  ControlFrame go;
+  go.throttle = 1;
+  double broke_at = -1;
+  bool expired = false;
+  while (sim.time() < 20) {
+    sim.step(sim.time() < 6 ? go : ControlFrame{});
+    for (const Event& e : sim.takeEvents()) {
+      if (e.kind == EventKind::Break) {
+        broke_at = e.time;
+        EXPECT_GT(e.value, 1500.0);
+        EXPECT_NE(e.detail.find("wood"), std::string::npos);
+      }
+      if (e.kind == EventKind::FragmentsExpired) {
+        expired = true;
+        // lifetimes are drawn from 4..8 s
+        EXPECT_GE(e.time - broke_at, 4.0);
+        EXPECT_LE(e.time - broke_at, 8.0 + 1e-6);
+      }
+    }
+    if (broke_at > 0 && std::abs(sim.time() - broke_at - 1.0) < 1e-9)
+      EXPECT_GT(countRole(sim.snapshot(), BodyRole::Fragment), 8);
+  }
+  ASSERT_GT(broke_at, 0);
+  EXPECT_TRUE(expired);
+  EXPECT_EQ(countRole(sim.snapshot(), BodyRole::Fragment), 0);
+}
+
+TEST(Towing, TowsACarTenMetresWithinTheRopeLength) {
+  SimulationDef def = flatYard();
+  PropDef car;
+  car.name = "car";
+  car.kind = PropKind::Car;
+  car.pose.position = Vec3(-5.0, 0, 0);
+  car.size = {4.0, 1.7, 1.4};
+  car.mass_kg = 1200;
+  car.towable = Towable{Vec3(2.0, 0, -0.3)};  // the front tow eye, in the car's frame
+  def.props.push_back(car);
+  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  ScriptedAutopilot script(
+      {ScriptCommand{0.5, {}, {}, {}, {}, kButtonTow}, ScriptCommand{1.0, 1.0f, 0.0f, {}, {}, 0}});
+  const double start = -5.0;
+  double worst_stretch = 0;
+  bool taut = false, attached = false;
+  while (sim.time() < 14) {
+    sim.step(script.next(sim.time()));
+    for (const Event& e : sim.takeEvents()) {
+      taut |= e.kind == EventKind::RopeTaut;
+      attached |= e.kind == EventKind::Attach;
+    }
+    const RopeState rope = sim.rope();
+    if (rope.length > 0) worst_stretch = std::max(worst_stretch, rope.distance - rope.length);
+  }
+  EXPECT_TRUE(attached);
+  EXPECT_TRUE(taut);
+  ASSERT_TRUE(sim.prop("car")->towed);
+  const double moved = sim.physics().pose(sim.prop("car")->body).position.x() - start;
+  EXPECT_GT(moved, 10.0);
+  EXPECT_LT(worst_stretch, 0.05) << "the rope holds its length";
+}
+
+TEST(Carrying, PicksUpAStretcherCarriesItTenMetresAndSetsItDownOnTheRight) {
+  SimulationDef def = flatYard();
+  PropDef stretcher;
+  stretcher.name = "stretcher";
+  stretcher.kind = PropKind::Stretcher;
+  stretcher.pose.position = Vec3(0, 2.5, 0);
+  stretcher.size = {2.0, 0.6, 0.4};
+  stretcher.mass_kg = 90;
+  stretcher.carryable = true;
+  def.props.push_back(stretcher);
+  def.tools.shield = true;
+  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  ScriptedAutopilot script({ScriptCommand{0.5, {}, {}, {}, {}, kButtonCarry},
+                            ScriptCommand{1.0, 1.0f, 0.0f, {}, {}, 0},
+                            ScriptCommand{9.0, 0.0f, 0.0f, {}, {}, 0},
+                            ScriptCommand{11.0, {}, {}, {}, {}, kButtonCarry}});
+  bool rode_on_deck = false;
+  while (sim.time() < 13) {
+    sim.step(script.next(sim.time()));
+    if (sim.time() > 5 && sim.time() < 6) {
+      ASSERT_TRUE(sim.prop("stretcher")->carried);
+      const Pose deck = sim.vehicle().chassisPose();
+      const Vec3 local = deck.orientation.inverse() *
+                         (sim.physics().pose(sim.prop("stretcher")->body).position - deck.position);
+      rode_on_deck = local.z() > 1.2 && std::abs(local.y()) < 0.1;
+    }
+  }
+  EXPECT_TRUE(rode_on_deck);
+  const PropState* s = sim.prop("stretcher");
+  EXPECT_FALSE(s->carried);
+  const Pose vehicle = sim.vehicle().chassisPose();
+  const Vec3 at = sim.physics().pose(s->body).position;
+  const Vec3 local = vehicle.orientation.inverse() * (at - vehicle.position);
+  EXPECT_LT(local.y(), -1.0) << "set down on the right";
+  EXPECT_LT(std::abs(local.x()), 1.0);
+  EXPECT_GT(at.x(), 10.0) << "carried ten metres";
+  EXPECT_LT(at.z(), 0.5) << "resting on the ground";
+}
+
+}  // namespace
+}  // namespace rcvsim
