@@ -44,6 +44,66 @@ StepTiming timeRun(const SimulationDef& def, Autopilot& driver, double warmup, d
   return timing;
 }
 
+// the rig rams three wood walls with its spike; every step is timed and tagged by phase
+struct BreakTiming {
+  double shatter_us = 0;    ///< slowest step with a break in it
+  double breaking_us = 0;   ///< median step from the first break to the last
+  double fragments_us = 0;  ///< median step while the fragments lie about
+  double after_us = 0;      ///< median step once every fragment is gone
+  int breaks = 0;           ///< walls broken
+  int fragments = 0;        ///< fragments spawned
+};
+
+BreakTiming timeWalls() {
+  SimulationDef def;
+  def.world = defaultWorld();
+  def.world.debris.clear();
+  def.tools.spike = true;
+  for (int i = 0; i < 3; ++i) {
+    PropDef wall;
+    wall.name = "wall_" + std::to_string(i);
+    wall.kind = PropKind::Wall;
+    wall.pose.position = Vec3(5.0 + 4.0 * i, 0, 0);
+    wall.pose.orientation = yawRotation(M_PI / 2);
+    wall.size = {3.0, 0.05, 2.0};
+    wall.breakable = Breakable{Material::Wood, 1500.0};
+    def.props.push_back(wall);
+  }
+  auto sim = Simulation::create(def);
+  Simulation& s = *sim.value();
+  ControlFrame go;
+  go.throttle = 1;
+  std::vector<double> breaking, lying, after;
+  double first_break = -1, last_break = -1;
+  BreakTiming timing;
+  // 25 s: all three walls by ~12 s, the last fragments gone 8 s after the last break
+  while (s.time() < 25) {
+    const auto start = std::chrono::steady_clock::now();
+    s.step(s.time() < 16 ? go : ControlFrame{});
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    bool broke = false;
+    for (const Event& e : s.takeEvents()) broke |= e.kind == EventKind::Break;
+    if (broke) {
+      ++timing.breaks;
+      timing.shatter_us = std::max(timing.shatter_us, us);
+      if (first_break < 0) first_break = s.time();
+      last_break = s.time();
+    }
+    if (first_break < 0) continue;
+    if (timing.breaks < 3)
+      breaking.push_back(us);
+    else if (s.time() < last_break + 8.0)
+      lying.push_back(us);
+    else
+      after.push_back(us);
+  }
+  timing.breaking_us = median(breaking);
+  timing.fragments_us = median(lying);
+  timing.after_us = median(after);
+  return timing;
+}
+
 }  // namespace
 
 int runPhysicsBench(int argc, char** argv) {
@@ -97,6 +157,19 @@ int runPhysicsBench(int argc, char** argv) {
         h.median_us, h.p90_us, h.awake_at_end);
     std::fflush(stdout);
   }
+  // the walls: a run each repeat, the shatter step's worst and the phases' medians
+  std::vector<double> shatter, breaking, lying, after;
+  for (int r = 0; r < repeats; ++r) {
+    const BreakTiming t = timeWalls();
+    shatter.push_back(t.shatter_us);
+    breaking.push_back(t.breaking_us);
+    lying.push_back(t.fragments_us);
+    after.push_back(t.after_us);
+    std::printf(
+        "walls %d: %d broken; shatter step %.0f us, while breaking %.1f us, among fragments "
+        "%.1f us, after their lifetimes %.1f us\n",
+        r + 1, t.breaks, t.shatter_us, t.breaking_us, t.fragments_us, t.after_us);
+  }
   const double alone_median = median(alone_us), piled_median = median(piled_us),
                heaped_median = median(heaped_us);
   if (flags.has("json")) {
@@ -104,6 +177,10 @@ int runPhysicsBench(int argc, char** argv) {
     json << "{\n  \"rig_alone_us\": " << alone_median << ",\n  \"rig_debris" << debris
          << "_us\": " << piled_median << ",\n  \"rig_debris" << debris
          << "_heaped_us\": " << heaped_median << ",\n  \"repeats\": " << repeats
+         << ",\n  \"walls_shatter_step_us\": " << median(shatter)
+         << ",\n  \"walls_breaking_us\": " << median(breaking)
+         << ",\n  \"walls_fragments_us\": " << median(lying)
+         << ",\n  \"walls_after_lifetimes_us\": " << median(after)
          << ",\n  \"seconds_per_repeat\": " << seconds << "\n}\n";
     if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;
   }
@@ -115,6 +192,14 @@ int runPhysicsBench(int argc, char** argv) {
               piled_median, 1000, 1e6 / 240 / piled_median);
   std::printf("%-24s %10.1f %10s %14.1f\n", "  same, heaped 4 deep", heaped_median, "-",
               1e6 / 240 / heaped_median);
+  std::printf("%-24s %10.1f %10s %14.1f\n", "3 walls: shatter step", median(shatter), "-",
+              1e6 / 240 / median(shatter));
+  std::printf("%-24s %10.1f %10s %14.1f\n", "3 walls: while breaking", median(breaking), "-",
+              1e6 / 240 / median(breaking));
+  std::printf("%-24s %10.1f %10s %14.1f\n", "among the fragments", median(lying), "-",
+              1e6 / 240 / median(lying));
+  std::printf("%-24s %10.1f %10s %14.1f\n", "after their lifetimes", median(after), "-",
+              1e6 / 240 / median(after));
   return 0;
 }
 
