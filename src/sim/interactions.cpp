@@ -248,9 +248,19 @@ void Interactions::afterStep(double time, double dt, std::vector<Event>& events)
   std::vector<double> step_impulse(props_.size(), 0.0);
   std::vector<Vec3> step_point(props_.size(), Vec3::Zero());
   impacted_this_step_ = false;
+  std::vector<double> world_impulse(props_.size(), 0.0);
   for (const ContactImpulse& c : physics_.contactImpulses(1.0)) {
     const bool vehicle_a = vehicle_.owns(c.a), vehicle_b = vehicle_.owns(c.b);
-    if (!vehicle_a && !vehicle_b) continue;
+    if (!vehicle_a && !vehicle_b) {
+      // a loose breakable prop also breaks on what it hits: a fall, a collision
+      for (BodyId side : {c.a, c.b}) {
+        PropState* p = propOfBody(side);
+        if (!p || !p->def->breakable || p->def->mass_kg <= 0) continue;
+        world_impulse[size_t(p - props_.data())] += c.impulse;
+        step_point[size_t(p - props_.data())] = c.point;
+      }
+      continue;
+    }
     const BodyId other = vehicle_a ? c.b : c.a;
     if (c.impulse / dt > settings_.impact_force && time - last_impact_time_ > 0.5) {
       last_impact_time_ = time;
@@ -272,12 +282,13 @@ void Interactions::afterStep(double time, double dt, std::vector<Event>& events)
   for (size_t i = 0; i < props_.size(); ++i) {
     PropState& p = props_[i];
     if (p.broken || !p.def->breakable) continue;
-    p.impulses.push_back(step_impulse[i]);
+    p.impulses.emplace_back(step_impulse[i], world_impulse[i]);
     if (p.impulses.size() > window) p.impulses.pop_front();
-    double sum = 0;
-    for (double j : p.impulses) sum += j;
-    // the energy the summed impulse takes out of the vehicle: J^2 / 2m
-    const double energy = sum * sum / (2 * vehicle_.settings().mass_kg);
+    double from_vehicle = 0, from_world = 0;
+    for (const auto& [v, w] : p.impulses) from_vehicle += v, from_world += w;
+    // the energy the summed impulses take out of the vehicle and out of the prop itself: J^2/2m
+    double energy = from_vehicle * from_vehicle / (2 * vehicle_.settings().mass_kg);
+    if (p.def->mass_kg > 0) energy += from_world * from_world / (2 * p.def->mass_kg);
     if (energy >= p.def->breakable->threshold_j) shatter(p, step_point[i], energy, time, events);
   }
 

@@ -27,14 +27,14 @@ struct InteractionSettings {
 
 /// One prop and its state in the run.
 struct PropState {
-  const PropDef* def = nullptr;  ///< its definition
-  BodyId body;                   ///< its body while whole
-  bool broken = false;           ///< broken into fragments
-  bool carried = false;          ///< on the vehicle's deck
-  bool towed = false;            ///< on the tow rope
-  bool hit = false;              ///< the vehicle has touched it
-  std::vector<Fragment> cells;   ///< pre-computed fragments (breakables only)
-  std::deque<double> impulses;   ///< effective impulse of the recent steps (N s)
+  const PropDef* def = nullptr;                    ///< its definition
+  BodyId body;                                     ///< its body while whole
+  bool broken = false;                             ///< broken into fragments
+  bool carried = false;                            ///< on the vehicle's deck
+  bool towed = false;                              ///< on the tow rope
+  bool hit = false;                                ///< the vehicle has touched it
+  std::vector<Fragment> cells;                     ///< pre-computed fragments (breakables only)
+  std::deque<std::pair<double, double>> impulses;  ///< effective impulse of the recent steps (N s)
   std::vector<std::pair<BodyId, double>> fragments;  ///< live fragments and their death time
 };
 

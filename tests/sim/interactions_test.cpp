@@ -154,3 +154,25 @@ TEST(Carrying, PicksUpAStretcherCarriesItTenMetresAndSetsItDownOnTheRight) {
 
 }  // namespace
 }  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+TEST(Breach, ADroppedCrateBreaksOnTheGroundAndAGentleOneDoesNot) {
+  for (double height : {12.0, 0.2}) {
+    SimulationDef def = flatYard();
+    PropDef crate;
+    crate.name = "crate";
+    crate.kind = PropKind::Crate;
+    crate.pose.position = Vec3(6, 0, height);
+    crate.mass_kg = 60;
+    crate.breakable = Breakable{Material::Wood, 1500.0};
+    def.props.push_back(crate);
+    Simulation sim(def, makeFlatTerrain(81, 41, 0.5));
+    while (sim.time() < 3) sim.step(ControlFrame{});
+    EXPECT_EQ(sim.prop("crate")->broken, height > 1.0) << "dropped from " << height << " m";
+  }
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -164,6 +164,17 @@ int runCamerasBench(int argc, char** argv) {
   if (!context) return std::fprintf(stderr, "%s", context.describeErrors().c_str()), 1;
   SimulationDef def;
   def.world = defaultWorld();
+  // as in the paper: three breakable objects dropped from the sky at the start, breaking on the
+  // ground near the autopilot's loop, so the views see fragments as well as static objects
+  for (int i = 0; i < 3; ++i) {
+    PropDef crate;
+    crate.name = "dropped_" + std::to_string(i);
+    crate.kind = PropKind::Crate;
+    crate.pose.position = Vec3(4.0 + 4.0 * i, -3.0 - 3.0 * i, 12.0 + 2.0 * i);
+    crate.mass_kg = 60;
+    crate.breakable = Breakable{Material::Wood, 1500.0};
+    def.props.push_back(crate);
+  }
   auto sim = Simulation::create(def);
   if (!sim) return std::fprintf(stderr, "%s", sim.describeErrors().c_str()), 1;
   Simulation& s = *sim.value();
