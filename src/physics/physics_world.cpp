@@ -305,6 +305,7 @@ RopeId PhysicsWorld::createRope(BodyId a, const Vec3& anchor_a, BodyId b, const 
   // anchors are given in the bodies' frames, which are their centres of mass here
   auto rope =
       std::make_unique<RopeConstraint>(*body_a, toBt(anchor_a), *body_b, toBt(anchor_b), length);
+  rope->enableFeedback(true);  // getAppliedImpulse() reads the solver's impulse back
   body_a->activate(true);
   body_b->activate(true);
   impl_->ropes.push_back(impl_->addConstraint(std::move(rope), false));
@@ -329,9 +330,7 @@ RopeState PhysicsWorld::ropeState(RopeId id) const {
   state.length = rope->length();
   state.distance = (state.anchor_b - state.anchor_a).norm();
   // the solver's impulse of the last step over that step's length is the rope's pull
-  state.tension = rope->getAppliedImpulse() * impl_->world.getSolverInfo().m_timeStep > 0
-                      ? rope->getAppliedImpulse() / impl_->world.getSolverInfo().m_timeStep
-                      : 0.0;
+  state.tension = std::max(0.0, rope->getAppliedImpulse()) / impl_->world.getSolverInfo().m_timeStep;
   return state;
 }
 

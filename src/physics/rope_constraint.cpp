@@ -20,7 +20,7 @@ RopeConstraint::RopeConstraint(btRigidBody& a, const btVector3& anchor_a, btRigi
 void RopeConstraint::getInfo1(btConstraintInfo1* info) {
   const double distance = (worldAnchorB() - worldAnchorA()).length();
   info->m_numConstraintRows = distance > length_ - kEngageSlack ? 1 : 0;
-  info->nub = info->m_numConstraintRows ? 0 : 0;
+  info->nub = 0;  // the row is one-sided (lower bound 0): not a bounded equality
 }
 
 void RopeConstraint::getInfo2(btConstraintInfo2* info) {
