@@ -15,13 +15,6 @@ namespace rcvsim {
 
 namespace {
 
-std::size_t index(Action action) {
-  return static_cast<std::size_t>(action);
-}
-std::size_t index(AnalogTarget target) {
-  return static_cast<std::size_t>(target);
-}
-
 // --- "did you mean" ------------------------------------------------------------------------
 
 // Optimal string alignment distance, case-insensitive: a swapped pair of letters costs one edit.

@@ -7,13 +7,6 @@ namespace rcvsim {
 
 namespace {
 
-std::size_t index(Action action) {
-  return static_cast<std::size_t>(action);
-}
-std::size_t index(AnalogTarget target) {
-  return static_cast<std::size_t>(target);
-}
-
 uint32_t momentaryBit(Action action) {
   switch (action) {
     case Action::NextCamera:

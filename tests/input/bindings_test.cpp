@@ -9,13 +9,6 @@ namespace {
 
 const std::string kShipped = std::string(RCVSIM_SOURCE_DIR) + "/assets/input/bindings.toml";
 
-std::size_t index(Action action) {
-  return static_cast<std::size_t>(action);
-}
-std::size_t index(AnalogTarget target) {
-  return static_cast<std::size_t>(target);
-}
-
 // The error on `line`, or a failure naming all errors.
 const Error* errorOnLine(const Result<InputConfig>& result, int line) {
   for (const Error& e : result.errors()) {

@@ -43,6 +43,15 @@ enum class AnalogTarget : uint8_t {
 inline constexpr std::size_t kAnalogTargetCount = 6;
 static_assert(static_cast<std::size_t>(AnalogTarget::SteerRight) + 1 == kAnalogTargetCount);
 
+/// Position of an action in arrays indexed by action.
+inline constexpr std::size_t index(Action action) {
+  return static_cast<std::size_t>(action);
+}
+/// Position of a target in arrays indexed by target.
+inline constexpr std::size_t index(AnalogTarget target) {
+  return static_cast<std::size_t>(target);
+}
+
 /// The name used in bindings files, e.g. "throttle_forward".
 std::string_view actionName(Action action);
 /// The name used in bindings files under [gamepad.axes], e.g. "steering".
