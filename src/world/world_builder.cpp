@@ -50,14 +50,23 @@ std::vector<BodyId> addDebrisField(PhysicsWorld& physics, const DebrisFieldDef& 
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   };
   std::vector<BodyId> bodies;
-  // pieces start on a loose grid of layers so none overlap at spawn; they settle into a pile
+  // pieces start in the cells of a grid over the disc, taken in a random order, layer upon layer
+  // once a layer is full, so none overlap at spawn and a sparse field is spread evenly
   const double cell = field.max_size * field.spacing;
+  std::vector<Vec3> slots;
   const int per_side = std::max(1, int(2 * field.radius / cell));
+  for (int row = 0; row < per_side; ++row)
+    for (int col = 0; col < per_side; ++col) {
+      const Vec3 offset(-field.radius + (col + 0.5) * cell, -field.radius + (row + 0.5) * cell, 0);
+      if (offset.head<2>().norm() <= field.radius || per_side == 1) slots.push_back(offset);
+    }
+  for (size_t i = slots.size(); i > 1; --i)
+    std::swap(slots[i - 1], slots[size_t(uniform(0, double(i)))]);
   for (int i = 0; i < field.count; ++i) {
-    const int layer = i / (per_side * per_side), slot = i % (per_side * per_side);
+    const int layer = i / int(slots.size());
     if (layer >= field.max_layers) break;
-    const double x = field.centre.x() - field.radius + (slot % per_side + 0.5) * cell;
-    const double y = field.centre.y() - field.radius + (slot / per_side + 0.5) * cell;
+    const Vec3 at = field.centre + slots[size_t(i) % slots.size()];
+    const double x = at.x(), y = at.y();
     const Vec3 extent(uniform(field.min_size, field.max_size),
                       uniform(field.min_size, field.max_size),
                       uniform(field.min_size, field.max_size));

@@ -73,7 +73,7 @@ struct TrackedVehicleSettings {
   // contact
   double track_friction = 0.8;  ///< friction of the wheels along the track (rubber on soil)
   double lateral_friction_scale = 0.45;  ///< sideways friction as a fraction of track_friction
-  int solver_iterations = 10;            ///< constraint solver iterations per step
+  int solver_iterations = 5;             ///< constraint solver iterations per step
 
   // cameras: rear left, front left, front, front right, rear right, in the HUD's order
   std::vector<CameraMount> cameras = {

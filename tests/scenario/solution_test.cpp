@@ -1,0 +1,109 @@
+// Each shipped scenario can be won by a scripted run and is not won by doing nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "rcvsim/core/event.h"
+#include "rcvsim/scenario/scenario.h"
+#include "rcvsim/sim/autopilot.h"
+#include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+
+namespace rcvsim {
+namespace {
+
+const std::string kSource = RCVSIM_SOURCE_DIR;
+const std::string kAssets = kSource + "/assets";
+
+/// Always the all-zero frame: a run that does nothing.
+class IdleAutopilot : public Autopilot {
+ public:
+  ControlFrame next(double) override { return {}; }
+};
+
+const char* runStateName(RunState state) {
+  switch (state) {
+    case RunState::Running:
+      return "running";
+    case RunState::Success:
+      return "success";
+    case RunState::Failure:
+      return "failure";
+    case RunState::TimeOut:
+      return "time-out";
+  }
+  return "?";
+}
+
+struct RunResult {
+  RunState state = RunState::Running;
+  double time = 0.0;
+  std::string log;  ///< every event, one a line, and the final pose
+};
+
+/// Drives the simulation until the run ends or the time limit (plus a second) passes.
+RunResult drive(const SimulationDef& def, Autopilot& autopilot) {
+  RunResult result;
+  auto created = Simulation::create(def);
+  if (!created) {
+    result.log = "simulation not created: " + created.describeErrors();
+    return result;
+  }
+  Simulation& sim = *created.value();
+  std::ostringstream log;
+  const double end = def.time_limit_s + 1.0;
+  while (sim.runState() == RunState::Running && sim.time() < end) {
+    sim.step(autopilot.next(sim.time()));
+    for (const Event& e : sim.takeEvents())
+      log << e.time << " s  " << eventKindName(e.kind) << ": " << e.detail << "\n";
+  }
+  const Pose pose = sim.vehicle().chassisPose();
+  log << "end at " << sim.time() << " s: " << runStateName(sim.runState()) << ", chassis at ("
+      << pose.position.x() << ", " << pose.position.y() << "), yaw "
+      << pose.yaw() * 180 / 3.14159265358979 << " deg\n";
+  result.state = sim.runState();
+  result.time = sim.time();
+  result.log = log.str();
+  return result;
+}
+
+class ScenarioSolution : public ::testing::TestWithParam<std::string> {};
+class ScenarioIdle : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ScenarioSolution, ScriptedRunMeetsTheObjectives) {
+  const std::string name = GetParam();
+  auto scenario = loadScenario(kSource + "/scenarios/" + name + ".toml", kAssets);
+  ASSERT_TRUE(scenario) << scenario.describeErrors();
+  auto script = ScriptedAutopilot::load(kSource + "/tests/scenario/solutions/" + name + ".toml");
+  ASSERT_TRUE(script) << script.describeErrors();
+  const RunResult run = drive(scenario->sim, script.value());
+  SCOPED_TRACE(run.log);
+  EXPECT_EQ(runStateName(run.state), std::string("success"));
+}
+
+TEST_P(ScenarioIdle, IdleRunDoesNotSucceed) {
+  const std::string name = GetParam();
+  auto scenario = loadScenario(kSource + "/scenarios/" + name + ".toml", kAssets);
+  ASSERT_TRUE(scenario) << scenario.describeErrors();
+  // Standing still meets no goal however long it waits, so the scenarios' own limits
+  // (10-20 min) would only make the test slow; 10 s shows the same.
+  scenario->sim.time_limit_s = 10.0;
+  IdleAutopilot idle;
+  const RunResult run = drive(scenario->sim, idle);
+  SCOPED_TRACE(run.log);
+  EXPECT_NE(run.state, RunState::Running);
+  EXPECT_NE(run.state, RunState::Success);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioSolution,
+                         ::testing::Values("training_yard", "rubble_field", "breach",
+                                           "tow_and_recover", "casualty_evacuation"));
+INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioIdle,
+                         ::testing::Values("training_yard", "rubble_field", "breach",
+                                           "tow_and_recover", "casualty_evacuation"));
+
+}  // namespace
+}  // namespace rcvsim
