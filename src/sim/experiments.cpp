@@ -81,7 +81,10 @@ PivotResult pivotInPlace(const TrackedVehicleSettings& vehicle, double angle_deg
   PivotResult result;
   ControlFrame settle;
   runUntil(sim, settle, 0.5, [] { return false; });
-  const Vec3 start = sim.vehicle().chassisPose().position;
+  // a pivot turns about the centre of mass (0.15 m ahead of the middle), so that is the centre
+  // that must stay put; the middle of the hull swings round it
+  auto centre = [&sim] { return sim.physics().pose(sim.vehicle().chassis()).position; };
+  const Vec3 start = centre();
   const double start_yaw = sim.vehicle().chassisPose().yaw();
   ControlFrame control;
   control.steering = 1;
@@ -90,7 +93,7 @@ PivotResult pivotInPlace(const TrackedVehicleSettings& vehicle, double angle_deg
     const Pose p = sim.vehicle().chassisPose();
     turned += wrapAngle(previous_yaw - p.yaw());  // right turns reduce the yaw
     previous_yaw = p.yaw();
-    result.centre_shift_m = std::max(result.centre_shift_m, (p.position - start).head<2>().norm());
+    result.centre_shift_m = std::max(result.centre_shift_m, (centre() - start).head<2>().norm());
     result.peak_rate_deg_s =
         std::max(result.peak_rate_deg_s, -sim.vehicle().yawRate() * 180 / M_PI);
     return turned >= angle_deg * M_PI / 180;

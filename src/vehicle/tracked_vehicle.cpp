@@ -6,10 +6,13 @@
 //   holds the vehicle still at zero throttle like a hydrostatic drive. Applied torque per wheel
 //   (DriveMode::AppliedTorque, kept for that comparison) lets unloaded wheels spin up on their
 //   own, drifts more on a straight line and needs a speed governor of its own.
-// - Figures (rcvsim-bench rig, defaults): 10 m straight drifts 4 mm; a 90 degree pivot takes
-//   2.0 s at up to 53 deg/s with the centre moving 7 mm; half steering at full throttle turns at
-//   14 deg/s. Isotropic friction pivots at 36 deg/s and fails the 20 cm step more often; applied
-//   torque barely turns (3 deg/s) and cannot climb the step or cross the bars.
+// - Figures (rcvsim-bench rig, defaults): 10 m straight drifts under 1 mm; a 90 degree pivot
+//   takes 2.0 s at up to 55 deg/s with the centre of mass moving 4 cm; half steering at full
+//   throttle turns at 13 deg/s; the 20 cm step takes 4.6 s, the bar field 6.8 s. Isotropic
+//   friction pivots at 38 deg/s and turns at 7 deg/s; applied torque barely turns (3.5 deg/s)
+//   and neither climbs the step nor crosses the bars.
+// - Solver: 5 iterations behave as 10 and 20 do in every manoeuvre above, for 54 us a step
+//   against 69 and 99 us (same run, machine shared).
 // - Friction: anisotropic friction on the wheel spheres (full along the track, a fraction across
 //   it) with two friction directions in the solver. With isotropic friction the rig pivots far
 //   slower than a real tracked vehicle: the sideways scrubbing of the long track dominates.

@@ -18,7 +18,7 @@ int runRigBench(int argc, char** argv) {
   };
   std::vector<Variant> variants;
   const TrackedVehicleSettings base;
-  variants.push_back({"default (motor, lateral 0.45, 10 it)", base});
+  variants.push_back({"default (motor, lateral 0.45, 5 it)", base});
   auto add = [&](const char* name, auto change) {
     TrackedVehicleSettings s = base;
     change(s);
@@ -28,7 +28,7 @@ int runRigBench(int argc, char** argv) {
   add("isotropic friction", [](auto& s) { s.lateral_friction_scale = 1.0; });
   add("lateral 0.3", [](auto& s) { s.lateral_friction_scale = 0.3; });
   add("lateral 0.6", [](auto& s) { s.lateral_friction_scale = 0.6; });
-  add("solver 5 it", [](auto& s) { s.solver_iterations = 5; });
+  add("solver 10 it", [](auto& s) { s.solver_iterations = 10; });
   add("solver 20 it", [](auto& s) { s.solver_iterations = 20; });
   const std::string only = flags.text("variant");
 

@@ -23,7 +23,7 @@ StraightResult driveStraight(const TrackedVehicleSettings& vehicle, double dista
 /// Pivot turn in place at full steering, zero throttle.
 struct PivotResult {
   double seconds = 0;          ///< time to turn the angle (timeout when it didn't)
-  double centre_shift_m = 0;   ///< how far the chassis centre moved meanwhile
+  double centre_shift_m = 0;   ///< how far the centre of mass moved meanwhile
   double peak_rate_deg_s = 0;  ///< highest yaw rate
   bool turned = false;         ///< whether it reached the angle in time
 };
