@@ -330,7 +330,8 @@ RopeState PhysicsWorld::ropeState(RopeId id) const {
   state.length = rope->length();
   state.distance = (state.anchor_b - state.anchor_a).norm();
   // the solver's impulse of the last step over that step's length is the rope's pull
-  state.tension = std::max(0.0, rope->getAppliedImpulse()) / impl_->world.getSolverInfo().m_timeStep;
+  state.tension =
+      std::max(0.0, rope->getAppliedImpulse()) / impl_->world.getSolverInfo().m_timeStep;
   return state;
 }
 
@@ -414,7 +415,7 @@ void PhysicsWorld::appendSnapshots(std::vector<BodySnapshot>& out,
     const Impl::Slot& slot = impl_->slots[i];
     if (!slot.body || std::find(roles.begin(), roles.end(), slot.role) == roles.end()) continue;
     out.push_back(BodySnapshot{i, slot.role, &slot.info, fromBt(slot.body->getWorldTransform()),
-                               slot.body->isActive()});
+                               slot.body->isActive(), nullptr});
   }
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -105,6 +106,8 @@ Image readTexture(GLuint texture, int w, int h) {
   return image;
 }
 
+constexpr uint32_t kRopeColor = rgba(235, 190, 30);
+
 // Each vehicle camera sits in a housing about 0.2 m across; the near plane clears it.
 constexpr float kMountNearPlane = 0.25f;
 
@@ -136,11 +139,20 @@ struct Renderer::Impl {
   ModelPart sphere = render::makeSphere();
   struct Hull {
     size_t points = 0;
+    Vec3 first = Vec3::Zero();  // with the count, tells a reused address from the same shape
+    int64_t used = -1;          // frame that last drew it; older entries are dropped
     ModelPart mesh;
   };
   std::unordered_map<const ShapeInfo*, Hull> hulls;
   std::vector<BoundPart> vehicle_parts;  // empty: boxes from the settings
   std::optional<ModelData> operator_model;
+  struct PropModel {
+    ModelData model;
+    Eigen::Vector3f min = Eigen::Vector3f::Constant(1e30f);  // bounds in the model frame
+    Eigen::Vector3f max = Eigen::Vector3f::Constant(-1e30f);
+  };
+  // by file, loaded on first use; nullopt: it failed to load (warned once), drawn as its box
+  std::unordered_map<std::string, std::optional<PropModel>> prop_models;
   Eigen::Vector3f operator_feet = Eigen::Vector3f::Zero();
 
   GLuint lit = 0, sky = 0, quad = 0, image = 0;
@@ -170,6 +182,9 @@ struct Renderer::Impl {
 
   ViewCamera cameraFor(int view, const SimSnapshot& snap, int w, int h, bool small) const;
   void placeScene(const SimSnapshot& snap);
+  const PropModel* propModel(const std::string& path);
+  bool placeProp(const BodySnapshot& body);
+  void placeRope(const RopeSnapshot& rope);
   /// GL viewport (lower-left origin) of a view's region in the atlas.
   Rect atlasRegion(int view) const { return {view * cam_w, 0, cam_w, cam_h}; }
   /// GL rectangle (lower-left origin) of a top-left-origin screen rectangle.
@@ -378,7 +393,12 @@ void Renderer::Impl::placeScene(const SimSnapshot& snap) {
       const int shade = 100 + int(body.id * 2654435761u >> 27);  // 100 .. 131, stable per body
       color = rgba(shade + 12, shade + 4, shade - 6);
     } else if (body.role == BodyRole::Prop) {
+      if (placeProp(body)) continue;
       color = rgba(140, 100, 60);
+    } else if (body.role == BodyRole::Fragment) {
+      // the snapshot has no material: a pale, stable shade per piece tells them apart
+      const int shade = 150 + int(body.id * 2246822519u >> 27);  // 150 .. 181
+      color = rgba(shade + 14, shade, shade - 22);
     } else if (body.role != BodyRole::Obstacle) {
       continue;  // terrain and the vehicle's own bodies are drawn from their own data
     }
@@ -393,17 +413,94 @@ void Renderer::Impl::placeScene(const SimSnapshot& snap) {
       p.scale = Eigen::Vector3f::Constant(float(shape.radius));
     } else if (shape.kind == ShapeKind::ConvexHull) {
       Hull& hull = hulls[&shape];
-      // the address may be reused by a later shape: rebuild when the point count changes
-      if (hull.mesh.indices.empty() || hull.points != shape.hull_points.size()) {
+      // the address may be reused by a later shape: rebuild when the points look different
+      const Vec3 first = shape.hull_points.empty() ? Vec3::Zero() : shape.hull_points.front();
+      if (hull.mesh.indices.empty() || hull.points != shape.hull_points.size() ||
+          hull.first != first) {
         std::vector<Eigen::Vector3f> points;
         for (const Vec3& q : shape.hull_points) points.push_back(toVector(q));
-        hull = {shape.hull_points.size(), render::makeConvexHull(points)};
+        hull = {shape.hull_points.size(), first, frame, render::makeConvexHull(points)};
       }
+      hull.used = frame;
       p.mesh = &hull.mesh;
     }
     batch->add(p);
   }
+  // fragments come and go: forget the hulls no body uses any more
+  std::erase_if(hulls, [&](const auto& entry) { return entry.second.used != frame; });
+  for (const RopeSnapshot& rope : snap.ropes) placeRope(rope);
   batch->upload();
+}
+
+const Renderer::Impl::PropModel* Renderer::Impl::propModel(const std::string& path) {
+  auto [it, inserted] = prop_models.try_emplace(path);
+  if (inserted) {
+    auto model = loadModel(path);
+    if (model) {
+      PropModel m{std::move(model.value())};
+      for (const ModelPart& part : m.model.parts)
+        for (const Eigen::Vector3f& q : part.positions) {
+          m.min = m.min.cwiseMin(q);
+          m.max = m.max.cwiseMax(q);
+        }
+      it->second = std::move(m);
+    } else {
+      std::fprintf(stderr, "rcvsim: warning: prop model %s not loaded, drawing its box: %s\n",
+                   path.c_str(), model.describeErrors().c_str());
+    }
+  }
+  return it->second ? &*it->second : nullptr;
+}
+
+// A prop's body is a box of the prop's size centred on its pose; the model's origin is its
+// footprint centre on the ground. Its own bounds scale it to the box, axis by axis.
+bool Renderer::Impl::placeProp(const BodySnapshot& body) {
+  if (settings.assets_dir.empty() || !body.mesh || body.mesh->empty() ||
+      body.shape->kind != ShapeKind::Box)
+    return false;
+  const PropModel* model = propModel(*body.mesh);
+  if (!model) return false;
+  const Eigen::Vector3f size = 2.0f * toVector(body.shape->half_extents);
+  const Eigen::Vector3f extent = model->max - model->min;
+  Eigen::Vector3f scale;
+  for (int i = 0; i < 3; ++i) scale[i] = extent[i] > 1e-6f ? size[i] / extent[i] : 1.0f;
+  const Eigen::Matrix3f rotation = toMatrix(body.pose.orientation);
+  // the lowest point of the model rests on the bottom of the box
+  const Eigen::Vector3f offset(0, 0, -0.5f * size.z() - scale.z() * model->min.z());
+  const Eigen::Vector3f translation = toVector(body.pose.position) + rotation * offset;
+  for (const ModelPart& part : model->model.parts)
+    batch->add({&part, rotation, translation, scale});
+  return true;
+}
+
+// A taut rope is straight. A slack one hangs as a parabola whose length is about the rope's:
+// sag = sqrt(3/16 (L^2 - d^2)), which is sqrt(3 d (L - d) / 8) for small slack.
+void Renderer::Impl::placeRope(const RopeSnapshot& rope) {
+  constexpr int kSegments = 16;
+  constexpr float kThickness = 0.05f;  // m
+  const Eigen::Vector3f a = toVector(rope.anchor_vehicle), b = toVector(rope.anchor_load);
+  const float chord = (b - a).norm(), length = float(rope.length);
+  const float sag = rope.tension <= 0.0 && length > chord
+                        ? 0.433f * std::sqrt(length * length - chord * chord)
+                        : 0.0f;
+  auto point = [&](int i) {
+    const float t = float(i) / kSegments;
+    return Eigen::Vector3f(a + t * (b - a) - Eigen::Vector3f(0, 0, 4.0f * sag * t * (1.0f - t)));
+  };
+  for (int i = 0; i < kSegments; ++i) {
+    const Eigen::Vector3f p0 = point(i), p1 = point(i + 1);
+    const float len = (p1 - p0).norm();
+    if (len < 1e-5f) continue;
+    Eigen::Matrix3f r;
+    r.col(0) = (p1 - p0) / len;
+    Eigen::Vector3f side = Eigen::Vector3f::UnitZ().cross(r.col(0));
+    if (side.norm() < 1e-3f) side = Eigen::Vector3f::UnitY();
+    r.col(1) = side.normalized();
+    r.col(2) = r.col(0).cross(r.col(1));
+    // each piece overlaps the next by a thickness, so bends show no gaps
+    batch->add(
+        {&cube, r, 0.5f * (p0 + p1), {len + kThickness, kThickness, kThickness}, kRopeColor});
+  }
 }
 
 void Renderer::Impl::drawView(const ViewCamera& camera, const Rect& viewport,
@@ -457,6 +554,48 @@ void pushQuad(std::vector<QuadVertex>& out, const HudQuad& q) {
     out.push_back({x, y, q.rgba});
 }
 
+// The scenario's objectives, top left below the camera row, and the outcome once the run ends.
+void appendObjectives(std::vector<HudQuad>& out, const HudLayout& layout, int cameras,
+                      const SimSnapshot& snap) {
+  constexpr uint32_t kPanel = 0xa0000000u, kText = 0xffffffffu;
+  constexpr uint32_t kDone = rgba(90, 230, 90), kFailed = rgba(255, 70, 60);
+  const float scale = std::max(1.0f, std::round(layout.screen.h / 360.0f));
+  const float pad = 4 * scale, line = 10 * scale;
+  int top = 0;
+  for (int v = 0; v < cameras && v < int(layout.slots.size()); ++v)
+    top = std::max(top, layout.slots[v].y + layout.slots[v].h);
+  if (!snap.objectives.empty()) {
+    const float max_w = 0.45f * float(layout.screen.w) - 2 * pad;
+    std::vector<std::pair<std::string, uint32_t>> lines;
+    float w = 0;
+    for (const ObjectiveSnapshot& o : snap.objectives) {
+      std::string text = (o.failed ? "[FAILED] " : o.done ? "[done] " : "[ ] ") + o.description;
+      if (textWidth(text, scale) > max_w) {
+        while (text.size() > 4 && textWidth(text + "...", scale) > max_w) text.pop_back();
+        text += "...";
+      }
+      w = std::max(w, textWidth(text, scale));
+      lines.emplace_back(std::move(text), o.failed ? kFailed : o.done ? kDone : kText);
+    }
+    const float x = 2 * scale, y = float(top) + 2 * scale;
+    out.push_back(
+        {x, y, x + w + 2 * pad, y + float(lines.size()) * line + 2 * pad - 3 * scale, kPanel});
+    for (size_t i = 0; i < lines.size(); ++i)
+      appendText(out, lines[i].first, x + pad, y + pad + float(i) * line, scale, lines[i].second);
+  }
+  if (snap.run_state == RunState::Running) return;
+  const char* outcome = snap.run_state == RunState::Success   ? "SUCCESS"
+                        : snap.run_state == RunState::Failure ? "FAILED"
+                                                              : "TIME-OUT";
+  const uint32_t color = snap.run_state == RunState::Success   ? kDone
+                         : snap.run_state == RunState::Failure ? kFailed
+                                                               : rgba(255, 200, 40);
+  const float big = 4 * scale, w = textWidth(outcome, big) + 4 * pad, h = 7 * big + 4 * pad;
+  const float x = 0.5f * (float(layout.screen.w) - w), y = 0.5f * (float(layout.screen.h) - h);
+  out.push_back({x, y, x + w, y + h, kPanel});
+  appendText(out, outcome, x + 2 * pad, y + 2 * pad, big, color);
+}
+
 }  // namespace
 
 std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, render::DrawCounters& counters) {
@@ -497,7 +636,9 @@ void Renderer::Impl::drawOverlay(const HudState& hud, const SimSnapshot& snap,
   const HudReadout readout{snap.time, snap.vehicle.ground_speed, snap.vehicle.gear,
                            snap.vehicle.handbrake, frame_ms};
   std::vector<QuadVertex> vertices;
-  for (const HudQuad& q : buildHudOverlay(layout, hud, names, readout)) pushQuad(vertices, q);
+  std::vector<HudQuad> quads = buildHudOverlay(layout, hud, names, readout);
+  appendObjectives(quads, layout, cameras, snap);
+  for (const HudQuad& q : quads) pushQuad(vertices, q);
   // respecifying orphans the slot quads' storage, which their queued draws keep using
   glNamedBufferData(quad_vbo, GLsizeiptr(vertices.size() * sizeof(QuadVertex)), vertices.data(),
                     GL_STREAM_DRAW);

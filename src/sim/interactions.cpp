@@ -395,6 +395,11 @@ void Interactions::fillSnapshot(SimSnapshot& out) const {
   }
   out.objectives = objectives_;
   out.run_state = run_state_;
+  // props are drawn with their models; the body snapshots name them
+  for (const PropState& p : props_)
+    if (!p.broken && p.body.valid())
+      for (BodySnapshot& b : out.bodies)
+        if (b.id == p.body.index && b.role == BodyRole::Prop) b.mesh = &p.def->mesh;
 }
 
 }  // namespace rcvsim

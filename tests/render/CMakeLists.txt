@@ -1,5 +1,8 @@
 add_executable(rcvsim_render_tests render_tests.cpp)
-target_link_libraries(rcvsim_render_tests PRIVATE rcvsim_render rcvsim_warnings GTest::gtest_main)
+target_link_libraries(rcvsim_render_tests PRIVATE rcvsim_render rcvsim_world rcvsim_warnings
+                                                  GTest::gtest_main)
+# the tests project points with the renderer's own camera (src/render/view.h)
+target_include_directories(rcvsim_render_tests PRIVATE ${RCVSIM_SOURCE_DIR}/src/render)
 target_compile_definitions(rcvsim_render_tests PRIVATE RCVSIM_SOURCE_DIR="${RCVSIM_SOURCE_DIR}"
   RCVSIM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 # The windowed run needs an X server: where xvfb-run exists (tools/setup installs it) the window

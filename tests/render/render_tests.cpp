@@ -9,6 +9,7 @@
 #include "rcvsim/render/model.h"
 #include "rcvsim/render/renderer.h"
 #include "scene_fixture.h"
+#include "view.h"
 
 namespace rcvsim {
 namespace {
@@ -375,6 +376,194 @@ TEST(WindowContext, OpensRendersAndClosesUnderX) {
     renderer.value()->finish();
   }  // the renderer goes before its context
   window.value().reset();
+}
+
+}  // namespace
+}  // namespace rcvsim
+
+// ---- props, ropes, objectives ----
+
+namespace rcvsim {
+namespace {
+
+// Where a world point lands in the full-screen front camera (top-left origin, px), with the
+// camera built as the renderer builds it.
+Eigen::Vector2f projectFront(const Pose& chassis, const Vec3& world) {
+  const CameraMount m = TrackedVehicleSettings{}.cameras[2];
+  const Quat q = chassis.orientation *
+                 Quat(Eigen::AngleAxisd(-m.yaw_deg * M_PI / 180.0, Vec3::UnitZ())) *
+                 Quat(Eigen::AngleAxisd(-m.pitch_deg * M_PI / 180.0, Vec3::UnitY()));
+  const auto camera =
+      render::ViewCamera::look(chassis.transformPoint(m.position).cast<float>(),
+                               (q * Vec3::UnitX()).cast<float>(), (q * Vec3::UnitZ()).cast<float>(),
+                               float(m.fov_deg), float(kWidth) / kHeight, 0.25f, 400.0f, kHeight);
+  const Eigen::Vector4f clip = camera.view_proj * world.cast<float>().homogeneous();
+  return {(0.5f + 0.5f * clip.x() / clip.w()) * kWidth,
+          (0.5f - 0.5f * clip.y() / clip.w()) * kHeight};
+}
+
+// Renders a snapshot twice (the slots lag one frame) and returns the HUD frame.
+Image renderTwice(Renderer& renderer, const SimSnapshot& snapshot) {
+  for (int i = 0; i < 2; ++i) renderer.render(snapshot, HudState{});
+  return renderer.readFramebuffer();
+}
+
+std::filesystem::path modelsDir() {
+  return std::filesystem::path(RCVSIM_SOURCE_DIR) / "assets/models";
+}
+
+TEST(Props, MeshDrawsTheModelInsteadOfTheBoxAndAMissingOneFallsBack) {
+  if (!std::filesystem::exists(modelsDir() / "crate.gltf")) GTEST_SKIP() << "no crate.gltf";
+  RendererSettings settings;
+  settings.assets_dir = modelsDir().string();
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain, {}, settings);
+  ASSERT_TRUE(renderer);
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
+  ShapeInfo box;
+  box.half_extents = {0.5, 0.5, 0.5};
+  const Vec3 centre(6.0, 0.0, terrain.heightAt(6.0, 0.0) + 0.5);
+  scene.add(BodyRole::Prop, box, centre, 0.4);
+  BodySnapshot& prop = scene.snapshot.bodies[0];
+
+  const Image as_box = renderTwice(*renderer, scene.snapshot);
+  const std::string crate = (modelsDir() / "crate.gltf").string();
+  prop.mesh = &crate;
+  const Image as_model = renderTwice(*renderer, scene.snapshot);
+  const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, centre);
+  ASSERT_GT(at.x(), 40);
+  ASSERT_LT(at.x(), kWidth - 40);
+  auto region = [&](const Image& i) { return i.crop(int(at.x()) - 30, int(at.y()) - 30, 60, 60); };
+  EXPECT_GT(meanDifference(region(as_model), region(as_box)), 3.0);
+  if (std::getenv("RCVSIM_RENDER_SHOTS"))
+    (void)writePng((std::filesystem::temp_directory_path() / "rcvsim_crate.png").string(),
+                   as_model);
+  // the model fills the box: the screen far from it is the same (the top row shows the
+  // cameras, which see the prop too)
+  auto away = [&](const Image& i) { return i.crop(0, kHeight / 2, int(at.x()) - 60, 40); };
+  EXPECT_LT(meanDifference(away(as_model), away(as_box)), 0.5);
+
+  const std::string missing = (scratchDir("prop_missing") / "crate.gltf").string();
+  prop.mesh = &missing;
+  testing::internal::CaptureStderr();
+  const Image fallback = renderTwice(*renderer, scene.snapshot);
+  renderTwice(*renderer, scene.snapshot);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(meanDifference(fallback, as_box), 0.0);
+  const size_t first = err.find(missing);
+  EXPECT_NE(first, std::string::npos) << err;
+  EXPECT_EQ(err.find("warning", err.find('\n', first)), std::string::npos)
+      << "warned more than once: " << err;
+}
+
+// The rope's yellow, lit or in shade: red over green well over blue (grass is greener, the sky
+// bluer).
+bool ropeColoured(const uint8_t* p) {
+  return p[0] >= p[1] && p[1] > p[2] + 25 && p[0] > p[2] + 50;
+}
+
+// True when a rope-coloured pixel lies within 3 px of `at`.
+bool ropeNear(const Image& image, const Eigen::Vector2f& at) {
+  for (int dy = -3; dy <= 3; ++dy)
+    for (int dx = -3; dx <= 3; ++dx) {
+      const int x = int(at.x()) + dx, y = int(at.y()) + dy;
+      if (x >= 0 && y >= 0 && x < image.width && y < image.height && ropeColoured(image.at(x, y)))
+        return true;
+    }
+  return false;
+}
+
+TEST(Rope, TautIsStraightBetweenTheAnchorsAndSlackSags) {
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  test::TestScene scene;
+  // raised, so its front camera sees the rope below the row of camera slots
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0) + 1.5};
+  const Pose& chassis = scene.snapshot.vehicle.chassis;
+  double ground = -1e9;
+  for (double y = -2.5; y <= 2.5; y += 0.25) ground = std::max(ground, terrain.heightAt(7.0, y));
+  const Vec3 a(7.0, -2.5, ground + 1.3), b(7.0, 2.5, ground + 1.3);
+  const Image without = renderTwice(*renderer, scene.snapshot);
+
+  scene.snapshot.ropes.push_back({a, b, 5.0, 150.0});
+  const Image taut = renderTwice(*renderer, scene.snapshot);
+  for (double t : {0.2, 0.5, 0.8}) {
+    const Eigen::Vector2f at = projectFront(chassis, a + t * (b - a));
+    EXPECT_TRUE(ropeNear(taut, at)) << "t " << t << " at " << at.transpose();
+    EXPECT_FALSE(ropeNear(without, at)) << "t " << t << " at " << at.transpose();
+  }
+
+  scene.snapshot.ropes[0] = {a, b, 5.6, 0.0};  // 0.6 m of slack
+  const Image slack = renderTwice(*renderer, scene.snapshot);
+  const double sag = 0.433 * std::sqrt(5.6 * 5.6 - 5.0 * 5.0);
+  if (std::getenv("RCVSIM_RENDER_SHOTS")) {
+    const auto dir = std::filesystem::temp_directory_path();
+    (void)writePng((dir / "rcvsim_rope_taut.png").string(), taut);
+    (void)writePng((dir / "rcvsim_rope_slack.png").string(), slack);
+    (void)writePng((dir / "rcvsim_rope_none.png").string(), without);
+  }
+  const Vec3 middle = 0.5 * (a + b);
+  EXPECT_FALSE(ropeNear(slack, projectFront(chassis, middle)));
+  EXPECT_TRUE(ropeNear(slack, projectFront(chassis, middle - Vec3(0, 0, sag))));
+  EXPECT_FALSE(ropeNear(without, projectFront(chassis, middle - Vec3(0, 0, sag))));
+}
+
+TEST(Props, FragmentHullsAreDrawn) {
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
+  const Image without = renderTwice(*renderer, scene.snapshot);
+  ShapeInfo piece;
+  piece.kind = ShapeKind::ConvexHull;
+  for (int i = 0; i < 30; ++i) {  // a lumpy piece of about 0.8 m
+    const double u = i * 2.399963, v = std::acos(1.0 - 2.0 * (i + 0.5) / 30.0);
+    const double r = 0.4 + 0.08 * std::sin(3.0 * i);
+    piece.hull_points.push_back(
+        {r * std::sin(v) * std::cos(u), r * std::sin(v) * std::sin(u), r * std::cos(v)});
+  }
+  const Vec3 centre(6.0, 0.5, terrain.heightAt(6.0, 0.5) + 0.5);
+  scene.add(BodyRole::Fragment, piece, centre, 0.2);
+  const Image with = renderTwice(*renderer, scene.snapshot);
+  const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, centre);
+  auto region = [&](const Image& i) { return i.crop(int(at.x()) - 10, int(at.y()) - 10, 20, 20); };
+  EXPECT_GT(meanDifference(region(with), region(without)), 10.0);
+  if (std::getenv("RCVSIM_RENDER_SHOTS"))
+    (void)writePng((std::filesystem::temp_directory_path() / "rcvsim_fragment.png").string(), with);
+}
+
+bool hasColour(const Image& image, const Rect& r, uint32_t rgba) {
+  for (int y = r.y; y < r.y + r.h; ++y)
+    for (int x = r.x; x < r.x + r.w; ++x)
+      if ((pixel(image, x, y) & 0xffffffu) == (rgba & 0xffffffu)) return true;
+  return false;
+}
+
+TEST(HudFrame, ShowsObjectivesAndTheOutcome) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  const Image plain = renderTwice(*renderer, scene->snapshot);
+  scene->snapshot.objectives = {{"Reach the yard", true, false},
+                                {"Stay below 10 km/h", false, true},
+                                {"Tow the car", false, false}};
+  scene->snapshot.run_state = RunState::Failure;
+  const Image shown = renderTwice(*renderer, scene->snapshot);
+  const int top = renderer->layout().slots[0].h;
+  const Rect panel{0, top, kWidth / 2, 40},
+      centre{kWidth / 4, kHeight / 3, kWidth / 2, kHeight / 3};
+  EXPECT_TRUE(hasColour(shown, panel, 0xff5ae65au));   // [done], green
+  EXPECT_TRUE(hasColour(shown, panel, 0xff3c46ffu));   // [FAILED], red
+  EXPECT_TRUE(hasColour(shown, centre, 0xff3c46ffu));  // FAILED in the middle
+  EXPECT_FALSE(hasColour(plain, panel, 0xff5ae65au));
+  EXPECT_FALSE(hasColour(plain, centre, 0xff3c46ffu));
+  if (std::getenv("RCVSIM_RENDER_SHOTS"))
+    (void)writePng((std::filesystem::temp_directory_path() / "rcvsim_objectives.png").string(),
+                   shown);
 }
 
 }  // namespace

@@ -65,21 +65,24 @@ BreakTiming timeWalls() {
     wall.kind = PropKind::Wall;
     wall.pose.position = Vec3(5.0 + 4.0 * i, 0, 0);
     wall.pose.orientation = yawRotation(M_PI / 2);
-    wall.size = {3.0, 0.05, 2.0};
+    wall.size = {4.0, 0.05, 2.0};
     wall.breakable = Breakable{Material::Wood, 1500.0};
     def.props.push_back(wall);
   }
   auto sim = Simulation::create(def);
   Simulation& s = *sim.value();
-  ControlFrame go;
-  go.throttle = 1;
   std::vector<double> breaking, lying, after;
   double first_break = -1, last_break = -1;
   BreakTiming timing;
   // 25 s: all three walls by ~12 s, the last fragments gone 8 s after the last break
   while (s.time() < 25) {
+    // full ahead, holding the line y = 0 against the fragments that shove the rig aside
+    const Pose pose = s.vehicle().chassisPose();
+    ControlFrame go;
+    go.throttle = s.time() < 16 ? 1.0f : 0.0f;
+    go.steering = float(std::clamp(1.5 * pose.yaw() + 0.5 * pose.position.y(), -0.5, 0.5));
     const auto start = std::chrono::steady_clock::now();
-    s.step(s.time() < 16 ? go : ControlFrame{});
+    s.step(go);
     const double us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     bool broke = false;

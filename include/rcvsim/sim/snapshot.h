@@ -32,6 +32,7 @@ struct BodySnapshot {
   const ShapeInfo* shape = nullptr;  ///< shape, owned by the simulation, valid while the body lives
   Pose pose;                         ///< world pose
   bool awake = true;                 ///< false while the body sleeps
+  const std::string* mesh = nullptr;  ///< model file of a prop (owned by its def); null: the shape
 };
 
 /// The vehicle's state in one frame.
