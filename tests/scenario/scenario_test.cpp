@@ -259,7 +259,8 @@ TEST(AssetPaths, ResolveAgainstTheScenarioFolderThenTheAssetsFolder) {
   EXPECT_EQ(fs::path(s->vehicle_path), fs::path(kAssets + "/vehicles/mv3.toml").lexically_normal());
   EXPECT_EQ(fs::path(s->sim.props[0].mesh),
             fs::path(kAssets + "/models/crate.gltf").lexically_normal());
-  EXPECT_EQ(fs::path(s->sim.props[1].mesh), fs::path(kAssets + "/models/README.md").lexically_normal());
+  EXPECT_EQ(fs::path(s->sim.props[1].mesh),
+            fs::path(kAssets + "/models/README.md").lexically_normal());
 }
 
 TEST(Loader, DefaultsAndTags) {
