@@ -119,6 +119,30 @@ Pose activeViewPose(const SimSnapshot& snapshot, const HudState& hud,
   return {defaults.operator_position + Vec3(0, 0, 1.7), heading};
 }
 
+// the scenario's light, fog and camera resolution; north is +y, east +x
+void applyScenarioLook(const Scenario& scenario, RendererSettings& settings) {
+  const EnvironmentSettings& env = scenario.environment;
+  // the sun climbs from the horizon at 6 h to 60 degrees at noon and sets at 18 h
+  const double elevation =
+      std::max(5.0, 60.0 * std::sin(M_PI * (env.time_of_day_h - 6.0) / 12.0)) * M_PI / 180;
+  const double azimuth = env.sun_azimuth_deg * M_PI / 180;
+  settings.sun_direction = Vec3(std::sin(azimuth) * std::cos(elevation),
+                                std::cos(azimuth) * std::cos(elevation), std::sin(elevation));
+  // exponential fog hides 98 % of a surface where exp(-density d) = 0.02; a scenario's fog
+  // only ever thickens the renderer's own haze
+  if (env.fog_density > 0)
+    settings.fog_distance = std::min(settings.fog_distance, 3.9 / env.fog_density);
+  settings.camera_width = settings.width / (5 * scenario.cameras.resolution_divisor);
+  settings.camera_height = settings.camera_width * settings.height / settings.width;
+}
+
+// the view the scenario starts on, by camera name
+int startView(const Scenario& scenario, const TrackedVehicleSettings& vehicle, int fallback) {
+  for (size_t i = 0; i < vehicle.cameras.size(); ++i)
+    if (vehicle.cameras[i].name == scenario.cameras.active) return int(i);
+  return fallback;
+}
+
 int checkScenarios(const std::vector<std::string>& paths) {
   int failed = 0;
   for (const std::string& path : paths) {
@@ -196,6 +220,7 @@ int run(const AppOptions& options) {
     settings.width = options.width;
     settings.height = options.height;
     settings.assets_dir = assetsDir() + "/models";
+    applyScenarioLook(scenario.value(), settings);
     Result<std::unique_ptr<Renderer>> built =
         Renderer::create(*context, settings, sim.terrain(), def.vehicle);
     if (!built) return printErrors(built.errors());
@@ -239,6 +264,7 @@ int run(const AppOptions& options) {
                              ? replay->frames.size()
                              : static_cast<uint64_t>(std::llround(options.seconds * def.step_hz));
   HudState hud;
+  hud.active_view = startView(scenario.value(), def.vehicle, hud.active_view);
   const int views = viewCount(int(def.vehicle.cameras.size()));
   std::vector<ControlFrame> recorded;
   std::vector<Event> frame_events;

@@ -35,7 +35,7 @@ struct EnvironmentSettings {
 /// How the operator station starts.
 struct CameraSetup {
   std::string active = "front";  ///< the vehicle camera shown large at start
-  int resolution_divisor = 1;    ///< camera images are rendered at 1/N of the window size
+  int resolution_divisor = 1;    ///< small windows render at 1/(5 N) of the window width
 };
 
 /// A complete scenario, ready to build a Simulation from `sim`.
