@@ -311,10 +311,19 @@ void readSurfaces(Reader& root, Scenario& s) {
     t.string("name", layer.name);
     t.number("friction", layer.friction, 0.05, 3.0);
     t.vec3("dust_colour", layer.dust_colour, 0.0, 1.0);
-    for (const SurfaceLayer& other : s.surfaces)
+    t.table("zone", [&](Reader& z) {
+      Zone zone;
+      z.require("x");
+      z.require("y");
+      z.number("x", zone.x, -kWorld, kWorld);
+      z.number("y", zone.y, -kWorld, kWorld);
+      z.number("radius", zone.radius, 0.5, 500.0);
+      layer.zone = zone;
+    });
+    for (const SurfaceLayer& other : s.sim.surfaces)
       if (!layer.name.empty() && other.name == layer.name)
         t.fail("name", "duplicate surface name \"" + layer.name + "\"");
-    s.surfaces.push_back(layer);
+    s.sim.surfaces.push_back(layer);
   });
 }
 
@@ -548,8 +557,8 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
     t.boolean("shield", s.sim.tools.shield);
   });
   root.table("dust", [&](Reader& t) {
-    t.boolean("enabled", s.dust.enabled);
-    t.number("density", s.dust.density, 0.0, 10.0);
+    t.boolean("enabled", s.sim.dust.enabled);
+    t.number("density", s.sim.dust.density, 0.0, 10.0);
   });
   root.table("environment", [&](Reader& t) {
     t.number("fog_density", s.environment.fog_density, 0.0, 0.5);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dust.h"
 #include "interactions.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
 #include "rcvsim/world/world_builder.h"
@@ -16,6 +17,7 @@ struct Simulation::Impl {
   double last_safe_time = 0.0;
   ControlFrame previous_control;
   std::unique_ptr<Interactions> interactions;
+  std::unique_ptr<DustEmitter> dust;
 };
 
 Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def) {
@@ -34,6 +36,7 @@ Simulation::Simulation(const SimulationDef& def, Heightfield terrain)
   // the spawn's height is taken from the ground, with a centimetre to drop onto it
   spawn.position.z() = terrain_.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;
   vehicle_ = std::make_unique<TrackedVehicle>(impl_->physics, def_.vehicle, spawn, def_.tools);
+  impl_->dust = std::make_unique<DustEmitter>(def_, def_.seed);
   impl_->interactions = std::make_unique<Interactions>(impl_->physics, *vehicle_, def_, terrain_,
                                                        impl_->world.terrain, def_.seed);
   impl_->safe_pose = spawn;
@@ -70,7 +73,10 @@ void Simulation::step(const ControlFrame& control) {
   vehicle_->applyControls(control, dt);
   impl_->physics.step(dt);
   ++step_count_;
+  const size_t first_new_event = impl_->events.size();
   impl_->interactions->afterStep(time(), dt, impl_->events);
+  impl_->dust->step(*vehicle_, impl_->physics, dt,
+                    std::span<const Event>(impl_->events).subspan(first_new_event));
 
   // stability guard: a non-finite or absurd body must not poison the rest of the run
   const StabilityLimits& limits = def_.stability;
@@ -109,6 +115,10 @@ const PropState* Simulation::prop(const std::string& name) const {
   return impl_->interactions->prop(name);
 }
 
+uint64_t Simulation::dustEmitted() const {
+  return impl_->dust->emitted();
+}
+
 RopeState Simulation::rope() const {
   return impl_->interactions->rope();
 }
@@ -129,6 +139,7 @@ SimSnapshot Simulation::snapshot() {
   impl_->physics.appendSnapshots(
       snap.bodies, {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Prop, BodyRole::Fragment});
   impl_->interactions->fillSnapshot(snap);
+  impl_->dust->fillSnapshot(snap);
   snap.events = takeEvents();
   return snap;
 }

@@ -113,7 +113,7 @@ TEST(Scenarios, TrainingYardIsTheDefaultWorldAroundTheSpawn) {
   const ProceduralTerrainDef& p = s->sim.world.terrain.procedural;
   EXPECT_DOUBLE_EQ(p.spacing * (p.columns - 1), 128.0);
   EXPECT_NEAR(s->sim.spawn.position.norm(), 0.0, 1e-9);
-  EXPECT_EQ(s->surfaces.size(), 2u);
+  EXPECT_EQ(s->sim.surfaces.size(), 2u);
   EXPECT_EQ(s->sim.vehicle.name, "MV-3 class");
   for (const PropDef& prop : s->sim.props) EXPECT_LT(prop.pose.position.head<2>().norm(), 64.0);
 }

@@ -12,19 +12,6 @@
 
 namespace rcvsim {
 
-/// A named ground surface and how it behaves.
-struct SurfaceLayer {
-  std::string name;                       ///< e.g. "gravel"
-  double friction = 0.8;                  ///< friction against the tracks
-  Vec3 dust_colour = {0.55, 0.48, 0.38};  ///< linear RGB of the dust it throws up, each 0..1
-};
-
-/// Dust thrown up by the tracks.
-struct DustSettings {
-  bool enabled = true;   ///< whether dust is drawn
-  double density = 1.0;  ///< relative amount of dust (1 = normal)
-};
-
 /// Light and visibility.
 struct EnvironmentSettings {
   double fog_density = 0.0;        ///< exponential fog coefficient (1/m); 0 = clear
@@ -40,15 +27,13 @@ struct CameraSetup {
 
 /// A complete scenario, ready to build a Simulation from `sim`.
 struct Scenario {
-  std::string name;                    ///< shown to the trainee
-  std::string description;             ///< briefing text
-  std::string source_path;             ///< the file it was read from (or the source name)
-  SimulationDef sim;                   ///< world, vehicle, props, tools, objectives, seed
-  std::string vehicle_path;            ///< resolved path of the vehicle file
-  std::vector<SurfaceLayer> surfaces;  ///< ground surfaces
-  DustSettings dust;                   ///< track dust
-  EnvironmentSettings environment;     ///< fog and sun
-  CameraSetup cameras;                 ///< operator station at start
+  std::string name;                 ///< shown to the trainee
+  std::string description;          ///< briefing text
+  std::string source_path;          ///< the file it was read from (or the source name)
+  SimulationDef sim;                ///< world, vehicle, props, tools, objectives, seed
+  std::string vehicle_path;         ///< resolved path of the vehicle file
+  EnvironmentSettings environment;  ///< fog and sun
+  CameraSetup cameras;              ///< operator station at start
 
   /// The prop with this name, or null.
   const PropDef* findProp(const std::string& prop_name) const;

@@ -60,6 +60,20 @@ struct Zone {
   double radius = 3.0;  ///< radius (m)
 };
 
+/// A named ground surface and how it behaves.
+struct SurfaceLayer {
+  std::string name;                       ///< e.g. "gravel"
+  double friction = 0.8;                  ///< friction against the tracks
+  Vec3 dust_colour = {0.55, 0.48, 0.38};  ///< linear RGB of the dust it throws up, each 0..1
+  std::optional<Zone> zone;               ///< where it lies; none: everywhere not covered later
+};
+
+/// Dust thrown up by the tracks.
+struct DustSettings {
+  bool enabled = true;   ///< whether dust is drawn
+  double density = 1.0;  ///< relative amount of dust (1 = normal)
+};
+
 /// One thing to achieve (or to avoid) within the time limit.
 struct Objective {
   ObjectiveKind kind = ObjectiveKind::ReachZone;  ///< what is asked
@@ -78,16 +92,18 @@ struct StabilityLimits {
 
 /// Everything needed to build a simulation; the same def and control stream give the same run.
 struct SimulationDef {
-  WorldDef world;                     ///< terrain, obstacles, debris
-  TrackedVehicleSettings vehicle;     ///< the rig
-  Pose spawn;                         ///< vehicle pose at start (z is lifted onto the ground)
-  double step_hz = 240.0;             ///< fixed physics rate (steps per second)
-  uint64_t seed = 1;                  ///< seed for everything random in the run
-  StabilityLimits stability;          ///< stability guard thresholds
-  std::vector<PropDef> props;         ///< placed objects
-  FittedTools tools;                  ///< tools fitted to the vehicle
-  std::vector<Objective> objectives;  ///< what the run asks of the operator
-  double time_limit_s = 0.0;          ///< the run ends in a time-out after this (s); 0: none
+  WorldDef world;                      ///< terrain, obstacles, debris
+  TrackedVehicleSettings vehicle;      ///< the rig
+  Pose spawn;                          ///< vehicle pose at start (z is lifted onto the ground)
+  double step_hz = 240.0;              ///< fixed physics rate (steps per second)
+  uint64_t seed = 1;                   ///< seed for everything random in the run
+  StabilityLimits stability;           ///< stability guard thresholds
+  std::vector<PropDef> props;          ///< placed objects
+  FittedTools tools;                   ///< tools fitted to the vehicle
+  std::vector<Objective> objectives;   ///< what the run asks of the operator
+  std::vector<SurfaceLayer> surfaces;  ///< ground surfaces; later layers lie over earlier ones
+  DustSettings dust;                   ///< track dust
+  double time_limit_s = 0.0;           ///< the run ends in a time-out after this (s); 0: none
 };
 
 }  // namespace rcvsim

@@ -60,6 +60,8 @@ class Simulation {
   RunState runState() const;
   /// A prop's state by name (null when there is none); see src/sim/interactions.h.
   const PropState* prop(const std::string& name) const;
+  /// Dust sprites the tracks have thrown up so far.
+  uint64_t dustEmitted() const;
   /// The tow rope (zero length while none is tied).
   RopeState rope() const;
   /// Number of stability resets so far.

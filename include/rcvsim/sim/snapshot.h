@@ -55,6 +55,14 @@ struct RopeSnapshot {
   double tension = 0.0;                ///< pull (N), zero while slack
 };
 
+/// One dust or smoke sprite: a soft, camera-facing disc.
+struct DustSnapshot {
+  Vec3 position = Vec3::Zero();      ///< centre (world, m)
+  double radius = 0.5;               ///< half the sprite's size (m)
+  Vec3 colour = {0.55, 0.48, 0.38};  ///< linear RGB
+  double opacity = 0.3;              ///< 0..1 at the centre; the edge fades to 0
+};
+
 /// How the run stands.
 enum class RunState : uint8_t { Running, Success, Failure, TimeOut };
 
@@ -73,6 +81,7 @@ struct SimSnapshot {
   std::vector<BodySnapshot> bodies;  ///< every body except the terrain and the vehicle's own
   std::vector<Event> events;         ///< events emitted since the previous snapshot
   std::vector<RopeSnapshot> ropes;   ///< tow ropes in use
+  std::vector<DustSnapshot> dust;    ///< dust and smoke sprites, oldest first
   std::vector<ObjectiveSnapshot> objectives;  ///< the scenario's objectives, in file order
   RunState run_state = RunState::Running;     ///< how the run stands
 };

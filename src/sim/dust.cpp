@@ -1,0 +1,106 @@
+#include "dust.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rcvsim {
+
+namespace {
+
+// sprites per second per track at 1 m/s of track speed and density 1: sparse on purpose, so
+// clouds stay partly transparent (the paper), and few large sprites stay cheap to draw
+constexpr double kSpritesPerMetre = 3.0;
+constexpr size_t kMaxSprites = 800;
+const Vec3 kWind(0.4, 0.15, 0.0);  // m/s: the clouds drift off the track
+const Vec3 kDefaultDust(0.55, 0.48, 0.38);
+
+Vec3 smokeColour(const std::string& detail) {
+  if (detail.rfind("glass", 0) == 0) return {0.80, 0.83, 0.86};
+  if (detail.rfind("wood", 0) == 0) return {0.50, 0.40, 0.28};
+  if (detail.rfind("brick", 0) == 0) return {0.62, 0.38, 0.30};
+  return {0.65, 0.64, 0.62};  // concrete and anything else: grey dust
+}
+
+}  // namespace
+
+const SurfaceLayer* surfaceAt(const std::vector<SurfaceLayer>& layers, double x, double y) {
+  const SurfaceLayer* base = nullptr;
+  for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
+    if (!it->zone) {
+      if (!base) base = &*it;
+      continue;
+    }
+    if (std::hypot(x - it->zone->x, y - it->zone->y) <= it->zone->radius) return &*it;
+  }
+  return base;
+}
+
+DustEmitter::DustEmitter(const SimulationDef& def, uint64_t seed)
+    : def_(def), rng_(seed ^ 0xD05715EEDull) {}
+
+double DustEmitter::uniform(double lo, double hi) {
+  // splitmix64, as everywhere in the simulation: the same numbers on every platform
+  uint64_t z = (rng_ += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+void DustEmitter::puff(const Vec3& at, const Vec3& colour, int count) {
+  for (int i = 0; i < count && sprites_.size() < kMaxSprites; ++i) {
+    const Vec3 jitter(uniform(-0.5, 0.5), uniform(-0.5, 0.5), uniform(0.0, 0.6));
+    sprites_.push_back({at + jitter,
+                        Vec3(uniform(-0.4, 0.4), uniform(-0.4, 0.4), uniform(0.2, 0.6)), colour,
+                        uniform(0.4, 0.7), 0.7, uniform(0.3, 0.45), 0.0, uniform(2.0, 4.0)});
+  }
+}
+
+void DustEmitter::step(const TrackedVehicle& vehicle, const PhysicsWorld& physics, double dt,
+                       std::span<const Event> events) {
+  for (const Event& e : events)
+    if (e.kind == EventKind::Break) puff(e.position, smokeColour(e.detail), 14);
+
+  if (def_.dust.enabled && def_.dust.density > 0) {
+    const TrackedVehicleSettings& s = vehicle.settings();
+    const Pose chassis = vehicle.chassisPose();
+    const Vec3 forward = chassis.orientation * Vec3::UnitX();
+    for (Side side : {Side::Left, Side::Right}) {
+      const double speed = std::abs(vehicle.trackSpeed(side));
+      // a sprite in this step with a probability proportional to the track's speed
+      if (uniform(0, 1) >= kSpritesPerMetre * def_.dust.density * speed * dt) continue;
+      const double y = (side == Side::Left ? 0.5 : -0.5) * s.track_gauge;
+      const double x = (vehicle.trackSpeed(side) >= 0 ? -0.5 : 0.5) * s.contactLength();
+      const Vec3 from = chassis.transformPoint(Vec3(x, y, 0.5));
+      const RayHit hit = physics.rayCast(from, from - Vec3(0, 0, 1.5), kGroupStatic);
+      if (!hit.hit) continue;  // a track in the air throws no dust
+      const SurfaceLayer* layer = surfaceAt(def_.surfaces, hit.point.x(), hit.point.y());
+      if (sprites_.size() >= kMaxSprites) sprites_.erase(sprites_.begin());
+      const Vec3 thrown =
+          -forward * (0.3 * vehicle.trackSpeed(side)) + Vec3(0, 0, uniform(0.2, 0.5));
+      sprites_.push_back({hit.point + Vec3(uniform(-0.2, 0.2), uniform(-0.2, 0.2), 0.25), thrown,
+                          layer ? layer->dust_colour : kDefaultDust, uniform(0.3, 0.5),
+                          uniform(0.4, 0.7), uniform(0.25, 0.4), 0.0, uniform(3.0, 5.0)});
+      ++emitted_;
+    }
+  }
+
+  // drift with the wind, slow down, grow and fade; retire at the end of life
+  for (Sprite& p : sprites_) {
+    p.velocity += (kWind - p.velocity) * std::min(1.0, 0.8 * dt);
+    p.position += p.velocity * dt;
+    p.radius = std::min(2.5, p.radius + p.growth * dt);
+    p.age += dt;
+  }
+  sprites_.erase(std::remove_if(sprites_.begin(), sprites_.end(),
+                                [](const Sprite& p) { return p.age >= p.lifetime; }),
+                 sprites_.end());
+}
+
+void DustEmitter::fillSnapshot(SimSnapshot& out) const {
+  out.dust.reserve(sprites_.size());
+  for (const Sprite& p : sprites_)
+    out.dust.push_back({p.position, p.radius, p.colour, p.opacity * (1.0 - p.age / p.lifetime)});
+}
+
+}  // namespace rcvsim

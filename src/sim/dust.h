@@ -1,0 +1,44 @@
+// Internal to src/sim: dust thrown up by the tracks and smoke puffs of breaks (the paper's
+// sections IV and VI). Sprites only: they never touch the physics, so they cannot change a run.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "rcvsim/physics/physics_world.h"
+#include "rcvsim/scenario/simulation_def.h"
+#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+
+namespace rcvsim {
+
+/// The surface layer at a ground point: the last layer whose zone holds it, else the last
+/// layer without a zone; null when there are no layers.
+const SurfaceLayer* surfaceAt(const std::vector<SurfaceLayer>& layers, double x, double y);
+
+class DustEmitter {
+ public:
+  DustEmitter(const SimulationDef& def, uint64_t seed);
+  /// Emits, moves, grows, fades and retires sprites for one step; `events` are the step's.
+  void step(const TrackedVehicle& vehicle, const PhysicsWorld& physics, double dt,
+            std::span<const Event> events);
+  /// The live sprites.
+  void fillSnapshot(SimSnapshot& out) const;
+  /// Sprites emitted by the tracks so far.
+  uint64_t emitted() const { return emitted_; }
+
+ private:
+  struct Sprite {
+    Vec3 position, velocity, colour;
+    double radius, growth, opacity, age, lifetime;
+  };
+  double uniform(double lo, double hi);
+  void puff(const Vec3& at, const Vec3& colour, int count);
+
+  const SimulationDef& def_;
+  uint64_t rng_;
+  std::vector<Sprite> sprites_;
+  uint64_t emitted_ = 0;
+};
+
+}  // namespace rcvsim

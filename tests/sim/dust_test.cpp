@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "dust.h"
+#include "interactions.h"
+#include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+
+namespace rcvsim {
+namespace {
+
+SimulationDef flatYard() {
+  SimulationDef def;
+  def.world.terrain.procedural.amplitude = 0;
+  return def;
+}
+
+uint64_t emittedIn(double seconds, float throttle) {
+  SimulationDef def = flatYard();
+  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  ControlFrame control;
+  control.throttle = throttle;
+  while (sim.time() < seconds) sim.step(control);
+  return sim.dustEmitted();
+}
+
+TEST(Dust, SpawnRateGrowsWithTrackSpeedAndIsZeroAtRest) {
+  EXPECT_EQ(emittedIn(8, 0.0f), 0u);
+  const uint64_t slow = emittedIn(8, 0.3f), fast = emittedIn(8, 1.0f);
+  EXPECT_GT(slow, 5u);
+  // about proportional to track speed: 0.48 m/s against 1.6 m/s
+  EXPECT_GT(double(fast), 2.0 * double(slow));
+  EXPECT_LT(double(fast), 5.0 * double(slow));
+}
+
+TEST(Dust, TintFollowsTheSurfaceUnderTheTrack) {
+  SimulationDef def = flatYard();
+  def.surfaces.push_back({"sand", 0.7, Vec3(0.80, 0.70, 0.50), std::nullopt});
+  def.surfaces.push_back({"ash", 0.7, Vec3(0.20, 0.20, 0.20), Zone{12.0, 0.0, 4.0}});
+  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  ControlFrame go;
+  go.throttle = 1;
+  int sand = 0, ash = 0, wrong = 0;
+  while (sim.time() < 14) {
+    sim.step(go);
+    if (sim.stepCount() % 24) continue;
+    // sprites young enough to still sit where they were thrown up
+    for (const DustSnapshot& d : sim.snapshot().dust) {
+      const bool over_ash = std::hypot(d.position.x() - 12.0, d.position.y()) < 3.0;
+      const bool over_sand = std::hypot(d.position.x() - 12.0, d.position.y()) > 5.5;
+      if (over_ash) d.colour.x() < 0.3 ? ++ash : ++wrong;
+      if (over_sand && d.position.x() < 6.0) d.colour.x() > 0.7 ? ++sand : ++wrong;
+    }
+  }
+  EXPECT_GT(sand, 0);
+  EXPECT_GT(ash, 0);
+  EXPECT_EQ(wrong, 0);
+}
+
+TEST(Dust, SurfaceAtTakesTheLastLayerThatCoversThePoint) {
+  const std::vector<SurfaceLayer> layers = {{"grass", 0.7, Vec3::Zero(), std::nullopt},
+                                            {"pad", 0.8, Vec3::Ones(), Zone{0, 0, 2}},
+                                            {"spot", 0.8, Vec3::Ones(), Zone{1, 0, 0.5}}};
+  EXPECT_EQ(surfaceAt(layers, 10, 10)->name, "grass");
+  EXPECT_EQ(surfaceAt(layers, -1, 0)->name, "pad");
+  EXPECT_EQ(surfaceAt(layers, 1.2, 0)->name, "spot");
+  EXPECT_EQ(surfaceAt({}, 0, 0), nullptr);
+}
+
+TEST(Dust, ABreakPuffsSmokeAndDisabledDustThrowsNone) {
+  SimulationDef def = flatYard();
+  def.dust.enabled = false;
+  PropDef crate;
+  crate.name = "crate";
+  crate.kind = PropKind::Crate;
+  crate.pose.position = Vec3(8, 0, 12);
+  crate.mass_kg = 60;
+  crate.breakable = Breakable{Material::Wood, 1500.0};
+  def.props.push_back(crate);
+  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  ControlFrame go;
+  go.throttle = 1;
+  size_t most = 0;
+  while (sim.time() < 3) {
+    sim.step(go);
+    most = std::max(most, sim.snapshot().dust.size());
+  }
+  EXPECT_TRUE(sim.prop("crate")->broken);
+  EXPECT_EQ(sim.dustEmitted(), 0u) << "the tracks throw no dust when it is off";
+  EXPECT_GE(most, 10u) << "the break puffs smoke";
+}
+
+}  // namespace
+}  // namespace rcvsim
