@@ -4,8 +4,8 @@ pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 add_library(rcvsim_render STATIC
-  gl_context.cpp gl_util.cpp image.cpp model.cpp renderer.cpp scene_batch.cpp terrain_mesh.cpp
-  view.cpp)
+  dust.cpp gl_context.cpp gl_util.cpp image.cpp model.cpp renderer.cpp scene_batch.cpp
+  terrain_mesh.cpp view.cpp)
 target_link_libraries(rcvsim_render
   PUBLIC rcvsim_core rcvsim_hud
   PRIVATE rcvsim_warnings rcvsim_stb PkgConfig::EGL PkgConfig::OPENGL PkgConfig::ASSIMP

@@ -11,6 +11,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "dust.h"
 #include "gl_util.h"
 #include "rcvsim/render/model.h"
 #include "scene_batch.h"
@@ -135,6 +136,7 @@ struct Renderer::Impl {
 
   std::optional<render::TerrainMesh> terrain;
   std::optional<render::SceneBatch> batch;
+  render::DustRenderer dust;
   ModelPart cube = render::makeCube();
   ModelPart sphere = render::makeSphere();
   struct Hull {
@@ -283,6 +285,13 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_fog_color"), 1, fog.data());
   }
   glProgramUniform1f(impl->lit, glGetUniformLocation(impl->lit, "u_fog_density"), density);
+  // dust scatters: lit like an upward surface half turned to the sun, plus the sky
+  const Eigen::Vector3f dust_light =
+      Eigen::Vector3f(0.80f, 0.76f, 0.68f) * (0.5f + 0.5f * std::max(sun.z(), 0.0f)) +
+      Eigen::Vector3f(0.56f, 0.60f, 0.68f) * 0.7f;
+  auto dust = render::DustRenderer::create(dust_light, fog, density);
+  if (!dust) return dust.errors();
+  impl->dust = std::move(dust.value());
   for (GLuint p : {impl->quad, impl->image})
     glProgramUniform2f(p, glGetUniformLocation(p, "u_screen"), float(settings.width),
                        float(settings.height));
@@ -540,6 +549,9 @@ void Renderer::Impl::drawView(const ViewCamera& camera, const Rect& viewport,
   glDrawArrays(GL_TRIANGLES, 0, 3);
   counters.draw_calls += 1;
   counters.triangles += 1;
+
+  // translucent last: depth-tested against the scene (and the kept slots' depth 0), no writes
+  dust.draw(camera, viewport.w, viewport.h, float(settings.dust_overdraw), counters);
 }
 
 namespace {
@@ -668,6 +680,7 @@ FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in) {
   HudState hud = hud_in;
   hud.active_view = cycleView(hud.active_view, 0, viewCount(m.cameras));
   m.placeScene(snap);
+  m.dust.setSprites(snap.dust);
 
   FrameStats stats;
   render::DrawCounters hud_counters;

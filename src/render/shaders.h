@@ -97,4 +97,55 @@ out vec4 o_color;
 void main() { o_color = texelFetch(u_image, ivec2(gl_FragCoord.xy) + u_offset, 0); }
 )";
 
+// Dust: one camera-facing octagon per sprite instance (a triangle strip of 8 corners from
+// gl_VertexID), which covers its disc with 17 % fewer fragments than a square.
+// The disc's opacity falls off as 1 - r^2; a thinned cloud (see dust.h) draws each kept sprite
+// as u_stack of them stacked, 1 - (1 - a)^u_stack, so it lets through as much light.
+inline constexpr const char* kDustVertex = R"(#version 450 core
+layout(location = 0) in vec4 a_sphere;  // centre (world), radius
+layout(location = 1) in vec4 a_color;   // linear rgb, opacity at the centre
+uniform mat4 u_view_proj;
+uniform vec3 u_eye;
+uniform float u_near;
+uniform vec3 u_light;
+uniform vec3 u_fog_color;
+uniform float u_fog_density;
+out vec2 v_uv;
+out vec4 v_color;
+void main() {
+  // strip order 0 1 7 2 6 3 5 4 around the octagon; corners at 22.5 + 45 k degrees
+  const int strip[8] = int[8](0, 1, 7, 2, 6, 3, 5, 4);
+  float angle = (float(strip[gl_VertexID]) + 0.5) * 0.785398;
+  vec2 corner = vec2(cos(angle), sin(angle)) * 1.082392;  // 1 / cos(22.5): circumscribes
+  vec3 to_centre = a_sphere.xyz - u_eye;
+  float dist = max(length(to_centre), 1e-4);
+  vec3 d = to_centre / dist;
+  vec3 right = cross(d, vec3(0.0, 0.0, 1.0));
+  right = dot(right, right) < 1e-6 ? vec3(1.0, 0.0, 0.0) : normalize(right);
+  vec3 up = cross(right, d);
+  // a sprite around the camera still veils it: keep its quad just beyond the near plane
+  float at = max(dist, u_near * 1.5);
+  vec3 p = u_eye + d * at + (right * corner.x + up * corner.y) * a_sphere.w * (at / dist);
+  gl_Position = u_view_proj * vec4(p, 1.0);
+  float f = dist * u_fog_density;
+  vec3 c = mix(a_color.rgb * u_light, u_fog_color, 1.0 - exp(-f * f));
+  v_color = vec4(c, a_color.a);
+  v_uv = corner;
+}
+)";
+
+inline constexpr const char* kDustFragment = R"(#version 450 core
+in vec2 v_uv;
+in vec4 v_color;
+uniform float u_stack;
+out vec4 o_color;
+void main() {
+  float falloff = 1.0 - dot(v_uv, v_uv);
+  if (falloff <= 0.0) discard;
+  float a = v_color.a * falloff;
+  if (u_stack != 1.0) a = 1.0 - pow(1.0 - a, u_stack);  // uniform: no pow unless thinned
+  o_color = vec4(v_color.rgb * a, a);  // premultiplied
+}
+)";
+
 }  // namespace rcvsim::render::shaders

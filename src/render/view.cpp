@@ -27,6 +27,7 @@ ViewCamera ViewCamera::look(const Eigen::Vector3f& eye, const Eigen::Vector3f& f
   ViewCamera c;
   c.view_proj = proj * view;
   c.eye = eye;
+  c.near_plane = near_plane;
   c.far_plane = far_plane;
   c.pixels_per_radian = float(viewport_height) / (2.0f * t);
   // Gribb-Hartmann: each clip plane is the last row plus or minus another row.

@@ -25,6 +25,7 @@ struct Box3 {
 struct ViewCamera {
   Eigen::Matrix4f view_proj;
   Eigen::Vector3f eye;
+  float near_plane = 0.1f;
   float far_plane = 100.0f;
   float pixels_per_radian = 500.0f;       // viewport height / (2 tan(fov / 2)): sets terrain LOD
   std::array<Eigen::Vector4f, 6> planes;  // inward-facing frustum planes (a, b, c, d)

@@ -568,3 +568,160 @@ TEST(HudFrame, ShowsObjectivesAndTheOutcome) {
 
 }  // namespace
 }  // namespace rcvsim
+
+// ---- dust ----
+
+namespace rcvsim {
+namespace {
+
+constexpr double kDustRgb[3] = {0.55 * 255, 0.48 * 255, 0.38 * 255};
+
+// Mean distance per channel of a region's pixels from the dust colour.
+double distanceFromDust(const Image& image) {
+  double sum = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c) sum += std::abs(double(image.rgba[i + c]) - kDustRgb[c]);
+  return sum / double(image.rgba.size() / 4 * 3);
+}
+
+// A cloud of `count` sprites around `centre` (deterministic).
+void addCloud(SimSnapshot& snap, const Vec3& centre, double extent, int count) {
+  for (int i = 0; i < count; ++i) {
+    const double u = i * 2.399963, v = std::acos(1.0 - 2.0 * (i + 0.5) / count);
+    const double r = extent * std::cbrt((i + 0.5) / count);
+    DustSnapshot d;
+    d.position =
+        centre + r * Vec3(std::sin(v) * std::cos(u), std::sin(v) * std::sin(u), 0.5 * std::cos(v));
+    d.radius = 1.0;
+    d.opacity = 0.35;
+    snap.dust.push_back(d);
+  }
+}
+
+TEST(Dust, DenseCloudInFrontVeilsTheFrontViewAndItsSlot) {
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
+  const Vec3 centre(5.0, 0.0, terrain.heightAt(5.0, 0.0) + 0.4);
+  const Image clear = renderTwice(*renderer, scene.snapshot);
+  HudState third;  // the front camera in its small window
+  third.active_view = thirdPersonView(5);
+  for (int i = 0; i < 2; ++i) renderer->render(scene.snapshot, third);
+  const Image clear_slot = renderer->readSlotImage(2);
+
+  addCloud(scene.snapshot, centre, 1.5, 80);
+  const Image dusty = renderTwice(*renderer, scene.snapshot);
+  for (int i = 0; i < 2; ++i) renderer->render(scene.snapshot, third);
+  const Image dusty_slot = renderer->readSlotImage(2);
+  if (std::getenv("RCVSIM_RENDER_SHOTS")) {
+    const auto dir = std::filesystem::temp_directory_path();
+    (void)writePng((dir / "rcvsim_dust_front.png").string(), dusty);
+    (void)writePng((dir / "rcvsim_dust_slot.png").string(), dusty_slot);
+  }
+  const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, centre);
+  ASSERT_GT(at.x(), 60);
+  ASSERT_LT(at.x(), kWidth - 60);
+  ASSERT_GT(at.y(), 100);  // below the row of slots
+  ASSERT_LT(at.y(), kHeight - 40);
+  auto region = [&](const Image& i) { return i.crop(int(at.x()) - 25, int(at.y()) - 25, 50, 50); };
+  const double before = distanceFromDust(region(clear)), after = distanceFromDust(region(dusty));
+  EXPECT_LT(after, 0.5 * before) << "before " << before << " after " << after;
+  EXPECT_LT(after, 25.0);
+  // the vehicle's camera sees it too, in its small window
+  // (the same camera at a fifth of the size: the cloud lands at a fifth of `at`)
+  const int sx = int(at.x() * clear_slot.width / kWidth),
+            sy = int(at.y() * clear_slot.height / kHeight);
+  auto middle = [&](const Image& i) { return i.crop(sx - 6, sy - 6, 12, 12); };
+  const double slot_before = distanceFromDust(middle(clear_slot));
+  const double slot_after = distanceFromDust(middle(dusty_slot));
+  EXPECT_LT(slot_after, 0.6 * slot_before) << slot_before << " -> " << slot_after;
+  // far from the cloud nothing changed
+  auto corner = [&](const Image& i) { return i.crop(0, kHeight - 40, 60, 40); };
+  EXPECT_LT(meanDifference(corner(clear), corner(dusty)), 0.5);
+}
+
+TEST(Dust, SpritesBehindAWallAreHidden) {
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
+  ShapeInfo wall;
+  wall.kind = ShapeKind::Box;
+  wall.half_extents = {0.2, 3.0, 2.0};
+  const Vec3 wall_at(5.0, 0.0, terrain.heightAt(5.0, 0.0) + 1.5);
+  scene.add(BodyRole::Obstacle, wall, wall_at, 0.0);
+  const Image bare = renderTwice(*renderer, scene.snapshot);
+  // a thick cloud 3 m behind the wall, as large on screen as the wall
+  addCloud(scene.snapshot, wall_at + Vec3(3.0, 0.0, 0.0), 1.2, 80);
+  const Image hidden = renderTwice(*renderer, scene.snapshot);
+  const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, wall_at);
+  auto region = [&](const Image& i) { return i.crop(int(at.x()) - 25, int(at.y()) - 25, 50, 50); };
+  EXPECT_LT(meanDifference(region(bare), region(hidden)), 0.5);
+  // the same cloud in front of the wall shows
+  scene.snapshot.dust.clear();
+  addCloud(scene.snapshot, wall_at - Vec3(2.0, 0.0, 0.0), 1.2, 80);
+  const Image shown = renderTwice(*renderer, scene.snapshot);
+  EXPECT_GT(meanDifference(region(bare), region(shown)), 5.0);
+}
+
+TEST(Dust, EmptyOrTransparentDustDrawsNothing) {
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
+  const Image bare = renderTwice(*renderer, scene.snapshot);
+  const FrameStats bare_stats = renderer->render(scene.snapshot, HudState{});
+  DustSnapshot clear;
+  clear.position = {5.0, 0.0, terrain.heightAt(5.0, 0.0) + 1.0};
+  clear.opacity = 0.0;
+  scene.snapshot.dust.push_back(clear);
+  DustSnapshot behind = clear;  // behind every camera but the rear ones... far behind all
+  behind.position = {0.0, 0.0, -500.0};
+  behind.opacity = 0.5;
+  scene.snapshot.dust.push_back(behind);
+  EXPECT_EQ(meanDifference(bare, renderTwice(*renderer, scene.snapshot)), 0.0);
+  EXPECT_EQ(renderer->render(scene.snapshot, HudState{}).draw_calls, bare_stats.draw_calls);
+}
+
+}  // namespace
+}  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+// Past the overdraw budget the cloud is drawn with fewer, denser sprites: it must veil the view
+// about as much as when every sprite is drawn.
+TEST(Dust, ThinnedCloudVeilsAboutAsMuchAsTheFullOne) {
+  const Heightfield terrain = test::testTerrain();
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
+  const Vec3 centre(5.0, 0.0, terrain.heightAt(5.0, 0.0) + 0.4);
+  addCloud(scene.snapshot, centre, 1.5, 300);
+  for (DustSnapshot& d : scene.snapshot.dust) d.opacity = 0.1;
+  RendererSettings all, thinned;
+  all.dust_overdraw = 1000.0;
+  thinned.dust_overdraw = 1.0;
+  auto a = makeRenderer(terrain, {}, all), b = makeRenderer(terrain, {}, thinned);
+  ASSERT_TRUE(a && b);
+  SimSnapshot clear = scene.snapshot;
+  clear.dust.clear();
+  const int64_t scene_triangles = a->render(clear, HudState{}).views[0].triangles;
+  const int64_t full = a->render(scene.snapshot, HudState{}).views[0].triangles - scene_triangles;
+  const int64_t thin = b->render(scene.snapshot, HudState{}).views[0].triangles - scene_triangles;
+  EXPECT_EQ(full, 300 * 6);  // the main view's sprites, 6 triangles each
+  EXPECT_LT(thin, full / 3);
+  const Image full_image = renderTwice(*a, scene.snapshot);
+  const Image thin_image = renderTwice(*b, scene.snapshot);
+  const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, centre);
+  auto region = [&](const Image& i) { return i.crop(int(at.x()) - 40, int(at.y()) - 25, 80, 50); };
+  EXPECT_LT(std::abs(distanceFromDust(region(full_image)) - distanceFromDust(region(thin_image))),
+            8.0);
+  EXPECT_LT(distanceFromDust(region(thin_image)), 30.0);
+}
+
+}  // namespace
+}  // namespace rcvsim

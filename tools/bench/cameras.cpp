@@ -19,6 +19,7 @@
 #include "rcvsim/render/renderer.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
 
 namespace rcvsim::bench {
 
@@ -137,7 +138,66 @@ void usage() {
       "  --out DIR    writes cameras.csv and cameras.png there (default out/bench)\n"
       "  --json FILE  rows and marginal_fraction as JSON\n"
       "  --quick      1280x720 only, 30 frames, 2 repetitions: about 10 s here\n"
-      "  --assets DIR models folder (default assets/models; 'none' draws boxes)\n");
+      "  --assets DIR models folder (default assets/models; 'none' draws boxes)\n"
+      "  --dust MODE  off (default: the simulation's own dust only), on (about 150 sprites)\n"
+      "               or dense (about 600): synthetic dust around and behind the vehicle\n"
+      "               along its recent path, deterministic, ADDED to whatever dust the\n"
+      "               simulation's snapshots already carry; none drops all dust (as before\n"
+      "               the renderer drew any)\n");
+}
+
+// ---- synthetic dust: the simulation may not emit any yet ----
+
+uint64_t splitmix(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+double uniform(uint64_t& state) {
+  return double(splitmix(state) >> 11) * 0x1.0p-53;
+}
+
+struct PathPoint {
+  double time;
+  Vec3 position;
+};
+
+// Where the chassis was at `time` (linear between samples, clamped to the recorded span).
+Vec3 pathAt(const std::vector<PathPoint>& path, double time) {
+  if (time <= path.front().time) return path.front().position;
+  if (time >= path.back().time) return path.back().position;
+  const auto it = std::lower_bound(path.begin(), path.end(), time,
+                                   [](const PathPoint& p, double t) { return p.time < t; });
+  const PathPoint& b = *it;
+  const PathPoint& a = *(it - 1);
+  const double u = (time - a.time) / std::max(1e-9, b.time - a.time);
+  return a.position + u * (b.position - a.position);
+}
+
+// `count` sprites of up to 3 s of age: young ones small, dense and low behind the tracks, old
+// ones large, faint and drifting. Sprite k keeps its age, offsets and size in every frame, so
+// the cloud moves with the vehicle as a real one would, and the same seed gives the same dust.
+void addSyntheticDust(SimSnapshot& snap, const std::vector<PathPoint>& path, int count,
+                      uint64_t seed) {
+  constexpr double kMaxAge = 3.0, kGauge = 0.55;
+  for (int k = 0; k < count; ++k) {
+    uint64_t state = seed ^ (uint64_t(k) * 0xd1b54a32d192ed03ull);
+    const double age = kMaxAge * uniform(state);
+    const double side = uniform(state) < 0.5 ? -0.5 : 0.5;
+    const Vec3 on_path = pathAt(path, snap.time - age - 0.1);
+    const double spread = 0.2 + 0.6 * age;
+    const double angle = 2 * M_PI * uniform(state);
+    const double r = spread * std::sqrt(uniform(state));
+    DustSnapshot d;
+    d.position = on_path + snap.vehicle.chassis.orientation * Vec3(0, side * kGauge, 0) +
+                 Vec3(r * std::cos(angle), r * std::sin(angle), 0.25 + 0.35 * age);
+    d.radius = 0.6 + 0.9 * (age / kMaxAge);          // 0.6 .. 1.5 m
+    d.opacity = 0.3 - 0.15 * (age / kMaxAge);        // 0.3 .. 0.15
+    const double tint = 0.9 + 0.2 * uniform(state);  // a little variation in the dust colour
+    d.colour = tint * Vec3(0.55, 0.48, 0.38);
+    snap.dust.push_back(d);
+  }
 }
 
 }  // namespace
@@ -145,7 +205,8 @@ void usage() {
 int runCamerasBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
   if (flags.has("help")) return usage(), 0;
-  if (!flags.check({"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "help"}))
+  if (!flags.check(
+          {"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "dust", "help"}))
     return usage(), 2;
   const bool quick = flags.has("quick");
   const int frames = std::max(1, int(flags.number("frames", quick ? 30 : 40)));
@@ -155,6 +216,9 @@ int runCamerasBench(int argc, char** argv) {
   const std::string out_dir = flags.text("out", "out/bench");
   std::string assets = flags.text("assets", std::string(RCVSIM_SOURCE_DIR) + "/assets/models");
   if (assets == "none") assets.clear();
+  const std::string dust = flags.text("dust", "off");
+  if (dust != "none" && dust != "off" && dust != "on" && dust != "dense") return usage(), 2;
+  const int dust_sprites = dust == "dense" ? 600 : dust == "on" ? 150 : 0;
   const std::vector<Size> mains =
       quick ? std::vector<Size>{{1280, 720}} : std::vector<Size>{{1280, 720}, {1920, 1080}};
   const std::vector<Size> cameras = {{128, 72}, {256, 144}, {384, 216}, {512, 288}};
@@ -203,13 +267,28 @@ int runCamerasBench(int argc, char** argv) {
     }
 
   FlipFlopAutopilot driver;
-  while (s.time() < warmup) s.step(driver.next(s.time()));
+  std::vector<PathPoint> path;  // the chassis track for the synthetic dust
+  auto step = [&] {
+    s.step(driver.next(s.time()));
+    if (dust_sprites > 0) path.push_back({s.time(), s.vehicle().chassisPose().position});
+  };
+  while (s.time() < warmup) step();
   std::vector<SimSnapshot> snapshots;  // 30 Hz, as a operator would see them
   const int steps_per_frame = std::max(1, int(std::lround(def.step_hz / 30.0)));
   for (int f = 0; f < frames; ++f) {
-    for (int i = 0; i < steps_per_frame; ++i) s.step(driver.next(s.time()));
+    for (int i = 0; i < steps_per_frame; ++i) step();
     snapshots.push_back(s.snapshot());
   }
+  size_t sim_dust = 0, all_dust = 0;
+  for (SimSnapshot& snap : snapshots) {
+    sim_dust += snap.dust.size();
+    if (dust == "none") snap.dust.clear();
+    if (dust_sprites > 0) addSyntheticDust(snap, path, dust_sprites, 0x5eed0d57u);
+    all_dust += snap.dust.size();
+  }
+  std::printf("dust %s: %.0f sprites per frame (%.0f from the simulation)\n", dust.c_str(),
+              double(all_dust) / double(snapshots.size()),
+              double(sim_dust) / double(snapshots.size()));
 
   auto hudFor = [&](const Config& c) {
     HudState hud;

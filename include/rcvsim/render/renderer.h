@@ -29,6 +29,10 @@ struct RendererSettings {
   double fog_distance = 150.0;           ///< distance at which fog hides 98 % of a surface (m)
   double terrain_pixel_error = 1.0;      ///< terrain height error allowed on screen (px), sets LOD
   double small_view_far = 80.0;  ///< far plane of the small windows (m); their pixels are big
+  /// Dust fragments blended per view, in viewport areas: a denser cloud is drawn with fewer,
+  /// more opaque sprites (blending costs about 4 ms per million fragments on llvmpipe); 0 draws
+  /// no dust.
+  double dust_overdraw = 3.0;
   Vec3 operator_position{-9.0, 7.0, 0.0};    ///< where the operator stands (z taken from terrain)
   Vec3 third_person_offset{-9.0, 0.0, 4.5};  ///< third-person eye in the vehicle's heading frame
 };
