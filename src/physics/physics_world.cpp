@@ -153,6 +153,9 @@ BodyId PhysicsWorld::createHeightfield(const Heightfield& field, double friction
 void PhysicsWorld::destroyBody(BodyId id) {
   btRigidBody* body = impl_->rigidBody(id);
   if (!body) return;
+  // ropes only point into `constraints`: forget them before those constraints are freed
+  for (btTypedConstraint*& rope : impl_->ropes)
+    if (rope && (&rope->getRigidBodyA() == body || &rope->getRigidBodyB() == body)) rope = nullptr;
   auto& constraints = impl_->constraints;
   for (auto it = constraints.begin(); it != constraints.end();) {
     if (&(*it)->getRigidBodyA() == body || &(*it)->getRigidBodyB() == body) {
@@ -162,8 +165,6 @@ void PhysicsWorld::destroyBody(BodyId id) {
       ++it;
     }
   }
-  for (btTypedConstraint*& rope : impl_->ropes)
-    if (rope && (&rope->getRigidBodyA() == body || &rope->getRigidBodyB() == body)) rope = nullptr;
   impl_->world.removeRigidBody(body);
   Impl::Slot& slot = impl_->slots[id.index];
   const uint32_t next_generation = slot.generation + 1;
