@@ -4,6 +4,8 @@
 // volume and centroid; its vertices are snapped back to the exact ones (see makeFragment).
 #include "rcvsim/physics/fracture.h"
 
+#include "rcvsim/core/random.h"
+
 #include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -17,23 +19,6 @@ static_assert(
 
 namespace rcvsim {
 namespace {
-
-/// splitmix64: small, fast, and identical on every platform.
-class SplitMix64 {
- public:
-  explicit SplitMix64(uint64_t seed) : state_(seed) {}
-  uint64_t next() {
-    uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1) with 53 random bits.
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  uint64_t state_;
-};
 
 /// Half-space n·x <= d with unit n.
 struct Plane {

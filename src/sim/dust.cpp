@@ -38,21 +38,13 @@ const SurfaceLayer* surfaceAt(const std::vector<SurfaceLayer>& layers, double x,
 DustEmitter::DustEmitter(const SimulationDef& def, uint64_t seed)
     : def_(def), rng_(seed ^ 0xD05715EEDull) {}
 
-double DustEmitter::uniform(double lo, double hi) {
-  // splitmix64, as everywhere in the simulation: the same numbers on every platform
-  uint64_t z = (rng_ += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
-}
-
 void DustEmitter::puff(const Vec3& at, const Vec3& colour, int count) {
   for (int i = 0; i < count && sprites_.size() < kMaxSprites; ++i) {
-    const Vec3 jitter(uniform(-0.5, 0.5), uniform(-0.5, 0.5), uniform(0.0, 0.6));
-    sprites_.push_back({at + jitter,
-                        Vec3(uniform(-0.4, 0.4), uniform(-0.4, 0.4), uniform(0.2, 0.6)), colour,
-                        uniform(0.4, 0.7), 0.7, uniform(0.3, 0.45), 0.0, uniform(2.0, 4.0)});
+    const Vec3 jitter(rng_.uniform(-0.5, 0.5), rng_.uniform(-0.5, 0.5), rng_.uniform(0.0, 0.6));
+    sprites_.push_back(
+        {at + jitter,
+         Vec3(rng_.uniform(-0.4, 0.4), rng_.uniform(-0.4, 0.4), rng_.uniform(0.2, 0.6)), colour,
+         rng_.uniform(0.4, 0.7), 0.7, rng_.uniform(0.3, 0.45), 0.0, rng_.uniform(2.0, 4.0)});
   }
 }
 
@@ -68,7 +60,7 @@ void DustEmitter::step(const TrackedVehicle& vehicle, const PhysicsWorld& physic
     for (Side side : {Side::Left, Side::Right}) {
       const double speed = std::abs(vehicle.trackSpeed(side));
       // a sprite in this step with a probability proportional to the track's speed
-      if (uniform(0, 1) >= kSpritesPerMetre * def_.dust.density * speed * dt) continue;
+      if (rng_.uniform(0, 1) >= kSpritesPerMetre * def_.dust.density * speed * dt) continue;
       const double y = (side == Side::Left ? 0.5 : -0.5) * s.track_gauge;
       const double x = (vehicle.trackSpeed(side) >= 0 ? -0.5 : 0.5) * s.contactLength();
       const Vec3 from = chassis.transformPoint(Vec3(x, y, 0.5));
@@ -77,10 +69,11 @@ void DustEmitter::step(const TrackedVehicle& vehicle, const PhysicsWorld& physic
       const SurfaceLayer* layer = surfaceAt(def_.surfaces, hit.point.x(), hit.point.y());
       if (sprites_.size() >= kMaxSprites) sprites_.erase(sprites_.begin());
       const Vec3 thrown =
-          -forward * (0.3 * vehicle.trackSpeed(side)) + Vec3(0, 0, uniform(0.2, 0.5));
-      sprites_.push_back({hit.point + Vec3(uniform(-0.2, 0.2), uniform(-0.2, 0.2), 0.25), thrown,
-                          layer ? layer->dust_colour : kDefaultDust, uniform(0.3, 0.5),
-                          uniform(0.4, 0.7), uniform(0.25, 0.4), 0.0, uniform(3.0, 5.0)});
+          -forward * (0.3 * vehicle.trackSpeed(side)) + Vec3(0, 0, rng_.uniform(0.2, 0.5));
+      sprites_.push_back({hit.point + Vec3(rng_.uniform(-0.2, 0.2), rng_.uniform(-0.2, 0.2), 0.25),
+                          thrown, layer ? layer->dust_colour : kDefaultDust, rng_.uniform(0.3, 0.5),
+                          rng_.uniform(0.4, 0.7), rng_.uniform(0.25, 0.4), 0.0,
+                          rng_.uniform(3.0, 5.0)});
       ++emitted_;
     }
   }

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "rcvsim/core/random.h"
 #include "rcvsim/physics/physics_world.h"
 #include "rcvsim/scenario/simulation_def.h"
 #include "rcvsim/sim/snapshot.h"
@@ -32,11 +33,10 @@ class DustEmitter {
     Vec3 position, velocity, colour;
     double radius, growth, opacity, age, lifetime;
   };
-  double uniform(double lo, double hi);
   void puff(const Vec3& at, const Vec3& colour, int count);
 
   const SimulationDef& def_;
-  uint64_t rng_;
+  SplitMix64 rng_;
   std::vector<Sprite> sprites_;
   uint64_t emitted_ = 0;
 };

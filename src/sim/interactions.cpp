@@ -1,5 +1,7 @@
 #include "interactions.h"
 
+#include "rcvsim/core/random.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -26,15 +28,6 @@ MaterialInfo materialInfo(Material m) {
       return {"concrete", 24, 2400};
   }
   return {"unknown", 16, 1000};
-}
-
-double uniform(uint64_t& state, double lo, double hi) {
-  // splitmix64: the same sequence on every platform, unlike the std distributions
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
 bool inZone(const Vec3& p, const Zone& zone) {
@@ -222,7 +215,7 @@ void Interactions::shatter(PropState& prop, const Vec3& where, double energy, do
   physics_.destroyBody(prop.body);
   prop.body = {};
   prop.broken = true;
-  uint64_t lifetime_rng = seed_ ^ std::hash<std::string>{}(prop.def->name) ^ 0x5bd1e995;
+  SplitMix64 lifetime_rng(seed_ ^ std::hash<std::string>{}(prop.def->name) ^ 0x5bd1e995);
   for (const Fragment& cell : prop.cells) {
     BodyDef def;
     def.role = BodyRole::Fragment;
@@ -234,7 +227,7 @@ void Interactions::shatter(PropState& prop, const Vec3& where, double energy, do
     def.spinning_friction = 0.02;
     const BodyId id = physics_.createConvexHull(def, cell.points);
     const double death =
-        time + uniform(lifetime_rng, settings_.fragment_life_min, settings_.fragment_life_max);
+        time + lifetime_rng.uniform(settings_.fragment_life_min, settings_.fragment_life_max);
     prop.fragments.emplace_back(id, death);
   }
   Event e{EventKind::Break, time, where, std::string(material.name) + " " + prop.def->name};

@@ -5,6 +5,8 @@
 // configurations are interleaved in small blocks because this machine's timings drift.
 #include "cameras.h"
 
+#include "rcvsim/core/random.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -148,16 +150,6 @@ void usage() {
 
 // ---- synthetic dust: the simulation may not emit any yet ----
 
-uint64_t splitmix(uint64_t& state) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-double uniform(uint64_t& state) {
-  return double(splitmix(state) >> 11) * 0x1.0p-53;
-}
-
 struct PathPoint {
   double time;
   Vec3 position;
@@ -182,19 +174,19 @@ void addSyntheticDust(SimSnapshot& snap, const std::vector<PathPoint>& path, int
                       uint64_t seed) {
   constexpr double kMaxAge = 3.0, kGauge = 0.55;
   for (int k = 0; k < count; ++k) {
-    uint64_t state = seed ^ (uint64_t(k) * 0xd1b54a32d192ed03ull);
-    const double age = kMaxAge * uniform(state);
-    const double side = uniform(state) < 0.5 ? -0.5 : 0.5;
+    SplitMix64 rng(seed ^ (uint64_t(k) * 0xd1b54a32d192ed03ull));
+    const double age = kMaxAge * rng.uniform();
+    const double side = rng.uniform() < 0.5 ? -0.5 : 0.5;
     const Vec3 on_path = pathAt(path, snap.time - age - 0.1);
     const double spread = 0.2 + 0.6 * age;
-    const double angle = 2 * M_PI * uniform(state);
-    const double r = spread * std::sqrt(uniform(state));
+    const double angle = 2 * M_PI * rng.uniform();
+    const double r = spread * std::sqrt(rng.uniform());
     DustSnapshot d;
     d.position = on_path + snap.vehicle.chassis.orientation * Vec3(0, side * kGauge, 0) +
                  Vec3(r * std::cos(angle), r * std::sin(angle), 0.25 + 0.35 * age);
-    d.radius = 0.6 + 0.9 * (age / kMaxAge);          // 0.6 .. 1.5 m
-    d.opacity = 0.3 - 0.15 * (age / kMaxAge);        // 0.3 .. 0.15
-    const double tint = 0.9 + 0.2 * uniform(state);  // a little variation in the dust colour
+    d.radius = 0.6 + 0.9 * (age / kMaxAge);         // 0.6 .. 1.5 m
+    d.opacity = 0.3 - 0.15 * (age / kMaxAge);       // 0.3 .. 0.15
+    const double tint = 0.9 + 0.2 * rng.uniform();  // a little variation in the dust colour
     d.colour = tint * Vec3(0.55, 0.48, 0.38);
     snap.dust.push_back(d);
   }
