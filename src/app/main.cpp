@@ -71,11 +71,6 @@ class RecordedDriver : public Autopilot {
   size_t index_ = 0;
 };
 
-class IdleDriver : public Autopilot {
- public:
-  ControlFrame next(double) override { return {}; }
-};
-
 Status writeJson(const std::string& path, const Simulation& sim, const Pose& pose, int events,
                  double median_frame_ms) {
   std::ofstream out(path);
@@ -96,7 +91,7 @@ Result<std::unique_ptr<Autopilot>> makeDriver(const std::string& autopilot,
   if (replay) return std::unique_ptr<Autopilot>(new RecordedDriver(replay->frames));
   if (autopilot.empty()) return std::unique_ptr<Autopilot>();  // the operator drives
   if (autopilot == "flipflop") return std::unique_ptr<Autopilot>(new FlipFlopAutopilot());
-  if (autopilot == "none") return std::unique_ptr<Autopilot>(new IdleDriver());
+  if (autopilot == "none") return std::unique_ptr<Autopilot>(new IdleAutopilot());
   Result<ScriptedAutopilot> script = ScriptedAutopilot::load(autopilot.substr(7));
   if (!script) return script.errors();
   return std::unique_ptr<Autopilot>(new ScriptedAutopilot(std::move(script).value()));

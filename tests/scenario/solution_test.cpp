@@ -19,10 +19,6 @@ const std::string kSource = RCVSIM_SOURCE_DIR;
 const std::string kAssets = kSource + "/assets";
 
 /// Always the all-zero frame: a run that does nothing.
-class IdleAutopilot : public Autopilot {
- public:
-  ControlFrame next(double) override { return {}; }
-};
 
 const char* runStateName(RunState state) {
   switch (state) {

@@ -19,6 +19,12 @@ class Autopilot {
   virtual ControlFrame next(double time) = 0;
 };
 
+/// Commands nothing: the vehicle stands (for runs that show what doing nothing scores).
+class IdleAutopilot : public Autopilot {
+ public:
+  ControlFrame next(double) override { return {}; }
+};
+
 /// Timing of the flip-flop driver.
 struct FlipFlopSettings {
   double forward_seconds = 4.0;  ///< time driving straight before each turn
