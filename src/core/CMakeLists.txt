@@ -1,4 +1,4 @@
-add_library(rcvsim_core STATIC result.cpp hash.cpp event.cpp)
+add_library(rcvsim_core STATIC result.cpp hash.cpp event.cpp noise.cpp)
 target_include_directories(rcvsim_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(rcvsim_core PUBLIC Eigen3::Eigen PRIVATE rcvsim_warnings)
 

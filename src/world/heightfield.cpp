@@ -8,18 +8,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rcvsim/core/noise.h"
+
 namespace rcvsim {
 
 namespace {
 
 // integer hash to [0, 1): deterministic on every platform, unlike std::hash or rand()
 double latticeValue(int64_t x, int64_t y, uint64_t seed) {
-  uint64_t h = seed * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(x) * 0xBF58476D1CE4E5B9ull ^
-               static_cast<uint64_t>(y) * 0x94D049BB133111EBull;
-  h ^= h >> 31;
-  h *= 0xD6E8FEB86659FD93ull;
-  h ^= h >> 32;
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
+  return static_cast<double>(latticeHash(x, y, seed) >> 11) * 0x1.0p-53;
 }
 
 double smoothstep(double t) {

@@ -1,0 +1,38 @@
+// Vegetation and rocks placed procedurally by the surface layers' densities: only on ground that
+// supports them, clumped by noise, clear of what a scenario puts on the ground.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "rcvsim/physics/physics_world.h"
+#include "rcvsim/world/heightfield.h"
+#include "rcvsim/world/surface.h"
+
+namespace rcvsim {
+
+/// One plant or rock standing on the ground.
+struct Plant {
+  PlantKind kind = PlantKind::Grass;  ///< what it is
+  Vec3 position = Vec3::Zero();       ///< foot on the ground (m)
+  double yaw = 0.0;                   ///< turn about z (rad)
+  double scale = 1.0;                 ///< size relative to its model
+};
+
+/// A circle kept free of plants.
+struct KeepOut {
+  Zone zone;               ///< where
+  bool all_plants = true;  ///< false: only trees and rocks are kept out (grass may grow)
+};
+
+/// Places the plants of every layer on `terrain`: about each layer's density per kind where
+/// that layer lies, none on ground that cannot support the kind (see groundSupports), none in a
+/// keep-out circle. The same inputs give the same plants.
+std::vector<Plant> placeVegetation(const Heightfield& terrain,
+                                   const std::vector<SurfaceLayer>& layers,
+                                   const std::vector<KeepOut>& keep_out, uint64_t seed);
+
+/// Adds a static collision body for every tree (its trunk) and rock; grass and bushes get none.
+std::vector<BodyId> addPlantBodies(PhysicsWorld& physics, const std::vector<Plant>& plants);
+
+}  // namespace rcvsim
