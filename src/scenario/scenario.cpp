@@ -306,11 +306,36 @@ void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
 
 void readSurfaces(Reader& root, Scenario& s) {
   root.tables("surfaces", [&](Reader& t, size_t) {
-    SurfaceLayer layer;
+    // the ground kind comes first: it gives every other key its default
+    GroundKind ground = GroundKind::Dirt;
+    t.choice("ground", ground,
+             {{"grass", GroundKind::Grass},
+              {"dirt", GroundKind::Dirt},
+              {"gravel", GroundKind::Gravel},
+              {"sand", GroundKind::Sand},
+              {"concrete", GroundKind::Concrete},
+              {"asphalt", GroundKind::Asphalt}});
+    SurfaceLayer layer = defaultSurfaceLayer(ground);
+    layer.name.clear();
     t.require("name");
     t.string("name", layer.name);
     t.number("friction", layer.friction, 0.05, 3.0);
+    t.vec3("colour", layer.colour, 0.0, 1.0);
     t.vec3("dust_colour", layer.dust_colour, 0.0, 1.0);
+    t.table("plants", [&](Reader& p) {
+      for (int k = 0; k < kPlantKinds; ++k) {
+        const auto kind = static_cast<PlantKind>(k);
+        const char* key = plantKindName(kind);
+        if (!p.schema() && !p.has(key)) continue;
+        double density = layer.plants[k];
+        p.number(key, density, 0.0, 500.0);
+        if (density > 0 && !groundSupports(ground, kind))
+          p.fail(key, std::string(key) + " do not grow on " + groundKindName(ground) +
+                          " ground; set it to 0 or choose another ground");
+        else
+          layer.plants[k] = density;
+      }
+    });
     t.table("zone", [&](Reader& z) {
       Zone zone;
       z.require("x");
@@ -564,6 +589,14 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
     t.number("fog_density", s.environment.fog_density, 0.0, 0.5);
     t.number("time_of_day_h", s.environment.time_of_day_h, 0.0, 24.0);
     t.number("sun_azimuth_deg", s.environment.sun_azimuth_deg, 0.0, 360.0);
+    // the wind blows from a compass bearing; the simulation wants the way it blows to
+    double wind_speed = s.sim.wind.head<2>().norm();
+    double wind_from_deg =
+        std::fmod(std::atan2(-s.sim.wind.x(), -s.sim.wind.y()) / kDeg + 360.0, 360.0);
+    t.number("wind_speed", wind_speed, 0.0, 30.0);
+    t.number("wind_from_deg", wind_from_deg, 0.0, 360.0);
+    s.sim.wind =
+        Vec3(-std::sin(wind_from_deg * kDeg), -std::cos(wind_from_deg * kDeg), 0.0) * wind_speed;
   });
   root.table("cameras", [&](Reader& t) {
     t.string("active", s.cameras.active);
@@ -648,6 +681,24 @@ Result<Scenario> parseScenario(const std::string& text, const std::string& sourc
   errors.insert(errors.end(), extra.begin(), extra.end());
   if (!errors.empty()) return errors;
   return s;
+}
+
+Daylight daylightFor(const EnvironmentSettings& env) {
+  const double elevation_deg =
+      std::max(5.0, 60.0 * std::sin(M_PI * (env.time_of_day_h - 6.0) / 12.0));
+  const double elevation = elevation_deg * kDeg, azimuth = env.sun_azimuth_deg * kDeg;
+  Daylight d;
+  d.sun_direction = Vec3(std::sin(azimuth) * std::cos(elevation),
+                         std::cos(azimuth) * std::cos(elevation), std::sin(elevation));
+  // 0 with the sun on the horizon, 1 from 35 degrees up: noon light
+  const double high = std::clamp((elevation_deg - 5.0) / 30.0, 0.0, 1.0);
+  const auto blend = [high](const Vec3& low, const Vec3& noon) {
+    return low + high * (noon - low);
+  };
+  d.sun_colour = blend({0.78, 0.46, 0.26}, {0.80, 0.76, 0.68});
+  d.sky_colour = blend({0.36, 0.36, 0.44}, {0.56, 0.60, 0.68});
+  d.fog_colour = blend({0.80, 0.62, 0.50}, {0.72, 0.78, 0.84});
+  return d;
 }
 
 Result<Scenario> loadScenario(const std::string& path, const std::string& assets_dir) {

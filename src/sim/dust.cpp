@@ -11,7 +11,6 @@ namespace {
 // clouds stay partly transparent (the paper), and few large sprites stay cheap to draw
 constexpr double kSpritesPerMetre = 3.0;
 constexpr size_t kMaxSprites = 800;
-const Vec3 kWind(0.4, 0.15, 0.0);  // m/s: the clouds drift off the track
 const Vec3 kDefaultDust(0.55, 0.48, 0.38);
 
 Vec3 smokeColour(const std::string& detail) {
@@ -22,18 +21,6 @@ Vec3 smokeColour(const std::string& detail) {
 }
 
 }  // namespace
-
-const SurfaceLayer* surfaceAt(const std::vector<SurfaceLayer>& layers, double x, double y) {
-  const SurfaceLayer* base = nullptr;
-  for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
-    if (!it->zone) {
-      if (!base) base = &*it;
-      continue;
-    }
-    if (std::hypot(x - it->zone->x, y - it->zone->y) <= it->zone->radius) return &*it;
-  }
-  return base;
-}
 
 DustEmitter::DustEmitter(const SimulationDef& def, uint64_t seed)
     : def_(def), rng_(seed ^ 0xD05715EEDull) {}
@@ -80,7 +67,7 @@ void DustEmitter::step(const TrackedVehicle& vehicle, const PhysicsWorld& physic
 
   // drift with the wind, slow down, grow and fade; retire at the end of life
   for (Sprite& p : sprites_) {
-    p.velocity += (kWind - p.velocity) * std::min(1.0, 0.8 * dt);
+    p.velocity += (def_.wind - p.velocity) * std::min(1.0, 0.8 * dt);
     p.position += p.velocity * dt;
     p.radius = std::min(2.5, p.radius + p.growth * dt);
     p.age += dt;

@@ -13,10 +13,6 @@
 
 namespace rcvsim {
 
-/// The surface layer at a ground point: the last layer whose zone holds it, else the last
-/// layer without a zone; null when there are no layers.
-const SurfaceLayer* surfaceAt(const std::vector<SurfaceLayer>& layers, double x, double y);
-
 class DustEmitter {
  public:
   DustEmitter(const SimulationDef& def, uint64_t seed);

@@ -20,6 +20,29 @@ struct Simulation::Impl {
   std::unique_ptr<DustEmitter> dust;
 };
 
+namespace {
+
+// Trees and rocks stay clear of the spawn and the objective zones, and nothing grows through
+// an obstacle, a prop or a rubble pile.
+std::vector<KeepOut> vegetationKeepOuts(const SimulationDef& def) {
+  std::vector<KeepOut> out;
+  const Vec3& spawn = def.spawn.position;
+  out.push_back({{spawn.x(), spawn.y(), 6.0}, false});
+  for (const Objective& o : def.objectives)
+    if (o.zone) out.push_back({{o.zone->x, o.zone->y, o.zone->radius + 1.0}, false});
+  auto footprint = [&](const Pose& pose, const Vec3& size, double margin) {
+    out.push_back(
+        {{pose.position.x(), pose.position.y(), 0.5 * size.head<2>().norm() + margin}, true});
+  };
+  for (const ObstacleDef& o : def.world.obstacles) footprint(o.pose, o.size, 1.0);
+  for (const PropDef& p : def.props) footprint(p.pose, p.size, 1.5);
+  for (const DebrisFieldDef& d : def.world.debris)
+    out.push_back({{d.centre.x(), d.centre.y(), d.radius + 1.0}, true});
+  return out;
+}
+
+}  // namespace
+
 Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def) {
   Result<Heightfield> terrain = buildTerrain(def.world.terrain);
   if (!terrain) return terrain.errors();
@@ -32,6 +55,9 @@ Simulation::Simulation(const SimulationDef& def, Heightfield terrain)
   WorldDef world = def_.world;
   for (DebrisFieldDef& field : world.debris) field.seed ^= def_.seed * 0x9E3779B97F4A7C15ull;
   impl_->world = buildWorld(impl_->physics, world, terrain_);
+  plants_ = placeVegetation(terrain_, def_.surfaces, vegetationKeepOuts(def_),
+                            def_.seed ^ 0x5EEDF1E1D5ull);
+  addPlantBodies(impl_->physics, plants_);
   Pose spawn = def_.spawn;
   // the spawn's height is taken from the ground, with a centimetre to drop onto it
   spawn.position.z() = terrain_.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;

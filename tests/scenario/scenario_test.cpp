@@ -279,6 +279,56 @@ TEST(Loader, DefaultsAndTags) {
   EXPECT_EQ(s->sim.vehicle.name, "MV-3 class");
 }
 
+TEST(Loader, SurfaceDefaultsComeFromTheGroundAndWindFromItsBearing) {
+  Result<Scenario> s = parse(
+      "[environment]\nwind_speed = 4.0\nwind_from_deg = 270\n"
+      "[[surfaces]]\nname = \"lot\"\nground = \"asphalt\"\n"
+      "[[surfaces]]\nname = \"verge\"\nground = \"grass\"\nfriction = 0.5\n"
+      "plants = { trees = 0 }\n"
+      "[[surfaces]]\nname = \"plain\"\n");
+  ASSERT_TRUE(s.ok()) << s.describeErrors();
+  const auto& layers = s->sim.surfaces;
+  ASSERT_EQ(layers.size(), 3u);
+  EXPECT_EQ(layers[0].ground, GroundKind::Asphalt);
+  EXPECT_EQ(layers[0].friction, defaultSurfaceLayer(GroundKind::Asphalt).friction);
+  EXPECT_EQ(layers[0].plants, defaultSurfaceLayer(GroundKind::Asphalt).plants);
+  EXPECT_EQ(layers[0].name, "lot");
+  EXPECT_EQ(layers[1].friction, 0.5);
+  EXPECT_EQ(layers[1].plants[int(PlantKind::Tree)], 0.0);
+  EXPECT_EQ(layers[1].plants[int(PlantKind::Grass)],
+            defaultSurfaceLayer(GroundKind::Grass).plants[int(PlantKind::Grass)]);
+  EXPECT_EQ(layers[2].ground, GroundKind::Dirt);
+  // from the west: it blows towards +x (east)
+  EXPECT_NEAR(s->sim.wind.x(), 4.0, 1e-9);
+  EXPECT_NEAR(s->sim.wind.y(), 0.0, 1e-9);
+}
+
+TEST(Loader, PlantsMustSuitTheirGround) {
+  Result<Scenario> s = parse(
+      "[[surfaces]]\nname = \"yard\"\nground = \"gravel\"\nplants = { trees = 1, bushes = 2 }\n"
+      "[[surfaces]]\nname = \"beach\"\nground = \"sand\"\nplants = { bushes = 2 }\n");
+  ASSERT_FALSE(s.ok());
+  ASSERT_EQ(s.errors().size(), 2u) << s.describeErrors();
+  EXPECT_TRUE(anyErrorMentions(s, "surfaces[0].plants.trees", "do not grow on gravel"));
+  EXPECT_TRUE(anyErrorMentions(s, "surfaces[0].plants.bushes", "do not grow on gravel"));
+}
+
+TEST(Daylight, ALowSunIsRedderAndDimmerThanTheNoonSun) {
+  EnvironmentSettings noon, dawn;
+  noon.time_of_day_h = 12.0;
+  dawn.time_of_day_h = 6.5;
+  dawn.sun_azimuth_deg = noon.sun_azimuth_deg = 90.0;  // due east
+  const Daylight high = daylightFor(noon), low = daylightFor(dawn);
+  EXPECT_NEAR(std::asin(high.sun_direction.z()) * 180 / M_PI, 60.0, 1e-6);
+  EXPECT_LT(low.sun_direction.z(), std::sin(10 * M_PI / 180));
+  EXPECT_GT(low.sun_direction.x(), 0.9);  // east
+  EXPECT_NEAR(low.sun_direction.norm(), 1.0, 1e-9);
+  EXPECT_GT(low.sun_colour.x() / low.sun_colour.z(),
+            1.5 * high.sun_colour.x() / high.sun_colour.z());
+  EXPECT_LT(low.sun_colour.sum() + low.sky_colour.sum(),
+            high.sun_colour.sum() + high.sky_colour.sum());
+}
+
 TEST(Loader, ObjectiveTargetsMustHaveTheRightTag) {
   Result<Scenario> s = parse(
       "[[props]]\nname = \"crate\"\nkind = \"crate\"\n"

@@ -34,8 +34,12 @@ TEST(Dust, SpawnRateGrowsWithTrackSpeedAndIsZeroAtRest) {
 
 TEST(Dust, TintFollowsTheSurfaceUnderTheTrack) {
   SimulationDef def = flatYard();
-  def.surfaces.push_back({"sand", 0.7, Vec3(0.80, 0.70, 0.50), std::nullopt});
-  def.surfaces.push_back({"ash", 0.7, Vec3(0.20, 0.20, 0.20), Zone{12.0, 0.0, 4.0}});
+  SurfaceLayer sand_layer = defaultSurfaceLayer(GroundKind::Sand), ash_layer = sand_layer;
+  sand_layer.plants = {};  // nothing in the way of the tracks
+  sand_layer.dust_colour = {0.80, 0.70, 0.50};
+  ash_layer.dust_colour = {0.20, 0.20, 0.20};
+  ash_layer.zone = Zone{12.0, 0.0, 4.0};
+  def.surfaces = {sand_layer, ash_layer};
   Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
   ControlFrame go;
   go.throttle = 1;
@@ -54,16 +58,6 @@ TEST(Dust, TintFollowsTheSurfaceUnderTheTrack) {
   EXPECT_GT(sand, 0);
   EXPECT_GT(ash, 0);
   EXPECT_EQ(wrong, 0);
-}
-
-TEST(Dust, SurfaceAtTakesTheLastLayerThatCoversThePoint) {
-  const std::vector<SurfaceLayer> layers = {{"grass", 0.7, Vec3::Zero(), std::nullopt},
-                                            {"pad", 0.8, Vec3::Ones(), Zone{0, 0, 2}},
-                                            {"spot", 0.8, Vec3::Ones(), Zone{1, 0, 0.5}}};
-  EXPECT_EQ(surfaceAt(layers, 10, 10)->name, "grass");
-  EXPECT_EQ(surfaceAt(layers, -1, 0)->name, "pad");
-  EXPECT_EQ(surfaceAt(layers, 1.2, 0)->name, "spot");
-  EXPECT_EQ(surfaceAt({}, 0, 0), nullptr);
 }
 
 TEST(Dust, ABreakPuffsSmokeAndDisabledDustThrowsNone) {

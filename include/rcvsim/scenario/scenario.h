@@ -19,6 +19,19 @@ struct EnvironmentSettings {
   double sun_azimuth_deg = 135.0;  ///< compass bearing of the sun (deg, clockwise from north)
 };
 
+/// The light of a scenario's time of day.
+struct Daylight {
+  Vec3 sun_direction = Vec3::UnitZ();    ///< towards the sun (unit; north is +y, east +x)
+  Vec3 sun_colour = {0.80, 0.76, 0.68};  ///< direct sunlight on a surface facing the sun
+  Vec3 sky_colour = {0.56, 0.60, 0.68};  ///< skylight on a surface facing up
+  Vec3 fog_colour = {0.72, 0.78, 0.84};  ///< haze at the horizon
+};
+
+/// The sun climbs from the horizon at 6 h to 60 degrees at noon and sets at 18 h (it never
+/// drops below 5 degrees: the simulator has no night). Its light is whitest high up and turns
+/// dimmer and redder towards the horizon, through more air; the sky and the haze follow.
+Daylight daylightFor(const EnvironmentSettings& environment);
+
 /// How the operator station starts.
 struct CameraSetup {
   std::string active = "front";  ///< the vehicle camera shown large at start

@@ -9,6 +9,7 @@
 
 #include "rcvsim/core/math.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
+#include "rcvsim/world/surface.h"
 #include "rcvsim/world/world_def.h"
 
 namespace rcvsim {
@@ -53,21 +54,6 @@ enum class ObjectiveKind {
   AvoidHit
 };
 
-/// A circle on the ground.
-struct Zone {
-  double x = 0.0;       ///< centre (m)
-  double y = 0.0;       ///< centre (m)
-  double radius = 3.0;  ///< radius (m)
-};
-
-/// A named ground surface and how it behaves.
-struct SurfaceLayer {
-  std::string name;                       ///< e.g. "gravel"
-  double friction = 0.8;                  ///< friction against the tracks
-  Vec3 dust_colour = {0.55, 0.48, 0.38};  ///< linear RGB of the dust it throws up, each 0..1
-  std::optional<Zone> zone;               ///< where it lies; none: everywhere not covered later
-};
-
 /// Dust thrown up by the tracks.
 struct DustSettings {
   bool enabled = true;   ///< whether dust is drawn
@@ -103,6 +89,7 @@ struct SimulationDef {
   std::vector<Objective> objectives;   ///< what the run asks of the operator
   std::vector<SurfaceLayer> surfaces;  ///< ground surfaces; later layers lie over earlier ones
   DustSettings dust;                   ///< track dust
+  Vec3 wind = {0.4, 0.15, 0.0};        ///< wind (m/s, the way it blows): dust drifts, plants sway
   double time_limit_s = 0.0;           ///< the run ends in a time-out after this (s); 0: none
 };
 

@@ -14,6 +14,7 @@
 #include "rcvsim/sim/snapshot.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 #include "rcvsim/world/heightfield.h"
+#include "rcvsim/world/vegetation.h"
 
 namespace rcvsim {
 
@@ -47,6 +48,8 @@ class Simulation {
   std::vector<Event> takeEvents();
   /// The heightfield the terrain was built from.
   const Heightfield& terrain() const { return terrain_; }
+  /// The plants and rocks the surface layers grew (trees and rocks have collision bodies).
+  const std::vector<Plant>& plants() const { return plants_; }
   /// The definition this simulation was built from.
   const SimulationDef& def() const { return def_; }
   /// The vehicle rig (for tests and instrumentation).
@@ -71,6 +74,7 @@ class Simulation {
   struct Impl;
   SimulationDef def_;
   Heightfield terrain_;
+  std::vector<Plant> plants_;
   std::unique_ptr<Impl> impl_;
   std::unique_ptr<TrackedVehicle> vehicle_;
   uint64_t step_count_ = 0;

@@ -15,7 +15,16 @@ namespace rcvsim {
 enum class ShapeKind : uint8_t { Box, Sphere, ConvexHull, Heightfield, Compound };
 
 /// What a body is for, so a renderer can pick its look.
-enum class BodyRole : uint8_t { Terrain, Obstacle, Debris, Chassis, Wheel, Prop, Fragment };
+enum class BodyRole : uint8_t {
+  Terrain,
+  Obstacle,
+  Debris,
+  Chassis,
+  Wheel,
+  Prop,
+  Fragment,
+  Plant,  ///< a tree trunk or a rock placed by the vegetation rules (drawn from its Plant)
+};
 
 /// Immutable description of one body's shape (set when the body is created).
 struct ShapeInfo {

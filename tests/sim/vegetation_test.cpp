@@ -1,0 +1,68 @@
+// The vegetation rules in a running simulation: trees stop the vehicle, grass and bushes do not.
+#include <gtest/gtest.h>
+
+#include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+
+namespace rcvsim {
+namespace {
+
+// Flat ground; a 10 m wide band of grassland across the path from x = 12 to 22 grows only
+// `kind`, thickly; the rest is concrete.
+SimulationDef bandOf(PlantKind kind, double per_100m2) {
+  SimulationDef def;
+  SurfaceLayer pad = defaultSurfaceLayer(GroundKind::Concrete);
+  SurfaceLayer band = defaultSurfaceLayer(GroundKind::Grass);
+  band.name = "band";
+  band.plants = {};
+  band.plants[int(kind)] = per_100m2;
+  band.zone = Zone{17.0, 0.0, 5.0};
+  def.surfaces = {pad, band};
+  return def;
+}
+
+struct Drive {
+  double final_x = 0;
+  size_t plants = 0;
+};
+
+Drive driveThrough(const SimulationDef& def) {
+  Simulation sim(def, makeFlatTerrain(161, 81, 0.5));
+  ControlFrame go;
+  go.throttle = 1;
+  while (sim.time() < 25) sim.step(go);
+  return {sim.vehicle().chassisPose().position.x(), sim.plants().size()};
+}
+
+TEST(Vegetation, TreesStopTheVehicle) {
+  const Drive d = driveThrough(bandOf(PlantKind::Tree, 30));
+  ASSERT_GT(d.plants, 10u);
+  // 25 s at 1.6 m/s would take it to 40 m; the trunks hold it inside the band
+  EXPECT_LT(d.final_x, 20.0);
+}
+
+TEST(Vegetation, GrassAndBushesLetTheVehicleThrough) {
+  for (PlantKind kind : {PlantKind::Grass, PlantKind::Bush}) {
+    const Drive d = driveThrough(bandOf(kind, kind == PlantKind::Grass ? 200 : 30));
+    ASSERT_GT(d.plants, 10u) << plantKindName(kind);
+    EXPECT_GT(d.final_x, 30.0) << plantKindName(kind);
+  }
+}
+
+TEST(Vegetation, PlantsAreTheSameForTheSameSeedAndKeepClearOfTheSpawn) {
+  SimulationDef def = bandOf(PlantKind::Tree, 30);
+  def.surfaces[1].zone = Zone{0.0, 0.0, 12.0};  // the band around the spawn
+  Simulation a(def, makeFlatTerrain(121, 81, 0.5)), b(def, makeFlatTerrain(121, 81, 0.5));
+  ASSERT_EQ(a.plants().size(), b.plants().size());
+  ASSERT_GT(a.plants().size(), 10u);
+  for (size_t i = 0; i < a.plants().size(); ++i) {
+    EXPECT_EQ(a.plants()[i].position, b.plants()[i].position);
+    EXPECT_GT(a.plants()[i].position.head<2>().norm(), 6.0);
+  }
+  def.seed += 1;
+  Simulation c(def, makeFlatTerrain(121, 81, 0.5));
+  EXPECT_NE(c.plants().front().position, a.plants().front().position);
+}
+
+}  // namespace
+}  // namespace rcvsim
