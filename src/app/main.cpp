@@ -117,12 +117,11 @@ Pose activeViewPose(const SimSnapshot& snapshot, const HudState& hud,
 // the scenario's light, fog and camera resolution; north is +y, east +x
 void applyScenarioLook(const Scenario& scenario, RendererSettings& settings) {
   const EnvironmentSettings& env = scenario.environment;
-  // the sun climbs from the horizon at 6 h to 60 degrees at noon and sets at 18 h
-  const double elevation =
-      std::max(5.0, 60.0 * std::sin(M_PI * (env.time_of_day_h - 6.0) / 12.0)) * M_PI / 180;
-  const double azimuth = env.sun_azimuth_deg * M_PI / 180;
-  settings.sun_direction = Vec3(std::sin(azimuth) * std::cos(elevation),
-                                std::cos(azimuth) * std::cos(elevation), std::sin(elevation));
+  const Daylight light = daylightFor(env);
+  settings.sun_direction = light.sun_direction;
+  settings.sun_colour = light.sun_colour;
+  settings.sky_colour = light.sky_colour;
+  settings.fog_colour = light.fog_colour;
   // exponential fog hides 98 % of a surface where exp(-density d) = 0.02; a scenario's fog
   // only ever thickens the renderer's own haze
   if (env.fog_density > 0)
@@ -216,8 +215,8 @@ int run(const AppOptions& options) {
     settings.height = options.height;
     settings.assets_dir = assetsDir() + "/models";
     applyScenarioLook(scenario.value(), settings);
-    Result<std::unique_ptr<Renderer>> built =
-        Renderer::create(*context, settings, sim.terrain(), def.vehicle);
+    Result<std::unique_ptr<Renderer>> built = Renderer::create(
+        *context, settings, sim.terrain(), def.vehicle, {def.surfaces, sim.plants(), def.wind});
     if (!built) return printErrors(built.errors());
     renderer = std::move(built).value();
     if (!options.quiet) std::printf("rendering with %s\n", context->rendererName().c_str());

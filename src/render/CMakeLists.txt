@@ -5,8 +5,8 @@ pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 add_library(rcvsim_render STATIC
   dust.cpp gl_context.cpp gl_util.cpp image.cpp model.cpp renderer.cpp scene_batch.cpp
-  terrain_mesh.cpp view.cpp)
+  terrain_mesh.cpp vegetation.cpp view.cpp)
 target_link_libraries(rcvsim_render
-  PUBLIC rcvsim_core rcvsim_hud
+  PUBLIC rcvsim_core rcvsim_hud rcvsim_world
   PRIVATE rcvsim_warnings rcvsim_stb PkgConfig::EGL PkgConfig::OPENGL PkgConfig::ASSIMP
           PkgConfig::SDL2)

@@ -17,6 +17,7 @@
 #include "scene_batch.h"
 #include "shaders.h"
 #include "terrain_mesh.h"
+#include "vegetation.h"
 #include "view.h"
 
 namespace rcvsim {
@@ -136,6 +137,7 @@ struct Renderer::Impl {
 
   std::optional<render::TerrainMesh> terrain;
   std::optional<render::SceneBatch> batch;
+  std::optional<render::VegetationRenderer> vegetation;
   render::DustRenderer dust;
   ModelPart cube = render::makeCube();
   ModelPart sphere = render::makeSphere();
@@ -157,7 +159,7 @@ struct Renderer::Impl {
   std::unordered_map<std::string, std::optional<PropModel>> prop_models;
   Eigen::Vector3f operator_feet = Eigen::Vector3f::Zero();
 
-  GLuint lit = 0, sky = 0, quad = 0, image = 0;
+  GLuint lit = 0, plant = 0, sky = 0, quad = 0, image = 0;
   GLuint quad_vao = 0, quad_vbo = 0, empty_vao = 0;
   Target screen;
   // Every small view renders into its own region of one atlas per frame parity: llvmpipe
@@ -176,7 +178,8 @@ struct Renderer::Impl {
   ~Impl() {
     destroyTarget(screen);
     for (Target& t : atlas) destroyTarget(t);
-    for (GLuint p : {lit, sky, quad, image}) glDeleteProgram(p);
+    vegetation.reset();
+    for (GLuint p : {lit, plant, sky, quad, image}) glDeleteProgram(p);
     glDeleteVertexArrays(1, &quad_vao);
     glDeleteVertexArrays(1, &empty_vao);
     glDeleteBuffers(1, &quad_vbo);
@@ -195,8 +198,8 @@ struct Renderer::Impl {
     return view != hud.active_view && !layout.slots[view].empty() && (hud.slot_mask & (1u << view));
   }
   std::vector<int> composeSlots(const HudState& hud, render::DrawCounters& counters);
-  void drawView(const ViewCamera& camera, const Rect& viewport, const std::vector<int>& keep,
-                render::DrawCounters& counters);
+  void drawView(const ViewCamera& camera, bool small, const Rect& viewport,
+                const std::vector<int>& keep, render::DrawCounters& counters);
   void drawOverlay(const HudState& hud, const SimSnapshot& snap, render::DrawCounters& counters);
 };
 
@@ -206,7 +209,8 @@ Renderer::~Renderer() = default;
 Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
                                                    const RendererSettings& settings,
                                                    const Heightfield& terrain,
-                                                   const TrackedVehicleSettings& vehicle) {
+                                                   const TrackedVehicleSettings& vehicle,
+                                                   const Scenery& scenery) {
   if (settings.width <= 0 || settings.height <= 0)
     return Error{"", 0, 0, "renderer.size", "frame size must be positive"};
   if (terrain.columns < 2 || terrain.rows < 2 ||
@@ -229,14 +233,16 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
   }
 
   std::vector<Error> errors;
-  auto program = [&](const char* name, const char* vs, const char* fs) -> GLuint {
-    auto p = render::buildProgram(name, vs, fs);
+  auto program = [&](const char* name, const std::string& vs, const char* fs) -> GLuint {
+    auto p = render::buildProgram(name, vs.c_str(), fs);
     if (p) return p.value();
     errors.insert(errors.end(), p.errors().begin(), p.errors().end());
     return 0;
   };
   namespace s = render::shaders;
-  impl->lit = program("lit", s::kLitVertex, s::kLitFragment);
+  const std::string lit_header = std::string("#version 450 core\n") + s::kLighting;
+  impl->lit = program("lit", lit_header + s::kLitVertex, s::kLitFragment);
+  impl->plant = program("plant", lit_header + s::kPlantVertex, s::kLitFragment);
   impl->sky = program("sky", s::kSkyVertex, s::kSkyFragment);
   impl->quad = program("hud", s::kQuadVertex, s::kQuadFragment);
   impl->image = program("hud_image", s::kQuadVertex, s::kImageFragment);
@@ -250,7 +256,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
   impl->names.push_back("third_person");
   impl->names.push_back("operator");
 
-  impl->terrain.emplace(terrain);
+  impl->terrain.emplace(terrain, scenery.surfaces);
+  impl->vegetation.emplace(scenery.plants, settings.assets_dir, impl->plant);
   const float cell = float(render::TerrainMesh::kChunkQuads * terrain.spacing);
   impl->batch.emplace(float(terrain.minX()), float(terrain.minY()), cell,
                       int(std::ceil(terrain.width() / cell)),
@@ -277,18 +284,23 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
   glVertexArrayAttribBinding(impl->quad_vao, 1, 0);
 
   const Eigen::Vector3f sun = settings.sun_direction.normalized().cast<float>();
-  const Eigen::Vector3f fog(0.72f, 0.78f, 0.84f);
+  const Eigen::Vector3f sun_colour = toVector(settings.sun_colour);
+  const Eigen::Vector3f sky_colour = toVector(settings.sky_colour);
+  const Eigen::Vector3f fog = toVector(settings.fog_colour);
   // exp(-(d k)^2) = 2 % at the fog distance
   const float density = 1.978f / float(std::max(1.0, settings.fog_distance));
-  for (GLuint p : {impl->lit, impl->sky}) {
+  for (GLuint p : {impl->lit, impl->plant, impl->sky}) {
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_sun_dir"), 1, sun.data());
+    glProgramUniform3fv(p, glGetUniformLocation(p, "u_sun_color"), 1, sun_colour.data());
+    glProgramUniform3fv(p, glGetUniformLocation(p, "u_sky_color"), 1, sky_colour.data());
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_fog_color"), 1, fog.data());
+    glProgramUniform1f(p, glGetUniformLocation(p, "u_fog_density"), density);
   }
-  glProgramUniform1f(impl->lit, glGetUniformLocation(impl->lit, "u_fog_density"), density);
+  const Eigen::Vector2f wind = scenery.wind.head<2>().cast<float>();
+  glProgramUniform2fv(impl->plant, glGetUniformLocation(impl->plant, "u_wind"), 1, wind.data());
   // dust scatters: lit like an upward surface half turned to the sun, plus the sky
   const Eigen::Vector3f dust_light =
-      Eigen::Vector3f(0.80f, 0.76f, 0.68f) * (0.5f + 0.5f * std::max(sun.z(), 0.0f)) +
-      Eigen::Vector3f(0.56f, 0.60f, 0.68f) * 0.7f;
+      sun_colour * (0.5f + 0.5f * std::max(sun.z(), 0.0f)) + sky_colour * 0.7f;
   auto dust = render::DustRenderer::create(dust_light, fog, density);
   if (!dust) return dust.errors();
   impl->dust = std::move(dust.value());
@@ -512,7 +524,7 @@ void Renderer::Impl::placeRope(const RopeSnapshot& rope) {
   }
 }
 
-void Renderer::Impl::drawView(const ViewCamera& camera, const Rect& viewport,
+void Renderer::Impl::drawView(const ViewCamera& camera, bool small, const Rect& viewport,
                               const std::vector<int>& keep, render::DrawCounters& counters) {
   glViewport(viewport.x, viewport.y, viewport.w, viewport.h);
   glEnable(GL_SCISSOR_TEST);
@@ -538,6 +550,15 @@ void Renderer::Impl::drawView(const ViewCamera& camera, const Rect& viewport,
                      camera.view_proj.data());
   glUniform3fv(glGetUniformLocation(lit, "u_eye"), 1, camera.eye.data());
   batch->draw(camera, counters);  // the vehicle first: it hides much of the ground behind it
+
+  glUseProgram(plant);
+  glUniformMatrix4fv(glGetUniformLocation(plant, "u_view_proj"), 1, GL_FALSE,
+                     camera.view_proj.data());
+  glUniform3fv(glGetUniformLocation(plant, "u_eye"), 1, camera.eye.data());
+  glUniform1f(glGetUniformLocation(plant, "u_time"), float(last_time));
+  vegetation->draw(camera, small, counters);
+
+  glUseProgram(lit);
   terrain->draw(camera, float(settings.terrain_pixel_error), counters);
 
   glUseProgram(sky);
@@ -687,7 +708,7 @@ FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in) {
   auto pass = [&](int view, bool main, const Rect& viewport, const std::vector<int>& keep) {
     const Clock::time_point t0 = Clock::now();
     render::DrawCounters c;
-    m.drawView(m.cameraFor(view, snap, viewport.w, viewport.h, !main), viewport, keep, c);
+    m.drawView(m.cameraFor(view, snap, viewport.w, viewport.h, !main), !main, viewport, keep, c);
     stats.views.push_back({view, main, c.draw_calls, c.triangles, msSince(t0)});
     stats.passes += 1;
     stats.draw_calls += c.draw_calls;

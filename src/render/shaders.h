@@ -4,29 +4,80 @@
 
 namespace rcvsim::render::shaders {
 
-inline constexpr const char* kLitVertex = R"(#version 450 core
+// Per-vertex sun, sky and fog shared by the lit and the plant vertex shaders (prepended to
+// both after the version line).
+inline constexpr const char* kLighting = R"(
+uniform mat4 u_view_proj;
+uniform vec3 u_eye;
+uniform vec3 u_sun_dir;
+uniform vec3 u_sun_color;
+uniform vec3 u_sky_color;
+uniform float u_fog_density;
+vec3 lit(vec3 base, vec3 n) {
+  float sun = max(dot(n, u_sun_dir), 0.0);
+  float sky = 0.7 + 0.3 * n.z;  // hemisphere ambient: the sky is brighter than the ground
+  return base * (u_sun_color * sun + u_sky_color * sky);
+}
+float fogAt(vec3 p) {
+  float d = distance(p, u_eye) * u_fog_density;
+  return 1.0 - exp(-d * d);
+}
+)";
+
+inline constexpr const char* kLitVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
 layout(location = 3) in float a_belt;
-uniform mat4 u_view_proj;
-uniform vec3 u_eye;
-uniform vec3 u_sun_dir;
-uniform float u_fog_density;
 out vec3 v_color;
 out float v_fog;
 out float v_belt;
 out float v_is_belt;
 void main() {
   gl_Position = u_view_proj * vec4(a_position, 1.0);
-  vec3 n = normalize(a_normal);
-  float sun = max(dot(n, u_sun_dir), 0.0);
-  float sky = 0.7 + 0.3 * n.z;  // hemisphere ambient: the sky is brighter than the ground
-  v_color = a_color.rgb * (vec3(0.80, 0.76, 0.68) * sun + vec3(0.56, 0.60, 0.68) * sky);
-  float d = distance(a_position, u_eye) * u_fog_density;
-  v_fog = 1.0 - exp(-d * d);
+  v_color = lit(a_color.rgb, normalize(a_normal));
+  v_fog = fogAt(a_position);
   v_belt = a_belt;
   v_is_belt = 1.0 - a_color.a;
+}
+)";
+
+// Plants: one shared mesh per kind, instanced. The wind bends each plant by the square of the
+// height up its model, with gusts that run across the ground, so the foot stays put.
+inline constexpr const char* kPlantVertex = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+layout(location = 4) in vec4 i_place;  // foot (world), yaw
+layout(location = 5) in vec2 i_shape;  // scale, colour shade
+uniform float u_time;
+uniform vec2 u_wind;     // m/s, the way it blows
+uniform float u_sway;    // sideways give at the top per m/s of wind (m)
+uniform float u_height;  // model height (m)
+uniform float u_fade;    // distance where the kind is scaled away (m); 0: never
+out vec3 v_color;
+out float v_fog;
+out float v_belt;
+out float v_is_belt;
+void main() {
+  float c = cos(i_place.w), s = sin(i_place.w);
+  vec3 local = a_position * i_shape.x;
+  vec3 p = vec3(c * local.x - s * local.y, s * local.x + c * local.y, local.z);
+  float bend = a_position.z / u_height;
+  float gust = 0.65 + 0.35 * sin(u_time * 1.7 + dot(i_place.xy, vec2(0.31, 0.23)));
+  p.xy += u_wind * (u_sway * bend * bend * gust);
+  vec3 world = i_place.xyz + p;
+  if (u_fade > 0.0) {
+    // small plants shrink into the ground towards their draw distance instead of popping
+    float shrink = clamp((u_fade - distance(i_place.xyz, u_eye)) / (0.25 * u_fade), 0.0, 1.0);
+    world = i_place.xyz + p * shrink;
+  }
+  gl_Position = u_view_proj * vec4(world, 1.0);
+  vec3 n = vec3(c * a_normal.x - s * a_normal.y, s * a_normal.x + c * a_normal.y, a_normal.z);
+  v_color = lit(a_color.rgb * i_shape.y, normalize(n));
+  v_fog = fogAt(world);
+  v_belt = 0.0;
+  v_is_belt = 0.0;
 }
 )";
 
@@ -60,13 +111,15 @@ void main() {
 inline constexpr const char* kSkyFragment = R"(#version 450 core
 in vec3 v_direction;
 uniform vec3 u_sun_dir;
+uniform vec3 u_sun_color;
+uniform vec3 u_sky_color;
 uniform vec3 u_fog_color;
 out vec4 o_color;
 void main() {
   vec3 d = normalize(v_direction);
-  vec3 zenith = vec3(0.25, 0.45, 0.80);
+  vec3 zenith = u_sky_color * vec3(0.45, 0.75, 1.18);  // deep blue under a noon sky
   vec3 c = mix(u_fog_color, zenith, sqrt(clamp(d.z, 0.0, 1.0)));
-  c += vec3(1.0, 0.9, 0.7) * pow(max(dot(d, u_sun_dir), 0.0), 600.0);
+  c += u_sun_color * 1.3 * pow(max(dot(d, u_sun_dir), 0.0), 600.0);
   o_color = vec4(c, 1.0);
 }
 )";

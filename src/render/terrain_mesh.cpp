@@ -46,18 +46,9 @@ std::vector<uint32_t> levelIndices(int step) {
   return out;
 }
 
-// Cheap repeatable noise in [0, 1) per sample, so the ground is not one flat colour.
-float sampleNoise(int column, int row) {
-  uint32_t h = uint32_t(column) * 73856093u ^ uint32_t(row) * 19349663u;
-  h ^= h >> 13;
-  h *= 0x5bd1e995u;
-  h ^= h >> 15;
-  return float(h & 0xffff) / 65536.0f;
-}
-
 }  // namespace
 
-TerrainMesh::TerrainMesh(const Heightfield& terrain) {
+TerrainMesh::TerrainMesh(const Heightfield& terrain, const std::vector<SurfaceLayer>& surfaces) {
   const int q = kChunkQuads;
   const int chunks_x = std::max(1, (terrain.columns - 2) / q + 1);
   const int chunks_y = std::max(1, (terrain.rows - 2) / q + 1);
@@ -105,11 +96,7 @@ TerrainMesh::TerrainMesh(const Heightfield& terrain) {
               Eigen::Vector3f(height(c - 1, r) - height(c + 1, r),
                               height(c, r - 1) - height(c, r + 1), 2.0f * spacing)
                   .normalized();
-          // grass on the level, bare soil on slopes, a little noise per sample
-          const float slope = std::clamp((1.0f - n.z()) * 6.0f, 0.0f, 1.0f);
-          const float shade = 0.88f + 0.24f * sampleNoise(c, r);
-          const Eigen::Vector3f grass(0.30f, 0.42f, 0.18f), soil(0.45f, 0.37f, 0.26f);
-          const Eigen::Vector3f color = (grass + slope * (soil - grass)) * shade;
+          const Eigen::Vector3f color = groundColour(surfaces, x, y, n.z()).cast<float>();
           Vertex v{{x, y, z},
                    {n.x(), n.y(), n.z()},
                    {uint8_t(std::min(255.0f, color.x() * 255)),

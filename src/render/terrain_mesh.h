@@ -6,6 +6,7 @@
 
 #include "gl_util.h"
 #include "rcvsim/world/heightfield.h"
+#include "rcvsim/world/surface.h"
 #include "view.h"
 
 namespace rcvsim::render {
@@ -18,7 +19,8 @@ class TerrainMesh {
   static constexpr int kChunkQuads = 32;
   static constexpr int kLevels = 6;  // steps 1, 2, 4, .. 32 samples
 
-  explicit TerrainMesh(const Heightfield& terrain);
+  /// The ground is coloured by the surface layer at each sample (see groundColour).
+  TerrainMesh(const Heightfield& terrain, const std::vector<SurfaceLayer>& surfaces);
   ~TerrainMesh();
   TerrainMesh(const TerrainMesh&) = delete;
   TerrainMesh& operator=(const TerrainMesh&) = delete;

@@ -289,9 +289,9 @@ namespace {
 constexpr double kGoldenPsnr = 38.0;  // dB: a re-render scores ~54, a 2-degree turn ~30
 
 Image renderGolden(const TrackedVehicleSettings& vehicle, const RendererSettings& settings,
-                   const SimSnapshot& snapshot) {
+                   const SimSnapshot& snapshot, const Scenery& scenery = {}) {
   const Heightfield terrain = test::testTerrain();
-  auto r = Renderer::create(context(), settings, terrain, vehicle);
+  auto r = Renderer::create(context(), settings, terrain, vehicle, scenery);
   EXPECT_TRUE(r.ok()) << r.describeErrors();
   if (!r) return {};
   for (int i = 0; i < 2; ++i) r.value()->render(snapshot, HudState{});  // slots lag one frame
@@ -305,27 +305,32 @@ RendererSettings goldenSettings() {
   return s;
 }
 
+Image readGolden(const std::string& name) {
+  auto loaded = readPng(std::string(RCVSIM_GOLDEN_DIR) + "/" + name);
+  EXPECT_TRUE(loaded.ok()) << loaded.describeErrors()
+                           << "(regenerate: RCVSIM_UPDATE_GOLDEN=1 rcvsim_render_tests)";
+  return loaded ? loaded.value() : Image{};
+}
+
 const Image& golden() {
-  static const Image image = [] {
-    const std::string path = std::string(RCVSIM_GOLDEN_DIR) + "/hud_320x180.png";
-    auto loaded = readPng(path);
-    EXPECT_TRUE(loaded.ok()) << loaded.describeErrors()
-                             << "(regenerate: RCVSIM_UPDATE_GOLDEN=1 rcvsim_render_tests)";
-    return loaded ? loaded.value() : Image{};
-  }();
+  static const Image image = readGolden("hud_320x180.png");
   return image;
 }
 
-TEST(Golden, FixedSceneMatchesTheCheckedInImage) {
-  auto scene = test::testScene();
-  const Image frame = renderGolden({}, goldenSettings(), scene->snapshot);
-  const std::string path = std::string(RCVSIM_GOLDEN_DIR) + "/hud_320x180.png";
+// Compares a frame with its golden image, or rewrites the image under RCVSIM_UPDATE_GOLDEN.
+void expectGolden(const Image& frame, const std::string& name) {
+  const std::string path = std::string(RCVSIM_GOLDEN_DIR) + "/" + name;
   if (std::getenv("RCVSIM_UPDATE_GOLDEN")) {
     ASSERT_TRUE(writePng(path, frame).ok());
     GTEST_SKIP() << "rewrote " << path;
   }
-  const double db = psnr(frame, golden());
+  const double db = psnr(frame, readGolden(name));
   EXPECT_GE(db, kGoldenPsnr) << "write the frame with RCVSIM_UPDATE_GOLDEN=1 to inspect it";
+}
+
+TEST(Golden, FixedSceneMatchesTheCheckedInImage) {
+  auto scene = test::testScene();
+  expectGolden(renderGolden({}, goldenSettings(), scene->snapshot), "hud_320x180.png");
 }
 
 TEST(Golden, TurnedCameraFailsTheComparison) {
@@ -721,6 +726,85 @@ TEST(Dust, ThinnedCloudVeilsAboutAsMuchAsTheFullOne) {
   EXPECT_LT(std::abs(distanceFromDust(region(full_image)) - distanceFromDust(region(thin_image))),
             8.0);
   EXPECT_LT(distanceFromDust(region(thin_image)), 30.0);
+}
+
+}  // namespace
+}  // namespace rcvsim
+
+// ---- golden image with dust and vegetation ----
+
+namespace rcvsim {
+namespace {
+
+// The fixed scene on painted ground: a gravel pad under the vehicle on grassland, with grass,
+// bushes, trees and rocks ahead of the front camera and a dust cloud drifting across it.
+struct SceneryScene {
+  std::unique_ptr<test::TestScene> scene = test::testScene();
+  Scenery scenery;
+  SceneryScene() {
+    const Heightfield terrain = test::testTerrain();
+    SurfaceLayer grass = defaultSurfaceLayer(GroundKind::Grass),
+                 pad = defaultSurfaceLayer(GroundKind::Gravel);
+    pad.zone = Zone{0, 0, 5};
+    scenery.surfaces = {grass, pad};
+    scenery.wind = {2.0, 1.0, 0.0};
+    const struct {
+      PlantKind kind;
+      double x, y, scale;
+    } placed[] = {{PlantKind::Tree, 14, 2, 1.0},  {PlantKind::Tree, 18, 9, 1.2},
+                  {PlantKind::Tree, 11, -5, 0.8}, {PlantKind::Bush, 7, 3.5, 1.0},
+                  {PlantKind::Bush, 9, -2, 1.2},  {PlantKind::Rock, 6, -1.5, 0.9},
+                  {PlantKind::Rock, 12, 5, 0.6}};
+    for (const auto& p : placed)
+      scenery.plants.push_back(
+          {p.kind, {p.x, p.y, terrain.heightAt(p.x, p.y)}, p.x * 0.7, p.scale});
+    for (int i = 0; i < 60; ++i) {
+      const double x = 5.5 + 0.4 * (i % 10), y = -3.0 + 0.7 * (i / 10);
+      scenery.plants.push_back({PlantKind::Grass, {x, y, terrain.heightAt(x, y)}, i * 1.3, 1.2});
+    }
+    SimSnapshot& snap = scene->snapshot;
+    for (int i = 0; i < 24; ++i) {
+      DustSnapshot d;
+      d.position = {4.0 + 0.3 * i, 1.5 - 0.2 * i,
+                    terrain.heightAt(4.0 + 0.3 * i, 0) + 0.6 + 0.05 * i};
+      d.radius = 0.8 + 0.03 * i;
+      d.opacity = 0.3;
+      snap.dust.push_back(d);
+    }
+  }
+};
+
+RendererSettings sceneryGoldenSettings() {
+  RendererSettings s = goldenSettings();
+  s.assets_dir = modelsDir().string();
+  return s;
+}
+
+TEST(Golden, SceneryWithDustAndVegetationMatchesTheCheckedInImage) {
+  if (!std::filesystem::exists(modelsDir() / "tree.gltf")) GTEST_SKIP() << "no assets/models";
+  SceneryScene s;
+  const Image frame = renderGolden({}, sceneryGoldenSettings(), s.scene->snapshot, s.scenery);
+  expectGolden(frame, "scenery_320x180.png");
+}
+
+TEST(Golden, SceneryWithoutPlantsOrDustOrPaintFailsTheComparison) {
+  if (std::getenv("RCVSIM_UPDATE_GOLDEN")) GTEST_SKIP();
+  if (!std::filesystem::exists(modelsDir() / "tree.gltf")) GTEST_SKIP() << "no assets/models";
+  const Image reference = readGolden("scenery_320x180.png");
+  auto score = [&](const SceneryScene& s) {
+    return psnr(renderGolden({}, sceneryGoldenSettings(), s.scene->snapshot, s.scenery), reference);
+  };
+  SceneryScene no_plants, no_dust, no_paint, calm;
+  no_plants.scenery.plants.clear();
+  no_dust.scene->snapshot.dust.clear();
+  no_paint.scenery.surfaces.clear();
+  calm.scenery.wind = Vec3::Zero();
+  EXPECT_LT(score(no_plants), kGoldenPsnr);
+  EXPECT_LT(score(no_dust), kGoldenPsnr);
+  EXPECT_LT(score(no_paint), kGoldenPsnr);
+  // the plants sway in the wind: still air bends them differently
+  EXPECT_LT(score(calm), 60.0);
+  EXPECT_LT(score(calm), score(SceneryScene{}));
 }
 
 }  // namespace

@@ -133,6 +133,7 @@ void usage() {
   std::printf(
       "usage: rcvsim-bench cameras [--frames N] [--warmup S] [--reps R] [--block B]\n"
       "                            [--out DIR] [--json FILE] [--quick] [--assets DIR]\n"
+      "                            [--dust none|off|on|dense] [--vegetation on|off]\n"
       "  --frames N   timed frames per configuration and repetition (default 40; paper 1000)\n"
       "  --warmup S   simulated seconds driven before recording (default 5, as the paper)\n"
       "  --reps R     repetitions (default 3; paper 5)\n"
@@ -145,7 +146,9 @@ void usage() {
       "               or dense (about 600): synthetic dust around and behind the vehicle\n"
       "               along its recent path, deterministic, ADDED to whatever dust the\n"
       "               simulation's snapshots already carry; none drops all dust (as before\n"
-      "               the renderer drew any)\n");
+      "               the renderer drew any)\n"
+      "  --vegetation on (default: the training yard's ground, grassland with grass, bushes,\n"
+      "               trees and rocks around a gravel yard) or off (bare ground, one colour)\n");
 }
 
 // ---- synthetic dust: the simulation may not emit any yet ----
@@ -197,8 +200,8 @@ void addSyntheticDust(SimSnapshot& snap, const std::vector<PathPoint>& path, int
 int runCamerasBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
   if (flags.has("help")) return usage(), 0;
-  if (!flags.check(
-          {"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "dust", "help"}))
+  if (!flags.check({"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "dust",
+                    "vegetation", "help"}))
     return usage(), 2;
   const bool quick = flags.has("quick");
   const int frames = std::max(1, int(flags.number("frames", quick ? 30 : 40)));
@@ -211,6 +214,8 @@ int runCamerasBench(int argc, char** argv) {
   const std::string dust = flags.text("dust", "off");
   if (dust != "none" && dust != "off" && dust != "on" && dust != "dense") return usage(), 2;
   const int dust_sprites = dust == "dense" ? 600 : dust == "on" ? 150 : 0;
+  const std::string vegetation = flags.text("vegetation", "on");
+  if (vegetation != "on" && vegetation != "off") return usage(), 2;
   const std::vector<Size> mains =
       quick ? std::vector<Size>{{1280, 720}} : std::vector<Size>{{1280, 720}, {1920, 1080}};
   const std::vector<Size> cameras = {{128, 72}, {256, 144}, {384, 216}, {512, 288}};
@@ -231,6 +236,13 @@ int runCamerasBench(int argc, char** argv) {
     crate.breakable = Breakable{Material::Wood, 1500.0};
     def.props.push_back(crate);
   }
+  if (vegetation == "on") {
+    // the training yard's ground: grassland with its natural plants around a gravel yard
+    SurfaceLayer yard = defaultSurfaceLayer(GroundKind::Gravel);
+    yard.plants = {3, 0, 0, 0};
+    yard.zone = Zone{0, 0, 33};
+    def.surfaces = {defaultSurfaceLayer(GroundKind::Grass), yard};
+  }
   auto sim = Simulation::create(def);
   if (!sim) return std::fprintf(stderr, "%s", sim.describeErrors().c_str()), 1;
   Simulation& s = *sim.value();
@@ -244,7 +256,8 @@ int runCamerasBench(int argc, char** argv) {
       RendererSettings rs;
       rs.width = m.w, rs.height = m.h, rs.camera_width = c.w, rs.camera_height = c.h;
       rs.assets_dir = assets;
-      auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle);
+      auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
+                                {def.surfaces, s.plants(), def.wind});
       if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
       if (renderers.empty()) {
         r.value()->render(s.snapshot(), HudState{});
@@ -360,8 +373,10 @@ int runCamerasBench(int argc, char** argv) {
   if (!png) std::fprintf(stderr, "%s", png.describeErrors().c_str());
   if (flags.has("json")) {
     std::ofstream json(flags.text("json"));
-    json << "{\n  \"frames\": " << frames << ",\n  \"repetitions\": " << reps
-         << ",\n  \"startup_ms\": " << startup_ms << ",\n  \"marginal_fraction\": "
+    json << "{\n  \"frames\": " << frames << ",\n  \"repetitions\": " << reps << ",\n  \"dust\": \""
+         << dust << "\",\n  \"vegetation\": \"" << vegetation
+         << "\",\n  \"plants\": " << s.plants().size() << ",\n  \"startup_ms\": " << startup_ms
+         << ",\n  \"marginal_fraction\": "
          << (std::isnan(marginal_fraction) ? std::string("null")
                                            : std::to_string(marginal_fraction))
          << ",\n  \"rows\": [\n";

@@ -15,6 +15,8 @@
 #include "rcvsim/sim/snapshot.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 #include "rcvsim/world/heightfield.h"
+#include "rcvsim/world/surface.h"
+#include "rcvsim/world/vegetation.h"
 
 namespace rcvsim {
 
@@ -26,6 +28,9 @@ struct RendererSettings {
   int camera_height = 0;                 ///< small-window height (px); 0 = screen aspect
   std::string assets_dir;                ///< folder with vehicle.gltf, operator.gltf; empty = boxes
   Vec3 sun_direction{0.45, 0.35, 0.82};  ///< towards the sun (world frame, normalised on use)
+  Vec3 sun_colour{0.80, 0.76, 0.68};     ///< light of the sun on a surface facing it
+  Vec3 sky_colour{0.56, 0.60, 0.68};     ///< light of the sky on a surface facing up
+  Vec3 fog_colour{0.72, 0.78, 0.84};     ///< colour of fog and of the horizon
   double fog_distance = 150.0;           ///< distance at which fog hides 98 % of a surface (m)
   double terrain_pixel_error = 1.0;      ///< terrain height error allowed on screen (px), sets LOD
   double small_view_far = 80.0;  ///< far plane of the small windows (m); their pixels are big
@@ -35,6 +40,13 @@ struct RendererSettings {
   double dust_overdraw = 3.0;
   Vec3 operator_position{-9.0, 7.0, 0.0};    ///< where the operator stands (z taken from terrain)
   Vec3 third_person_offset{-9.0, 0.0, 4.5};  ///< third-person eye in the vehicle's heading frame
+};
+
+/// What stands still for a whole run: how the ground is painted and what grows on it.
+struct Scenery {
+  std::vector<SurfaceLayer> surfaces;  ///< ground layers (see surface.h); none: grassland
+  std::vector<Plant> plants;           ///< grass, bushes, trees and rocks
+  Vec3 wind = Vec3::Zero();            ///< wind the plants sway in (m/s, the way it blows)
 };
 
 /// Cost of one render pass.
@@ -62,7 +74,8 @@ class Renderer {
   static Result<std::unique_ptr<Renderer>> create(GlContext& context,
                                                   const RendererSettings& settings,
                                                   const Heightfield& terrain,
-                                                  const TrackedVehicleSettings& vehicle);
+                                                  const TrackedVehicleSettings& vehicle,
+                                                  const Scenery& scenery = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
