@@ -42,6 +42,8 @@ struct PhysicsWorld::Impl {
     std::vector<std::unique_ptr<btCollisionShape>> child_shapes;  ///< compound children
     std::vector<double> heights;  ///< heightfield samples Bullet points into
     ShapeInfo info;               ///< shape description for snapshots
+    /// friction over the ground (setGroundFriction); Bullet's user pointer points at it
+    std::unique_ptr<std::function<double(double, double)>> ground_friction;
     BodyRole role = BodyRole::Obstacle;
     uint32_t generation = 0;
     int group = 0, mask = 0;  ///< collision filter, restored after carrying

@@ -29,7 +29,41 @@ double hullMargin(const std::vector<Vec3>& points) {
 
 }  // namespace
 
+namespace {
+
+// marks a body whose compound children listed in its userIndex3 have no friction
+constexpr int kFrictionlessChildrenMarker = 0x7261636b;
+
+// Bullet calls this for each new contact point of a body flagged CF_CUSTOM_MATERIAL_CALLBACK.
+bool onContactAdded(btManifoldPoint& point, const btCollisionObjectWrapper* wrap0, int, int index0,
+                    const btCollisionObjectWrapper* wrap1, int, int index1) {
+  const btCollisionObject* a = wrap0->getCollisionObject();
+  const btCollisionObject* b = wrap1->getCollisionObject();
+  auto frictionless = [](const btCollisionObject* object, int index) {
+    return object->getUserIndex2() == kFrictionlessChildrenMarker && index >= 0 && index < 31 &&
+           (object->getUserIndex3() >> index & 1);
+  };
+  if (frictionless(a, index0) || frictionless(b, index1)) {
+    point.m_combinedFriction = 0;
+    point.m_combinedRollingFriction = 0;
+    point.m_combinedSpinningFriction = 0;
+    return true;
+  }
+  using Field = std::function<double(double, double)>;
+  if (const auto* field = static_cast<const Field*>(a->getUserPointer())) {
+    const btVector3& p = point.getPositionWorldOnA();
+    point.m_combinedFriction = (*field)(p.x(), p.y()) * b->getFriction();
+  } else if (const auto* field_b = static_cast<const Field*>(b->getUserPointer())) {
+    const btVector3& p = point.getPositionWorldOnB();
+    point.m_combinedFriction = (*field_b)(p.x(), p.y()) * a->getFriction();
+  }
+  return true;
+}
+
+}  // namespace
+
 PhysicsWorld::Impl::Impl(const PhysicsSettings& settings) {
+  gContactAddedCallback = onContactAdded;
   world.setGravity(toBt(settings.gravity));
   world.getSolverInfo().m_numIterations = settings.solver_iterations;
 }
@@ -148,6 +182,25 @@ BodyId PhysicsWorld::createHeightfield(const Heightfield& field, double friction
                            def.group, def.mask);
   impl_->slots[id.index].heights = std::move(heights);
   return id;
+}
+
+void PhysicsWorld::setGroundFriction(BodyId id, std::function<double(double, double)> friction) {
+  btRigidBody* body = impl_->rigidBody(id);
+  if (!body) return;
+  auto& field = impl_->slots[id.index].ground_friction;
+  field = std::make_unique<std::function<double(double, double)>>(std::move(friction));
+  body->setUserPointer(field.get());
+  body->setCollisionFlags(body->getCollisionFlags() |
+                          btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+}
+
+void PhysicsWorld::setFrictionlessChildren(BodyId id, uint32_t child_mask) {
+  btRigidBody* body = impl_->rigidBody(id);
+  if (!body) return;
+  body->setCollisionFlags(body->getCollisionFlags() |
+                          btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  body->setUserIndex2(kFrictionlessChildrenMarker);
+  body->setUserIndex3(int(child_mask & 0x7fffffffu));
 }
 
 void PhysicsWorld::destroyBody(BodyId id) {

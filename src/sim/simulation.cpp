@@ -55,6 +55,11 @@ Simulation::Simulation(const SimulationDef& def, Heightfield terrain)
   WorldDef world = def_.world;
   for (DebrisFieldDef& field : world.debris) field.seed ^= def_.seed * 0x9E3779B97F4A7C15ull;
   impl_->world = buildWorld(impl_->physics, world, terrain_);
+  if (!def_.surfaces.empty())
+    impl_->physics.setGroundFriction(impl_->world.terrain, [this](double x, double y) {
+      const SurfaceLayer* layer = surfaceAt(def_.surfaces, x, y);
+      return layer ? layer->friction : def_.world.terrain.friction;
+    });
   plants_ = placeVegetation(terrain_, def_.surfaces, vegetationKeepOuts(def_),
                             def_.seed ^ 0x5EEDF1E1D5ull);
   addPlantBodies(impl_->physics, plants_);

@@ -28,26 +28,6 @@ namespace rcvsim {
 
 namespace {
 
-// marks the chassis body so the global contact callback can find its guard children
-constexpr int kChassisMarker = 0x7261636b;
-
-// Bullet cannot give a compound's children their own friction: zero it here for every new
-// contact point on a guard child. userIndex3 of the chassis holds a bit per guard child index.
-bool zeroGuardFriction(btManifoldPoint& point, const btCollisionObjectWrapper* wrap0, int,
-                       int index0, const btCollisionObjectWrapper* wrap1, int, int index1) {
-  auto is_guard = [](const btCollisionObjectWrapper* wrap, int index) {
-    const btCollisionObject* object = wrap->getCollisionObject();
-    return object->getUserIndex2() == kChassisMarker && index >= 0 && index < 31 &&
-           (object->getUserIndex3() >> index & 1);
-  };
-  if (is_guard(wrap0, index0) || is_guard(wrap1, index1)) {
-    point.m_combinedFriction = 0;
-    point.m_combinedRollingFriction = 0;
-    point.m_combinedSpinningFriction = 0;
-  }
-  return true;
-}
-
 btVector3 lateralAxis() {
   return btVector3(0, 1, 0);
 }
@@ -66,7 +46,6 @@ class ChassisShape : public btCompoundShape {
 TrackedVehicle::TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings,
                                const Pose& spawn, const FittedTools& tools)
     : physics_(physics), settings_(settings) {
-  gContactAddedCallback = zeroGuardFriction;
   physics_.impl().world.getSolverInfo().m_numIterations = settings.solver_iterations;
   // two friction directions let the anisotropic scaling act across the track as well as along
   // it; a randomised (seeded, so still deterministic) constraint order removes the sideways
@@ -168,13 +147,11 @@ void TrackedVehicle::buildChassis(const Pose& spawn, const FittedTools& tools) {
   btBoxShape(btVector3(length / 2, (s.track_gauge + s.track_width) / 2, 0.6))
       .calculateLocalInertia(chassis_mass_, inertia);
   body->setMassProps(chassis_mass_, inertia);
-  body->setCollisionFlags(body->getCollisionFlags() |
-                          btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-  body->setUserIndex2(kChassisMarker);
-  body->setUserIndex3(s.guard_frictionless ? guard_bits : 0);
   ShapeInfo info{ShapeKind::Compound, s.hull_size / 2, 0.0, {}};
   bodies_.push_back(physics_.impl().adopt(std::move(body), std::move(compound), std::move(children),
                                           std::move(info), BodyRole::Chassis, def.group, def.mask));
+  // Bullet cannot give a compound's children their own friction: the guards get none
+  physics_.setFrictionlessChildren(bodies_.front(), s.guard_frictionless ? guard_bits : 0);
 }
 
 void TrackedVehicle::addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn) {

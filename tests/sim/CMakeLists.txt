@@ -1,5 +1,5 @@
 add_executable(rcvsim_sim_tests determinism_test.cpp recording_test.cpp interactions_test.cpp dust_test.cpp
-               vegetation_test.cpp)
+               surface_test.cpp)
 target_link_libraries(rcvsim_sim_tests PRIVATE rcvsim_sim rcvsim_scenario GTest::gtest_main)
 target_compile_definitions(rcvsim_sim_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            RCVSIM_APP="$<TARGET_FILE:rcvsim>")

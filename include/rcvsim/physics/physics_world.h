@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -96,6 +97,12 @@ class PhysicsWorld {
   BodyId createConvexHull(const BodyDef& def, const std::vector<Vec3>& points);
   /// Static terrain from a heightfield centred on the origin.
   BodyId createHeightfield(const Heightfield& field, double friction);
+  /// Makes a static body's friction vary over the ground: every new contact with it takes
+  /// `friction(x, y)` at its point, times the other body's friction (Bullet's product rule).
+  void setGroundFriction(BodyId id, std::function<double(double x, double y)> friction);
+  /// Gives the listed children of a compound body (bit i: child i, for i < 31) no friction at
+  /// all; Bullet has no per-child friction, so this is set on every new contact point.
+  void setFrictionlessChildren(BodyId id, uint32_t child_mask);
   /// Removes a body and everything constrained to it; the id becomes stale.
   void destroyBody(BodyId id);
   /// Whether the id names a live body.

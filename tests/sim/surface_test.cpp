@@ -1,4 +1,5 @@
-// The vegetation rules in a running simulation: trees stop the vehicle, grass and bushes do not.
+// Surface layers in a running simulation: their friction acts on the tracks; trees stop the
+// vehicle, grass and bushes do not.
 #include <gtest/gtest.h>
 
 #include "rcvsim/sim/simulation.h"
@@ -62,6 +63,30 @@ TEST(Vegetation, PlantsAreTheSameForTheSameSeedAndKeepClearOfTheSpawn) {
   def.seed += 1;
   Simulation c(def, makeFlatTerrain(121, 81, 0.5));
   EXPECT_NE(c.plants().front().position, a.plants().front().position);
+}
+
+// Full throttle up a 20 degree slope for 12 s on ground of `friction` (tan 20 = 0.36; the tracks'
+// own 0.8 multiplies it): how far up it gets.
+double climb(double friction) {
+  SimulationDef def;
+  SurfaceLayer hill = defaultSurfaceLayer(GroundKind::Dirt);
+  hill.friction = friction;
+  hill.plants = {};
+  def.surfaces = {hill};
+  def.spawn.position = {-10.0, 0.0, 0.0};
+  // standing on the slope, nose up
+  def.spawn.orientation = Quat(Eigen::AngleAxisd(-20.0 * M_PI / 180, Vec3::UnitY()));
+  Simulation sim(def, makeSlopeTerrain(121, 41, 0.5, 20.0));
+  ControlFrame go;
+  go.throttle = 1;
+  while (sim.time() < 12) sim.step(go);
+  return sim.vehicle().chassisPose().position.x() + 10.0;
+}
+
+TEST(Surface, ALayersFrictionIsWhatTheTracksGripOn) {
+  const double grippy = climb(0.9), slippery = climb(0.3);
+  EXPECT_GT(grippy, 10.0);   // 0.72 combined: it climbs
+  EXPECT_LT(slippery, 0.0);  // 0.24 combined: under tan 20, it slides back down
 }
 
 }  // namespace
