@@ -687,6 +687,7 @@ Daylight daylightFor(const EnvironmentSettings& env) {
   const double elevation_deg =
       std::max(5.0, 60.0 * std::sin(M_PI * (env.time_of_day_h - 6.0) / 12.0));
   const double elevation = elevation_deg * kDeg, azimuth = env.sun_azimuth_deg * kDeg;
+  const Daylight noon;  // its defaults are the light of a high sun
   Daylight d;
   d.sun_direction = Vec3(std::sin(azimuth) * std::cos(elevation),
                          std::cos(azimuth) * std::cos(elevation), std::sin(elevation));
@@ -695,9 +696,9 @@ Daylight daylightFor(const EnvironmentSettings& env) {
   const auto blend = [high](const Vec3& low, const Vec3& noon) {
     return low + high * (noon - low);
   };
-  d.sun_colour = blend({0.78, 0.46, 0.26}, {0.80, 0.76, 0.68});
-  d.sky_colour = blend({0.36, 0.36, 0.44}, {0.56, 0.60, 0.68});
-  d.fog_colour = blend({0.80, 0.62, 0.50}, {0.72, 0.78, 0.84});
+  d.sun_colour = blend({0.78, 0.46, 0.26}, noon.sun_colour);
+  d.sky_colour = blend({0.36, 0.36, 0.44}, noon.sky_colour);
+  d.fog_colour = blend({0.80, 0.62, 0.50}, noon.fog_colour);
   return d;
 }
 

@@ -20,6 +20,8 @@ struct KindRules {
 constexpr KindRules kRules[kPlantKinds] = {
     {0.8, 1.6, 35.0, 6.0}, {0.6, 1.2, 30.0, 14.0}, {0.7, 1.2, 25.0, 25.0}, {0.4, 1.1, 60.0, 10.0}};
 
+constexpr double kMaxCandidates = 1e6;  // per kind
+
 double slopeDeg(const Heightfield& terrain, double x, double y) {
   const double h = terrain.spacing;
   const double dx = terrain.heightAt(x + h, y) - terrain.heightAt(x - h, y);
@@ -50,7 +52,10 @@ std::vector<Plant> placeVegetation(const Heightfield& terrain,
     const KindRules& rules = kRules[k];
     // one candidate per cell at twice the densest layer's density; a candidate stays with a
     // probability of its layer's share times a clumping factor that averages 1
-    const double cell = 10.0 / std::sqrt(2.0 * densest);
+    // on a huge terrain the candidates are capped (and the plants thinned) so a scenario cannot
+    // ask for billions
+    const double area = terrain.width() * terrain.depth();
+    const double cell = std::max(10.0 / std::sqrt(2.0 * densest), std::sqrt(area / kMaxCandidates));
     const int nx = int(terrain.width() / cell), ny = int(terrain.depth() / cell);
     SplitMix64 rng(seed ^ (0xC2B2AE3D27D4EB4Full * uint64_t(k + 1)));
     for (int j = 0; j < ny; ++j)

@@ -168,6 +168,19 @@ TEST(Vegetation, KeepOutsAndSeedsAreHonoured) {
   EXPECT_TRUE(other.size() != a.size() || other.front().position != a.front().position);
 }
 
+TEST(Vegetation, AHugeAskIsThinnedNotHung) {
+  // 20 km square at the loader's largest density: 2 billion tufts asked for
+  Heightfield huge;
+  huge.columns = huge.rows = 2049;
+  huge.spacing = 10.0;
+  huge.heights.assign(size_t(huge.columns) * huge.rows, 0.0);
+  SurfaceLayer grass = layerOf(GroundKind::Grass, "grass");
+  grass.plants = {500, 0, 0, 0};
+  const std::vector<Plant> plants = placeVegetation(huge, {grass}, {}, 1);
+  EXPECT_GT(plants.size(), 100000u);
+  EXPECT_LE(plants.size(), 1000000u);
+}
+
 TEST(Vegetation, TreesAndRocksGetCollisionBodiesGrassAndBushesNone) {
   PhysicsWorld physics;
   const std::vector<Plant> plants = {{PlantKind::Tree, {0, 0, 0}, 0.3, 1.0},

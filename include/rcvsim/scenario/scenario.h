@@ -19,7 +19,7 @@ struct EnvironmentSettings {
   double sun_azimuth_deg = 135.0;  ///< compass bearing of the sun (deg, clockwise from north)
 };
 
-/// The light of a scenario's time of day.
+/// The light of a scenario's time of day; the defaults are a high sun's.
 struct Daylight {
   Vec3 sun_direction = Vec3::UnitZ();    ///< towards the sun (unit; north is +y, east +x)
   Vec3 sun_colour = {0.80, 0.76, 0.68};  ///< direct sunlight on a surface facing the sun

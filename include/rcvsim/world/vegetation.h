@@ -27,7 +27,9 @@ struct KeepOut {
 
 /// Places the plants of every layer on `terrain`: about each layer's density per kind where
 /// that layer lies, none on ground that cannot support the kind (see groundSupports), none in a
-/// keep-out circle. The same inputs give the same plants.
+/// keep-out circle. The same inputs give the same plants. At most about half a million plants
+/// of a kind are placed (a 128 m yard of grass at 60 per 100 m^2 has 10 000): denser asks on
+/// larger terrain are thinned evenly.
 std::vector<Plant> placeVegetation(const Heightfield& terrain,
                                    const std::vector<SurfaceLayer>& layers,
                                    const std::vector<KeepOut>& keep_out, uint64_t seed);
