@@ -19,20 +19,21 @@ struct KindLook {
   uint8_t rgb[3];            // stand-in colour
   float sway;                // give at the top per m/s of wind (m)
   float reach, reach_small;  // draw distance in the main view and in small windows (m); 0: far
+  float cell;                // culling cell (m): small for the many short-range kinds
   bool double_sided;
 };
 
 // grass, bushes, trees, rocks. llvmpipe pays for every triangle it bins (about 50 ns), so only
 // the trees, the landmarks, are drawn out to the far plane; the rest within a few tens of
 // metres, small ones shrinking into the ground towards that distance rather than popping
-// (measured: 100 bushes drawn out to 90 m added 1.5 ms to the 1280x720 main view)
+// (measured: 100 bushes drawn out to 90 m added 1.5 ms to the 1280x720 main view; grass at 60
+// tufts per 100 m^2 in 16 m cells out to 28 m sent 50 000 triangles and cost about 8 ms, in 4 m
+// cells out to 24 m about half that)
 const KindLook kLooks[kPlantKinds] = {
-    {"grass.gltf", {0.2f, 0.2f, 0.4f}, {60, 110, 30}, 0.04f, 28.0f, 12.0f, true},
-    {"bush.gltf", {1.3f, 1.1f, 0.8f}, {40, 90, 30}, 0.04f, 45.0f, 20.0f, false},
-    {"tree.gltf", {3.0f, 3.0f, 6.0f}, {25, 70, 30}, 0.10f, 0.0f, 0.0f, false},
-    {"rock.gltf", {1.1f, 0.9f, 0.7f}, {110, 105, 95}, 0.0f, 60.0f, 30.0f, false}};
-
-constexpr float kCellSize = 16.0f;  // m: the scene batch's cell
+    {"grass.gltf", {0.2f, 0.2f, 0.4f}, {60, 110, 30}, 0.04f, 24.0f, 10.0f, 4.0f, true},
+    {"bush.gltf", {1.3f, 1.1f, 0.8f}, {40, 90, 30}, 0.04f, 45.0f, 20.0f, 8.0f, false},
+    {"tree.gltf", {3.0f, 3.0f, 6.0f}, {25, 70, 30}, 0.10f, 0.0f, 0.0f, 16.0f, false},
+    {"rock.gltf", {1.1f, 0.9f, 0.7f}, {110, 105, 95}, 0.0f, 60.0f, 30.0f, 16.0f, false}};
 
 struct Instance {
   float place[4];  // foot x, y, z, yaw
@@ -105,8 +106,8 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
     std::map<std::pair<int, int>, std::vector<size_t>> by_cell;
     for (size_t i = 0; i < plants.size(); ++i)
       if (int(plants[i].kind) == k)
-        by_cell[{int(std::floor(plants[i].position.y() / kCellSize)),
-                 int(std::floor(plants[i].position.x() / kCellSize))}]
+        by_cell[{int(std::floor(plants[i].position.y() / kLooks[k].cell)),
+                 int(std::floor(plants[i].position.x() / kLooks[k].cell))}]
             .push_back(i);
     Kind& out = kinds_[k];
     const Eigen::Vector3f extent(kLooks[k].size);

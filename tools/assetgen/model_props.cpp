@@ -273,7 +273,8 @@ Model makeGrass() {
   yellow.material = 1;
   const int n = 9;
   for (int i = 0; i < n; ++i) {
-    // crossed blades: each one turned about z, leaning outwards, in three segments
+    // crossed blades: each one turned about z, leaning outwards, in two segments (a quad and a
+    // tip): the renderer draws thousands of tufts and pays per triangle
     const double a = kPi * i / n + 0.2 * hashSigned(i);
     const double height = 0.32 + 0.12 * hashSigned(100 + i);
     const double lean = 0.10 + 0.05 * hashSigned(200 + i);
@@ -286,10 +287,8 @@ Model makeGrass() {
       return base + out * (lean * t * t) + V3{0, 0, height * t} + across * half;
     };
     Prim& p = (i % 3 == 2) ? yellow : green;
-    addFaceAsIs(p, {at(0, -w / 2), at(0, w / 2), at(0.45, w * 0.4), at(0.45, -w * 0.4)}, false);
-    addFaceAsIs(p, {at(0.45, -w * 0.4), at(0.45, w * 0.4), at(0.8, w * 0.22), at(0.8, -w * 0.22)},
-                false);
-    addFaceAsIs(p, {at(0.8, -w * 0.22), at(0.8, w * 0.22), at(1.0, 0)}, false);
+    addFaceAsIs(p, {at(0, -w / 2), at(0, w / 2), at(0.6, w * 0.32), at(0.6, -w * 0.32)}, false);
+    addFaceAsIs(p, {at(0.6, -w * 0.32), at(0.6, w * 0.32), at(1.0, 0)}, false);
   }
   const int root = m.addNode("grass", -1, {}, -1);
   m.addNode("blades", m.addMesh({"blades", {green, yellow}}), {}, root);
