@@ -49,12 +49,13 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
 layout(location = 4) in vec4 i_place;  // foot (world), yaw
-layout(location = 5) in vec2 i_shape;  // scale, colour shade
+layout(location = 5) in vec3 i_shape;  // scale, colour shade, rank (uniform in 0..1)
 uniform float u_time;
 uniform vec2 u_wind;     // m/s, the way it blows
 uniform float u_sway;    // sideways give at the top per m/s of wind (m)
 uniform float u_height;  // model height (m)
 uniform float u_fade;    // distance where the kind is scaled away (m); 0: never
+uniform float u_thin;    // distance past which the kind thins out (m); 0: never
 out vec3 v_color;
 out float v_fog;
 out float v_belt;
@@ -66,12 +67,17 @@ void main() {
   float bend = a_position.z / u_height;
   float gust = 0.65 + 0.35 * sin(u_time * 1.7 + dot(i_place.xy, vec2(0.31, 0.23)));
   p.xy += u_wind * (u_sway * bend * bend * gust);
-  vec3 world = i_place.xyz + p;
-  if (u_fade > 0.0) {
-    // small plants shrink into the ground towards their draw distance instead of popping
-    float shrink = clamp((u_fade - distance(i_place.xyz, u_eye)) / (0.25 * u_fade), 0.0, 1.0);
-    world = i_place.xyz + p * shrink;
+  float dist = distance(i_place.xyz, u_eye);
+  float size = 1.0;
+  // small plants shrink into the ground towards their draw distance instead of popping
+  if (u_fade > 0.0) size = clamp((u_fade - dist) / (0.25 * u_fade), 0.0, 1.0);
+  // past u_thin only (u_thin / d)^2 of them stay, a little larger, so the screen holds about
+  // as many as up close; the rest collapse to a point and cost no rasterising
+  if (u_thin > 0.0 && dist > u_thin) {
+    float keep = (u_thin / dist) * (u_thin / dist);
+    size *= i_shape.z < keep ? min(1.6, inversesqrt(keep)) : 0.0;
   }
+  vec3 world = i_place.xyz + p * size;
   gl_Position = u_view_proj * vec4(world, 1.0);
   vec3 n = vec3(c * a_normal.x - s * a_normal.y, s * a_normal.x + c * a_normal.y, a_normal.z);
   v_color = lit(a_color.rgb * i_shape.y, normalize(n));

@@ -20,6 +20,7 @@ struct KindLook {
   float sway;                // give at the top per m/s of wind (m)
   float reach, reach_small;  // draw distance in the main view and in small windows (m); 0: far
   float cell;                // culling cell (m): small for the many short-range kinds
+  float thin, thin_small;    // distance past which it thins out (m), main view and small; 0: never
   bool double_sided;
 };
 
@@ -30,14 +31,23 @@ struct KindLook {
 // tufts per 100 m^2 in 16 m cells out to 28 m sent 50 000 triangles and cost about 8 ms, in 4 m
 // cells out to 24 m about half that)
 const KindLook kLooks[kPlantKinds] = {
-    {"grass.gltf", {0.2f, 0.2f, 0.4f}, {60, 110, 30}, 0.04f, 24.0f, 10.0f, 4.0f, true},
-    {"bush.gltf", {1.3f, 1.1f, 0.8f}, {40, 90, 30}, 0.04f, 45.0f, 20.0f, 8.0f, false},
-    {"tree.gltf", {3.0f, 3.0f, 6.0f}, {25, 70, 30}, 0.10f, 0.0f, 0.0f, 16.0f, false},
-    {"rock.gltf", {1.1f, 0.9f, 0.7f}, {110, 105, 95}, 0.0f, 60.0f, 30.0f, 16.0f, false}};
+    {"grass.gltf", {0.2f, 0.2f, 0.4f}, {60, 110, 30}, 0.04f, 24.0f, 10.0f, 4.0f, 9.0f, 4.0f, true},
+    {"bush.gltf", {1.3f, 1.1f, 0.8f}, {40, 90, 30}, 0.04f, 45.0f, 20.0f, 8.0f, 0.0f, 0.0f, false},
+    {"tree.gltf", {3.0f, 3.0f, 6.0f}, {25, 70, 30}, 0.10f, 0.0f, 0.0f, 16.0f, 0.0f, 0.0f, false},
+    {"rock.gltf",
+     {1.1f, 0.9f, 0.7f},
+     {110, 105, 95},
+     0.0f,
+     60.0f,
+     30.0f,
+     16.0f,
+     0.0f,
+     0.0f,
+     false}};
 
 struct Instance {
   float place[4];  // foot x, y, z, yaw
-  float shape[2];  // scale, shade
+  float shape[3];  // scale, shade, rank
 };
 
 std::vector<ModelPart> kindParts(PlantKind kind, const std::string& assets_dir) {
@@ -56,11 +66,14 @@ std::vector<ModelPart> kindParts(PlantKind kind, const std::string& assets_dir) 
   return {box};
 }
 
-// a shade of 0.85 .. 1.1 per plant, so a stand of one model does not look cloned
-float shadeOf(size_t index) {
+// two numbers in 0..1 per plant: its shade (a stand of one model should not look cloned) and
+// its rank in the thinning with distance
+std::pair<float, float> shadeAndRank(size_t index) {
   uint32_t h = uint32_t(index) * 2654435761u;
   h ^= h >> 16;
-  return 0.85f + 0.25f * float(h & 0xffff) / 65535.0f;
+  h *= 0x45d9f3bu;
+  h ^= h >> 16;
+  return {float(h & 0xffff) / 65535.0f, float(h >> 16) / 65536.0f};
 }
 
 }  // namespace
@@ -118,7 +131,9 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
         const Plant& p = plants[i];
         const Eigen::Vector3f foot = p.position.cast<float>();
         const float s = float(p.scale);
-        instances.push_back({{foot.x(), foot.y(), foot.z(), float(p.yaw)}, {s, shadeOf(i)}});
+        const auto [shade, rank] = shadeAndRank(i);
+        instances.push_back(
+            {{foot.x(), foot.y(), foot.z(), float(p.yaw)}, {s, 0.85f + 0.25f * shade, rank}});
         // a box that holds the plant however it turns and sways
         const float r = 0.5f * extent.head<2>().norm() * s + kLooks[k].sway * 10.0f;
         cell.bounds.extend(foot - Eigen::Vector3f(r, r, 0.1f));
@@ -145,13 +160,14 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
   glVertexArrayBindingDivisor(vao_, 1, 1);
   for (GLuint a : {4u, 5u}) {
     glEnableVertexArrayAttrib(vao_, a);
-    glVertexArrayAttribFormat(vao_, a, a == 4 ? 4 : 2, GL_FLOAT, GL_FALSE,
+    glVertexArrayAttribFormat(vao_, a, a == 4 ? 4 : 3, GL_FLOAT, GL_FALSE,
                               a == 4 ? offsetof(Instance, place) : offsetof(Instance, shape));
     glVertexArrayAttribBinding(vao_, a, 1);
   }
   sway_ = glGetUniformLocation(program_, "u_sway");
   height_ = glGetUniformLocation(program_, "u_height");
   fade_ = glGetUniformLocation(program_, "u_fade");
+  thin_ = glGetUniformLocation(program_, "u_thin");
 }
 
 VegetationRenderer::~VegetationRenderer() {
@@ -169,6 +185,7 @@ void VegetationRenderer::draw(const ViewCamera& view, bool small, DrawCounters& 
     glUniform1f(sway_, look.sway);
     glUniform1f(height_, kind.height);
     glUniform1f(fade_, reach);
+    glUniform1f(thin_, small ? look.thin_small : look.thin);
     if (look.double_sided) glDisable(GL_CULL_FACE);
     auto submit = [&](GLuint first, GLsizei count) {
       if (count == 0) return;

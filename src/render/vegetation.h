@@ -42,7 +42,7 @@ class VegetationRenderer {
   };
   std::array<Kind, kPlantKinds> kinds_;
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, ibo_ = 0, instance_vbo_ = 0;
-  GLint sway_ = -1, height_ = -1, fade_ = -1;
+  GLint sway_ = -1, height_ = -1, fade_ = -1, thin_ = -1;
 };
 
 }  // namespace rcvsim::render
