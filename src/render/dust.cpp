@@ -62,6 +62,8 @@ void DustRenderer::setSprites(const std::vector<DustSnapshot>& dust) {
 
 namespace {
 
+constexpr float kPixelsPerSprite = 200.0f;
+
 // A number in [0, 1) from the sprite's 0.25 m cell: the same while it drifts inside the cell.
 float cellHash(const float* p) {
   uint32_t h = 2166136261u;
@@ -104,7 +106,10 @@ void DustRenderer::draw(const ViewCamera& camera, int viewport_w, int viewport_h
   for (const Candidate& c : order_) fragments += c.pixels;
   const float budget = overdraw * float(viewport_w) * float(viewport_h);
   if (!(budget > 0.0f)) return;  // no budget: no dust
-  const float keep = fragments > budget ? budget / fragments : 1.0f;
+  // each sprite also costs its set-up, whatever its size: a small window keeps at most one per
+  // kPixelsPerSprite of its area (a 256x144 window: 180), thinned the same way
+  const float sprite_budget = float(viewport_w) * float(viewport_h) / kPixelsPerSprite;
+  const float keep = std::min({1.0f, budget / fragments, sprite_budget / float(order_.size())});
   // back to front: "over" blending needs the far sprites first
   std::sort(order_.begin(), order_.end(), [](const Candidate& a, const Candidate& b) {
     return a.distance > b.distance || (a.distance == b.distance && a.sprite < b.sprite);
