@@ -255,7 +255,10 @@ void Interactions::afterStep(double time, double dt, std::vector<Event>& events)
       continue;
     }
     const BodyId other = vehicle_a ? c.b : c.a;
-    if (c.impulse / dt > settings_.impact_force && time - last_impact_time_ > 0.5) {
+    // the tracks running on the ground are the rumble, not knocks: without suspension even
+    // the 1 cm settle at the spawn puts 40 kN through a road wheel for a step
+    const bool rolling = other == terrain_body_ && (vehicle_a ? c.a : c.b) != vehicle_.chassis();
+    if (!rolling && c.impulse / dt > settings_.impact_force && time - last_impact_time_ > 0.5) {
       last_impact_time_ = time;
       impacted_this_step_ = true;
       events.push_back({EventKind::Impact, time, c.point, "vehicle hit something hard"});

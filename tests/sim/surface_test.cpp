@@ -25,14 +25,19 @@ SimulationDef bandOf(PlantKind kind, double per_100m2) {
 struct Drive {
   double final_x = 0;
   size_t plants = 0;
+  int impacts = 0;  // Impact events: the audio plays its knock on each
 };
 
 Drive driveThrough(const SimulationDef& def) {
   Simulation sim(def, makeFlatTerrain(161, 81, 0.5));
   ControlFrame go;
   go.throttle = 1;
-  while (sim.time() < 25) sim.step(go);
-  return {sim.vehicle().chassisPose().position.x(), sim.plants().size()};
+  int impacts = 0;
+  while (sim.time() < 25) {
+    sim.step(go);
+    for (const Event& e : sim.takeEvents()) impacts += e.kind == EventKind::Impact;
+  }
+  return {sim.vehicle().chassisPose().position.x(), sim.plants().size(), impacts};
 }
 
 TEST(Vegetation, TreesStopTheVehicle) {
@@ -40,6 +45,7 @@ TEST(Vegetation, TreesStopTheVehicle) {
   ASSERT_GT(d.plants, 10u);
   // 25 s at 1.6 m/s would take it to 40 m; the trunks hold it inside the band
   EXPECT_LT(d.final_x, 20.0);
+  EXPECT_GT(d.impacts, 0);  // and the trainee hears it
 }
 
 TEST(Vegetation, GrassAndBushesLetTheVehicleThrough) {
@@ -47,6 +53,7 @@ TEST(Vegetation, GrassAndBushesLetTheVehicleThrough) {
     const Drive d = driveThrough(bandOf(kind, kind == PlantKind::Grass ? 200 : 30));
     ASSERT_GT(d.plants, 10u) << plantKindName(kind);
     EXPECT_GT(d.final_x, 30.0) << plantKindName(kind);
+    EXPECT_EQ(d.impacts, 0) << plantKindName(kind);
   }
 }
 
