@@ -108,11 +108,7 @@ TEST(Surface, OnlyNaturalGroundSupportsPlants) {
 }
 
 Heightfield flat() {
-  Heightfield hf;
-  hf.columns = hf.rows = 161;
-  hf.spacing = 0.5;
-  hf.heights.assign(size_t(hf.columns) * hf.rows, 0.0);
-  return hf;
+  return makeFlatTerrain(161, 161, 0.5);
 }
 
 // grassland with a gravel patch and a concrete pad, every kind asked for on every layer (the
@@ -170,10 +166,7 @@ TEST(Vegetation, KeepOutsAndSeedsAreHonoured) {
 
 TEST(Vegetation, AHugeAskIsThinnedNotHung) {
   // 20 km square at the loader's largest density: 2 billion tufts asked for
-  Heightfield huge;
-  huge.columns = huge.rows = 2049;
-  huge.spacing = 10.0;
-  huge.heights.assign(size_t(huge.columns) * huge.rows, 0.0);
+  const Heightfield huge = makeFlatTerrain(2049, 2049, 10.0);
   SurfaceLayer grass = layerOf(GroundKind::Grass, "grass");
   grass.plants = {500, 0, 0, 0};
   const std::vector<Plant> plants = placeVegetation(huge, {grass}, {}, 1);

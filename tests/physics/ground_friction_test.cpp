@@ -6,19 +6,11 @@
 namespace rcvsim {
 namespace {
 
-Heightfield flatGround() {
-  Heightfield hf;
-  hf.columns = hf.rows = 81;
-  hf.spacing = 0.5;
-  hf.heights.assign(size_t(hf.columns) * hf.rows, 0.0);
-  return hf;
-}
-
 // how far a flat 2 x 2 x 0.2 m slab (it cannot tip) launched along +x at 3 m/s slides on
 // ground of friction 0.8, or of the field's friction when one is given
 double slide(const std::function<double(double, double)>& field) {
   PhysicsWorld physics;
-  const BodyId ground = physics.createHeightfield(flatGround(), 0.8);
+  const BodyId ground = physics.createHeightfield(makeFlatTerrain(81, 81, 0.5), 0.8);
   if (field) physics.setGroundFriction(ground, field);
   BodyDef def;
   def.mass = 100;
