@@ -178,7 +178,6 @@ struct Renderer::Impl {
   ~Impl() {
     destroyTarget(screen);
     for (Target& t : atlas) destroyTarget(t);
-    vegetation.reset();
     for (GLuint p : {lit, plant, sky, quad, image}) glDeleteProgram(p);
     glDeleteVertexArrays(1, &quad_vao);
     glDeleteVertexArrays(1, &empty_vao);
@@ -257,7 +256,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
   impl->names.push_back("operator");
 
   impl->terrain.emplace(terrain, scenery.surfaces);
-  impl->vegetation.emplace(scenery.plants, settings.assets_dir, impl->plant);
+  impl->vegetation.emplace(scenery.plants, settings.assets_dir, impl->plant,
+                           scenery.wind.head<2>().norm());
   const float cell = float(render::TerrainMesh::kChunkQuads * terrain.spacing);
   impl->batch.emplace(float(terrain.minX()), float(terrain.minY()), cell,
                       int(std::ceil(terrain.width() / cell)),

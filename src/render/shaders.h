@@ -56,6 +56,7 @@ uniform float u_sway;    // sideways give at the top per m/s of wind (m)
 uniform float u_height;  // model height (m)
 uniform float u_fade;    // distance where the kind is scaled away (m); 0: never
 uniform float u_thin;    // distance past which the kind thins out (m); 0: never
+uniform float u_thin_growth;  // how much larger the thinned survivors may grow, at most
 out vec3 v_color;
 out float v_fog;
 out float v_belt;
@@ -75,7 +76,7 @@ void main() {
   // as many as up close; the rest collapse to a point and cost no rasterising
   if (u_thin > 0.0 && dist > u_thin) {
     float keep = (u_thin / dist) * (u_thin / dist);
-    size *= i_shape.z < keep ? min(1.6, inversesqrt(keep)) : 0.0;
+    size *= i_shape.z < keep ? min(u_thin_growth, inversesqrt(keep)) : 0.0;
   }
   vec3 world = i_place.xyz + p * size;
   gl_Position = u_view_proj * vec4(world, 1.0);

@@ -45,6 +45,9 @@ const KindLook kLooks[kPlantKinds] = {
      0.0f,
      false}};
 
+// how much larger a kind's far survivors grow when it thins out with distance (shaders.h)
+constexpr float kThinGrowth = 1.6f;
+
 struct Instance {
   float place[4];  // foot x, y, z, yaw
   float shape[3];  // scale, shade, rank
@@ -79,7 +82,8 @@ std::pair<float, float> shadeAndRank(size_t index) {
 }  // namespace
 
 VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
-                                       const std::string& assets_dir, GLuint program)
+                                       const std::string& assets_dir, GLuint program,
+                                       double wind_speed)
     : program_(program) {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
@@ -105,6 +109,7 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
         vertex.rgba[3] = 255;
         vertices.push_back(vertex);
         top = std::max(top, p.z());
+        out.radius = std::max(out.radius, p.head<2>().norm());
       }
       for (uint32_t i : part.indices) indices.push_back(base + i);
       base += uint32_t(part.positions.size());
@@ -123,7 +128,9 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
                  int(std::floor(plants[i].position.x() / kLooks[k].cell))}]
             .push_back(i);
     Kind& out = kinds_[k];
-    const Eigen::Vector3f extent(kLooks[k].size);
+    // a box that holds each plant however it turns and however far the wind bends it
+    const float sway = kLooks[k].sway * float(wind_speed);
+    const float grow = kLooks[k].thin > 0 || kLooks[k].thin_small > 0 ? kThinGrowth : 1.0f;
     for (const auto& [cell_key, members] : by_cell) {
       Cell cell;
       cell.first = GLuint(instances.size());
@@ -134,10 +141,9 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
         const auto [shade, rank] = shadeAndRank(i);
         instances.push_back(
             {{foot.x(), foot.y(), foot.z(), float(p.yaw)}, {s, 0.85f + 0.25f * shade, rank}});
-        // a box that holds the plant however it turns and sways
-        const float r = 0.5f * extent.head<2>().norm() * s + kLooks[k].sway * 10.0f;
+        const float r = (out.radius * s + sway) * grow;
         cell.bounds.extend(foot - Eigen::Vector3f(r, r, 0.1f));
-        cell.bounds.extend(foot + Eigen::Vector3f(r, r, std::max(extent.z(), out.height) * s));
+        cell.bounds.extend(foot + Eigen::Vector3f(r, r, out.height * s * grow));
       }
       cell.count = GLsizei(members.size());
       out.cells.push_back(cell);
@@ -168,6 +174,7 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
   height_ = glGetUniformLocation(program_, "u_height");
   fade_ = glGetUniformLocation(program_, "u_fade");
   thin_ = glGetUniformLocation(program_, "u_thin");
+  glProgramUniform1f(program_, glGetUniformLocation(program_, "u_thin_growth"), kThinGrowth);
 }
 
 VegetationRenderer::~VegetationRenderer() {

@@ -16,9 +16,10 @@ class VegetationRenderer {
  public:
   /// Meshes come from `assets_dir`'s grass, bush, tree and rock models; without a folder, or
   /// for a model that does not load (warned once), a box of about the model's size stands in.
-  /// `program` is the plant program (shaders.h), owned by the caller.
+  /// `program` is the plant program (shaders.h), owned by the caller; `wind_speed` (m/s) bounds
+  /// how far the plants sway out of their culling cells.
   VegetationRenderer(const std::vector<Plant>& plants, const std::string& assets_dir,
-                     GLuint program);
+                     GLuint program, double wind_speed);
   ~VegetationRenderer();
   VegetationRenderer(const VegetationRenderer&) = delete;
   VegetationRenderer& operator=(const VegetationRenderer&) = delete;
@@ -38,6 +39,7 @@ class VegetationRenderer {
     uintptr_t index_offset = 0;  // bytes
     GLsizei index_count = 0;
     float height = 1.0f;  // model height (m)
+    float radius = 0.0f;  // farthest vertex from the model's vertical axis (m)
     std::vector<Cell> cells;
   };
   std::array<Kind, kPlantKinds> kinds_;

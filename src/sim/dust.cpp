@@ -11,7 +11,7 @@ namespace {
 // clouds stay partly transparent (the paper), and few large sprites stay cheap to draw
 constexpr double kSpritesPerMetre = 3.0;
 constexpr size_t kMaxSprites = 800;
-const Vec3 kDefaultDust(0.55, 0.48, 0.38);
+const Vec3 kDefaultDust = SurfaceLayer{}.dust_colour;  // ground no layer covers
 
 Vec3 smokeColour(const std::string& detail) {
   if (detail.rfind("glass", 0) == 0) return {0.80, 0.83, 0.86};
