@@ -1,0 +1,1 @@
+// Planted for the header-name test: sources may share names, only headers collide.
