@@ -1,27 +1,14 @@
-#include "toml_reader.h"
+#include "rcvsim/core/toml_reader.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "rcvsim/core/suggest.h"
+
 namespace rcvsim {
 
 namespace {
-
-size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 std::string formatNumber(double v) {
   std::ostringstream out;
@@ -30,19 +17,6 @@ std::string formatNumber(double v) {
 }
 
 }  // namespace
-
-std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
-  for (const std::string& candidate : candidates) {
-    const size_t d = editDistance(word, candidate);
-    if (d < best_distance) {
-      best_distance = d;
-      best = candidate;
-    }
-  }
-  return best;
-}
 
 TomlTable::TomlTable(const toml::table* table, std::string path, std::string file,
                      std::vector<Error>& errors)
@@ -58,6 +32,19 @@ void TomlTable::fail(const char* key, const std::string& message) {
   const toml::source_region region = node ? node->source() : toml::source_region{};
   errors_.push_back(
       Error{file_, int(region.begin.line), int(region.begin.column), pathOf(key), message});
+}
+
+void TomlTable::fail(const char* key, size_t index, const std::string& message) {
+  const auto [line, column] = position(key, index);
+  errors_.push_back(
+      Error{file_, line, column, pathOf(key) + "[" + std::to_string(index) + "]", message});
+}
+
+std::pair<int, int> TomlTable::position(const char* key, size_t index) const {
+  const toml::array* array = table_ ? table_->get_as<toml::array>(key) : nullptr;
+  const toml::node* node = array ? array->get(index) : nullptr;
+  if (!node) return {0, 0};
+  return {int(node->source().begin.line), int(node->source().begin.column)};
 }
 
 const toml::node* TomlTable::find(const char* key) {
@@ -88,6 +75,16 @@ void TomlTable::integer(const char* key, int& out, int lo, int hi) {
     return fail(key, "value " + std::to_string(value) + " is out of range [" + std::to_string(lo) +
                          ", " + std::to_string(hi) + "]");
   out = static_cast<int>(value);
+}
+
+void TomlTable::unsignedInteger(const char* key, uint64_t& out) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  if (!node->is_integer()) return fail(key, "expected an integer");
+  const int64_t value = *node->value<int64_t>();
+  if (value < 0)
+    return fail(key, "value " + std::to_string(value) + " is negative; expected 0 or more");
+  out = static_cast<uint64_t>(value);
 }
 
 void TomlTable::boolean(const char* key, bool& out) {
@@ -160,6 +157,21 @@ void TomlTable::tables(const char* key, const std::function<void(TomlTable&, siz
   }
 }
 
+void TomlTable::strings(const char* key,
+                        const std::function<void(const std::string&, size_t)>& each) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  const toml::array* array = node->as_array();
+  if (!array) return fail(key, "expected an array of strings");
+  for (size_t i = 0; i < array->size(); ++i) {
+    if (const toml::value<std::string>* text = (*array)[i].as_string()) {
+      each(text->get(), i);
+    } else {
+      fail(key, i, "expected a string");
+    }
+  }
+}
+
 bool TomlTable::require(const char* key) {
   if (find(key)) return true;
   const toml::source_region region = table_ ? table_->source() : toml::source_region{};
@@ -180,8 +192,7 @@ void TomlTable::finish() {
 }
 
 std::string TomlTable::suggestion(const std::string& word, const std::vector<std::string>& names) {
-  const std::string match = closestMatch(word, names);
-  return match.empty() ? "" : " (did you mean `" + match + "`?)";
+  return didYouMean(word, names);
 }
 
 std::string TomlTable::joined(const std::vector<std::string>& names) {

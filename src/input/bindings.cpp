@@ -2,53 +2,46 @@
 
 #include <SDL_keyboard.h>
 
-#include <toml++/toml.h>
 #include <algorithm>
-#include <cctype>
 #include <fstream>
-#include <functional>
 #include <map>
-#include <optional>
 #include <sstream>
+
+#include "rcvsim/core/suggest.h"
+#include "rcvsim/core/toml_reader.h"
 
 namespace rcvsim {
 
 namespace {
 
-// --- "did you mean" ------------------------------------------------------------------------
+// --- SDL names -----------------------------------------------------------------------------
 
-// Optimal string alignment distance, case-insensitive: a swapped pair of letters costs one edit.
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  const auto lower = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
-          lower(a[i - 2]) == lower(b[j - 1])) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
+// every name SDL gives `Code`s 0..count-1, for suggestions
+template <typename Code>
+std::vector<std::string> sdlNames(int count, const char* (*name)(Code)) {
+  std::vector<std::string> out;
+  for (int code = 0; code < count; ++code) {
+    const char* text = name(static_cast<Code>(code));
+    if (text != nullptr && text[0] != '\0') out.emplace_back(text);
   }
-  return d[a.size()][b.size()];
+  return out;
 }
 
-// The closest candidate, if it is close enough to be a plausible typo.
-std::optional<std::string> closest(std::string_view word, const std::vector<std::string>& names) {
-  const std::size_t limit = word.size() <= 3 ? 1 : std::max<std::size_t>(2, word.size() / 3);
-  std::optional<std::string> best;
-  std::size_t best_distance = limit + 1;
-  for (const std::string& name : names) {
-    const std::size_t distance = editDistance(word, name);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = name;
-    }
-  }
-  return best;
+const std::vector<std::string>& keyNames() {
+  static const std::vector<std::string> names = sdlNames(SDL_NUM_SCANCODES, SDL_GetScancodeName);
+  return names;
+}
+
+const std::vector<std::string>& buttonNames() {
+  static const std::vector<std::string> names =
+      sdlNames(SDL_CONTROLLER_BUTTON_MAX, SDL_GameControllerGetStringForButton);
+  return names;
+}
+
+const std::vector<std::string>& axisNames() {
+  static const std::vector<std::string> names =
+      sdlNames(SDL_CONTROLLER_AXIS_MAX, SDL_GameControllerGetStringForAxis);
+  return names;
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -57,355 +50,155 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-// " did you mean `x`?" or, with no close name, the list of valid ones. `sign` is put back in
-// front of the suggestion for axis names written as "-lefty".
-std::string suggest(std::string_view word, const std::vector<std::string>& names,
-                    std::string_view sign = "") {
-  if (auto best = closest(word, names)) {
-    return "; did you mean `" + std::string(sign) + *best + "`?";
-  }
-  return "; expected one of " + joined(names);
-}
-
-// --- SDL names -----------------------------------------------------------------------------
-
-const std::vector<std::string>& keyNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (int code = 0; code < SDL_NUM_SCANCODES; ++code) {
-      const char* name = SDL_GetScancodeName(static_cast<SDL_Scancode>(code));
-      if (name[0] != '\0') out.emplace_back(name);
-    }
-    return out;
-  }();
-  return names;
-}
-
-const std::vector<std::string>& axisNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (int axis = 0; axis < SDL_CONTROLLER_AXIS_MAX; ++axis) {
-      out.emplace_back(
-          SDL_GameControllerGetStringForAxis(static_cast<SDL_GameControllerAxis>(axis)));
-    }
-    return out;
-  }();
-  return names;
-}
-
-const std::vector<std::string>& buttonNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (int button = 0; button < SDL_CONTROLLER_BUTTON_MAX; ++button) {
-      out.emplace_back(
-          SDL_GameControllerGetStringForButton(static_cast<SDL_GameControllerButton>(button)));
-    }
-    return out;
-  }();
-  return names;
-}
-
-std::vector<std::string> actionNames() {
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < kActionCount; ++i) {
-    out.emplace_back(actionName(static_cast<Action>(i)));
-  }
-  return out;
-}
-
-std::vector<std::string> analogTargetNames() {
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < kAnalogTargetCount; ++i) {
-    out.emplace_back(analogTargetName(static_cast<AnalogTarget>(i)));
-  }
-  return out;
+// "unknown <what> name `text`" and the closest valid name, or `otherwise` when none is close
+std::string unknownName(std::string_view what, const std::string& text,
+                        const std::vector<std::string>& names, const std::string& otherwise) {
+  const std::string suggestion = didYouMean(text, names);
+  return "unknown " + std::string(what) + " name `" + text + "`" +
+         (suggestion.empty() ? otherwise : suggestion);
 }
 
 // --- the parser ----------------------------------------------------------------------------
 
-// One binding as written, kept with its place in the file for the conflict check.
+// How one kind of bindable control is written in the file.
+template <typename Code>
+struct ControlKind {
+  std::string_view what;                  // "key", "gamepad button"
+  Code (*lookup)(const char* name);       // SDL's lookup by name
+  Code invalid;                           // what `lookup` returns for an unknown name
+  const std::vector<std::string>& names;  // every valid name, for suggestions
+  std::string otherwise;                  // said of an unknown name when none is close
+};
+
+// One control as written, kept with its place in the file for the conflict check.
 struct Entry {
-  int code = 0;
+  Action action;
+  int code;
   std::string text;
-  toml::source_region where;
-  std::string field;
+  std::string key;  // the action's key in its table
+  size_t element;   // index in the action's list
+  std::pair<int, int> position;
 };
-using ExplicitEntries = std::array<std::optional<std::vector<Entry>>, kActionCount>;
 
-class Parser {
- public:
-  explicit Parser(std::string_view file) : file_(file) {}
-
-  InputConfig config = defaultInputConfig();
-  std::vector<Error> errors;
-
-  void root(const toml::table& table) {
-    for (auto&& [key, node] : table) {
-      const std::string name(key.str());
-      if (name == "ramp") {
-        if (const toml::table* t = asTable(node, name)) ramp(*t);
-      } else if (name == "keyboard") {
-        if (const toml::table* t = asTable(node, name)) keyboard(*t);
-      } else if (name == "gamepad") {
-        if (const toml::table* t = asTable(node, name)) gamepad(*t);
+// Reads the list of controls of every action in `t`. A list in the file replaces the action's
+// default; a control bound twice is reported on the later entry in the file, naming the action
+// that owns it and, for a default, which key to set to free it.
+template <typename Code>
+void readControls(TomlTable& t, const ControlKind<Code>& kind,
+                  std::array<std::vector<Code>, kActionCount>& bound) {
+  std::array<bool, kActionCount> listed{};
+  std::vector<Entry> entries;
+  for (size_t i = 0; i < kActionCount; ++i) {
+    const Action action = static_cast<Action>(i);
+    const std::string key(actionName(action));
+    listed[i] = t.has(key.c_str());
+    t.strings(key.c_str(), [&](const std::string& text, size_t element) {
+      const Code code = kind.lookup(text.c_str());
+      if (code == kind.invalid) {
+        t.fail(key.c_str(), element, unknownName(kind.what, text, kind.names, kind.otherwise));
       } else {
-        unknown(key, "", "section", {"ramp", "keyboard", "gamepad"});
+        entries.push_back(Entry{action, static_cast<int>(code), text, key, element,
+                                t.position(key.c_str(), element)});
       }
-    }
-  }
-
- private:
-  void error(const toml::source_region& where, std::string field, std::string message) {
-    errors.push_back(Error{file_, static_cast<int>(where.begin.line),
-                           static_cast<int>(where.begin.column), std::move(field),
-                           std::move(message)});
-  }
-
-  void unknown(const toml::key& key, const std::string& prefix, std::string_view what,
-               const std::vector<std::string>& names) {
-    const std::string name(key.str());
-    error(key.source(), prefix + name,
-          "unknown " + std::string(what) + " `" + name + "`" + suggest(name, names));
-  }
-
-  std::string typeOf(const toml::node& node) {
-    std::ostringstream out;
-    out << node.type();
-    return out.str();
-  }
-
-  const toml::table* asTable(const toml::node& node, const std::string& field) {
-    if (const toml::table* table = node.as_table()) return table;
-    error(node.source(), field, "expected a table, got " + typeOf(node));
-    return nullptr;
-  }
-
-  // A number in [low, high] written as an integer or a float.
-  template <typename T>
-  void number(const toml::node& node, const std::string& field, double low, double high,
-              std::string_view unit, T& out) {
-    const std::optional<double> value =
-        node.is_number() ? node.value<double>() : std::optional<double>();
-    if (!value) {
-      error(node.source(), field,
-            "expected a number" + (unit.empty() ? "" : " of " + std::string(unit)) + ", got " +
-                typeOf(node));
-    } else if (!(*value >= low && *value <= high)) {  // written so that NaN fails too
-      std::ostringstream message;
-      message << "must be between " << low << " and " << high << (unit.empty() ? "" : " ") << unit
-              << ", got " << *value;
-      error(node.source(), field, message.str());
-    } else {
-      out = static_cast<T>(*value);
-    }
-  }
-
-  // Calls `each(text, element, element_field)` for every string of a list of names.
-  void names(
-      const toml::node& node, const std::string& field, std::string_view example,
-      const std::function<void(const std::string&, const toml::node&, const std::string&)>& each) {
-    const toml::array* array = node.as_array();
-    if (array == nullptr) {
-      error(node.source(), field,
-            "expected a list of names, e.g. " + std::string(example) + ", got " + typeOf(node));
-      return;
-    }
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      const toml::node& element = (*array)[i];
-      const std::string element_field = field + "[" + std::to_string(i) + "]";
-      if (const auto* text = element.as_string()) {
-        each(text->get(), element, element_field);
-      } else {
-        error(element.source(), element_field, "expected a name in quotes, got " + typeOf(element));
-      }
-    }
-  }
-
-  std::optional<Action> action(const toml::key& key, const std::string& prefix) {
-    for (std::size_t i = 0; i < kActionCount; ++i) {
-      if (key.str() == actionName(static_cast<Action>(i))) return static_cast<Action>(i);
-    }
-    unknown(key, prefix, "action", actionNames());
-    return std::nullopt;
-  }
-
-  void ramp(const toml::table& table) {
-    InputSettings& s = config.settings;
-    const std::map<std::string, double*> fields = {
-        {"throttle_rise", &s.throttle.rise_s},
-        {"throttle_fall", &s.throttle.fall_s},
-        {"steering_rise", &s.steering.rise_s},
-        {"steering_fall", &s.steering.fall_s},
-    };
-    for (auto&& [key, node] : table) {
-      const std::string name(key.str());
-      if (auto it = fields.find(name); it != fields.end()) {
-        number(node, "ramp." + name, 0.0, 10.0, "seconds", *it->second);
-      } else {
-        unknown(key, "ramp.", "setting",
-                {"throttle_rise", "throttle_fall", "steering_rise", "steering_fall"});
-      }
-    }
-  }
-
-  void keyboard(const toml::table& table) {
-    ExplicitEntries entries;
-    for (auto&& [key, node] : table) {
-      const std::optional<Action> act = action(key, "keyboard.");
-      if (!act) continue;
-      const std::string field = "keyboard." + std::string(key.str());
-      std::vector<Entry>& list = entries[index(*act)].emplace();
-      names(node, field, R"(["W", "Up"])",
-            [&](const std::string& text, const toml::node& element, const std::string& at) {
-              const SDL_Keycode code = SDL_GetKeyFromName(text.c_str());
-              if (code == SDLK_UNKNOWN) {
-                error(element.source(), at,
-                      "unknown key name `" + text + "`" + keySuggestion(text));
-              } else {
-                list.push_back(Entry{code, text, element.source(), at});
-              }
-            });
-    }
-    applyEntries(entries, "keyboard.", "key", config.bindings.keys);
-  }
-
-  static std::string keySuggestion(const std::string& text) {
-    if (auto best = closest(text, keyNames())) return "; did you mean `" + *best + "`?";
-    return R"( (use SDL key names such as "W", "Space", "Left Shift", "F3", "Keypad 8"))";
-  }
-
-  void gamepad(const toml::table& table) {
-    for (auto&& [key, node] : table) {
-      const std::string name(key.str());
-      if (name == "dead_zone") {
-        number(node, "gamepad.dead_zone", 0.0, 0.95, "", config.settings.dead_zone);
-      } else if (name == "axes") {
-        if (const toml::table* t = asTable(node, "gamepad.axes")) axes(*t);
-      } else if (name == "buttons") {
-        if (const toml::table* t = asTable(node, "gamepad.buttons")) buttons(*t);
-      } else {
-        unknown(key, "gamepad.", "setting", {"dead_zone", "axes", "buttons"});
-      }
-    }
-  }
-
-  void axes(const toml::table& table) {
-    for (auto&& [key, node] : table) {
-      std::optional<AnalogTarget> target;
-      for (std::size_t i = 0; i < kAnalogTargetCount; ++i) {
-        if (key.str() == analogTargetName(static_cast<AnalogTarget>(i))) {
-          target = static_cast<AnalogTarget>(i);
-        }
-      }
-      if (!target) {
-        unknown(key, "gamepad.axes.", "analog target", analogTargetNames());
-        continue;
-      }
-      std::vector<AxisBinding>& list = config.bindings.axes[index(*target)];
-      list.clear();
-      names(node, "gamepad.axes." + std::string(key.str()), R"(["-lefty"])",
-            [&](const std::string& text, const toml::node& element, const std::string& at) {
-              const bool signed_name = !text.empty() && (text[0] == '-' || text[0] == '+');
-              const std::string bare = signed_name ? text.substr(1) : text;
-              const SDL_GameControllerAxis axis = SDL_GameControllerGetAxisFromString(bare.c_str());
-              if (axis == SDL_CONTROLLER_AXIS_INVALID) {
-                error(element.source(), at,
-                      "unknown gamepad axis `" + text + "`" +
-                          suggest(bare, axisNames(), text.substr(0, text.size() - bare.size())));
-              } else {
-                list.push_back(AxisBinding{axis, signed_name && text[0] == '-'});
-              }
-            });
-    }
-  }
-
-  void buttons(const toml::table& table) {
-    ExplicitEntries entries;
-    for (auto&& [key, node] : table) {
-      const std::optional<Action> act = action(key, "gamepad.buttons.");
-      if (!act) continue;
-      std::vector<Entry>& list = entries[index(*act)].emplace();
-      names(node, "gamepad.buttons." + std::string(key.str()), R"(["a"])",
-            [&](const std::string& text, const toml::node& element, const std::string& at) {
-              const SDL_GameControllerButton button =
-                  SDL_GameControllerGetButtonFromString(text.c_str());
-              if (button == SDL_CONTROLLER_BUTTON_INVALID) {
-                error(element.source(), at,
-                      "unknown gamepad button `" + text + "`" + suggest(text, buttonNames()));
-              } else {
-                list.push_back(Entry{button, text, element.source(), at});
-              }
-            });
-    }
-    applyEntries(entries, "gamepad.buttons.", "button", config.bindings.buttons);
-  }
-
-  // Replaces the defaults of the actions the file lists, and reports a control bound twice. A
-  // conflict is reported on the later entry in the file; a default it collides with is named so
-  // that the operator knows which line to change.
-  template <typename Code>
-  void applyEntries(const ExplicitEntries& entries, const std::string& prefix,
-                    std::string_view what, std::array<std::vector<Code>, kActionCount>& out) {
-    struct Owner {
-      Action action;
-      bool is_default;
-    };
-    std::map<int, Owner> owners;
-    std::vector<std::pair<Action, const Entry*>> in_file;
-    for (std::size_t i = 0; i < kActionCount; ++i) {
-      const Action act = static_cast<Action>(i);
-      if (!entries[i]) {
-        for (Code code : out[i]) owners.emplace(static_cast<int>(code), Owner{act, true});
-        continue;
-      }
-      out[i].clear();
-      for (const Entry& entry : *entries[i]) in_file.emplace_back(act, &entry);
-    }
-    std::sort(in_file.begin(), in_file.end(), [](const auto& a, const auto& b) {
-      const toml::source_position& pa = a.second->where.begin;
-      const toml::source_position& pb = b.second->where.begin;
-      return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
     });
-    for (const auto& [act, entry] : in_file) {
-      const auto [it, inserted] = owners.emplace(entry->code, Owner{act, false});
-      if (inserted) {
-        out[index(act)].push_back(static_cast<Code>(entry->code));
-        continue;
-      }
-      const std::string owner(actionName(it->second.action));
-      std::string message =
-          std::string(what) + " `" + entry->text + "` is already bound to `" + owner + "`";
-      if (it->second.is_default) {
-        message += " by default; set `" + prefix + owner + "` to free it";
-      }
-      error(entry->where, entry->field, message);
-    }
   }
 
-  std::string file_;
-};
+  struct Owner {
+    Action action;
+    bool is_default;
+  };
+  std::map<int, Owner> owners;
+  for (size_t i = 0; i < kActionCount; ++i) {
+    if (listed[i]) {
+      bound[i].clear();
+    } else {
+      for (Code code : bound[i]) {
+        owners.emplace(static_cast<int>(code), Owner{static_cast<Action>(i), true});
+      }
+    }
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.position < b.position; });
+  for (const Entry& entry : entries) {
+    const auto [it, inserted] = owners.emplace(entry.code, Owner{entry.action, false});
+    if (inserted) {
+      bound[index(entry.action)].push_back(static_cast<Code>(entry.code));
+      continue;
+    }
+    const std::string owner(actionName(it->second.action));
+    std::string message =
+        std::string(kind.what) + " `" + entry.text + "` is already bound to `" + owner + "`";
+    if (it->second.is_default)
+      message += " by default; set `" + t.pathOf(owner.c_str()) + "` to free it";
+    t.fail(entry.key.c_str(), entry.element, message);
+  }
+}
+
+// "-lefty" is lefty inverted; "+lefty" is allowed for symmetry
+void readAxes(TomlTable& t, std::array<std::vector<AxisBinding>, kAnalogTargetCount>& bound) {
+  for (size_t i = 0; i < kAnalogTargetCount; ++i) {
+    const std::string key(analogTargetName(static_cast<AnalogTarget>(i)));
+    if (t.has(key.c_str())) bound[i].clear();
+    t.strings(key.c_str(), [&](const std::string& text, size_t element) {
+      const bool has_sign = !text.empty() && (text[0] == '-' || text[0] == '+');
+      const std::string sign = has_sign ? text.substr(0, 1) : "";
+      const SDL_GameControllerAxis axis =
+          SDL_GameControllerGetAxisFromString(text.substr(sign.size()).c_str());
+      if (axis != SDL_CONTROLLER_AXIS_INVALID) {
+        bound[i].push_back(AxisBinding{axis, sign == "-"});
+        return;
+      }
+      std::vector<std::string> signed_names;
+      for (const std::string& name : axisNames()) signed_names.push_back(sign + name);
+      t.fail(key.c_str(), element,
+             unknownName("gamepad axis", text, signed_names,
+                         "; expected one of " + joined(axisNames()) + ", each with an optional -"));
+    });
+  }
+}
+
+void readRamp(TomlTable& t, InputSettings& s) {
+  t.number("throttle_rise", s.throttle.rise_s, 0.0, 10.0);
+  t.number("throttle_fall", s.throttle.fall_s, 0.0, 10.0);
+  t.number("steering_rise", s.steering.rise_s, 0.0, 10.0);
+  t.number("steering_fall", s.steering.fall_s, 0.0, 10.0);
+}
+
+void readGamepad(TomlTable& t, InputConfig& config) {
+  double dead_zone = config.settings.dead_zone;
+  t.number("dead_zone", dead_zone, 0.0, 0.95);
+  config.settings.dead_zone = static_cast<float>(dead_zone);
+  t.boolean("rumble", config.settings.rumble);
+  t.table("axes", [&](TomlTable& axes) { readAxes(axes, config.bindings.axes); });
+  t.table("buttons", [&](TomlTable& buttons) {
+    const ControlKind<SDL_GameControllerButton> kind{
+        "gamepad button", SDL_GameControllerGetButtonFromString, SDL_CONTROLLER_BUTTON_INVALID,
+        buttonNames(), "; expected one of " + joined(buttonNames())};
+    readControls(buttons, kind, config.bindings.buttons);
+  });
+}
 
 }  // namespace
 
 InputConfig defaultInputConfig() {
   InputConfig config;
   Bindings& b = config.bindings;
-  const auto keys = [&](Action action, std::vector<SDL_Keycode> codes) {
+  const auto keys = [&](Action action, std::vector<SDL_Scancode> codes) {
     b.keys[index(action)] = std::move(codes);
   };
-  keys(Action::ThrottleForward, {SDLK_w, SDLK_UP});
-  keys(Action::ThrottleBack, {SDLK_s, SDLK_DOWN});
-  keys(Action::SteerLeft, {SDLK_a, SDLK_LEFT});
-  keys(Action::SteerRight, {SDLK_d, SDLK_RIGHT});
-  keys(Action::GearToggle, {SDLK_g});
-  keys(Action::HandbrakeToggle, {SDLK_SPACE});
-  keys(Action::NextCamera, {SDLK_c, SDLK_TAB});
-  keys(Action::PrevCamera, {SDLK_v});
-  keys(Action::Tow, {SDLK_t});
-  keys(Action::Carry, {SDLK_e});
-  keys(Action::ToggleStats, {SDLK_F3});
-  keys(Action::Mute, {SDLK_m});
-  keys(Action::Quit, {SDLK_ESCAPE});
+  keys(Action::ThrottleForward, {SDL_SCANCODE_W, SDL_SCANCODE_UP});
+  keys(Action::ThrottleBack, {SDL_SCANCODE_S, SDL_SCANCODE_DOWN});
+  keys(Action::SteerLeft, {SDL_SCANCODE_A, SDL_SCANCODE_LEFT});
+  keys(Action::SteerRight, {SDL_SCANCODE_D, SDL_SCANCODE_RIGHT});
+  keys(Action::GearToggle, {SDL_SCANCODE_G});
+  keys(Action::HandbrakeToggle, {SDL_SCANCODE_SPACE});
+  keys(Action::NextCamera, {SDL_SCANCODE_C, SDL_SCANCODE_TAB});
+  keys(Action::PrevCamera, {SDL_SCANCODE_V});
+  keys(Action::Tow, {SDL_SCANCODE_T});
+  keys(Action::Carry, {SDL_SCANCODE_E});
+  keys(Action::ToggleStats, {SDL_SCANCODE_F3});
+  keys(Action::Mute, {SDL_SCANCODE_M});
+  keys(Action::Quit, {SDL_SCANCODE_ESCAPE});
 
   const auto buttons = [&](Action action, std::vector<SDL_GameControllerButton> list) {
     b.buttons[index(action)] = std::move(list);
@@ -427,20 +220,26 @@ InputConfig defaultInputConfig() {
 }
 
 Result<InputConfig> parseInputConfig(std::string_view toml_text, std::string_view file_name) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, file_name);
-  } catch (const toml::parse_error& e) {
-    return Error{std::string(file_name), static_cast<int>(e.source().begin.line),
-                 static_cast<int>(e.source().begin.column), "", std::string(e.description())};
-  }
-  Parser parser(file_name);
-  parser.root(root);
-  if (parser.errors.empty()) return std::move(parser.config);
-  std::stable_sort(parser.errors.begin(), parser.errors.end(), [](const Error& a, const Error& b) {
-    return a.line != b.line ? a.line < b.line : a.column < b.column;
+  const std::string file(file_name);
+  const Result<toml::table> parsed = parseToml(std::string(toml_text), file);
+  if (!parsed) return parsed.errors();
+  InputConfig config = defaultInputConfig();
+  std::vector<Error> errors;
+  TomlTable root(&parsed.value(), "", file, errors);
+  root.table("ramp", [&](TomlTable& t) { readRamp(t, config.settings); });
+  root.table("keyboard", [&](TomlTable& t) {
+    const ControlKind<SDL_Scancode> kind{
+        "key", SDL_GetScancodeFromName, SDL_SCANCODE_UNKNOWN, keyNames(),
+        R"(; use key names such as "W", "Space", "Left Shift", "F3", "Keypad 8")"};
+    readControls(t, kind, config.bindings.keys);
   });
-  return std::move(parser.errors);
+  root.table("gamepad", [&](TomlTable& t) { readGamepad(t, config); });
+  root.finish();
+  if (errors.empty()) return config;
+  std::stable_sort(errors.begin(), errors.end(), [](const Error& a, const Error& b) {
+    return std::pair(a.line, a.column) < std::pair(b.line, b.column);
+  });
+  return errors;
 }
 
 Result<InputConfig> loadInputConfig(const std::string& path) {

@@ -10,11 +10,27 @@ constexpr std::array<std::string_view, kActionCount> kActionNames = {
     "handbrake_toggle", "next_camera",   "prev_camera", "tow",         "carry",
     "toggle_stats",     "mute",          "quit",
 };
+constexpr std::array<std::string_view, kActionCount> kActionLabels = {
+    "Throttle forward",
+    "Throttle back",
+    "Steer left",
+    "Steer right",
+    "Low gear on/off",
+    "Handbrake on/off",
+    "Next camera",
+    "Previous camera",
+    "Tow rope",
+    "Carry object",
+    "Frame times on/off",
+    "Mute sound",
+    "Quit",
+};
 constexpr std::array<std::string_view, kAnalogTargetCount> kAnalogTargetNames = {
     "throttle", "steering", "throttle_forward", "throttle_back", "steer_left", "steer_right",
 };
 // a name missing from a list would shift every later one
 static_assert(kActionNames.back() == "quit");
+static_assert(kActionLabels.back() == "Quit");
 static_assert(kAnalogTargetNames.back() == "steer_right");
 }  // namespace
 
@@ -24,6 +40,10 @@ std::string_view actionName(Action action) {
 
 std::string_view analogTargetName(AnalogTarget target) {
   return kAnalogTargetNames[static_cast<std::size_t>(target)];
+}
+
+std::string_view actionLabel(Action action) {
+  return kActionLabels[static_cast<std::size_t>(action)];
 }
 
 }  // namespace rcvsim

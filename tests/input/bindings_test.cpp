@@ -9,6 +9,8 @@ namespace {
 
 const std::string kShipped = std::string(RCVSIM_SOURCE_DIR) + "/assets/input/bindings.toml";
 
+using Keys = std::vector<SDL_Scancode>;
+
 // The error on `line`, or a failure naming all errors.
 const Error* errorOnLine(const Result<InputConfig>& result, int line) {
   for (const Error& e : result.errors()) {
@@ -28,11 +30,11 @@ TEST(Bindings, ShippedFileLoadsAndSpellsOutTheDefaults) {
 TEST(Bindings, DefaultsAreTheDocumentedOnes) {
   const InputConfig config = defaultInputConfig();
   const Bindings& b = config.bindings;
-  EXPECT_EQ(b.keys[index(Action::ThrottleForward)], (std::vector<SDL_Keycode>{SDLK_w, SDLK_UP}));
-  EXPECT_EQ(b.keys[index(Action::SteerRight)], (std::vector<SDL_Keycode>{SDLK_d, SDLK_RIGHT}));
-  EXPECT_EQ(b.keys[index(Action::HandbrakeToggle)], (std::vector<SDL_Keycode>{SDLK_SPACE}));
-  EXPECT_EQ(b.keys[index(Action::NextCamera)], (std::vector<SDL_Keycode>{SDLK_c, SDLK_TAB}));
-  EXPECT_EQ(b.keys[index(Action::Quit)], (std::vector<SDL_Keycode>{SDLK_ESCAPE}));
+  EXPECT_EQ(b.keys[index(Action::ThrottleForward)], (Keys{SDL_SCANCODE_W, SDL_SCANCODE_UP}));
+  EXPECT_EQ(b.keys[index(Action::SteerRight)], (Keys{SDL_SCANCODE_D, SDL_SCANCODE_RIGHT}));
+  EXPECT_EQ(b.keys[index(Action::HandbrakeToggle)], (Keys{SDL_SCANCODE_SPACE}));
+  EXPECT_EQ(b.keys[index(Action::NextCamera)], (Keys{SDL_SCANCODE_C, SDL_SCANCODE_TAB}));
+  EXPECT_EQ(b.keys[index(Action::Quit)], (Keys{SDL_SCANCODE_ESCAPE}));
   EXPECT_EQ(b.buttons[index(Action::HandbrakeToggle)],
             (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_A}));
   EXPECT_EQ(b.axes[index(AnalogTarget::ThrottleForward)],
@@ -42,6 +44,7 @@ TEST(Bindings, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(config.settings.throttle, (RampTimes{1.0, 0.5}));
   EXPECT_EQ(config.settings.steering, (RampTimes{0.5, 0.3}));
   EXPECT_FLOAT_EQ(config.settings.dead_zone, 0.15f);
+  EXPECT_TRUE(config.settings.rumble);
 }
 
 TEST(Bindings, ValuesInTheFileReplaceOnlyWhatTheyName) {
@@ -53,6 +56,7 @@ tow = ["Left Shift", "k"]
 mute = []
 [gamepad]
 dead_zone = 0.25
+rumble = false
 [gamepad.axes]
 steering = ["-rightx"]
 [gamepad.buttons]
@@ -64,9 +68,12 @@ tow = ["dpup"]
   EXPECT_EQ(c.settings.throttle.rise_s, 2.0);
   EXPECT_EQ(c.settings.throttle.fall_s, 0.5);
   EXPECT_FLOAT_EQ(c.settings.dead_zone, 0.25f);
-  EXPECT_EQ(c.bindings.keys[index(Action::Tow)], (std::vector<SDL_Keycode>{SDLK_LSHIFT, SDLK_k}));
+  EXPECT_FALSE(c.settings.rumble);
+  // key names are positions, read case-insensitively
+  EXPECT_EQ(c.bindings.keys[index(Action::Tow)], (Keys{SDL_SCANCODE_LSHIFT, SDL_SCANCODE_K}));
   EXPECT_TRUE(c.bindings.keys[index(Action::Mute)].empty());
-  EXPECT_EQ(c.bindings.keys[index(Action::Quit)], (std::vector<SDL_Keycode>{SDLK_ESCAPE}));
+  EXPECT_EQ(c.bindings.keys[index(Action::Quit)], (Keys{SDL_SCANCODE_ESCAPE}));
+  EXPECT_EQ(c.bindings.keys[index(Action::Carry)], (Keys{SDL_SCANCODE_E}));
   EXPECT_EQ(c.bindings.axes[index(AnalogTarget::Steering)],
             (std::vector<AxisBinding>{{SDL_CONTROLLER_AXIS_RIGHTX, true}}));
   EXPECT_EQ(c.bindings.buttons[index(Action::Tow)],
@@ -88,10 +95,14 @@ carry = ["yy", "b"]
                                                       "broken.toml");
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.errors().size(), 7u) << result.describeErrors();
+  for (const Error& e : result.errors()) {
+    EXPECT_GT(e.line, 0) << e.describe();
+    EXPECT_GT(e.column, 0) << e.describe();
+  }
 
   if (const Error* e = errorOnLine(result, 2)) {
     EXPECT_EQ(e->field, "ramp.throttle_rise");
-    EXPECT_NE(e->message.find("between 0 and 10"), std::string::npos) << e->message;
+    EXPECT_NE(e->message.find("value -1 is out of range [0, 10]"), std::string::npos) << e->message;
   }
   if (const Error* e = errorOnLine(result, 4)) {
     EXPECT_EQ(e->file, "broken.toml");
@@ -102,12 +113,12 @@ carry = ["yy", "b"]
   if (const Error* e = errorOnLine(result, 5)) {
     EXPECT_EQ(e->field, "keyboard.tow[1]");
     EXPECT_EQ(e->column, 13);
-    EXPECT_NE(e->message.find("`Escpae`"), std::string::npos) << e->message;
+    EXPECT_NE(e->message.find("unknown key name `Escpae`"), std::string::npos) << e->message;
     EXPECT_NE(e->message.find("did you mean `Escape`?"), std::string::npos) << e->message;
   }
   if (const Error* e = errorOnLine(result, 7)) {
     EXPECT_EQ(e->field, "gamepad.dead_zone");
-    EXPECT_NE(e->message.find("between 0 and 0.95"), std::string::npos) << e->message;
+    EXPECT_NE(e->message.find("out of range [0, 0.95]"), std::string::npos) << e->message;
   }
   if (const Error* e = errorOnLine(result, 9)) {
     // the bad name is reported; "b" is also gear_toggle's default button, reported next to it
@@ -144,6 +155,50 @@ quit = ["W"]
       << result.errors()[1].message;
 }
 
+TEST(Bindings, TheLaterEntryInTheFileIsTheConflictWhateverTheActionOrder) {
+  // carry comes after tow among the actions, but first in the file
+  const Result<InputConfig> result = parseInputConfig(R"([keyboard]
+carry = ["K"]
+tow = ["T", "K"]
+[gamepad.buttons]
+carry = ["b"]
+)",
+                                                      "order.toml");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 2u) << result.describeErrors();
+  EXPECT_EQ(result.errors()[0].describe(),
+            "order.toml:3:13: keyboard.tow[1]: key `K` is already bound to `carry`");
+  EXPECT_EQ(result.errors()[1].describe(),
+            "order.toml:5:10: gamepad.buttons.carry[0]: gamepad button `b` is already bound to "
+            "`gear_toggle` by default; set `gamepad.buttons.gear_toggle` to free it");
+}
+
+TEST(Bindings, UnknownNamesSuggestTheClosestOrSayWhatIsValid) {
+  const Result<InputConfig> result = parseInputConfig(R"([keyboard]
+tow = ["Xyzzy123"]
+[gamepad]
+rumble = "yes"
+[gamepad.axes]
+throttle = ["-lefyt"]
+[gamepad.buttons]
+tow = ["zzzzzz"]
+)",
+                                                      "names.toml");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 4u) << result.describeErrors();
+  EXPECT_EQ(result.errors()[0].field, "keyboard.tow[0]");
+  EXPECT_NE(result.errors()[0].message.find("use key names such as"), std::string::npos)
+      << result.errors()[0].message;
+  EXPECT_EQ(result.errors()[1].field, "gamepad.rumble");
+  EXPECT_EQ(result.errors()[1].message, "expected true or false");
+  EXPECT_EQ(result.errors()[2].field, "gamepad.axes.throttle[0]");
+  EXPECT_NE(result.errors()[2].message.find("did you mean `-lefty`?"), std::string::npos)
+      << result.errors()[2].message;
+  EXPECT_EQ(result.errors()[3].field, "gamepad.buttons.tow[0]");
+  EXPECT_NE(result.errors()[3].message.find("expected one of `a`, `b`"), std::string::npos)
+      << result.errors()[3].message;
+}
+
 TEST(Bindings, WrongTypesAreErrors) {
   const Result<InputConfig> result = parseInputConfig(R"(keyboard = 3
 [ramp]
@@ -161,8 +216,11 @@ tow = ["a"]
   EXPECT_EQ(result.errors()[2].field, "gamepad.axes.steering");
   EXPECT_EQ(result.errors()[3].field, "gamepad.axes.throttle[0]");
   EXPECT_EQ(result.errors()[4].field, "gamepad.axes.throttle[1]");
+  EXPECT_EQ(result.errors()[4].line, 6);
+  EXPECT_EQ(result.errors()[4].column, 22);  // at the element, not the key
+  EXPECT_EQ(result.errors()[4].message, "expected a string");
   EXPECT_EQ(result.errors()[5].field, "gamepad.axes.tow");
-  EXPECT_NE(result.errors()[5].message.find("analog target"), std::string::npos);
+  EXPECT_NE(result.errors()[5].message.find("unknown key"), std::string::npos);
 }
 
 TEST(Bindings, TomlSyntaxErrorHasItsLocation) {

@@ -1,65 +1,114 @@
-// ControlInput against real SDL: synthesised keyboard events, and a headless virtual game
-// controller (SDL_JoystickAttachVirtualEx) read through the GameController API.
+// ControlInput against real SDL: synthesised keyboard events, and headless virtual joysticks
+// (SDL_JoystickAttachVirtualEx) read through the GameController API.
 #include "rcvsim/input/control_input.h"
 
 #include <SDL.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "rcvsim/core/log.h"
 
 namespace rcvsim {
 namespace {
 
 constexpr double kDt = 1.0 / 60.0;
 
-SDL_Event keyEvent(Uint32 type, SDL_Keycode key, Uint8 repeat = 0) {
+// A key event for the key at `position`; its keysym.sym (the layout's meaning) is left unknown.
+SDL_Event keyEvent(Uint32 type, SDL_Scancode position, Uint8 repeat = 0) {
   SDL_Event event{};
   event.type = type;
   event.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
   event.key.repeat = repeat;
-  event.key.keysym.sym = key;
+  event.key.keysym.scancode = position;
   return event;
 }
 
 TEST(ControlInputKeyboard, KeysDriveTheRampsAndButtons) {
   ControlInput input;  // SDL not initialised: keyboard only, no controllers
   EXPECT_EQ(input.connectedGamepads(), 0);
-  EXPECT_TRUE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_w)));
-  EXPECT_TRUE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_t)));
+  EXPECT_TRUE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_W)));
+  EXPECT_TRUE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_T)));
   const ControlFrame first = input.frame(0.5);
   EXPECT_FLOAT_EQ(first.throttle, 0.5f);
   EXPECT_EQ(first.buttons, kButtonTow);
-  EXPECT_TRUE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_t, 1)));  // auto-repeat
+  EXPECT_TRUE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_T, 1)));  // auto-repeat
   EXPECT_EQ(input.frame(kDt).buttons, 0u);
-  EXPECT_FALSE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_F12)));  // not bound: caller's
+  EXPECT_FALSE(input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_F12)));  // not bound: caller's
 }
 
 TEST(ControlInputKeyboard, TwoKeysOnOneActionAndRepeats) {
   ControlInput input;
-  input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_w));
-  input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_w, 1));
-  input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_UP));
-  input.handleEvent(keyEvent(SDL_KEYUP, SDLK_w));
+  input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_W));
+  input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_W, 1));
+  input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_UP));
+  input.handleEvent(keyEvent(SDL_KEYUP, SDL_SCANCODE_W));
   EXPECT_EQ(input.frame(1.0).throttle, 1.0f);  // Up still held
-  input.handleEvent(keyEvent(SDL_KEYUP, SDLK_UP));
-  input.handleEvent(keyEvent(SDL_KEYUP, SDLK_UP));  // stray key-up
+  input.handleEvent(keyEvent(SDL_KEYUP, SDL_SCANCODE_UP));
+  input.handleEvent(keyEvent(SDL_KEYUP, SDL_SCANCODE_UP));  // stray key-up
   EXPECT_EQ(input.frame(0.5).throttle, 0.0f);
-  input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_s));
+  input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_S));
   EXPECT_LT(input.frame(kDt).throttle, 0.0f);
 }
 
 TEST(ControlInputKeyboard, SpaceTogglesTheHandbrakeGTheGear) {
   ControlInput input;
-  input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_SPACE));
-  input.handleEvent(keyEvent(SDL_KEYUP, SDLK_SPACE));
-  input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_g));
+  input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_SPACE));
+  input.handleEvent(keyEvent(SDL_KEYUP, SDL_SCANCODE_SPACE));
+  input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_G));
   ControlFrame frame = input.frame(kDt);
   EXPECT_TRUE(frame.handbrake);
   EXPECT_EQ(frame.gear, Gear::Low);
-  input.handleEvent(keyEvent(SDL_KEYDOWN, SDLK_SPACE));
+  input.handleEvent(keyEvent(SDL_KEYDOWN, SDL_SCANCODE_SPACE));
   frame = input.frame(kDt);
   EXPECT_FALSE(frame.handbrake);
   EXPECT_EQ(frame.gear, Gear::Low);
+}
+
+TEST(ControlInputKeyboard, KeysAreMatchedByPositionNotByTheLayoutsLetter) {
+  // on AZERTY the key in QWERTY's W place types z: it is still throttle forward
+  ControlInput azerty;
+  SDL_Event w_place = keyEvent(SDL_KEYDOWN, SDL_SCANCODE_W);
+  w_place.key.keysym.sym = SDLK_z;
+  EXPECT_TRUE(azerty.handleEvent(w_place));
+  EXPECT_FLOAT_EQ(azerty.frame(0.5).throttle, 0.5f);
+  w_place.type = SDL_KEYUP;
+  EXPECT_TRUE(azerty.handleEvent(w_place));
+  EXPECT_FLOAT_EQ(azerty.frame(0.25).throttle, 0.0f);
+
+  // and the key in QWERTY's Z place types w there: not bound, so no throttle
+  ControlInput other;
+  SDL_Event z_place = keyEvent(SDL_KEYDOWN, SDL_SCANCODE_Z);
+  z_place.key.keysym.sym = SDLK_w;
+  EXPECT_FALSE(other.handleEvent(z_place));
+  EXPECT_EQ(other.frame(0.5).throttle, 0.0f);
+}
+
+// Warnings passed to logWarning while a VirtualGamepad test runs.
+std::vector<std::string>& warnings() {
+  static std::vector<std::string> list;
+  return list;
+}
+
+void recordWarning(LogLevel level, const std::string& message) {
+  if (level == LogLevel::Warning) warnings().push_back(message);
+}
+
+// What a virtual pad's rumble motors were last told.
+struct RumbleLog {
+  int calls = 0;
+  Uint16 low = 0;
+  Uint16 high = 0;
+};
+
+int recordRumble(void* userdata, Uint16 low, Uint16 high) {
+  RumbleLog& log = *static_cast<RumbleLog*>(userdata);
+  ++log.calls;
+  log.low = low;
+  log.high = high;
+  return 0;
 }
 
 // SDL with the game controller subsystem and no real devices or display.
@@ -69,21 +118,50 @@ class VirtualGamepad : public ::testing::Test {
     setenv("SDL_VIDEODRIVER", "dummy", 1);
     ASSERT_EQ(SDL_Init(SDL_INIT_GAMECONTROLLER), 0) << SDL_GetError();
     drain();
+    warnings().clear();
+    previous_handler_ = setLogHandler(recordWarning);
   }
   void TearDown() override {
+    setLogHandler(previous_handler_);
     for (SDL_GameController* controller : opened_) SDL_GameControllerClose(controller);
     SDL_Quit();
   }
 
-  // Attaches a virtual controller with the full standard layout; returns its device index.
-  static int attach() {
+  // A controller with the full standard layout.
+  static SDL_VirtualJoystickDesc gamepadDesc() {
     SDL_VirtualJoystickDesc desc;
     SDL_zero(desc);
     desc.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
     desc.type = SDL_JOYSTICK_TYPE_GAMECONTROLLER;
     desc.naxes = SDL_CONTROLLER_AXIS_MAX;
     desc.nbuttons = SDL_CONTROLLER_BUTTON_MAX;
+    return desc;
+  }
+
+  // A joystick SDL has no game controller mapping for.
+  static SDL_VirtualJoystickDesc unmappedJoystickDesc() {
+    SDL_VirtualJoystickDesc desc;
+    SDL_zero(desc);
+    desc.version = SDL_VIRTUAL_JOYSTICK_DESC_VERSION;
+    desc.type = SDL_JOYSTICK_TYPE_UNKNOWN;
+    desc.naxes = 2;
+    desc.nbuttons = 4;
+    desc.vendor_id = 0x1234;  // a GUID of vendor and product, as USB devices have
+    desc.product_id = 0x5678;
+    desc.name = "Test stick";
+    return desc;
+  }
+
+  // Attaches a virtual joystick; returns its device index.
+  static int attach(const SDL_VirtualJoystickDesc& desc = gamepadDesc()) {
     return SDL_JoystickAttachVirtualEx(&desc);
+  }
+
+  // Writes a file in the test's temporary directory and returns its path.
+  static std::string writeFile(const std::string& name, const std::string& text) {
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
   }
 
   // The test's own handle on the device, for setting its virtual state.
@@ -109,6 +187,7 @@ class VirtualGamepad : public ::testing::Test {
   }
 
   std::vector<SDL_GameController*> opened_;
+  LogHandler previous_handler_ = nullptr;
 };
 
 TEST_F(VirtualGamepad, ValuesReadBackExactlyThroughTheGameControllerApi) {
@@ -265,6 +344,91 @@ TEST_F(VirtualGamepad, ButtonHeldWhileUnpluggedIsReleased) {
   drain(&input);
   ASSERT_EQ(input.connectedGamepads(), 0);
   EXPECT_EQ(input.frame(0.25).throttle, 0.0f);  // released: falls instead of rising to 0.75
+}
+
+TEST_F(VirtualGamepad, JoystickThatIsNoGameControllerIsReportedOncePerDevice) {
+  ASSERT_GE(attach(unmappedJoystickDesc()), 0) << SDL_GetError();
+  ASSERT_GE(attach(), 0) << SDL_GetError();
+  ControlInput input;
+  EXPECT_EQ(input.connectedGamepads(), 1);
+  ASSERT_EQ(warnings().size(), 1u);
+  EXPECT_NE(warnings()[0].find("\"Test stick\""), std::string::npos) << warnings()[0];
+  EXPECT_NE(warnings()[0].find("not a known game controller"), std::string::npos);
+  EXPECT_NE(warnings()[0].find("SDL_GAMECONTROLLERCONFIG"), std::string::npos);
+  EXPECT_NE(warnings()[0].find("gamecontrollerdb.txt"), std::string::npos);
+  drain(&input);  // the queued added events are of the same devices
+  EXPECT_EQ(warnings().size(), 1u);
+
+  ASSERT_GE(attach(unmappedJoystickDesc()), 0) << SDL_GetError();  // another, plugged in later
+  drain(&input);
+  EXPECT_EQ(warnings().size(), 2u);
+  drain(&input);
+  EXPECT_EQ(warnings().size(), 2u);
+  EXPECT_EQ(input.connectedGamepads(), 1);
+}
+
+TEST_F(VirtualGamepad, MappingFileMakesAJoystickAGamepad) {
+  const int device = attach(unmappedJoystickDesc());
+  ASSERT_GE(device, 0) << SDL_GetError();
+  ASSERT_FALSE(SDL_IsGameController(device));
+  char guid[33];
+  SDL_JoystickGetGUIDString(SDL_JoystickGetDeviceGUID(device), guid, sizeof guid);
+  const std::string path = writeFile(
+      "one_mapping.txt", "# Test stick\n" + std::string(guid) +
+                             ",Test stick,a:b0,b:b1,x:b2,y:b3,leftx:a0,lefty:a1,platform:" +
+                             SDL_GetPlatform() + ",\n");
+  EXPECT_EQ(loadGamepadMappings(path), 1);
+  ControlInput input;
+  EXPECT_EQ(input.connectedGamepads(), 1);
+  EXPECT_TRUE(warnings().empty()) << warnings().front();
+}
+
+TEST_F(VirtualGamepad, MissingMappingFileAddsNothingAndSaysNothing) {
+  EXPECT_EQ(loadGamepadMappings(::testing::TempDir() + "no_such_gamecontrollerdb.txt"), 0);
+  EXPECT_TRUE(warnings().empty()) << warnings().front();
+}
+
+TEST_F(VirtualGamepad, BadMappingFileIsReported) {
+  const std::string garbage =
+      writeFile("garbage_gamecontrollerdb.txt", "<!DOCTYPE html>\n<html>not mappings</html>\n");
+  EXPECT_EQ(loadGamepadMappings(garbage), -1);
+  ASSERT_EQ(warnings().size(), 1u);
+  EXPECT_NE(warnings()[0].find(garbage), std::string::npos) << warnings()[0];
+
+  // a comment alone is no mistake; a directory cannot be read
+  EXPECT_EQ(loadGamepadMappings(writeFile("comments_only.txt", "# nothing yet\n\n")), 0);
+  EXPECT_EQ(warnings().size(), 1u);
+  EXPECT_EQ(loadGamepadMappings(::testing::TempDir()), -1);
+  EXPECT_EQ(warnings().size(), 2u);
+}
+
+TEST_F(VirtualGamepad, RumbleShakesPadsThatCanUnlessTheFileTurnsItOff) {
+  RumbleLog log;
+  SDL_VirtualJoystickDesc with_motors = gamepadDesc();
+  with_motors.Rumble = recordRumble;
+  with_motors.userdata = &log;
+  ASSERT_GE(attach(with_motors), 0) << SDL_GetError();
+  ASSERT_GE(attach(), 0) << SDL_GetError();  // no motors: left alone
+
+  const Result<InputConfig> off = parseInputConfig("[gamepad]\nrumble = false\n", "off.toml");
+  ASSERT_TRUE(off.ok()) << off.describeErrors();
+  {
+    ControlInput quiet(off.value());
+    ASSERT_EQ(quiet.connectedGamepads(), 2);
+    quiet.rumble(1.0, 200);
+    EXPECT_EQ(log.calls, 0);
+  }
+
+  ControlInput input;
+  ASSERT_EQ(input.connectedGamepads(), 2);
+  input.rumble(1.0, 200);
+  EXPECT_EQ(log.calls, 1);
+  EXPECT_EQ(log.low, 0xFFFF);
+  EXPECT_EQ(log.high, 0xFFFF);
+  input.rumble(0.25, 200);
+  EXPECT_EQ(log.calls, 2);
+  EXPECT_EQ(log.low, 16384);
+  EXPECT_EQ(log.high, 16384);
 }
 
 }  // namespace

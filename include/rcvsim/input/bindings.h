@@ -2,7 +2,7 @@
 #pragma once
 
 #include <SDL_gamecontroller.h>
-#include <SDL_keycode.h>
+#include <SDL_scancode.h>
 
 #include <array>
 #include <string>
@@ -24,7 +24,8 @@ struct AxisBinding {
 
 /// Keys, gamepad buttons and gamepad axes for every action; any list may be empty.
 struct Bindings {
-  std::array<std::vector<SDL_Keycode>, kActionCount> keys;  ///< keyboard keys per Action
+  /// Keyboard keys per Action, by position (scancode), so WASD stays WASD on any layout.
+  std::array<std::vector<SDL_Scancode>, kActionCount> keys;
   std::array<std::vector<SDL_GameControllerButton>, kActionCount> buttons;  ///< pad buttons
   std::array<std::vector<AxisBinding>, kAnalogTargetCount> axes;  ///< pad axes per AnalogTarget
 
@@ -33,7 +34,7 @@ struct Bindings {
 
 /// Everything a bindings file holds.
 struct InputConfig {
-  InputSettings settings;  ///< ramp times and dead zone
+  InputSettings settings;  ///< ramp times, dead zone and rumble
   Bindings bindings;       ///< key and gamepad bindings
 
   bool operator==(const InputConfig&) const = default;
@@ -42,8 +43,9 @@ struct InputConfig {
 /// The built-in bindings; the shipped assets/input/bindings.toml spells out the same.
 InputConfig defaultInputConfig();
 
-/// Parses bindings TOML. Whatever the text leaves out keeps its default. On failure returns every
-/// problem found, each with `file_name`, line, column and field path (e.g. keyboard.tow[1]).
+/// Parses bindings TOML. Whatever the text leaves out keeps its default. Key names are read as
+/// key positions on a US keyboard (SDL scancode names). On failure returns every problem found,
+/// each with `file_name`, line, column and field path (e.g. keyboard.tow[1]), in file order.
 Result<InputConfig> parseInputConfig(std::string_view toml_text, std::string_view file_name);
 
 /// Reads and parses a bindings file (see parseInputConfig).

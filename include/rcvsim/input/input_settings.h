@@ -56,12 +56,15 @@ inline constexpr std::size_t index(AnalogTarget target) {
 std::string_view actionName(Action action);
 /// The name used in bindings files under [gamepad.axes], e.g. "steering".
 std::string_view analogTargetName(AnalogTarget target);
+/// What the action does, for the operator's briefing screen, e.g. "Tow rope".
+std::string_view actionLabel(Action action);
 
-/// Tuning of the keyboard ramps and the gamepad sticks.
+/// Tuning of the keyboard ramps and the gamepads.
 struct InputSettings {
   RampTimes throttle{1.0, 0.5};  ///< keyboard throttle ramp (Chrono's keyboard driver: 1.0 s)
   RampTimes steering{0.5, 0.3};  ///< keyboard steering ramp (Chrono's keyboard driver: 0.5 s)
   float dead_zone = 0.15f;       ///< gamepad axis magnitude below which the axis reads zero
+  bool rumble = true;            ///< whether ControlInput::rumble shakes the gamepads
 
   bool operator==(const InputSettings&) const = default;
 };
