@@ -21,6 +21,9 @@ if(RCVSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# programmer-error checks (core/assert.h) in debug and sanitizer builds; every target agrees
+add_compile_definitions($<$<OR:$<CONFIG:Debug>,$<BOOL:${RCVSIM_SANITIZE}>>:RCVSIM_ENABLE_ASSERTS>)
+
 include(cmake/Dependencies.cmake)
 
 # where the app and the tests find assets/ and scenarios/ when run from the build tree
@@ -43,3 +46,8 @@ if(RCVSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cmake --install build --prefix DIR` gives a simulator that runs from anywhere: bin/rcvsim
+# finds share/rcvsim/ beside it (src/app/app_paths.cpp)
+install(DIRECTORY assets/ DESTINATION share/rcvsim/assets)
+install(DIRECTORY scenarios/ DESTINATION share/rcvsim/scenarios)

@@ -32,88 +32,93 @@ const char* appUsage() {
          "  control frames with the seed; --replay runs them again and checks the hash.\n";
 }
 
-Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
-  AppOptions options;
-  std::vector<Error> errors;
-  auto fail = [&](const std::string& flag, const std::string& message) {
+namespace {
+
+// one flag: its name and what it does with its value (none for a switch)
+struct Flag {
+  const char* name;
+  bool takes_value;
+  // sets the option; returns an error message for a bad value, or empty
+  std::string (*apply)(AppOptions& options, const std::string& value);
+};
+
+template <typename T>
+std::string readNumber(const std::string& text, T& out, T lo, T hi, const char* expected) {
+  if (parseNumber(text, out) && out >= lo && out <= hi) return "";
+  return std::string("expected ") + expected + ", got '" + text + "'";
+}
+
+const Flag kFlags[] = {
+    {"--headless", false,
+     [](AppOptions& o, const std::string&) { return o.headless = true, std::string(); }},
+    {"--no-render", false,
+     [](AppOptions& o, const std::string&) { return o.no_render = true, std::string(); }},
+    {"--quiet", false,
+     [](AppOptions& o, const std::string&) { return o.quiet = true, std::string(); }},
+    {"--help", false,
+     [](AppOptions& o, const std::string&) { return o.help = true, std::string(); }},
+    {"-h", false, [](AppOptions& o, const std::string&) { return o.help = true, std::string(); }},
+    {"--mute", false,
+     [](AppOptions& o, const std::string&) { return o.mute = true, std::string(); }},
+    {"--size", true,
+     [](AppOptions& o, const std::string& v) {
+       const size_t x = v.find('x');
+       if (x != std::string::npos && parseNumber(v.substr(0, x), o.width) &&
+           parseNumber(v.substr(x + 1), o.height) && o.width >= 160 && o.height >= 90 &&
+           o.width <= 7680 && o.height <= 4320)
+         return std::string();
+       return "expected WxH between 160x90 and 7680x4320, got '" + v + "'";
+     }},
+    {"--fps", true,
+     [](AppOptions& o, const std::string& v) {
+       return readNumber(v, o.fps, 1.0, 240.0, "frames per second in [1, 240]");
+     }},
+    {"--seconds", true,
+     [](AppOptions& o, const std::string& v) {
+       // written so that zero is refused while 1e-300 is not
+       if (parseNumber(v, o.seconds) && o.seconds > 0 && o.seconds <= 86400) return std::string();
+       return "expected seconds in (0, 86400], got '" + v + "'";
+     }},
+    {"--step-hz", true,
+     [](AppOptions& o, const std::string& v) {
+       return readNumber(v, o.step_hz, 30.0, 2000.0, "a rate in [30, 2000] Hz");
+     }},
+    {"--seed", true,
+     [](AppOptions& o, const std::string& v) {
+       o.seed_given = true;
+       return readNumber(v, o.seed, uint64_t(0), UINT64_MAX, "a non-negative integer");
+     }},
+    {"--volume", true,
+     [](AppOptions& o, const std::string& v) {
+       return readNumber(v, o.volume, 0.0, 1.0, "a volume in [0, 1]");
+     }},
+    {"--autopilot", true,
+     [](AppOptions& o, const std::string& v) {
+       o.autopilot = v;
+       if (v == "flipflop" || v == "none" || v.rfind("script:", 0) == 0) return std::string();
+       return "expected flipflop, none or script:FILE, got '" + v + "'";
+     }},
+    {"--screenshot", true,
+     [](AppOptions& o, const std::string& v) { return o.screenshot_path = v, std::string(); }},
+    {"--json", true,
+     [](AppOptions& o, const std::string& v) { return o.json_path = v, std::string(); }},
+    {"--record", true,
+     [](AppOptions& o, const std::string& v) { return o.record_path = v, std::string(); }},
+    {"--replay", true,
+     [](AppOptions& o, const std::string& v) { return o.replay_path = v, std::string(); }},
+    {"--scenario", true,
+     [](AppOptions& o, const std::string& v) { return o.scenario_path = v, std::string(); }},
+    {"--audio-wav", true,
+     [](AppOptions& o, const std::string& v) { return o.audio_wav_path = v, std::string(); }},
+    {"--vehicle", true,
+     [](AppOptions& o, const std::string& v) { return o.vehicle_path = v, std::string(); }},
+};
+
+// flags that cannot go together, and what each combination lacks
+void checkCombinations(const AppOptions& options, std::vector<Error>& errors) {
+  auto fail = [&](const char* flag, const char* message) {
     errors.push_back(Error{"", 0, 0, flag, message});
   };
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& flag = args[i];
-    auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size()) {
-        fail(flag, "needs a value");
-        return std::nullopt;
-      }
-      return args[++i];
-    };
-    if (flag == "--headless") {
-      options.headless = true;
-    } else if (flag == "--no-render") {
-      options.no_render = true;
-    } else if (flag == "--size") {
-      if (auto v = value()) {
-        const size_t x = v->find('x');
-        if (x == std::string::npos || !parseNumber(v->substr(0, x), options.width) ||
-            !parseNumber(v->substr(x + 1), options.height) || options.width < 160 ||
-            options.height < 90 || options.width > 7680 || options.height > 4320)
-          fail(flag, "expected WxH between 160x90 and 7680x4320, got '" + *v + "'");
-      }
-    } else if (flag == "--fps") {
-      if (auto v = value();
-          v && (!parseNumber(*v, options.fps) || options.fps < 1 || options.fps > 240))
-        fail(flag, "expected frames per second in [1, 240], got '" + *v + "'");
-    } else if (flag == "--screenshot") {
-      if (auto v = value()) options.screenshot_path = *v;
-    } else if (flag == "--quiet") {
-      options.quiet = true;
-    } else if (flag == "--help" || flag == "-h") {
-      options.help = true;
-    } else if (flag == "--seconds") {
-      if (auto v = value(); v && (!parseNumber(*v, options.seconds) || !(options.seconds > 0) ||
-                                  options.seconds > 86400))
-        fail(flag, "expected seconds in (0, 86400], got '" + *v + "'");
-    } else if (flag == "--step-hz") {
-      if (auto v = value(); v && (!parseNumber(*v, options.step_hz) || options.step_hz < 30 ||
-                                  options.step_hz > 2000))
-        fail(flag, "expected a rate in [30, 2000] Hz, got '" + *v + "'");
-    } else if (flag == "--seed") {
-      if (auto v = value(); v && !parseNumber(*v, options.seed))
-        fail(flag, "expected a non-negative integer, got '" + *v + "'");
-      options.seed_given = true;
-    } else if (flag == "--autopilot") {
-      if (auto v = value()) {
-        options.autopilot = *v;
-        if (*v != "flipflop" && *v != "none" && v->rfind("script:", 0) != 0)
-          fail(flag, "expected flipflop, none or script:FILE, got '" + *v + "'");
-      }
-    } else if (flag == "--json") {
-      if (auto v = value()) options.json_path = *v;
-    } else if (flag == "--record") {
-      if (auto v = value()) options.record_path = *v;
-    } else if (flag == "--replay") {
-      if (auto v = value()) options.replay_path = *v;
-    } else if (flag == "--scenario") {
-      if (auto v = value()) options.scenario_path = *v;
-    } else if (flag == "--check") {
-      // every following argument up to the next flag is a file to check
-      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
-        options.check_paths.push_back(args[++i]);
-      if (options.check_paths.empty()) fail(flag, "needs at least one scenario file");
-    } else if (flag == "--audio-wav") {
-      if (auto v = value()) options.audio_wav_path = *v;
-    } else if (flag == "--volume") {
-      if (auto v = value();
-          v && (!parseNumber(*v, options.volume) || options.volume < 0 || options.volume > 1))
-        fail(flag, "expected a volume in [0, 1], got '" + *v + "'");
-    } else if (flag == "--mute") {
-      options.mute = true;
-    } else if (flag == "--vehicle") {
-      if (auto v = value()) options.vehicle_path = *v;
-    } else {
-      fail(flag, "unknown option (see --help)");
-    }
-  }
   if (options.headless && options.no_render)
     fail("--no-render", "cannot be combined with --headless");
   if (options.screenshot_path && options.no_render)
@@ -122,6 +127,41 @@ Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
     fail("--audio-wav", "is for headless runs (add --headless or --no-render)");
   if (options.record_path && options.replay_path)
     fail("--replay", "cannot be combined with --record");
+}
+
+}  // namespace
+
+Result<AppOptions> parseAppOptions(const std::vector<std::string>& args) {
+  AppOptions options;
+  std::vector<Error> errors;
+  auto fail = [&](const std::string& flag, const std::string& message) {
+    errors.push_back(Error{"", 0, 0, flag, message});
+  };
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& name = args[i];
+    if (name == "--check") {
+      // every following argument up to the next flag is a file to check
+      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
+        options.check_paths.push_back(args[++i]);
+      if (options.check_paths.empty()) fail(name, "needs at least one scenario file");
+      continue;
+    }
+    const Flag* flag = nullptr;
+    for (const Flag& f : kFlags)
+      if (name == f.name) flag = &f;
+    if (!flag) {
+      fail(name, "unknown option (see --help)");
+      continue;
+    }
+    if (flag->takes_value && i + 1 >= args.size()) {
+      fail(name, "needs a value");
+      continue;
+    }
+    const std::string value = flag->takes_value ? args[++i] : std::string();
+    if (const std::string problem = flag->apply(options, value); !problem.empty())
+      fail(name, problem);
+  }
+  checkCombinations(options, errors);
   if (!errors.empty()) return errors;
   return options;
 }

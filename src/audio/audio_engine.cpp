@@ -54,13 +54,6 @@ Error audioError(std::string message) {
   return e;
 }
 
-bool contains(const std::string& haystack, const char* needle) {
-  std::string lower = haystack;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return lower.find(needle) != std::string::npos;
-}
-
 void setPosition(ALuint source, const Vec3& p) {
   alSource3f(source, AL_POSITION, static_cast<float>(p.x()), static_cast<float>(p.y()),
              static_cast<float>(p.z()));
@@ -84,21 +77,35 @@ ALCdevice* openDefaultDeviceQuietly() {
 }  // namespace
 
 std::optional<Cue> cueForEvent(const Event& event) {
-  const std::string kind = eventKindName(event.kind);
-  if (kind == "impact") return Cue::Impact;
-  if (kind == "rope_taut") return Cue::RopeTaut;
-  if (kind == "attach") return Cue::Attach;
-  if (kind == "release") return Cue::Release;
-  if (kind == "gear_changed") return Cue::GearShift;
-  if (kind == "break") return cueForMaterial(event.detail);
-  return std::nullopt;
+  switch (event.kind) {
+    case EventKind::Impact:
+      return Cue::Impact;
+    case EventKind::RopeTaut:
+      return Cue::RopeTaut;
+    case EventKind::Attach:
+      return Cue::Attach;
+    case EventKind::Release:
+      return Cue::Release;
+    case EventKind::GearChanged:
+      return Cue::GearShift;
+    case EventKind::Break:
+      return cueForMaterial(event.material);
+    default:
+      return std::nullopt;
+  }
 }
 
-Cue cueForMaterial(const std::string& material) {
-  if (contains(material, "glass")) return Cue::BreakGlass;
-  if (contains(material, "wood")) return Cue::BreakWood;
-  if (contains(material, "brick")) return Cue::BreakBrick;
-  if (contains(material, "concrete")) return Cue::BreakConcrete;
+Cue cueForMaterial(Material material) {
+  switch (material) {
+    case Material::Glass:
+      return Cue::BreakGlass;
+    case Material::Wood:
+      return Cue::BreakWood;
+    case Material::Brick:
+      return Cue::BreakBrick;
+    case Material::Concrete:
+      return Cue::BreakConcrete;
+  }
   return Cue::Impact;
 }
 
@@ -134,6 +141,8 @@ struct AudioEngine::Impl {
 
   // tests and tools may hold more than one engine; each call works on its own context
   void makeCurrent() const { alcMakeContextCurrent(context); }
+  Status openOutput();
+  void setUpSources(const std::vector<WavData>& loops, const std::vector<WavData>& cues);
 
   void applyListenerGain() const {
     alListenerf(AL_GAIN, muted ? 0.0f : static_cast<float>(volume));
@@ -143,45 +152,37 @@ struct AudioEngine::Impl {
 AudioEngine::AudioEngine(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 AudioEngine::~AudioEngine() = default;
 
-Result<std::unique_ptr<AudioEngine>> AudioEngine::create(const AudioSettings& settings) {
-  // sounds first: a broken asset is reported the same with or without a sound card
-  std::vector<Error> errors;
-  std::vector<WavData> loops;
-  std::vector<WavData> cues;
-  const std::filesystem::path dir = settings.sounds_dir;
-  for (const char* name : kLoopFiles) {
+namespace {
+
+// every file of `names` from the sounds folder; a broken one is an error naming it
+std::vector<WavData> readSounds(const std::filesystem::path& dir,
+                                std::span<const char* const> names, std::vector<Error>& errors) {
+  std::vector<WavData> sounds;
+  for (const char* name : names) {
     Result<WavData> wav = readWav((dir / name).string());
     if (!wav)
       errors.insert(errors.end(), wav.errors().begin(), wav.errors().end());
     else
-      loops.push_back(std::move(wav).value());
+      sounds.push_back(std::move(wav).value());
   }
-  for (const char* name : kCueFiles) {
-    Result<WavData> wav = readWav((dir / name).string());
-    if (!wav)
-      errors.insert(errors.end(), wav.errors().begin(), wav.errors().end());
-    else
-      cues.push_back(std::move(wav).value());
-  }
-  if (!errors.empty()) return errors;
+  return sounds;
+}
 
-  auto impl = std::make_unique<Impl>();
-  impl->settings = settings;
-  impl->rpm = settings.idle_rpm;
-  impl->volume = std::clamp(settings.volume, 0.0, 1.0);
-  impl->muted = settings.muted;
+}  // namespace
 
+// the device, or the loopback renderer for offline sound, with its context current
+Status AudioEngine::Impl::openOutput() {
   std::vector<ALCint> attrs;
   if (settings.output == AudioOutput::Device) {
-    impl->device = openDefaultDeviceQuietly();
-    if (!impl->device) return audioError("no audio device could be opened; running without sound");
+    device = openDefaultDeviceQuietly();
+    if (!device) return audioError("no audio device could be opened; running without sound");
   } else {
     if (!alcIsExtensionPresent(nullptr, "ALC_SOFT_loopback"))
       return audioError("OpenAL has no ALC_SOFT_loopback; cannot render offline");
-    impl->device = alcLoopbackOpenDeviceSOFT(nullptr);
-    if (!impl->device) return audioError("cannot open an OpenAL loopback device");
+    device = alcLoopbackOpenDeviceSOFT(nullptr);
+    if (!device) return audioError("cannot open an OpenAL loopback device");
     // float output: no dither, so silence renders as exact zeros and levels stay linear
-    if (!alcIsRenderFormatSupportedSOFT(impl->device, settings.loopback_rate, ALC_MONO_SOFT,
+    if (!alcIsRenderFormatSupportedSOFT(device, settings.loopback_rate, ALC_MONO_SOFT,
                                         ALC_FLOAT_SOFT))
       return audioError("loopback device cannot render mono float at " +
                         std::to_string(settings.loopback_rate) + " Hz");
@@ -191,13 +192,18 @@ Result<std::unique_ptr<AudioEngine>> AudioEngine::create(const AudioSettings& se
              ALC_OUTPUT_LIMITER_SOFT,  ALC_FALSE};
   }
   attrs.push_back(0);
-  impl->context = alcCreateContext(impl->device, attrs.data());
-  if (!impl->context) return audioError("cannot create an OpenAL context");
-  impl->makeCurrent();
+  context = alcCreateContext(device, attrs.data());
+  if (!context) return audioError("cannot create an OpenAL context");
+  makeCurrent();
   ALCint rate = 0;
-  alcGetIntegerv(impl->device, ALC_FREQUENCY, 1, &rate);
-  impl->sample_rate = rate;
+  alcGetIntegerv(device, ALC_FREQUENCY, 1, &rate);
+  sample_rate = rate;
+  return Ok{};
+}
 
+// the loops playing from the start, and the voices for cues
+void AudioEngine::Impl::setUpSources(const std::vector<WavData>& loops,
+                                     const std::vector<WavData>& cues) {
   alDistanceModel(AL_INVERSE_DISTANCE_CLAMPED);
   // camera cuts would make the listener "move" at absurd speeds
   alDopplerFactor(0.0f);
@@ -205,37 +211,63 @@ Result<std::unique_ptr<AudioEngine>> AudioEngine::create(const AudioSettings& se
     alBufferData(buffer, AL_FORMAT_MONO16, wav.samples.data(),
                  static_cast<ALsizei>(wav.samples.size() * sizeof(int16_t)), wav.sample_rate);
   };
-  alGenBuffers(2, impl->loop_buffers.data());
-  alGenBuffers(kCueCount, impl->cue_buffers.data());
-  for (size_t i = 0; i < loops.size(); ++i) upload(impl->loop_buffers[i], loops[i]);
-  for (size_t i = 0; i < cues.size(); ++i) upload(impl->cue_buffers[i], cues[i]);
+  alGenBuffers(2, loop_buffers.data());
+  alGenBuffers(kCueCount, cue_buffers.data());
+  for (size_t i = 0; i < loops.size(); ++i) upload(loop_buffers[i], loops[i]);
+  for (size_t i = 0; i < cues.size(); ++i) upload(cue_buffers[i], cues[i]);
 
-  alGenSources(1, &impl->engine_source);
-  alGenSources(1, &impl->tracks_source);
-  alGenSources(kCueVoices, impl->voices.data());
+  alGenSources(1, &engine_source);
+  alGenSources(1, &tracks_source);
+  alGenSources(kCueVoices, voices.data());
   auto place = [](ALuint source) {
     alSourcef(source, AL_REFERENCE_DISTANCE, kReferenceDistance);
     alSourcef(source, AL_MAX_DISTANCE, kMaxDistance);
   };
-  for (ALuint s : impl->voices) place(s);
+  for (ALuint v : voices) place(v);
   for (int i = 0; i < 2; ++i) {
-    const ALuint s = i == 0 ? impl->engine_source : impl->tracks_source;
-    place(s);
-    alSourcei(s, AL_BUFFER, static_cast<ALint>(impl->loop_buffers[i]));
-    alSourcei(s, AL_LOOPING, AL_TRUE);
+    const ALuint source = i == 0 ? engine_source : tracks_source;
+    place(source);
+    alSourcei(source, AL_BUFFER, static_cast<ALint>(loop_buffers[i]));
+    alSourcei(source, AL_LOOPING, AL_TRUE);
   }
-  alSourcef(impl->engine_source, AL_GAIN,
-            static_cast<float>(settings.engine_gain * kIdleEngineGain));
-  alSourcef(impl->tracks_source, AL_GAIN, 0.0f);
-  alSourcePlay(impl->engine_source);
-  alSourcePlay(impl->tracks_source);
-  impl->applyListenerGain();
+  alSourcef(engine_source, AL_GAIN, static_cast<float>(settings.engine_gain * kIdleEngineGain));
+  alSourcef(tracks_source, AL_GAIN, 0.0f);
+  alSourcePlay(engine_source);
+  alSourcePlay(tracks_source);
+  applyListenerGain();
+}
+
+Result<std::unique_ptr<AudioEngine>> AudioEngine::create(const AudioSettings& settings) {
+  // settings built in code are checked as a file's would be
+  const bool finite = std::isfinite(settings.volume + settings.engine_gain + settings.tracks_gain +
+                                    settings.cues_gain + settings.idle_rpm + settings.max_rpm +
+                                    settings.rpm_time_constant);
+  if (!finite || settings.idle_rpm <= 0 || settings.max_rpm < settings.idle_rpm ||
+      settings.rpm_time_constant <= 0 || settings.loopback_rate < 8000 ||
+      settings.loopback_rate > 192000)
+    return audioError(
+        "audio settings must be finite, with 0 < idle_rpm <= max_rpm, a positive rpm time "
+        "constant and a loopback rate of 8 to 192 kHz");
+  // sounds first: a broken asset is reported the same with or without a sound card
+  std::vector<Error> errors;
+  const std::vector<WavData> loops = readSounds(settings.sounds_dir, kLoopFiles, errors);
+  const std::vector<WavData> cues = readSounds(settings.sounds_dir, kCueFiles, errors);
+  if (!errors.empty()) return errors;
+
+  auto impl = std::make_unique<Impl>();
+  impl->settings = settings;
+  impl->rpm = settings.idle_rpm;
+  impl->volume = std::clamp(settings.volume, 0.0, 1.0);
+  impl->muted = settings.muted;
+  if (Status opened = impl->openOutput(); !opened) return opened.errors();
+  impl->setUpSources(loops, cues);
   if (const ALenum err = alGetError(); err != AL_NO_ERROR)
     return audioError(std::string("OpenAL setup failed: ") + alGetString(err));
   return std::unique_ptr<AudioEngine>(new AudioEngine(std::move(impl)));
 }
 
-void AudioEngine::update(const SimSnapshot& snapshot, const Pose& listener, double dt) {
+void AudioEngine::update(const SimSnapshot& snapshot, std::span<const Event> events,
+                         const Pose& listener, double dt) {
   Impl& m = *impl_;
   const AudioSettings& s = m.settings;
   m.makeCurrent();
@@ -269,7 +301,7 @@ void AudioEngine::update(const SimSnapshot& snapshot, const Pose& listener, doub
                                 static_cast<float>(up.y()), static_cast<float>(up.z())};
   alListenerfv(AL_ORIENTATION, orientation);
 
-  for (const Event& e : snapshot.events) {
+  for (const Event& e : events) {
     const std::optional<Cue> cue = cueForEvent(e);
     if (!cue) continue;
     // a gear change is heard in the vehicle, wherever the event says it happened

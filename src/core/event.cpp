@@ -1,37 +1,50 @@
 #include "rcvsim/core/event.h"
 
+#include <array>
+#include <cstddef>
+
 namespace rcvsim {
 
+namespace {
+
+// names in enum order; an out-of-range value (a corrupt byte) reads as "unknown"
+template <size_t N, typename Enum>
+const char* nameOf(const std::array<const char*, N>& names, Enum value) {
+  const auto index = static_cast<size_t>(value);
+  return index < N ? names[index] : "unknown";
+}
+
+}  // namespace
+
 const char* eventKindName(EventKind kind) {
-  switch (kind) {
-    case EventKind::StabilityReset:
-      return "stability_reset";
-    case EventKind::BodyRemoved:
-      return "body_removed";
-    case EventKind::GearChanged:
-      return "gear_changed";
-    case EventKind::HandbrakeChanged:
-      return "handbrake_changed";
-    case EventKind::Impact:
-      return "impact";
-    case EventKind::Break:
-      return "break";
-    case EventKind::FragmentsExpired:
-      return "fragments_expired";
-    case EventKind::Attach:
-      return "attach";
-    case EventKind::Release:
-      return "release";
-    case EventKind::RopeTaut:
-      return "rope_taut";
-    case EventKind::ObjectiveDone:
-      return "objective_done";
-    case EventKind::ObjectiveFailed:
-      return "objective_failed";
-    case EventKind::RunFinished:
-      return "run_finished";
-  }
-  return "unknown";
+  static constexpr std::array<const char*, 13> kNames = {
+      "stability_reset", "body_removed",      "gear_changed", "handbrake_changed", "impact",
+      "break",           "fragments_expired", "attach",       "release",           "rope_taut",
+      "objective_done",  "objective_failed",  "run_finished"};
+  return nameOf(kNames, kind);
+}
+
+const char* materialName(Material material) {
+  static constexpr std::array<const char*, 4> kNames = {"glass", "wood", "brick", "concrete"};
+  return nameOf(kNames, material);
+}
+
+const char* vehiclePartName(VehiclePart part) {
+  static constexpr std::array<const char*, 6> kNames = {"none",  "hull",   "guard",
+                                                        "spike", "shield", "wheel"};
+  return nameOf(kNames, part);
+}
+
+const char* bodyRoleName(BodyRole role) {
+  static constexpr std::array<const char*, 8> kNames = {
+      "terrain", "obstacle", "debris", "chassis", "wheel", "prop", "fragment", "plant"};
+  return nameOf(kNames, role);
+}
+
+const char* runStateName(RunState state) {
+  static constexpr std::array<const char*, 4> kNames = {"running", "success", "failure",
+                                                        "time-out"};
+  return nameOf(kNames, state);
 }
 
 }  // namespace rcvsim

@@ -1,5 +1,8 @@
+# the only module that sees Bullet; its headers stay in this folder
 add_library(rcvsim_physics STATIC physics_world.cpp rope_constraint.cpp fracture.cpp)
-# bullet_world.h is shared with the vehicle rig, the only other module that sees Bullet
-target_include_directories(rcvsim_physics PUBLIC ${CMAKE_SOURCE_DIR}/include
-                           INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rcvsim_physics PUBLIC rcvsim_core PRIVATE PkgConfig::BULLET rcvsim_warnings)
+
+# Bullet's ray-cast vehicle for the comparison experiments; the simulator does not link it
+add_library(rcvsim_raycast_vehicle STATIC raycast_vehicle.cpp)
+target_link_libraries(rcvsim_raycast_vehicle PUBLIC rcvsim_physics
+                      PRIVATE PkgConfig::BULLET rcvsim_warnings)

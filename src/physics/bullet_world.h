@@ -1,11 +1,13 @@
-// Internal: Bullet-level access to a PhysicsWorld, for src/physics and the vehicle rig only.
+// Internal to src/physics: Bullet's side of a PhysicsWorld.
 #pragma once
 
 #include <btBulletDynamicsCommon.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
+#include "rcvsim/core/assert.h"
 #include "rcvsim/physics/physics_world.h"
 
 // Debian ships Bullet in float and double precision; headers and library must agree or the
@@ -35,15 +37,19 @@ inline Pose fromBt(const btTransform& t) {
   return {fromBt(t.getOrigin()), fromBt(t.getRotation())};
 }
 
+/// How a body's contacts take their friction where Bullet's per-body friction is not enough;
+/// Bullet's user pointer of the body points at it, and the contact-added callback reads it.
+struct ContactMaterial {
+  std::function<double(double x, double y)> ground_friction;  ///< friction over the ground
+  uint32_t child_mask = 0;      ///< compound children with their own friction
+  double child_friction = 0.0;  ///< their friction
+};
+
 struct PhysicsWorld::Impl {
   struct Slot {
-    std::unique_ptr<btRigidBody> body;                            ///< null while the slot is free
-    std::unique_ptr<btCollisionShape> shape;                      ///< root shape
-    std::vector<std::unique_ptr<btCollisionShape>> child_shapes;  ///< compound children
-    std::vector<double> heights;  ///< heightfield samples Bullet points into
-    ShapeInfo info;               ///< shape description for snapshots
-    /// friction over the ground (setGroundFriction); Bullet's user pointer points at it
-    std::unique_ptr<std::function<double(double, double)>> ground_friction;
+    std::unique_ptr<btRigidBody> body;          ///< null while the slot is free
+    ShapeId shape;                              ///< its registered shape
+    std::unique_ptr<ContactMaterial> material;  ///< null: Bullet's own friction rules
     BodyRole role = BodyRole::Obstacle;
     uint32_t generation = 0;
     int group = 0, mask = 0;  ///< collision filter, restored after carrying
@@ -53,27 +59,40 @@ struct PhysicsWorld::Impl {
   explicit Impl(const PhysicsSettings& settings);
   ~Impl();
 
-  /// Takes ownership of a body Bullet-side built elsewhere (the vehicle rig) and adds it.
-  BodyId adopt(std::unique_ptr<btRigidBody> body, std::unique_ptr<btCollisionShape> shape,
-               std::vector<std::unique_ptr<btCollisionShape>> children, ShapeInfo info,
-               BodyRole role, int group, int mask);
+  /// The Bullet body of a live id; asserts on a stale one (and returns null for it).
+  btRigidBody* live(BodyId id) const;
+  /// The Bullet body of an id, or null when it is stale.
+  btRigidBody* rigidBody(BodyId id) const;
+  /// The id of a body Bullet reports (invalid for one that is not ours).
+  BodyId idOf(const btCollisionObject* object) const;
   /// Adds a constraint the world owns; it is removed with either of its bodies.
   btTypedConstraint* addConstraint(std::unique_ptr<btTypedConstraint> constraint,
                                    bool disable_collisions_between_linked_bodies);
-  /// The Bullet body of a live id, or null.
-  btRigidBody* rigidBody(BodyId id) const;
-  /// Builds a rigid body with the def's material and sleep settings (not yet in the world).
-  static std::unique_ptr<btRigidBody> makeBody(const BodyDef& def, btCollisionShape* shape);
+  /// The body's contact material, made on first use (flags the body for the callback).
+  ContactMaterial& material(BodyId id);
+  /// Bullet's shape for a registered one.
+  btCollisionShape* btShape(ShapeId id) const;
 
+  PhysicsSettings settings;
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  // shapes outlive the bodies that use them: declared first, destroyed last
+  std::vector<ShapeInfo> shape_infos;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<std::vector<double>>> heightfield_samples;  ///< Bullet points in
   std::vector<Slot> slots;
   std::vector<uint32_t> free_slots;
   std::vector<std::unique_ptr<btTypedConstraint>> constraints;
-  std::vector<btTypedConstraint*> ropes;  ///< owned by `constraints`; null where removed
+  std::vector<btTypedConstraint*> ropes;   ///< owned by `constraints`; null where removed
+  std::vector<btHingeConstraint*> hinges;  ///< owned by `constraints`; null where removed
 };
+
+/// Bullet's side of a world, for the parts of src/physics outside physics_world.cpp.
+inline PhysicsWorld::Impl& bulletWorld(PhysicsWorld& world) {
+  return *world.impl_;
+}
 
 }  // namespace rcvsim

@@ -1,3 +1,5 @@
+#include "rcvsim/physics/physics_world.h"
+
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
 #include <algorithm>
@@ -27,45 +29,77 @@ double hullMargin(const std::vector<Vec3>& points) {
   return std::clamp(0.1 * box.sizes().minCoeff(), 0.002, 0.04);
 }
 
-}  // namespace
-
-namespace {
-
-// marks a body whose compound children listed in its userIndex3 have no friction
-constexpr int kFrictionlessChildrenMarker = 0x7261636b;
+// Bullet scales a shape's contact-breaking distance with its size: for the 4 m chassis that is
+// ~4 cm, which reaches under the track guards' 3 cm clearance and makes every step test them
+// against the ground triangles below. A compound keeps the plain 2 cm default; its parts still
+// collide wherever the ground rises to meet them.
+class TightCompoundShape : public btCompoundShape {
+ public:
+  btScalar getContactBreakingThreshold(btScalar threshold) const override { return threshold; }
+};
 
 // Bullet calls this for each new contact point of a body flagged CF_CUSTOM_MATERIAL_CALLBACK.
 bool onContactAdded(btManifoldPoint& point, const btCollisionObjectWrapper* wrap0, int, int index0,
                     const btCollisionObjectWrapper* wrap1, int, int index1) {
   const btCollisionObject* a = wrap0->getCollisionObject();
   const btCollisionObject* b = wrap1->getCollisionObject();
-  auto frictionless = [](const btCollisionObject* object, int index) {
-    return object->getUserIndex2() == kFrictionlessChildrenMarker && index >= 0 && index < 31 &&
-           (object->getUserIndex3() >> index & 1);
-  };
-  if (frictionless(a, index0) || frictionless(b, index1)) {
-    point.m_combinedFriction = 0;
-    point.m_combinedRollingFriction = 0;
-    point.m_combinedSpinningFriction = 0;
+  const auto* material_a = static_cast<const ContactMaterial*>(a->getUserPointer());
+  const auto* material_b = static_cast<const ContactMaterial*>(b->getUserPointer());
+  // a compound child with its own friction decides the contact's friction
+  auto ownChild = [&point](const ContactMaterial* m, int index, const btCollisionObject* other) {
+    if (!m || index < 0 || index >= 31 || !(m->child_mask >> index & 1)) return false;
+    point.m_combinedFriction = m->child_friction * other->getFriction();
+    if (m->child_friction == 0) {
+      point.m_combinedRollingFriction = 0;
+      point.m_combinedSpinningFriction = 0;
+    }
     return true;
-  }
-  using Field = std::function<double(double, double)>;
-  if (const auto* field = static_cast<const Field*>(a->getUserPointer())) {
+  };
+  if (ownChild(material_a, index0, b) || ownChild(material_b, index1, a)) return true;
+  if (material_a && material_a->ground_friction) {
     const btVector3& p = point.getPositionWorldOnA();
-    point.m_combinedFriction = (*field)(p.x(), p.y()) * b->getFriction();
-  } else if (const auto* field_b = static_cast<const Field*>(b->getUserPointer())) {
+    point.m_combinedFriction = material_a->ground_friction(p.x(), p.y()) * b->getFriction();
+  } else if (material_b && material_b->ground_friction) {
     const btVector3& p = point.getPositionWorldOnB();
-    point.m_combinedFriction = (*field_b)(p.x(), p.y()) * a->getFriction();
+    point.m_combinedFriction = material_b->ground_friction(p.x(), p.y()) * a->getFriction();
   }
   return true;
 }
 
+std::unique_ptr<btCollisionShape> makeConvexShape(const ShapeInfo& info) {
+  switch (info.kind) {
+    case ShapeKind::Box:
+      return std::make_unique<btBoxShape>(toBt(info.half_extents));
+    case ShapeKind::Sphere:
+      return std::make_unique<btSphereShape>(info.radius);
+    case ShapeKind::ConvexHull: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Vec3& p : info.hull_points) hull->addPoint(toBt(p), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(info.margin > 0 ? info.margin : hullMargin(info.hull_points));
+      return hull;
+    }
+    case ShapeKind::Heightfield:
+    case ShapeKind::Compound:
+      break;
+  }
+  return nullptr;
+}
+
+bool finiteSettings(const PhysicsSettings& s) {
+  return s.gravity.allFinite() && s.solver_iterations >= 1 && s.solver_iterations <= 1000;
+}
+
 }  // namespace
 
-PhysicsWorld::Impl::Impl(const PhysicsSettings& settings) {
+PhysicsWorld::Impl::Impl(const PhysicsSettings& s) : settings(s) {
+  RCVSIM_ASSERT(finiteSettings(s), "physics settings must be finite, with 1..1000 iterations");
   gContactAddedCallback = onContactAdded;
-  world.setGravity(toBt(settings.gravity));
-  world.getSolverInfo().m_numIterations = settings.solver_iterations;
+  world.setGravity(toBt(s.gravity));
+  btContactSolverInfo& solver_info = world.getSolverInfo();
+  solver_info.m_numIterations = s.solver_iterations;
+  if (s.two_friction_directions) solver_info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  if (s.randomize_constraint_order) solver_info.m_solverMode |= SOLVER_RANDMIZE_ORDER;
 }
 
 PhysicsWorld::Impl::~Impl() {
@@ -74,8 +108,70 @@ PhysicsWorld::Impl::~Impl() {
     if (s.body) world.removeRigidBody(s.body.get());
 }
 
-std::unique_ptr<btRigidBody> PhysicsWorld::Impl::makeBody(const BodyDef& def,
-                                                          btCollisionShape* shape) {
+btRigidBody* PhysicsWorld::Impl::rigidBody(BodyId id) const {
+  if (id.index >= slots.size()) return nullptr;
+  const Slot& slot = slots[id.index];
+  return slot.generation == id.generation ? slot.body.get() : nullptr;
+}
+
+btRigidBody* PhysicsWorld::Impl::live(BodyId id) const {
+  btRigidBody* body = rigidBody(id);
+  RCVSIM_ASSERT(body, "stale or invalid body id");
+  return body;
+}
+
+BodyId PhysicsWorld::Impl::idOf(const btCollisionObject* object) const {
+  const auto index = static_cast<uint32_t>(object->getUserIndex());
+  return index < slots.size() ? BodyId{index, slots[index].generation} : BodyId{};
+}
+
+btTypedConstraint* PhysicsWorld::Impl::addConstraint(std::unique_ptr<btTypedConstraint> constraint,
+                                                     bool disable_collisions) {
+  world.addConstraint(constraint.get(), disable_collisions);
+  constraints.push_back(std::move(constraint));
+  return constraints.back().get();
+}
+
+btCollisionShape* PhysicsWorld::Impl::btShape(ShapeId id) const {
+  RCVSIM_ASSERT(id.index < shapes.size(), "unregistered shape id");
+  return shapes[id.index].get();
+}
+
+PhysicsWorld::PhysicsWorld(const PhysicsSettings& settings)
+    : impl_(std::make_unique<Impl>(settings)) {}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+const PhysicsSettings& PhysicsWorld::settings() const {
+  return impl_->settings;
+}
+
+ShapeId PhysicsWorld::addShape(ShapeInfo info) {
+  std::unique_ptr<btCollisionShape> shape;
+  if (info.kind == ShapeKind::Compound) {
+    auto compound = std::make_unique<TightCompoundShape>();
+    for (const CompoundChild& child : info.children)
+      compound->addChildShape(toBt(child.pose), impl_->btShape(child.shape));
+    shape = std::move(compound);
+  } else {
+    RCVSIM_ASSERT(info.kind != ShapeKind::Heightfield, "heightfields come from createHeightfield");
+    shape = makeConvexShape(info);
+  }
+  impl_->shapes.push_back(std::move(shape));
+  impl_->shape_infos.push_back(std::move(info));
+  return ShapeId{uint32_t(impl_->shapes.size() - 1)};
+}
+
+const std::vector<ShapeInfo>& PhysicsWorld::shapes() const {
+  return impl_->shape_infos;
+}
+
+BodyId PhysicsWorld::createBody(const BodyDef& def, ShapeId shape_id) {
+  RCVSIM_ASSERT(def.pose.position.allFinite() && def.pose.orientation.coeffs().allFinite() &&
+                    std::isfinite(def.mass) && def.mass >= 0 && def.linear_velocity.allFinite() &&
+                    std::isfinite(def.friction) && def.anisotropic_friction.allFinite(),
+                "body definition must be finite with a non-negative mass");
+  btCollisionShape* shape = impl_->btShape(shape_id);
   btVector3 inertia(0, 0, 0);
   if (def.mass > 0) shape->calculateLocalInertia(def.mass, inertia);
   btRigidBody::btRigidBodyConstructionInfo info(def.mass, nullptr, shape, inertia);
@@ -87,131 +183,108 @@ std::unique_ptr<btRigidBody> PhysicsWorld::Impl::makeBody(const BodyDef& def,
   auto body = std::make_unique<btRigidBody>(info);
   body->setLinearVelocity(toBt(def.linear_velocity));
   if (!def.allow_sleep) body->setActivationState(DISABLE_DEACTIVATION);
-  return body;
-}
-
-BodyId PhysicsWorld::Impl::adopt(std::unique_ptr<btRigidBody> body,
-                                 std::unique_ptr<btCollisionShape> shape,
-                                 std::vector<std::unique_ptr<btCollisionShape>> children,
-                                 ShapeInfo info, BodyRole role, int group, int mask) {
-  uint32_t index;
-  if (!free_slots.empty()) {
-    index = free_slots.back();
-    free_slots.pop_back();
-  } else {
-    index = static_cast<uint32_t>(slots.size());
-    slots.emplace_back();
+  if (def.inertia_box) {
+    // a compound's own inertia is its bounding box's; the vehicle's outline is a better guess
+    btVector3 box_inertia;
+    btBoxShape(toBt(*def.inertia_box)).calculateLocalInertia(def.mass, box_inertia);
+    body->setMassProps(def.mass, box_inertia);
   }
-  Slot& slot = slots[index];
+  if (def.anisotropic_friction != Vec3::Ones())
+    body->setAnisotropicFriction(toBt(def.anisotropic_friction),
+                                 btCollisionObject::CF_ANISOTROPIC_FRICTION);
+
+  Impl& m = *impl_;
+  uint32_t index;
+  if (!m.free_slots.empty()) {
+    index = m.free_slots.back();
+    m.free_slots.pop_back();
+  } else {
+    index = static_cast<uint32_t>(m.slots.size());
+    m.slots.emplace_back();
+  }
+  Impl::Slot& slot = m.slots[index];
   body->setUserIndex(static_cast<int>(index));
-  world.addRigidBody(body.get(), group, mask);
+  m.world.addRigidBody(body.get(), def.group, def.mask);
   slot.body = std::move(body);
-  slot.shape = std::move(shape);
-  slot.child_shapes = std::move(children);
-  slot.info = std::move(info);
-  slot.role = role;
-  slot.group = group;
-  slot.mask = mask;
+  slot.shape = shape_id;
+  slot.role = def.role;
+  slot.group = def.group;
+  slot.mask = def.mask;
   slot.mass = slot.body->getMass();
   return BodyId{index, slot.generation};
 }
 
-btTypedConstraint* PhysicsWorld::Impl::addConstraint(std::unique_ptr<btTypedConstraint> constraint,
-                                                     bool disable_collisions) {
-  world.addConstraint(constraint.get(), disable_collisions);
-  constraints.push_back(std::move(constraint));
-  return constraints.back().get();
-}
-
-btRigidBody* PhysicsWorld::Impl::rigidBody(BodyId id) const {
-  if (id.index >= slots.size()) return nullptr;
-  const Slot& slot = slots[id.index];
-  return slot.generation == id.generation ? slot.body.get() : nullptr;
-}
-
-PhysicsWorld::PhysicsWorld(const PhysicsSettings& settings)
-    : impl_(std::make_unique<Impl>(settings)) {}
-
-PhysicsWorld::~PhysicsWorld() = default;
-
 BodyId PhysicsWorld::createBox(const BodyDef& def, const Vec3& half_extents) {
-  auto shape = std::make_unique<btBoxShape>(toBt(half_extents));
-  ShapeInfo info{ShapeKind::Box, half_extents, 0.0, {}};
-  auto body = Impl::makeBody(def, shape.get());
-  return impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role, def.group,
-                      def.mask);
+  return createBody(def, addShape(boxShape(half_extents)));
 }
 
 BodyId PhysicsWorld::createSphere(const BodyDef& def, double radius) {
-  auto shape = std::make_unique<btSphereShape>(radius);
-  ShapeInfo info{ShapeKind::Sphere, Vec3::Constant(radius), radius, {}};
-  auto body = Impl::makeBody(def, shape.get());
-  return impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role, def.group,
-                      def.mask);
+  return createBody(def, addShape(sphereShape(radius)));
 }
 
 BodyId PhysicsWorld::createConvexHull(const BodyDef& def, const std::vector<Vec3>& points) {
-  auto shape = std::make_unique<btConvexHullShape>();
-  for (const Vec3& p : points) shape->addPoint(toBt(p), false);
-  shape->recalcLocalAabb();
-  shape->setMargin(hullMargin(points));
-  ShapeInfo info{ShapeKind::ConvexHull, Vec3::Zero(), 0.0, points};
-  auto body = Impl::makeBody(def, shape.get());
-  return impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role, def.group,
-                      def.mask);
+  return createBody(def, addShape(hullShape(points)));
 }
 
 BodyId PhysicsWorld::createHeightfield(const Heightfield& field, double friction) {
   auto [lo, hi] = field.range();
-  // Bullet centres a heightfield on the middle of its height range, so the body sits there.
-  std::vector<double> heights = field.heights;
+  // Bullet keeps a pointer to the samples and centres the shape on the middle of its range
+  auto& samples =
+      impl_->heightfield_samples.emplace_back(std::make_unique<std::vector<double>>(field.heights));
   auto shape = std::make_unique<btHeightfieldTerrainShape>(field.columns, field.rows,
-                                                           heights.data(), lo, hi, 2, false);
+                                                           samples->data(), lo, hi, 2, false);
   shape->setLocalScaling(btVector3(field.spacing, field.spacing, 1.0));
   shape->buildAccelerator();
+  impl_->shapes.push_back(std::move(shape));
+  ShapeInfo info = boxShape(Vec3(field.width() / 2, field.depth() / 2, (hi - lo) / 2));
+  info.kind = ShapeKind::Heightfield;
+  impl_->shape_infos.push_back(std::move(info));
   BodyDef def;
   def.role = BodyRole::Terrain;
   def.friction = friction;
   def.group = kGroupStatic;
   def.mask = kGroupAll;  // static pairs are skipped anyway; queries of any group hit it
   def.pose.position = Vec3(0, 0, 0.5 * (lo + hi));
-  auto body = Impl::makeBody(def, shape.get());
-  ShapeInfo info{
-      ShapeKind::Heightfield, Vec3(field.width() / 2, field.depth() / 2, (hi - lo) / 2), 0.0, {}};
-  BodyId id = impl_->adopt(std::move(body), std::move(shape), {}, std::move(info), def.role,
-                           def.group, def.mask);
-  impl_->slots[id.index].heights = std::move(heights);
-  return id;
+  return createBody(def, ShapeId{uint32_t(impl_->shapes.size() - 1)});
+}
+
+ContactMaterial& PhysicsWorld::Impl::material(BodyId id) {
+  Slot& slot = slots[id.index];
+  if (!slot.material) {
+    slot.material = std::make_unique<ContactMaterial>();
+    slot.body->setUserPointer(slot.material.get());
+    slot.body->setCollisionFlags(slot.body->getCollisionFlags() |
+                                 btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  }
+  return *slot.material;
 }
 
 void PhysicsWorld::setGroundFriction(BodyId id, std::function<double(double, double)> friction) {
-  btRigidBody* body = impl_->rigidBody(id);
-  if (!body) return;
-  auto& field = impl_->slots[id.index].ground_friction;
-  field = std::make_unique<std::function<double(double, double)>>(std::move(friction));
-  body->setUserPointer(field.get());
-  body->setCollisionFlags(body->getCollisionFlags() |
-                          btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  if (impl_->live(id)) impl_->material(id).ground_friction = std::move(friction);
 }
 
-void PhysicsWorld::setFrictionlessChildren(BodyId id, uint32_t child_mask) {
-  btRigidBody* body = impl_->rigidBody(id);
-  if (!body) return;
-  body->setCollisionFlags(body->getCollisionFlags() |
-                          btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-  body->setUserIndex2(kFrictionlessChildrenMarker);
-  body->setUserIndex3(int(child_mask & 0x7fffffffu));
+void PhysicsWorld::setChildFriction(BodyId id, uint32_t child_mask, double friction) {
+  RCVSIM_ASSERT(std::isfinite(friction) && friction >= 0, "friction must be finite, not negative");
+  if (!impl_->live(id)) return;
+  ContactMaterial& material = impl_->material(id);
+  material.child_mask = child_mask & 0x7fffffffu;
+  material.child_friction = friction;
 }
 
 void PhysicsWorld::destroyBody(BodyId id) {
   btRigidBody* body = impl_->rigidBody(id);
   if (!body) return;
-  // ropes only point into `constraints`: forget them before those constraints are freed
+  auto touches = [body](const btTypedConstraint* c) {
+    return &c->getRigidBodyA() == body || &c->getRigidBodyB() == body;
+  };
+  // ropes and hinges only point into `constraints`: forget them before those are freed
   for (btTypedConstraint*& rope : impl_->ropes)
-    if (rope && (&rope->getRigidBodyA() == body || &rope->getRigidBodyB() == body)) rope = nullptr;
+    if (rope && touches(rope)) rope = nullptr;
+  for (btHingeConstraint*& hinge : impl_->hinges)
+    if (hinge && touches(hinge)) hinge = nullptr;
   auto& constraints = impl_->constraints;
   for (auto it = constraints.begin(); it != constraints.end();) {
-    if (&(*it)->getRigidBodyA() == body || &(*it)->getRigidBodyB() == body) {
+    if (touches(it->get())) {
       impl_->world.removeConstraint(it->get());
       it = constraints.erase(it);
     } else {
@@ -231,23 +304,33 @@ bool PhysicsWorld::exists(BodyId id) const {
 }
 
 Pose PhysicsWorld::pose(BodyId id) const {
-  const btRigidBody* body = impl_->rigidBody(id);
+  const btRigidBody* body = impl_->live(id);
   return body ? fromBt(body->getWorldTransform()) : Pose{};
 }
 
+Vec3 PhysicsWorld::toWorldDirection(BodyId id, const Vec3& local) const {
+  const btRigidBody* body = impl_->live(id);
+  return body ? fromBt(body->getWorldTransform().getBasis() * toBt(local)) : local;
+}
+
 Vec3 PhysicsWorld::linearVelocity(BodyId id) const {
-  const btRigidBody* body = impl_->rigidBody(id);
+  const btRigidBody* body = impl_->live(id);
   return body ? fromBt(body->getLinearVelocity()) : Vec3::Zero();
 }
 
 Vec3 PhysicsWorld::angularVelocity(BodyId id) const {
-  const btRigidBody* body = impl_->rigidBody(id);
+  const btRigidBody* body = impl_->live(id);
   return body ? fromBt(body->getAngularVelocity()) : Vec3::Zero();
+}
+
+Vec3 PhysicsWorld::velocityAt(BodyId id, const Vec3& offset) const {
+  const btRigidBody* body = impl_->live(id);
+  return body ? fromBt(body->getVelocityInLocalPoint(toBt(offset))) : Vec3::Zero();
 }
 
 void PhysicsWorld::teleport(BodyId id, const Pose& pose, const Vec3& linear_velocity,
                             const Vec3& angular_velocity) {
-  btRigidBody* body = impl_->rigidBody(id);
+  btRigidBody* body = impl_->live(id);
   if (!body) return;
   body->setWorldTransform(toBt(pose));
   body->setInterpolationWorldTransform(body->getWorldTransform());
@@ -264,13 +347,58 @@ void PhysicsWorld::teleport(BodyId id, const Pose& pose, const Vec3& linear_velo
 }
 
 void PhysicsWorld::setLinearVelocity(BodyId id, const Vec3& velocity) {
-  if (btRigidBody* body = impl_->rigidBody(id)) {
+  if (btRigidBody* body = impl_->live(id)) {
     body->setLinearVelocity(toBt(velocity));
     body->activate(true);
   }
 }
 
+void PhysicsWorld::applyForce(BodyId id, const Vec3& force, const Vec3& offset) {
+  if (btRigidBody* body = impl_->live(id)) body->applyForce(toBt(force), toBt(offset));
+}
+
+void PhysicsWorld::applyTorque(BodyId id, const Vec3& torque) {
+  if (btRigidBody* body = impl_->live(id)) body->applyTorque(toBt(torque));
+}
+
+JointId PhysicsWorld::createHinge(const HingeDef& def) {
+  btRigidBody* a = impl_->live(def.a);
+  btRigidBody* b = impl_->live(def.b);
+  if (!a || !b) return {};
+  auto hinge = std::make_unique<btHingeConstraint>(*a, *b, toBt(def.pivot_a), toBt(def.pivot_b),
+                                                   toBt(def.axis_a), toBt(def.axis_b));
+  auto* added = static_cast<btHingeConstraint*>(
+      impl_->addConstraint(std::move(hinge), !def.collide_connected));
+  impl_->hinges.push_back(added);
+  return JointId{uint32_t(impl_->hinges.size() - 1)};
+}
+
+namespace {
+
+btHingeConstraint* liveHinge(const PhysicsWorld::Impl& impl, JointId id) {
+  btHingeConstraint* hinge = id.index < impl.hinges.size() ? impl.hinges[id.index] : nullptr;
+  RCVSIM_ASSERT(hinge, "stale or invalid joint id");
+  return hinge;
+}
+
+}  // namespace
+
+void PhysicsWorld::setHingeMotor(JointId id, double target_speed, double max_impulse) {
+  if (btHingeConstraint* hinge = liveHinge(*impl_, id))
+    hinge->enableAngularMotor(true, target_speed, max_impulse);
+}
+
+void PhysicsWorld::setHingeLimits(JointId id, double lower, double upper) {
+  if (btHingeConstraint* hinge = liveHinge(*impl_, id)) hinge->setLimit(lower, upper);
+}
+
+double PhysicsWorld::hingeAngle(JointId id) const {
+  btHingeConstraint* hinge = liveHinge(*impl_, id);
+  return hinge ? hinge->getHingeAngle() : 0.0;
+}
+
 void PhysicsWorld::step(double dt) {
+  RCVSIM_ASSERT(std::isfinite(dt) && dt > 0, "a step needs a positive, finite length");
   // maxSubSteps = 0 makes Bullet take exactly one step of dt: no accumulator, no interpolation
   impl_->world.stepSimulation(dt, 0);
 }
@@ -286,19 +414,9 @@ RayHit PhysicsWorld::rayCast(const Vec3& from, const Vec3& to, int mask) const {
   hit.point = fromBt(callback.m_hitPointWorld);
   hit.normal = fromBt(callback.m_hitNormalWorld);
   hit.fraction = callback.m_closestHitFraction;
-  const auto index = static_cast<uint32_t>(callback.m_collisionObject->getUserIndex());
-  if (index < impl_->slots.size()) hit.body = BodyId{index, impl_->slots[index].generation};
+  hit.body = impl_->idOf(callback.m_collisionObject);
   return hit;
 }
-
-namespace {
-
-BodyId idOf(const PhysicsWorld::Impl& impl, const btCollisionObject* object) {
-  const auto index = static_cast<uint32_t>(object->getUserIndex());
-  return index < impl.slots.size() ? BodyId{index, impl.slots[index].generation} : BodyId{};
-}
-
-}  // namespace
 
 std::vector<ContactImpulse> PhysicsWorld::contactImpulses(double min_impulse) const {
   std::vector<ContactImpulse> out;
@@ -318,9 +436,41 @@ std::vector<ContactImpulse> PhysicsWorld::contactImpulses(double min_impulse) co
       }
     }
     if (manifold->getNumContacts() == 0 || contact.impulse < min_impulse) continue;
-    contact.a = idOf(*impl_, manifold->getBody0());
-    contact.b = idOf(*impl_, manifold->getBody1());
+    contact.a = impl_->idOf(manifold->getBody0());
+    contact.b = impl_->idOf(manifold->getBody1());
     out.push_back(contact);
+  }
+  return out;
+}
+
+std::vector<bool> PhysicsWorld::inContact(std::span<const BodyId> bodies) const {
+  std::vector<bool> contact(bodies.size(), false);
+  std::vector<const btRigidBody*> live(bodies.size());
+  for (size_t i = 0; i < bodies.size(); ++i) live[i] = impl_->live(bodies[i]);
+  const int manifolds = impl_->dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* manifold = impl_->dispatcher.getManifoldByIndexInternal(m);
+    if (manifold->getNumContacts() == 0) continue;
+    for (size_t i = 0; i < live.size(); ++i)
+      if (manifold->getBody0() == live[i] || manifold->getBody1() == live[i]) contact[i] = true;
+  }
+  return contact;
+}
+
+std::vector<ContactPoint> PhysicsWorld::contactPoints(BodyId id) const {
+  std::vector<ContactPoint> out;
+  const btRigidBody* body = impl_->live(id);
+  for (int m = 0; m < impl_->dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = impl_->dispatcher.getManifoldByIndexInternal(m);
+    const bool first = manifold->getBody0() == body;
+    if (!first && manifold->getBody1() != body) continue;
+    const BodyId other = impl_->idOf(first ? manifold->getBody1() : manifold->getBody0());
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      out.push_back({other, first ? point.m_index0 : point.m_index1, point.m_combinedFriction,
+                     point.getAppliedImpulse(),
+                     fromBt(first ? point.getPositionWorldOnA() : point.getPositionWorldOnB())});
+    }
   }
   return out;
 }
@@ -337,7 +487,7 @@ std::vector<BodyId> PhysicsWorld::overlapBox(const Pose& pose, const Vec3& half_
     btScalar addSingleResult(btManifoldPoint&, const btCollisionObjectWrapper* a, int, int,
                              const btCollisionObjectWrapper* b, int, int) override {
       for (const btCollisionObjectWrapper* w : {a, b}) {
-        const BodyId id = idOf(*impl, w->getCollisionObject());
+        const BodyId id = impl->idOf(w->getCollisionObject());
         if (id.valid() && std::find(found.begin(), found.end(), id) == found.end())
           found.push_back(id);
       }
@@ -353,8 +503,8 @@ std::vector<BodyId> PhysicsWorld::overlapBox(const Pose& pose, const Vec3& half_
 
 RopeId PhysicsWorld::createRope(BodyId a, const Vec3& anchor_a, BodyId b, const Vec3& anchor_b,
                                 double length) {
-  btRigidBody* body_a = impl_->rigidBody(a);
-  btRigidBody* body_b = impl_->rigidBody(b);
+  btRigidBody* body_a = impl_->live(a);
+  btRigidBody* body_b = impl_->live(b);
   if (!body_a || !body_b) return {};
   // anchors are given in the bodies' frames, which are their centres of mass here
   auto rope =
@@ -390,7 +540,7 @@ RopeState PhysicsWorld::ropeState(RopeId id) const {
 }
 
 void PhysicsWorld::setCarried(BodyId id, bool carried) {
-  btRigidBody* body = impl_->rigidBody(id);
+  btRigidBody* body = impl_->live(id);
   if (!body) return;
   Impl::Slot& slot = impl_->slots[id.index];
   // Bullet files a body as static, dynamic or kinematic when it is added: re-add it to change
@@ -408,7 +558,7 @@ void PhysicsWorld::setCarried(BodyId id, bool carried) {
         body->getCollisionFlags() &
         ~(btCollisionObject::CF_KINEMATIC_OBJECT | btCollisionObject::CF_NO_CONTACT_RESPONSE));
     btVector3 inertia(0, 0, 0);
-    if (slot.mass > 0) slot.shape->calculateLocalInertia(slot.mass, inertia);
+    if (slot.mass > 0) impl_->btShape(slot.shape)->calculateLocalInertia(slot.mass, inertia);
     body->setMassProps(slot.mass, inertia);
     body->updateInertiaTensor();
     body->forceActivationState(ACTIVE_TAG);
@@ -417,7 +567,7 @@ void PhysicsWorld::setCarried(BodyId id, bool carried) {
 }
 
 double PhysicsWorld::mass(BodyId id) const {
-  const btRigidBody* body = impl_->rigidBody(id);
+  const btRigidBody* body = impl_->live(id);
   return body ? body->getMass() : 0.0;
 }
 
@@ -463,13 +613,30 @@ int PhysicsWorld::awakeBodyCount() const {
   return awake;
 }
 
+BodyRole PhysicsWorld::role(BodyId id) const {
+  impl_->live(id);
+  return id.index < impl_->slots.size() ? impl_->slots[id.index].role : BodyRole::Obstacle;
+}
+
+BodySnapshot PhysicsWorld::snapshotOf(BodyId id) const {
+  BodySnapshot snapshot;
+  snapshot.id = id;
+  const btRigidBody* body = impl_->live(id);
+  if (!body) return snapshot;
+  const Impl::Slot& slot = impl_->slots[id.index];
+  snapshot.role = slot.role;
+  snapshot.shape = slot.shape;
+  snapshot.pose = fromBt(body->getWorldTransform());
+  snapshot.awake = body->isActive();
+  return snapshot;
+}
+
 void PhysicsWorld::appendSnapshots(std::vector<BodySnapshot>& out,
                                    std::initializer_list<BodyRole> roles) const {
   for (uint32_t i = 0; i < impl_->slots.size(); ++i) {
     const Impl::Slot& slot = impl_->slots[i];
     if (!slot.body || std::find(roles.begin(), roles.end(), slot.role) == roles.end()) continue;
-    out.push_back(BodySnapshot{i, slot.role, &slot.info, fromBt(slot.body->getWorldTransform()),
-                               slot.body->isActive(), nullptr});
+    out.push_back(snapshotOf(BodyId{i, slot.generation}));
   }
 }
 

@@ -1,12 +1,13 @@
-# Renderer: GL 4.5 core through EGL (headless) or SDL2 (window); models through assimp.
+# Renderer: GL 4.5 core through EGL (headless) or SDL2 (window); models through assimp. It reads
+# snapshots (core), the world's data and the vehicle's settings, never the physics.
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 add_library(rcvsim_render STATIC
-  dust.cpp gl_context.cpp gl_util.cpp image.cpp model.cpp renderer.cpp scene_batch.cpp
-  terrain_mesh.cpp vegetation.cpp view.cpp)
+  dust_renderer.cpp gl_context.cpp gl_util.cpp image.cpp model.cpp renderer.cpp scene_batch.cpp
+  terrain_mesh.cpp vegetation_renderer.cpp view.cpp view_pose.cpp)
 target_link_libraries(rcvsim_render
-  PUBLIC rcvsim_core rcvsim_hud rcvsim_world
+  PUBLIC rcvsim_core rcvsim_hud rcvsim_world rcvsim_vehicle_settings
   PRIVATE rcvsim_warnings rcvsim_stb PkgConfig::EGL PkgConfig::OPENGL PkgConfig::ASSIMP
           PkgConfig::SDL2)

@@ -11,13 +11,15 @@
 #include <optional>
 #include <unordered_map>
 
-#include "dust.h"
+#include "dust_renderer.h"
 #include "gl_util.h"
+#include "rcvsim/core/log.h"
 #include "rcvsim/render/model.h"
+#include "rcvsim/render/view_pose.h"
 #include "scene_batch.h"
 #include "shaders.h"
 #include "terrain_mesh.h"
-#include "vegetation.h"
+#include "vegetation_renderer.h"
 #include "view.h"
 
 namespace rcvsim {
@@ -110,9 +112,6 @@ Image readTexture(GLuint texture, int w, int h) {
 
 constexpr uint32_t kRopeColor = rgba(235, 190, 30);
 
-// Each vehicle camera sits in a housing about 0.2 m across; the near plane clears it.
-constexpr float kMountNearPlane = 0.25f;
-
 Eigen::Matrix3f toMatrix(const Quat& q) {
   return q.toRotationMatrix().cast<float>();
 }
@@ -141,23 +140,21 @@ struct Renderer::Impl {
   render::DustRenderer dust;
   ModelPart cube = render::makeCube();
   ModelPart sphere = render::makeSphere();
-  struct Hull {
-    size_t points = 0;
-    Vec3 first = Vec3::Zero();  // with the count, tells a reused address from the same shape
-    int64_t used = -1;          // frame that last drew it; older entries are dropped
-    ModelPart mesh;
-  };
-  std::unordered_map<const ShapeInfo*, Hull> hulls;
-  std::vector<BoundPart> vehicle_parts;  // empty: boxes from the settings
+  SceneModel model;                             // shapes and models the bodies name
+  std::vector<std::optional<ModelPart>> hulls;  // by ShapeId, built when first drawn
+  std::vector<BoundPart> vehicle_parts;         // empty: boxes from the settings
   std::optional<ModelData> operator_model;
   struct PropModel {
     ModelData model;
     Eigen::Vector3f min = Eigen::Vector3f::Constant(1e30f);  // bounds in the model frame
     Eigen::Vector3f max = Eigen::Vector3f::Constant(-1e30f);
   };
-  // by file, loaded on first use; nullopt: it failed to load (warned once), drawn as its box
-  std::unordered_map<std::string, std::optional<PropModel>> prop_models;
+  // by MeshId, loaded on first use; a model that fails to load is warned of once and drawn as
+  // its box
+  std::vector<std::optional<PropModel>> prop_models;
+  std::vector<bool> prop_model_tried;
   Eigen::Vector3f operator_feet = Eigen::Vector3f::Zero();
+  double operator_ground = 0.0;
 
   GLuint lit = 0, plant = 0, sky = 0, quad = 0, image = 0;
   GLuint quad_vao = 0, quad_vbo = 0, empty_vao = 0;
@@ -184,9 +181,18 @@ struct Renderer::Impl {
     glDeleteBuffers(1, &quad_vbo);
   }
 
+  Status loadModels();
+  Status buildPrograms();
+  void buildScene(const Heightfield& ground, const Scenery& scenery);
+  void buildTargets();
+  Status setLight(const Scenery& scenery);
   ViewCamera cameraFor(int view, const SimSnapshot& snap, int w, int h, bool small) const;
   void placeScene(const SimSnapshot& snap);
-  const PropModel* propModel(const std::string& path);
+  const PropModel* propModel(MeshId mesh);
+  const ModelPart& hullMesh(ShapeId id);
+  void placeVehicle(const VehicleSnapshot& v);
+  void placeOperator(const Eigen::Vector3f& vehicle_at);
+  void placeBody(const BodySnapshot& body);
   bool placeProp(const BodySnapshot& body);
   void placeRope(const RopeSnapshot& rope);
   /// GL viewport (lower-left origin) of a view's region in the atlas.
@@ -205,13 +211,43 @@ struct Renderer::Impl {
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
 
+namespace {
+
+// settings built in code are checked as a file's would be
+std::vector<Error> validate(const RendererSettings& s) {
+  std::vector<Error> errors;
+  auto check = [&errors](bool ok, const char* field, const char* message) {
+    if (!ok) errors.push_back(Error{"", 0, 0, field, message});
+  };
+  check(s.width > 0 && s.height > 0, "renderer.size", "frame size must be positive");
+  check(s.camera_width >= 0 && s.camera_height >= 0, "renderer.camera_size",
+        "camera window size must not be negative");
+  check(s.sun_direction.allFinite() && s.sun_direction.norm() > 1e-6, "renderer.sun_direction",
+        "must be a finite, non-zero direction");
+  check(s.sun_colour.allFinite() && s.sky_colour.allFinite() && s.fog_colour.allFinite(),
+        "renderer.colours", "must be finite");
+  check(s.fog_distance > 0 && std::isfinite(s.fog_distance), "renderer.fog_distance",
+        "must be positive and finite");
+  check(s.terrain_pixel_error > 0 && std::isfinite(s.terrain_pixel_error),
+        "renderer.terrain_pixel_error", "must be positive and finite");
+  check(s.small_view_far > 1 && std::isfinite(s.small_view_far), "renderer.small_view_far",
+        "must be finite and over 1 m");
+  check(s.dust_overdraw >= 0 && std::isfinite(s.dust_overdraw), "renderer.dust_overdraw",
+        "must be finite and not negative");
+  check(s.views.third_person_offset.allFinite() && s.views.operator_position.allFinite() &&
+            std::isfinite(s.views.operator_eye_height),
+        "renderer.views", "must be finite");
+  return errors;
+}
+
+}  // namespace
+
 Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
                                                    const RendererSettings& settings,
                                                    const Heightfield& terrain,
                                                    const TrackedVehicleSettings& vehicle,
                                                    const Scenery& scenery) {
-  if (settings.width <= 0 || settings.height <= 0)
-    return Error{"", 0, 0, "renderer.size", "frame size must be positive"};
+  if (std::vector<Error> errors = validate(settings); !errors.empty()) return errors;
   if (terrain.columns < 2 || terrain.rows < 2 ||
       terrain.heights.size() != size_t(terrain.columns) * terrain.rows)
     return Error{"", 0, 0, "renderer.terrain", "heightfield is empty or inconsistent"};
@@ -220,17 +256,30 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
   impl->settings = settings;
   impl->vehicle = vehicle;
   impl->cameras = int(vehicle.cameras.size());
+  impl->model = scenery.model;
+  if (Status loaded = impl->loadModels(); !loaded) return loaded.errors();
+  if (Status built = impl->buildPrograms(); !built) return built.errors();
+  impl->buildScene(terrain, scenery);
+  impl->buildTargets();
+  if (Status lit = impl->setLight(scenery); !lit) return lit.errors();
+  if (glGetError() != GL_NO_ERROR)
+    return Error{"", 0, 0, "renderer", "OpenGL error while creating GPU resources"};
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
 
-  if (!settings.assets_dir.empty()) {
-    const std::filesystem::path dir(settings.assets_dir);
-    auto model = loadModel((dir / "vehicle.gltf").string());
-    if (!model) return model.errors();
-    impl->vehicle_parts = bindVehicleParts(model.value(), vehicle.road_wheels_per_side);
-    auto op = loadModel((dir / "operator.gltf").string());
-    if (!op) return op.errors();
-    impl->operator_model = std::move(op.value());
-  }
+Status Renderer::Impl::loadModels() {
+  if (settings.assets_dir.empty()) return Ok{};
+  const std::filesystem::path dir(settings.assets_dir);
+  auto model = loadModel((dir / "vehicle.gltf").string());
+  if (!model) return model.errors();
+  vehicle_parts = bindVehicleParts(model.value(), vehicle.road_wheels_per_side);
+  auto op = loadModel((dir / "operator.gltf").string());
+  if (!op) return op.errors();
+  operator_model = std::move(op.value());
+  return Ok{};
+}
 
+Status Renderer::Impl::buildPrograms() {
   std::vector<Error> errors;
   auto program = [&](const char* name, const std::string& vs, const char* fs) -> GLuint {
     auto p = render::buildProgram(name, vs.c_str(), fs);
@@ -240,56 +289,61 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
   };
   namespace s = render::shaders;
   const std::string lit_header = std::string("#version 450 core\n") + s::kLighting;
-  impl->lit = program("lit", lit_header + s::kLitVertex, s::kLitFragment);
-  impl->plant = program("plant", lit_header + s::kPlantVertex, s::kLitFragment);
-  impl->sky = program("sky", s::kSkyVertex, s::kSkyFragment);
-  impl->quad = program("hud", s::kQuadVertex, s::kQuadFragment);
-  impl->image = program("hud_image", s::kQuadVertex, s::kImageFragment);
+  lit = program("lit", lit_header + s::kLitVertex, s::kLitFragment);
+  plant = program("plant", lit_header + s::kPlantVertex, s::kLitFragment);
+  sky = program("sky", s::kSkyVertex, s::kSkyFragment);
+  quad = program("hud", s::kQuadVertex, s::kQuadFragment);
+  image = program("hud_image", s::kQuadVertex, s::kImageFragment);
   if (!errors.empty()) return errors;
+  return Ok{};
+}
 
-  const int cam_w = settings.camera_width > 0 ? settings.camera_width : settings.width / 5;
-  const int cam_h = settings.camera_height > 0 ? settings.camera_height
-                                               : cam_w * settings.height / settings.width;
-  impl->layout = layoutHud(settings.width, settings.height, cam_w, cam_h, impl->cameras);
-  for (const CameraMount& m : vehicle.cameras) impl->names.push_back(m.name);
-  impl->names.push_back("third_person");
-  impl->names.push_back("operator");
+// the ground, the plants, the batch the moving things go into, and where the operator stands
+void Renderer::Impl::buildScene(const Heightfield& ground, const Scenery& scenery) {
+  terrain.emplace(ground, scenery.surfaces);
+  vegetation.emplace(scenery.plants, settings.assets_dir, plant, scenery.wind.head<2>().norm());
+  const float cell = float(render::TerrainMesh::kChunkQuads * ground.spacing);
+  batch.emplace(float(ground.minX()), float(ground.minY()), cell,
+                int(std::ceil(ground.width() / cell)), int(std::ceil(ground.depth() / cell)));
+  const Vec3& op = settings.views.operator_position;
+  operator_ground = render::nearestSampleHeight(ground, op.x(), op.y());
+  operator_feet = {float(op.x()), float(op.y()), float(operator_ground)};
+}
 
-  impl->terrain.emplace(terrain, scenery.surfaces);
-  impl->vegetation.emplace(scenery.plants, settings.assets_dir, impl->plant,
-                           scenery.wind.head<2>().norm());
-  const float cell = float(render::TerrainMesh::kChunkQuads * terrain.spacing);
-  impl->batch.emplace(float(terrain.minX()), float(terrain.minY()), cell,
-                      int(std::ceil(terrain.width() / cell)),
-                      int(std::ceil(terrain.depth() / cell)));
-  const Vec3& op = settings.operator_position;
-  impl->operator_feet = {float(op.x()), float(op.y()),
-                         render::nearestSampleHeight(terrain, op.x(), op.y())};
+// the HUD's layout and the framebuffers: the screen and the small views' atlases
+void Renderer::Impl::buildTargets() {
+  cam_w = settings.camera_width > 0 ? settings.camera_width : settings.width / kCameraSlotsAcross;
+  cam_h = settings.camera_height > 0 ? settings.camera_height
+                                     : cam_w * settings.height / settings.width;
+  layout = layoutHud(settings.width, settings.height, cam_w, cam_h, cameras);
+  for (const CameraMount& m : vehicle.cameras) names.push_back(m.name);
+  names.push_back("third_person");
+  names.push_back("operator");
+  screen = makeTarget(settings.width, settings.height);
+  for (Target& t : atlas) t = makeTarget(cam_w * viewCount(cameras), cam_h);
+  for (auto& r : rendered_frame) r.assign(viewCount(cameras), -1);
 
-  impl->cam_w = cam_w;
-  impl->cam_h = cam_h;
-  impl->screen = makeTarget(settings.width, settings.height);
-  for (Target& t : impl->atlas) t = makeTarget(cam_w * viewCount(impl->cameras), cam_h);
-  for (auto& r : impl->rendered_frame) r.assign(viewCount(impl->cameras), -1);
+  glCreateVertexArrays(1, &empty_vao);
+  glCreateBuffers(1, &quad_vbo);
+  glCreateVertexArrays(1, &quad_vao);
+  glVertexArrayVertexBuffer(quad_vao, 0, quad_vbo, 0, sizeof(QuadVertex));
+  glEnableVertexArrayAttrib(quad_vao, 0);
+  glVertexArrayAttribFormat(quad_vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(quad_vao, 0, 0);
+  glEnableVertexArrayAttrib(quad_vao, 1);
+  glVertexArrayAttribFormat(quad_vao, 1, 4, GL_UNSIGNED_BYTE, GL_TRUE, 8);
+  glVertexArrayAttribBinding(quad_vao, 1, 0);
+}
 
-  glCreateVertexArrays(1, &impl->empty_vao);
-  glCreateBuffers(1, &impl->quad_vbo);
-  glCreateVertexArrays(1, &impl->quad_vao);
-  glVertexArrayVertexBuffer(impl->quad_vao, 0, impl->quad_vbo, 0, sizeof(QuadVertex));
-  glEnableVertexArrayAttrib(impl->quad_vao, 0);
-  glVertexArrayAttribFormat(impl->quad_vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribBinding(impl->quad_vao, 0, 0);
-  glEnableVertexArrayAttrib(impl->quad_vao, 1);
-  glVertexArrayAttribFormat(impl->quad_vao, 1, 4, GL_UNSIGNED_BYTE, GL_TRUE, 8);
-  glVertexArrayAttribBinding(impl->quad_vao, 1, 0);
-
+// sun, sky and fog for every lit program, the wind for the plants, the dust's light
+Status Renderer::Impl::setLight(const Scenery& scenery) {
   const Eigen::Vector3f sun = settings.sun_direction.normalized().cast<float>();
   const Eigen::Vector3f sun_colour = toVector(settings.sun_colour);
   const Eigen::Vector3f sky_colour = toVector(settings.sky_colour);
   const Eigen::Vector3f fog = toVector(settings.fog_colour);
   // exp(-(d k)^2) = 2 % at the fog distance
   const float density = 1.978f / float(std::max(1.0, settings.fog_distance));
-  for (GLuint p : {impl->lit, impl->plant, impl->sky}) {
+  for (GLuint p : {lit, plant, sky}) {
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_sun_dir"), 1, sun.data());
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_sun_color"), 1, sun_colour.data());
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_sky_color"), 1, sky_colour.data());
@@ -297,49 +351,39 @@ Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
     glProgramUniform1f(p, glGetUniformLocation(p, "u_fog_density"), density);
   }
   const Eigen::Vector2f wind = scenery.wind.head<2>().cast<float>();
-  glProgramUniform2fv(impl->plant, glGetUniformLocation(impl->plant, "u_wind"), 1, wind.data());
+  glProgramUniform2fv(plant, glGetUniformLocation(plant, "u_wind"), 1, wind.data());
   // dust scatters: lit like an upward surface half turned to the sun, plus the sky
   const Eigen::Vector3f dust_light =
       sun_colour * (0.5f + 0.5f * std::max(sun.z(), 0.0f)) + sky_colour * 0.7f;
-  auto dust = render::DustRenderer::create(dust_light, fog, density);
-  if (!dust) return dust.errors();
-  impl->dust = std::move(dust.value());
-  for (GLuint p : {impl->quad, impl->image})
+  auto made = render::DustRenderer::create(dust_light, fog, density);
+  if (!made) return made.errors();
+  dust = std::move(made.value());
+  for (GLuint p : {quad, image})
     glProgramUniform2f(p, glGetUniformLocation(p, "u_screen"), float(settings.width),
                        float(settings.height));
-  if (glGetError() != GL_NO_ERROR)
-    return Error{"", 0, 0, "renderer", "OpenGL error while creating GPU resources"};
-  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+  return Ok{};
 }
 
 ViewCamera Renderer::Impl::cameraFor(int view, const SimSnapshot& snap, int w, int h,
                                      bool small) const {
-  const Pose& chassis = snap.vehicle.chassis;
-  const float aspect = float(w) / float(h);
+  const ViewPose pose =
+      viewPose(view, snap.vehicle.chassis, vehicle.cameras, settings.views, operator_ground);
   const float far_plane = small ? float(settings.small_view_far) : 400.0f;
-  if (view < cameras) {
-    const CameraMount& m = vehicle.cameras[view];
-    // yaw + is to the right (a negative turn about z), pitch + looks up (negative about y)
-    const Quat q = chassis.orientation *
-                   Quat(Eigen::AngleAxisd(-m.yaw_deg * M_PI / 180.0, Vec3::UnitZ())) *
-                   Quat(Eigen::AngleAxisd(-m.pitch_deg * M_PI / 180.0, Vec3::UnitY()));
-    return ViewCamera::look(toVector(chassis.transformPoint(m.position)),
-                            toVector(q * Vec3::UnitX()), toVector(q * Vec3::UnitZ()),
-                            float(m.fov_deg), aspect, kMountNearPlane, far_plane, h);
-  }
-  const Eigen::Vector3f target = toVector(chassis.position) + Eigen::Vector3f(0, 0, 0.8f);
-  const Eigen::Vector3f eye =
-      view == thirdPersonView(cameras)
-          ? toVector(chassis.position + yawRotation(chassis.yaw()) * settings.third_person_offset)
-          : operator_feet + Eigen::Vector3f(0, 0, 1.65f);
-  return ViewCamera::look(eye, target - eye, Eigen::Vector3f::UnitZ(),
-                          view == thirdPersonView(cameras) ? 60.0f : 45.0f, aspect, 0.1f, far_plane,
-                          h);
+  return ViewCamera::look(toVector(pose.eye), toVector(pose.forward), toVector(pose.up),
+                          float(pose.fov_deg), float(w) / float(h), float(pose.near_plane),
+                          far_plane, h);
 }
 
 void Renderer::Impl::placeScene(const SimSnapshot& snap) {
   batch->clear();
-  const VehicleSnapshot& v = snap.vehicle;
+  placeVehicle(snap.vehicle);
+  placeOperator(toVector(snap.vehicle.chassis.position));
+  for (const BodySnapshot& body : snap.bodies) placeBody(body);
+  for (const RopeSnapshot& rope : snap.ropes) placeRope(rope);
+  batch->upload();
+}
+
+void Renderer::Impl::placeVehicle(const VehicleSnapshot& v) {
   const Eigen::Matrix3f chassis_r = toMatrix(v.chassis.orientation);
   const Eigen::Vector3f chassis_t = toVector(v.chassis.position);
   auto onChassis = [&](const ModelPart* mesh, const Eigen::Vector3f& centre,
@@ -365,132 +409,137 @@ void Renderer::Impl::placeScene(const SimSnapshot& snap) {
     }
     for (const CameraMount& m : s.cameras)
       onChassis(&cube, toVector(m.position), Eigen::Vector3f::Constant(0.14f), rgba(25, 25, 28));
-  } else {
-    for (const BoundPart& b : vehicle_parts) {
-      Placement p{&b.part, chassis_r, chassis_t};
-      if (b.binding == Binding::Wheel) {
-        // the snapshot lists per side: front idler, road wheels front to back, rear idler
-        const int per_side = int(v.wheels.size() / 2);
-        const bool idlers = per_side == vehicle.road_wheels_per_side + 2;
-        const int index = b.side * per_side + b.road + (idlers ? 1 : 0);
-        if (b.road >= (idlers ? -1 : 0) && index < (b.side + 1) * per_side) {
-          p.rotation = toMatrix(v.wheels[index].orientation);
-          p.translation = toVector(v.wheels[index].position);
-        } else {
-          p.translation += chassis_r * b.part.origin.cast<float>();
-        }
-      }
-      p.belt = b.binding == Binding::LeftBelt || b.binding == Binding::RightBelt;
-      // the belt's u grows the way the belt moves when driving forwards: shade u - travel
-      p.belt_offset = -(b.binding == Binding::LeftBelt ? belt_left : belt_right);
-      batch->add(p);
-    }
+    return;
   }
+  for (const BoundPart& b : vehicle_parts) {
+    Placement p{&b.part, chassis_r, chassis_t};
+    if (b.binding == Binding::Wheel) {
+      // the snapshot lists per side: front idler, road wheels front to back, rear idler
+      const int per_side = int(v.wheels.size() / 2);
+      const bool idlers = per_side == vehicle.road_wheels_per_side + 2;
+      const int index = b.side * per_side + b.road + (idlers ? 1 : 0);
+      if (b.road >= (idlers ? -1 : 0) && index < (b.side + 1) * per_side) {
+        p.rotation = toMatrix(v.wheels[index].orientation);
+        p.translation = toVector(v.wheels[index].position);
+      } else {
+        p.translation += chassis_r * b.part.origin.cast<float>();
+      }
+    }
+    p.belt = b.binding == Binding::LeftBelt || b.binding == Binding::RightBelt;
+    // the belt's u grows the way the belt moves when driving forwards: shade u - travel
+    p.belt_offset = -(b.binding == Binding::LeftBelt ? belt_left : belt_right);
+    batch->add(p);
+  }
+}
 
-  // the operator stands still and turns to face the vehicle
-  const Eigen::Vector3f to_vehicle = chassis_t - operator_feet;
+// the operator stands still and turns to face the vehicle
+void Renderer::Impl::placeOperator(const Eigen::Vector3f& vehicle_at) {
+  const Eigen::Vector3f to_vehicle = vehicle_at - operator_feet;
   const Eigen::Matrix3f facing =
       Eigen::AngleAxisf(std::atan2(to_vehicle.y(), to_vehicle.x()), Eigen::Vector3f::UnitZ())
           .toRotationMatrix();
   if (operator_model) {
     for (const ModelPart& part : operator_model->parts) batch->add({&part, facing, operator_feet});
-  } else {
-    const uint32_t vest = rgba(240, 110, 20), trousers = rgba(40, 48, 70);
-    batch->add({&cube,
-                facing,
-                operator_feet + Eigen::Vector3f(0, 0, 0.43f),
-                {0.22f, 0.34f, 0.86f},
-                trousers});
-    batch->add(
-        {&cube, facing, operator_feet + Eigen::Vector3f(0, 0, 1.16f), {0.26f, 0.42f, 0.6f}, vest});
-    batch->add({&sphere, facing, operator_feet + Eigen::Vector3f(0, 0, 1.6f),
-                Eigen::Vector3f::Constant(0.12f), rgba(220, 180, 150)});
+    return;
   }
-
-  for (const BodySnapshot& body : snap.bodies) {
-    if (!body.shape) continue;
-    uint32_t color = rgba(150, 146, 138);  // concrete
-    if (body.role == BodyRole::Debris) {
-      const int shade = 100 + int(body.id * 2654435761u >> 27);  // 100 .. 131, stable per body
-      color = rgba(shade + 12, shade + 4, shade - 6);
-    } else if (body.role == BodyRole::Prop) {
-      if (placeProp(body)) continue;
-      color = rgba(140, 100, 60);
-    } else if (body.role == BodyRole::Fragment) {
-      // the snapshot has no material: a pale, stable shade per piece tells them apart
-      const int shade = 150 + int(body.id * 2246822519u >> 27);  // 150 .. 181
-      color = rgba(shade + 14, shade, shade - 22);
-    } else if (body.role != BodyRole::Obstacle) {
-      continue;  // terrain and the vehicle's own bodies are drawn from their own data
-    }
-    Placement p{nullptr, toMatrix(body.pose.orientation), toVector(body.pose.position)};
-    p.rgba = color;
-    const ShapeInfo& shape = *body.shape;
-    if (shape.kind == ShapeKind::Box) {
-      p.mesh = &cube;
-      p.scale = 2.0f * toVector(shape.half_extents);
-    } else if (shape.kind == ShapeKind::Sphere) {
-      p.mesh = &sphere;
-      p.scale = Eigen::Vector3f::Constant(float(shape.radius));
-    } else if (shape.kind == ShapeKind::ConvexHull) {
-      Hull& hull = hulls[&shape];
-      // the address may be reused by a later shape: rebuild when the points look different
-      const Vec3 first = shape.hull_points.empty() ? Vec3::Zero() : shape.hull_points.front();
-      if (hull.mesh.indices.empty() || hull.points != shape.hull_points.size() ||
-          hull.first != first) {
-        std::vector<Eigen::Vector3f> points;
-        for (const Vec3& q : shape.hull_points) points.push_back(toVector(q));
-        hull = {shape.hull_points.size(), first, frame, render::makeConvexHull(points)};
-      }
-      hull.used = frame;
-      p.mesh = &hull.mesh;
-    }
-    batch->add(p);
-  }
-  // fragments come and go: forget the hulls no body uses any more
-  std::erase_if(hulls, [&](const auto& entry) { return entry.second.used != frame; });
-  for (const RopeSnapshot& rope : snap.ropes) placeRope(rope);
-  batch->upload();
+  const uint32_t vest = rgba(240, 110, 20), trousers = rgba(40, 48, 70);
+  batch->add({&cube,
+              facing,
+              operator_feet + Eigen::Vector3f(0, 0, 0.43f),
+              {0.22f, 0.34f, 0.86f},
+              trousers});
+  batch->add(
+      {&cube, facing, operator_feet + Eigen::Vector3f(0, 0, 1.16f), {0.26f, 0.42f, 0.6f}, vest});
+  batch->add({&sphere, facing, operator_feet + Eigen::Vector3f(0, 0, 1.6f),
+              Eigen::Vector3f::Constant(0.12f), rgba(220, 180, 150)});
 }
 
-const Renderer::Impl::PropModel* Renderer::Impl::propModel(const std::string& path) {
-  auto [it, inserted] = prop_models.try_emplace(path);
-  if (inserted) {
-    auto model = loadModel(path);
-    if (model) {
-      PropModel m{std::move(model.value())};
+const ModelPart& Renderer::Impl::hullMesh(ShapeId id) {
+  if (hulls.size() < model.shapes.size()) hulls.resize(model.shapes.size());
+  std::optional<ModelPart>& hull = hulls[id.index];
+  if (!hull) {
+    std::vector<Eigen::Vector3f> points;
+    for (const Vec3& q : model.shape(id).hull_points) points.push_back(toVector(q));
+    hull = render::makeConvexHull(points);
+  }
+  return *hull;
+}
+
+void Renderer::Impl::placeBody(const BodySnapshot& body) {
+  if (!body.shape.valid() || body.shape.index >= model.shapes.size()) return;
+  uint32_t color = rgba(150, 146, 138);  // concrete
+  if (body.role == BodyRole::Debris) {
+    const int shade = 100 + int(body.id.index * 2654435761u >> 27);  // 100 .. 131, stable per body
+    color = rgba(shade + 12, shade + 4, shade - 6);
+  } else if (body.role == BodyRole::Prop) {
+    if (placeProp(body)) return;
+    color = rgba(140, 100, 60);
+  } else if (body.role == BodyRole::Fragment) {
+    // the snapshot has no material: a pale, stable shade per piece tells them apart
+    const int shade = 150 + int(body.id.index * 2246822519u >> 27);  // 150 .. 181
+    color = rgba(shade + 14, shade, shade - 22);
+  } else if (body.role != BodyRole::Obstacle) {
+    return;  // terrain and the vehicle's own bodies are drawn from their own data
+  }
+  Placement p{nullptr, toMatrix(body.pose.orientation), toVector(body.pose.position)};
+  p.rgba = color;
+  const ShapeInfo& shape = model.shape(body.shape);
+  if (shape.kind == ShapeKind::Box) {
+    p.mesh = &cube;
+    p.scale = 2.0f * toVector(shape.half_extents);
+  } else if (shape.kind == ShapeKind::Sphere) {
+    p.mesh = &sphere;
+    p.scale = Eigen::Vector3f::Constant(float(shape.radius));
+  } else if (shape.kind == ShapeKind::ConvexHull) {
+    p.mesh = &hullMesh(body.shape);
+  } else {
+    return;
+  }
+  batch->add(p);
+}
+
+const Renderer::Impl::PropModel* Renderer::Impl::propModel(MeshId mesh) {
+  const std::string* path = model.mesh(mesh);
+  if (!path || path->empty()) return nullptr;
+  if (prop_models.size() < model.meshes.size()) {
+    prop_models.resize(model.meshes.size());
+    prop_model_tried.resize(model.meshes.size(), false);
+  }
+  if (!prop_model_tried[mesh.index]) {
+    prop_model_tried[mesh.index] = true;
+    auto loaded = loadModel(*path);
+    if (loaded) {
+      PropModel m{std::move(loaded.value())};
       for (const ModelPart& part : m.model.parts)
         for (const Eigen::Vector3f& q : part.positions) {
           m.min = m.min.cwiseMin(q);
           m.max = m.max.cwiseMax(q);
         }
-      it->second = std::move(m);
+      prop_models[mesh.index] = std::move(m);
     } else {
-      std::fprintf(stderr, "rcvsim: warning: prop model %s not loaded, drawing its box: %s\n",
-                   path.c_str(), model.describeErrors().c_str());
+      logWarning("prop model " + *path +
+                 " not loaded, drawing its box: " + loaded.describeErrors());
     }
   }
-  return it->second ? &*it->second : nullptr;
+  return prop_models[mesh.index] ? &*prop_models[mesh.index] : nullptr;
 }
 
 // A prop's body is a box of the prop's size centred on its pose; the model's origin is its
 // footprint centre on the ground. Its own bounds scale it to the box, axis by axis.
 bool Renderer::Impl::placeProp(const BodySnapshot& body) {
-  if (settings.assets_dir.empty() || !body.mesh || body.mesh->empty() ||
-      body.shape->kind != ShapeKind::Box)
-    return false;
-  const PropModel* model = propModel(*body.mesh);
-  if (!model) return false;
-  const Eigen::Vector3f size = 2.0f * toVector(body.shape->half_extents);
-  const Eigen::Vector3f extent = model->max - model->min;
+  const ShapeInfo& shape = model.shape(body.shape);
+  if (settings.assets_dir.empty() || shape.kind != ShapeKind::Box) return false;
+  const PropModel* prop = propModel(body.mesh);
+  if (!prop) return false;
+  const Eigen::Vector3f size = 2.0f * toVector(shape.half_extents);
+  const Eigen::Vector3f extent = prop->max - prop->min;
   Eigen::Vector3f scale;
   for (int i = 0; i < 3; ++i) scale[i] = extent[i] > 1e-6f ? size[i] / extent[i] : 1.0f;
   const Eigen::Matrix3f rotation = toMatrix(body.pose.orientation);
   // the lowest point of the model rests on the bottom of the box
-  const Eigen::Vector3f offset(0, 0, -0.5f * size.z() - scale.z() * model->min.z());
+  const Eigen::Vector3f offset(0, 0, -0.5f * size.z() - scale.z() * prop->min.z());
   const Eigen::Vector3f translation = toVector(body.pose.position) + rotation * offset;
-  for (const ModelPart& part : model->model.parts)
-    batch->add({&part, rotation, translation, scale});
+  for (const ModelPart& part : prop->model.parts) batch->add({&part, rotation, translation, scale});
   return true;
 }
 

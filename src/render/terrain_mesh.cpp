@@ -48,73 +48,98 @@ std::vector<uint32_t> levelIndices(int step) {
 
 }  // namespace
 
-TerrainMesh::TerrainMesh(const Heightfield& terrain, const std::vector<SurfaceLayer>& surfaces) {
-  const int q = kChunkQuads;
-  const int chunks_x = std::max(1, (terrain.columns - 2) / q + 1);
-  const int chunks_y = std::max(1, (terrain.rows - 2) / q + 1);
-  auto height = [&](int c, int r) {
+namespace {
+
+// one chunk's grid over the heightfield; columns and rows past the edge repeat the last one,
+// so the extra triangles are degenerate
+struct ChunkGrid {
+  const Heightfield& terrain;
+  int cx, cy;  // which chunk
+
+  float height(int c, int r) const {
     return float(
         terrain.at(std::clamp(c, 0, terrain.columns - 1), std::clamp(r, 0, terrain.rows - 1)));
-  };
-  const float spacing = float(terrain.spacing);
-  std::vector<Vertex> vertices;
-  vertices.reserve(size_t(chunks_x) * chunks_y * kChunkVertices);
+  }
+  int column(int i) const {
+    return std::min(cx * TerrainMesh::kChunkQuads + i, terrain.columns - 1);
+  }
+  int row(int j) const { return std::min(cy * TerrainMesh::kChunkQuads + j, terrain.rows - 1); }
 
-  for (int cy = 0; cy < chunks_y; ++cy)
-    for (int cx = 0; cx < chunks_x; ++cx) {
-      Chunk chunk;
-      chunk.base_vertex = GLint(vertices.size());
-      // Columns past the edge repeat the last one: the extra triangles are degenerate.
-      auto column = [&](int i) { return std::min(cx * q + i, terrain.columns - 1); };
-      auto row = [&](int j) { return std::min(cy * q + j, terrain.rows - 1); };
-      for (int level = 0; level < kLevels; ++level) {
-        const int step = 1 << level;
-        float err = level > 0 ? chunk.error[level - 1] : 0.0f;
-        for (int j = 0; j <= q; ++j)
-          for (int i = 0; i <= q; ++i) {
-            const int i0 = std::min(i / step * step, q - step),
-                      j0 = std::min(j / step * step, q - step);
-            const float fx = float(i - i0) / step, fy = float(j - j0) / step;
-            const float h00 = height(column(i0), row(j0));
-            const float h10 = height(column(i0 + step), row(j0));
-            const float h11 = height(column(i0 + step), row(j0 + step));
-            const float h01 = height(column(i0), row(j0 + step));
-            const float coarse = fx >= fy ? h00 + fx * (h10 - h00) + fy * (h11 - h10)
-                                          : h00 + fy * (h01 - h00) + fx * (h11 - h01);
-            err = std::max(err, std::abs(coarse - height(column(i), row(j))));
-          }
-        chunk.error[level] = err;
-      }
-      const float skirt = chunk.error[kLevels - 1] + 0.05f;
+  // the largest height error of drawing the chunk at each level of detail (every level at
+  // least as coarse as the one before)
+  void levelErrors(std::array<float, TerrainMesh::kLevels>& error) const {
+    const int q = TerrainMesh::kChunkQuads;
+    for (int level = 0; level < TerrainMesh::kLevels; ++level) {
+      const int step = 1 << level;
+      float err = level > 0 ? error[level - 1] : 0.0f;
       for (int j = 0; j <= q; ++j)
         for (int i = 0; i <= q; ++i) {
-          const int c = column(i), r = row(j);
-          const float x = float(terrain.minX()) + c * spacing;
-          const float y = float(terrain.minY()) + r * spacing;
-          const float z = height(c, r);
-          const Eigen::Vector3f n =
-              Eigen::Vector3f(height(c - 1, r) - height(c + 1, r),
-                              height(c, r - 1) - height(c, r + 1), 2.0f * spacing)
-                  .normalized();
-          const Eigen::Vector3f color = groundColour(surfaces, x, y, n.z()).cast<float>();
-          Vertex v{{x, y, z},
-                   {n.x(), n.y(), n.z()},
-                   {uint8_t(std::min(255.0f, color.x() * 255)),
-                    uint8_t(std::min(255.0f, color.y() * 255)),
-                    uint8_t(std::min(255.0f, color.z() * 255)), 255},
-                   0.0f};
-          vertices.push_back(v);
-          chunk.bounds.extend({x, y, z});
-          chunk.bounds.extend({x, y, z - skirt});
+          const int i0 = std::min(i / step * step, q - step),
+                    j0 = std::min(j / step * step, q - step);
+          const float fx = float(i - i0) / step, fy = float(j - j0) / step;
+          const float h00 = height(column(i0), row(j0));
+          const float h10 = height(column(i0 + step), row(j0));
+          const float h11 = height(column(i0 + step), row(j0 + step));
+          const float h01 = height(column(i0), row(j0 + step));
+          const float coarse = fx >= fy ? h00 + fx * (h10 - h00) + fy * (h11 - h10)
+                                        : h00 + fy * (h01 - h00) + fx * (h11 - h01);
+          err = std::max(err, std::abs(coarse - height(column(i), row(j))));
         }
-      for (int e = 0; e < 4; ++e)
-        for (int k = 0; k <= q; ++k) {
-          const int i = e == kWest ? 0 : e == kEast ? q : k;
-          const int j = e == kSouth ? 0 : e == kNorth ? q : k;
-          Vertex v = vertices[chunk.base_vertex + gridIndex(i, j)];
-          v.position[2] -= skirt;
-          vertices.push_back(v);
-        }
+      error[level] = err;
+    }
+  }
+
+  // the grid's vertices coloured by the surface layers, then the skirts hanging below the edges
+  void appendVertices(const std::vector<SurfaceLayer>& surfaces, float skirt, Box3& bounds,
+                      std::vector<Vertex>& out) const {
+    const int q = TerrainMesh::kChunkQuads;
+    const float spacing = float(terrain.spacing);
+    const size_t first = out.size();
+    for (int j = 0; j <= q; ++j)
+      for (int i = 0; i <= q; ++i) {
+        const int c = column(i), r = row(j);
+        const float x = float(terrain.minX()) + c * spacing;
+        const float y = float(terrain.minY()) + r * spacing;
+        const float z = height(c, r);
+        const Eigen::Vector3f n =
+            Eigen::Vector3f(height(c - 1, r) - height(c + 1, r),
+                            height(c, r - 1) - height(c, r + 1), 2.0f * spacing)
+                .normalized();
+        const Eigen::Vector3f color = groundColour(surfaces, x, y, n.z()).cast<float>();
+        out.push_back({{x, y, z},
+                       {n.x(), n.y(), n.z()},
+                       {uint8_t(std::min(255.0f, color.x() * 255)),
+                        uint8_t(std::min(255.0f, color.y() * 255)),
+                        uint8_t(std::min(255.0f, color.z() * 255)), 255},
+                       0.0f});
+        bounds.extend({x, y, z});
+        bounds.extend({x, y, z - skirt});
+      }
+    for (int e = 0; e < 4; ++e)
+      for (int k = 0; k <= q; ++k) {
+        const int i = e == kWest ? 0 : e == kEast ? q : k;
+        const int j = e == kSouth ? 0 : e == kNorth ? q : k;
+        Vertex v = out[first + gridIndex(i, j)];
+        v.position[2] -= skirt;
+        out.push_back(v);
+      }
+  }
+};
+
+}  // namespace
+
+TerrainMesh::TerrainMesh(const Heightfield& terrain, const std::vector<SurfaceLayer>& surfaces) {
+  const int chunks_x = std::max(1, (terrain.columns - 2) / kChunkQuads + 1);
+  const int chunks_y = std::max(1, (terrain.rows - 2) / kChunkQuads + 1);
+  std::vector<Vertex> vertices;
+  vertices.reserve(size_t(chunks_x) * chunks_y * kChunkVertices);
+  for (int cy = 0; cy < chunks_y; ++cy)
+    for (int cx = 0; cx < chunks_x; ++cx) {
+      const ChunkGrid grid{terrain, cx, cy};
+      Chunk chunk;
+      chunk.base_vertex = GLint(vertices.size());
+      grid.levelErrors(chunk.error);
+      grid.appendVertices(surfaces, chunk.error[kLevels - 1] + 0.05f, chunk.bounds, vertices);
       chunks_.push_back(chunk);
     }
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "gl_util.h"
-#include "rcvsim/world/heightfield.h"
+#include "rcvsim/core/heightfield.h"
 #include "rcvsim/world/surface.h"
 #include "view.h"
 

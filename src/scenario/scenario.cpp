@@ -8,7 +8,8 @@
 #include <limits>
 #include <sstream>
 
-#include "toml_reader.h"
+#include "rcvsim/core/suggest.h"
+#include "rcvsim/core/toml_reader.h"
 
 namespace rcvsim {
 
@@ -37,6 +38,10 @@ class Reader {
   void integer(const char* key, int& out, int lo, int hi) {
     note(key);
     t_.integer(key, out, lo, hi);
+  }
+  void unsignedInteger(const char* key, uint64_t& out) {
+    note(key);
+    t_.unsignedInteger(key, out);
   }
   void boolean(const char* key, bool& out) {
     note(key);
@@ -290,7 +295,6 @@ void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
     t.table("procedural", [&](Reader& g) {
       if (has_heightmap)
         g.fail(nullptr, "give either `heightmap` or [terrain.procedural], not both");
-      int seed = static_cast<int>(p.seed);
       g.integer("columns", p.columns, 17, 2049);
       g.integer("rows", p.rows, 17, 2049);
       g.number("spacing", p.spacing, 0.05, 10.0);
@@ -298,8 +302,7 @@ void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
       g.number("feature_size", p.feature_size, 1.0, 1000.0);
       g.integer("octaves", p.octaves, 1, 8);
       g.number("flat_radius", p.flat_radius, 0.0, 500.0);
-      g.integer("seed", seed, 0, std::numeric_limits<int>::max());
-      p.seed = static_cast<uint64_t>(seed);
+      g.unsignedInteger("seed", p.seed);
     });
   });
 }
@@ -374,7 +377,6 @@ void readObstacles(Reader& root, Scenario& s) {
   root.tables("debris", [&](Reader& t, size_t) {
     DebrisFieldDef d;
     double x = 0, y = 0;
-    int seed = static_cast<int>(d.seed);
     t.integer("count", d.count, 1, 5000);
     t.number("x", x, -kWorld, kWorld);
     t.number("y", y, -kWorld, kWorld);
@@ -383,10 +385,9 @@ void readObstacles(Reader& root, Scenario& s) {
     t.number("max_size", d.max_size, 0.02, 5.0);
     t.number("density", d.density, 100.0, 20000.0);
     t.integer("hull_points", d.hull_points, 4, 64);
-    t.integer("seed", seed, 0, std::numeric_limits<int>::max());
+    t.unsignedInteger("seed", d.seed);
     if (d.max_size < d.min_size) t.fail("max_size", "must be at least min_size");
     d.centre = Vec3(x, y, 0.0);
-    d.seed = static_cast<uint64_t>(seed);
     s.sim.world.debris.push_back(d);
   });
 }
@@ -515,18 +516,8 @@ void readObjectives(Reader& root, Scenario& s) {
   });
 }
 
-/// Reads every key of a scenario into `s`; in schema mode only notes the key paths.
-void readScenario(Reader& root, Scenario& s, const Context& ctx) {
-  root.require("name");
-  root.string("name", s.name);
-  root.string("description", s.description);
-  root.number("time_limit_s", s.sim.time_limit_s, 10.0, 86400.0);
-  int seed = static_cast<int>(s.sim.seed);
-  root.integer("seed", seed, 0, std::numeric_limits<int>::max());
-  s.sim.seed = static_cast<uint64_t>(seed);
-  root.number("step_hz", s.sim.step_hz, 30.0, 2000.0);
-
-  // the vehicle first: the camera set-up is checked against its cameras
+// the vehicle file (or the default one); returns whether it loaded
+bool readVehicle(Reader& root, Scenario& s, const Context& ctx) {
   bool vehicle_given = false;
   bool vehicle_ok = false;
   auto loadVehicle = [&](Reader* at, const std::string& file) {
@@ -568,7 +559,11 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
                                       "` is missing; check the assets folder or set vehicle.file"});
     }
   }
+  return vehicle_ok;
+}
 
+// where the vehicle starts and with what, and how the operator station looks
+void readStation(Reader& root, Scenario& s, bool vehicle_ok) {
   root.table("spawn", [&](Reader& t) {
     double x = 0, y = 0, yaw_deg = 0;
     t.number("x", x, -kWorld, kWorld);
@@ -612,14 +607,10 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
                          (match.empty() ? "" : " (did you mean `" + match + "`?)") + "; it has " +
                          all);
   });
+}
 
-  readTerrain(root, s, ctx);
-  readSurfaces(root, s);
-  readObstacles(root, s);
-  readProps(root, s, ctx);
-  readObjectives(root, s);  // after the props: targets are checked against them
-
-  if (root.schema()) return;
+// what the world must hold: the spawn and every prop over the terrain
+void checkOnTerrain(const Scenario& s, const Context& ctx) {
   const TerrainDef& terrain = s.sim.world.terrain;
   if (!terrain.heightmap_path) {
     const ProceduralTerrainDef& p = terrain.procedural;
@@ -638,6 +629,27 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
   }
 }
 
+/// Reads every key of a scenario into `s`; in schema mode only notes the key paths.
+void readScenario(Reader& root, Scenario& s, const Context& ctx) {
+  root.require("name");
+  root.string("name", s.name);
+  root.string("description", s.description);
+  root.number("time_limit_s", s.sim.time_limit_s, 10.0, 86400.0);
+  root.unsignedInteger("seed", s.sim.seed);
+  root.number("step_hz", s.sim.step_hz, 30.0, 2000.0);
+
+  // the vehicle first: the camera set-up is checked against its cameras
+  const bool vehicle_ok = readVehicle(root, s, ctx);
+  readStation(root, s, vehicle_ok);
+  readTerrain(root, s, ctx);
+  readSurfaces(root, s);
+  readObstacles(root, s);
+  readProps(root, s, ctx);
+  readObjectives(root, s);  // after the props: targets are checked against them
+
+  if (!root.schema()) checkOnTerrain(s, ctx);
+}
+
 }  // namespace
 
 const PropDef* Scenario::findProp(const std::string& prop_name) const {
@@ -650,6 +662,25 @@ const char* propKindName(PropKind kind) {
   for (const auto& [name, value] : kPropKinds)
     if (value == kind) return name;
   return "?";
+}
+
+std::string describeObjective(const Objective& o) {
+  if (!o.description.empty()) return o.description;
+  switch (o.kind) {
+    case ObjectiveKind::ReachZone:
+      return "reach the zone";
+    case ObjectiveKind::TowIntoZone:
+      return "tow " + o.target + " into the zone";
+    case ObjectiveKind::CarryIntoZone:
+      return "carry " + o.target + " into the zone";
+    case ObjectiveKind::BreakThrough:
+      return "break through " + o.target;
+    case ObjectiveKind::MaxSpeed:
+      return "stay below " + std::to_string(o.speed_mps) + " m/s";
+    case ObjectiveKind::AvoidHit:
+      return o.target.empty() ? "hit nothing" : "do not hit " + o.target;
+  }
+  return "objective";
 }
 
 const char* objectiveKindName(ObjectiveKind kind) {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "toml_reader.h"
+#include "rcvsim/core/toml_reader.h"
 
 namespace rcvsim {
 

@@ -1,9 +1,10 @@
 #include "interactions.h"
 
-#include "rcvsim/core/random.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "rcvsim/core/random.h"
+#include "rcvsim/scenario/scenario.h"
 
 namespace rcvsim {
 
@@ -11,7 +12,6 @@ namespace {
 
 // pieces a material breaks into, and its density for the pieces of a fixed (massless) prop
 struct MaterialInfo {
-  const char* name;
   int pieces;
   double density;
 };
@@ -19,38 +19,19 @@ struct MaterialInfo {
 MaterialInfo materialInfo(Material m) {
   switch (m) {
     case Material::Glass:
-      return {"glass", 30, 2500};
+      return {30, 2500};
     case Material::Wood:
-      return {"wood", 16, 600};
+      return {16, 600};
     case Material::Brick:
-      return {"brick", 20, 1900};
+      return {20, 1900};
     case Material::Concrete:
-      return {"concrete", 24, 2400};
+      return {24, 2400};
   }
-  return {"unknown", 16, 1000};
+  return {16, 1000};
 }
 
 bool inZone(const Vec3& p, const Zone& zone) {
   return std::hypot(p.x() - zone.x, p.y() - zone.y) <= zone.radius;
-}
-
-std::string describe(const Objective& o) {
-  if (!o.description.empty()) return o.description;
-  switch (o.kind) {
-    case ObjectiveKind::ReachZone:
-      return "reach the zone";
-    case ObjectiveKind::TowIntoZone:
-      return "tow " + o.target + " into the zone";
-    case ObjectiveKind::CarryIntoZone:
-      return "carry " + o.target + " into the zone";
-    case ObjectiveKind::BreakThrough:
-      return "break through " + o.target;
-    case ObjectiveKind::MaxSpeed:
-      return "stay below " + std::to_string(o.speed_mps) + " m/s";
-    case ObjectiveKind::AvoidHit:
-      return o.target.empty() ? "hit nothing" : "do not hit " + o.target;
-  }
-  return "objective";
 }
 
 // limits (max speed, avoid hit) are met by not failing until the end; goals by happening
@@ -58,21 +39,28 @@ bool isLimit(ObjectiveKind kind) {
   return kind == ObjectiveKind::MaxSpeed || kind == ObjectiveKind::AvoidHit;
 }
 
+template <typename Id>
+Id indexOf(const std::vector<BodyId>& bodies, BodyId body) {
+  const auto it = std::find(bodies.begin(), bodies.end(), body);
+  return it == bodies.end() ? Id{} : Id{uint32_t(it - bodies.begin())};
+}
+
 }  // namespace
 
 Interactions::Interactions(PhysicsWorld& physics, TrackedVehicle& vehicle, const SimulationDef& def,
-                           const Heightfield& terrain, BodyId terrain_body, uint64_t seed,
+                           const Heightfield& terrain, WorldBodyIds world, uint64_t seed,
                            InteractionSettings settings)
     : physics_(physics),
       vehicle_(vehicle),
       def_(def),
       terrain_(terrain),
-      terrain_body_(terrain_body),
+      world_(std::move(world)),
       settings_(settings),
       seed_(seed) {
   props_.reserve(def.props.size());
   for (const PropDef& p : def.props) {
     PropState state;
+    state.id = PropId{uint32_t(props_.size())};
     state.def = &p;
     BodyDef body;
     body.role = BodyRole::Prop;
@@ -83,16 +71,25 @@ Interactions::Interactions(PhysicsWorld& physics, TrackedVehicle& vehicle, const
     const Vec3 at = p.pose.position;
     body.pose.position.z() = terrain.heightAt(at.x(), at.y()) + at.z() + p.size.z() / 2;
     state.body = physics.createBox(body, p.size / 2);
+    if (!p.mesh.empty()) {
+      const auto known = std::find(meshes_.begin(), meshes_.end(), p.mesh);
+      state.mesh = MeshId{uint32_t(known - meshes_.begin())};
+      if (known == meshes_.end()) meshes_.push_back(p.mesh);
+    }
     if (p.breakable) {
-      // cut once at load, so a break costs only the bodies it spawns
+      // cut once at load, and the pieces' shapes registered, so a break only spawns bodies
       FractureSettings cut;
       cut.pieces = materialInfo(p.breakable->material).pieces;
       cut.seed = seed ^ std::hash<std::string>{}(p.name);
       state.cells = fractureBox(p.size / 2, cut);
+      for (const Fragment& cell : state.cells)
+        state.cell_shapes.push_back(
+            physics.addShape(hullShape(cell.points)));
     }
     props_.push_back(std::move(state));
   }
-  for (const Objective& o : def.objectives) objectives_.push_back({describe(o), false, false});
+  for (const Objective& o : def.objectives)
+    objectives_.push_back({describeObjective(o), false, false});
 }
 
 const PropState* Interactions::prop(const std::string& name) const {
@@ -103,12 +100,20 @@ const PropState* Interactions::prop(const std::string& name) const {
 
 PropState* Interactions::propOfBody(BodyId id) {
   for (PropState& p : props_)
-    if (!p.broken && p.body == id) return &p;
+    if (!p.broken && !p.lost && p.body == id) return &p;
   return nullptr;
 }
 
 RopeState Interactions::rope() const {
   return physics_.ropeState(rope_);
+}
+
+Event Interactions::propEvent(EventKind kind, double time, const Vec3& where, const PropState& prop,
+                              Hold hold) const {
+  Event e{kind, time, where};
+  e.prop = prop.id;
+  e.hold = hold;
+  return e;
 }
 
 std::vector<BodyId> Interactions::inReach() const {
@@ -130,16 +135,15 @@ void Interactions::beforeStep(const ControlFrame& control, double time,
 
 void Interactions::toggleTow(std::vector<Event>& events, double time) {
   const Pose chassis = vehicle_.chassisPose();
+  const Vec3 eye = chassis.transformPoint(vehicle_.towAnchor());
   if (towed_) {
     physics_.destroyRope(rope_);
     rope_ = {};
     towed_->towed = false;
-    events.push_back({EventKind::Release, time, chassis.transformPoint(vehicle_.towAnchor()),
-                      "tow rope released from " + towed_->def->name});
+    events.push_back(propEvent(EventKind::Release, time, eye, *towed_, Hold::TowRope));
     towed_ = nullptr;
     return;
   }
-  const Vec3 eye = chassis.transformPoint(vehicle_.towAnchor());
   PropState* best = nullptr;
   double best_distance = settings_.rope_length;
   for (BodyId id : inReach()) {
@@ -157,36 +161,15 @@ void Interactions::toggleTow(std::vector<Event>& events, double time) {
   best->towed = true;
   towed_ = best;
   rope_was_taut_ = false;
-  events.push_back({EventKind::Attach, time, eye, "tow rope tied to " + best->def->name});
+  events.push_back(propEvent(EventKind::Attach, time, eye, *best, Hold::TowRope));
 }
 
 void Interactions::toggleCarry(std::vector<Event>& events, double time) {
-  const Pose chassis = vehicle_.chassisPose();
   if (carried_) {
-    // set it down to the vehicle's right, on the first patch of free ground
-    const TrackedVehicleSettings& s = vehicle_.settings();
-    const Vec3 half = carried_->def->size / 2;
-    const double side = (s.track_gauge + s.track_width) / 2 + half.y() + 0.3;
-    for (double extra : {0.0, 0.5, 1.0, 1.5, 2.5}) {
-      Pose target;
-      target.orientation = chassis.orientation;
-      target.position = chassis.transformPoint(Vec3(0, -(side + extra), 0));
-      target.position.z() =
-          terrain_.heightAt(target.position.x(), target.position.y()) + half.z() + 0.02;
-      bool blocked = false;
-      for (BodyId id : physics_.overlapBox(target, half * 0.95, kGroupAll))
-        blocked |= id != carried_->body && id != terrain_body_;
-      if (blocked) continue;
-      physics_.setCarried(carried_->body, false);
-      physics_.teleport(carried_->body, target, vehicle_.velocity(), Vec3::Zero());
-      carried_->carried = false;
-      events.push_back(
-          {EventKind::Release, time, target.position, carried_->def->name + " set down"});
-      carried_ = nullptr;
-      return;
-    }
-    return;  // no free ground on the right: keep carrying
+    setDown(events, time);  // no free ground on the right: it stays on the deck
+    return;
   }
+  const Pose chassis = vehicle_.chassisPose();
   PropState* best = nullptr;
   double best_distance = 1e9;
   for (BodyId id : inReach()) {
@@ -201,22 +184,50 @@ void Interactions::toggleCarry(std::vector<Event>& events, double time) {
   physics_.setCarried(best->body, true);
   best->carried = true;
   carried_ = best;
-  events.push_back({EventKind::Attach, time, physics_.pose(best->body).position,
-                    best->def->name + " picked up"});
+  events.push_back(
+      propEvent(EventKind::Attach, time, physics_.pose(best->body).position, *best, Hold::Deck));
 }
 
-void Interactions::shatter(PropState& prop, const Vec3& where, double energy, double time,
-                           std::vector<Event>& events) {
+// sets the load down to the vehicle's right, on the first patch of free ground
+bool Interactions::setDown(std::vector<Event>& events, double time) {
+  const Pose chassis = vehicle_.chassisPose();
+  const TrackedVehicleSettings& s = vehicle_.settings();
+  const Vec3 half = carried_->def->size / 2;
+  const double side = (s.track_gauge + s.track_width) / 2 + half.y() + 0.3;
+  for (double extra : {0.0, 0.5, 1.0, 1.5, 2.5}) {
+    Pose target;
+    target.orientation = chassis.orientation;
+    target.position = chassis.transformPoint(Vec3(0, -(side + extra), 0));
+    target.position.z() =
+        terrain_.heightAt(target.position.x(), target.position.y()) + half.z() + 0.02;
+    bool blocked = false;
+    for (BodyId id : physics_.overlapBox(target, half * 0.95, kGroupAll))
+      blocked |= id != carried_->body && id != world_.terrain;
+    if (blocked) continue;
+    physics_.setCarried(carried_->body, false);
+    physics_.teleport(carried_->body, target, vehicle_.velocity(), Vec3::Zero());
+    carried_->carried = false;
+    events.push_back(propEvent(EventKind::Release, time, target.position, *carried_, Hold::Deck));
+    carried_ = nullptr;
+    return true;
+  }
+  return false;
+}
+
+void Interactions::shatter(PropState& prop, const Vec3& where, double energy, VehiclePart part,
+                           double time, std::vector<Event>& events) {
   const Pose pose = physics_.pose(prop.body);
   const Vec3 velocity = physics_.linearVelocity(prop.body);
-  const MaterialInfo material = materialInfo(prop.def->breakable->material);
+  const Material material = prop.def->breakable->material;
   const double box_volume = prop.def->size.prod();
-  const double density = prop.def->mass_kg > 0 ? prop.def->mass_kg / box_volume : material.density;
+  const double density =
+      prop.def->mass_kg > 0 ? prop.def->mass_kg / box_volume : materialInfo(material).density;
   physics_.destroyBody(prop.body);
   prop.body = {};
   prop.broken = true;
   SplitMix64 lifetime_rng(seed_ ^ std::hash<std::string>{}(prop.def->name) ^ 0x5bd1e995);
-  for (const Fragment& cell : prop.cells) {
+  for (size_t i = 0; i < prop.cells.size(); ++i) {
+    const Fragment& cell = prop.cells[i];
     BodyDef def;
     def.role = BodyRole::Fragment;
     def.mass = density * cell.volume;
@@ -225,23 +236,38 @@ void Interactions::shatter(PropState& prop, const Vec3& where, double energy, do
     def.friction = 0.6;
     def.rolling_friction = 0.02;
     def.spinning_friction = 0.02;
-    const BodyId id = physics_.createConvexHull(def, cell.points);
+    const BodyId id = physics_.createBody(def, prop.cell_shapes[i]);
     const double death =
         time + lifetime_rng.uniform(settings_.fragment_life_min, settings_.fragment_life_max);
     prop.fragments.emplace_back(id, death);
   }
-  Event e{EventKind::Break, time, where, std::string(material.name) + " " + prop.def->name};
-  e.value = energy;
-  events.push_back(std::move(e));
+  Event e = propEvent(EventKind::Break, time, where, prop);
+  e.material = material;
+  e.part = part;
+  e.energy = energy;
+  events.push_back(e);
 }
 
-void Interactions::afterStep(double time, double dt, std::vector<Event>& events) {
-  const size_t window = std::max<size_t>(1, size_t(std::lround(settings_.break_window / dt)));
-  const int spike = vehicle_.spikeChild();
-  std::vector<double> step_impulse(props_.size(), 0.0);
-  std::vector<Vec3> step_point(props_.size(), Vec3::Zero());
+Event Interactions::impactEvent(const ContactImpulse& c, bool vehicle_is_a, double time) const {
+  const BodyId other = vehicle_is_a ? c.b : c.a;
+  Event e{EventKind::Impact, time, c.point};
+  e.part = vehicle_.partAt(vehicle_is_a ? c.a : c.b, vehicle_is_a ? c.child_a : c.child_b);
+  e.hit = physics_.exists(other) ? physics_.role(other) : BodyRole::Debris;
+  e.obstacle = indexOf<ObstacleId>(world_.obstacles, other);
+  e.plant = indexOf<PlantId>(world_.plants, other);
+  for (const PropState& p : props_)
+    if (!p.broken && p.body == other) e.prop = p.id;
+  e.impulse = c.impulse;
+  return e;
+}
+
+// this step's contacts: impacts on the vehicle, touched props, impulses towards breaking
+void Interactions::sumImpulses(double time, double dt, std::vector<Event>& events) {
+  step_impulse_.assign(props_.size(), 0.0);
+  world_impulse_.assign(props_.size(), 0.0);
+  step_point_.assign(props_.size(), Vec3::Zero());
+  step_part_.assign(props_.size(), VehiclePart::None);
   impacted_this_step_ = false;
-  std::vector<double> world_impulse(props_.size(), 0.0);
   for (const ContactImpulse& c : physics_.contactImpulses(1.0)) {
     const bool vehicle_a = vehicle_.owns(c.a), vehicle_b = vehicle_.owns(c.b);
     if (!vehicle_a && !vehicle_b) {
@@ -249,46 +275,54 @@ void Interactions::afterStep(double time, double dt, std::vector<Event>& events)
       for (BodyId side : {c.a, c.b}) {
         PropState* p = propOfBody(side);
         if (!p || !p->def->breakable || p->def->mass_kg <= 0) continue;
-        world_impulse[size_t(p - props_.data())] += c.impulse;
-        step_point[size_t(p - props_.data())] = c.point;
+        world_impulse_[p->id.index] += c.impulse;
+        step_point_[p->id.index] = c.point;
       }
       continue;
     }
     const BodyId other = vehicle_a ? c.b : c.a;
     // the tracks running on the ground are the rumble, not knocks: without suspension even
     // the 1 cm settle at the spawn puts 40 kN through a road wheel for a step
-    const bool rolling = other == terrain_body_ && (vehicle_a ? c.a : c.b) != vehicle_.chassis();
-    if (!rolling && c.impulse / dt > settings_.impact_force && time - last_impact_time_ > 0.5) {
+    const bool rolling = other == world_.terrain && (vehicle_a ? c.a : c.b) != vehicle_.chassis();
+    if (!rolling && c.impulse / dt > settings_.impact_force &&
+        time - last_impact_time_ > settings_.impact_gap) {
       last_impact_time_ = time;
       impacted_this_step_ = true;
-      events.push_back({EventKind::Impact, time, c.point, "vehicle hit something hard"});
+      events.push_back(impactEvent(c, vehicle_a, time));
     }
     PropState* p = propOfBody(other);
     if (!p) continue;
     p->hit = true;
     if (!p->def->breakable) continue;
     // a hit through the spike puts the load on a point; the hull spreads it over its front
-    const int child = vehicle_a ? c.child_a : c.child_b;
-    const bool through_spike =
-        spike >= 0 && child == spike && (vehicle_a ? c.a : c.b) == vehicle_.chassis();
-    const size_t index = size_t(p - props_.data());
-    step_impulse[index] += c.impulse * (through_spike ? 1.0 : settings_.blunt_share);
-    step_point[index] = c.point;
+    const VehiclePart part =
+        vehicle_.partAt(vehicle_a ? c.a : c.b, vehicle_a ? c.child_a : c.child_b);
+    const bool through_spike = part == VehiclePart::Spike;
+    step_impulse_[p->id.index] += c.impulse * (through_spike ? 1.0 : settings_.blunt_share);
+    step_point_[p->id.index] = c.point;
+    step_part_[p->id.index] = part;
   }
+}
+
+void Interactions::breakProps(double time, double dt, std::vector<Event>& events) {
+  const size_t window = std::max<size_t>(1, size_t(std::lround(settings_.break_window / dt)));
   for (size_t i = 0; i < props_.size(); ++i) {
     PropState& p = props_[i];
-    if (p.broken || !p.def->breakable) continue;
-    p.impulses.emplace_back(step_impulse[i], world_impulse[i]);
+    if (p.broken || p.lost || !p.def->breakable) continue;
+    p.impulses.emplace_back(step_impulse_[i], world_impulse_[i]);
     if (p.impulses.size() > window) p.impulses.pop_front();
     double from_vehicle = 0, from_world = 0;
     for (const auto& [v, w] : p.impulses) from_vehicle += v, from_world += w;
     // the energy the summed impulses take out of the vehicle and out of the prop itself: J^2/2m
     double energy = from_vehicle * from_vehicle / (2 * vehicle_.settings().mass_kg);
     if (p.def->mass_kg > 0) energy += from_world * from_world / (2 * p.def->mass_kg);
-    if (energy >= p.def->breakable->threshold_j) shatter(p, step_point[i], energy, time, events);
+    if (energy >= p.def->breakable->threshold_j)
+      shatter(p, step_point_[i], energy, step_part_[i], time, events);
   }
+}
 
-  // fragments live a random while, so a scene full of them keeps its speed
+// fragments live a random while, so a scene full of them keeps its speed
+void Interactions::expireFragments(double time, std::vector<Event>& events) {
   for (PropState& p : props_) {
     if (p.fragments.empty()) continue;
     auto expired = [&](const std::pair<BodyId, double>& f) {
@@ -299,9 +333,11 @@ void Interactions::afterStep(double time, double dt, std::vector<Event>& events)
     p.fragments.erase(std::remove_if(p.fragments.begin(), p.fragments.end(), expired),
                       p.fragments.end());
     if (p.fragments.empty())
-      events.push_back({EventKind::FragmentsExpired, time, Vec3::Zero(), p.def->name});
+      events.push_back(propEvent(EventKind::FragmentsExpired, time, Vec3::Zero(), p));
   }
+}
 
+void Interactions::carryAndTow(double time, std::vector<Event>& events) {
   if (carried_) {
     const Vec3 lift(0, 0, carried_->def->size.z() / 2 + 0.01);
     Pose on_deck = vehicle_.chassisPose();
@@ -312,11 +348,34 @@ void Interactions::afterStep(double time, double dt, std::vector<Event>& events)
     const RopeState r = physics_.ropeState(rope_);
     const bool taut = r.distance >= r.length - 0.02;
     if (taut && !rope_was_taut_)
-      events.push_back(
-          {EventKind::RopeTaut, time, r.anchor_b, "tow rope taut on " + towed_->def->name});
+      events.push_back(propEvent(EventKind::RopeTaut, time, r.anchor_b, *towed_, Hold::TowRope));
     rope_was_taut_ = taut;
   }
+}
+
+void Interactions::afterStep(double time, double dt, std::vector<Event>& events) {
+  sumImpulses(time, dt, events);
+  breakProps(time, dt, events);
+  expireFragments(time, events);
+  carryAndTow(time, events);
   scoreObjectives(time, events);
+}
+
+void Interactions::forget(BodyId body) {
+  for (PropState& p : props_) {
+    std::erase_if(p.fragments, [body](const auto& f) { return f.first == body; });
+    if (p.body != body) continue;
+    // an unstable prop is gone: whatever held it lets go
+    if (towed_ == &p) {
+      physics_.destroyRope(rope_);
+      rope_ = {};
+      towed_ = nullptr;
+    }
+    if (carried_ == &p) carried_ = nullptr;
+    p.body = {};
+    p.lost = true;
+    p.towed = p.carried = false;
+  }
 }
 
 void Interactions::scoreObjectives(double time, std::vector<Event>& events) {
@@ -327,18 +386,18 @@ void Interactions::scoreObjectives(double time, std::vector<Event>& events) {
     ObjectiveSnapshot& state = objectives_[i];
     if (state.done || state.failed) continue;
     const PropState* target = o.target.empty() ? nullptr : prop(o.target);
-    const Vec3 target_at =
-        target && !target->broken ? physics_.pose(target->body).position : Vec3::Zero();
+    const bool target_here = target && !target->broken && !target->lost;
+    const Vec3 target_at = target_here ? physics_.pose(target->body).position : Vec3::Zero();
     bool done = false, failed = false;
     switch (o.kind) {
       case ObjectiveKind::ReachZone:
         done = o.zone && inZone(position, *o.zone);
         break;
       case ObjectiveKind::TowIntoZone:
-        done = target && target->towed && o.zone && inZone(target_at, *o.zone);
+        done = target_here && target->towed && o.zone && inZone(target_at, *o.zone);
         break;
       case ObjectiveKind::CarryIntoZone:
-        done = target && !target->broken && o.zone && inZone(target_at, *o.zone);
+        done = target_here && o.zone && inZone(target_at, *o.zone);
         break;
       case ObjectiveKind::BreakThrough:
         done = target && target->broken;
@@ -350,15 +409,23 @@ void Interactions::scoreObjectives(double time, std::vector<Event>& events) {
         failed = target ? target->hit : impacted_this_step_;
         break;
     }
+    Event e{EventKind::ObjectiveDone, time, position};
+    e.objective = ObjectiveId{uint32_t(i)};
     if (done && !isLimit(o.kind)) {
       state.done = true;
-      events.push_back({EventKind::ObjectiveDone, time, position, state.description});
+      events.push_back(e);
     }
     if (failed) {
       state.failed = true;
-      events.push_back({EventKind::ObjectiveFailed, time, position, state.description});
+      e.kind = EventKind::ObjectiveFailed;
+      events.push_back(e);
     }
   }
+  settleRun(time, position, events);
+}
+
+// the run ends at the first failure, when every goal is met, or at its time limit
+void Interactions::settleRun(double time, const Vec3& position, std::vector<Event>& events) {
   const bool any_failed =
       std::any_of(objectives_.begin(), objectives_.end(), [](auto& s) { return s.failed; });
   bool goals_left = false, has_goal = false;
@@ -380,8 +447,9 @@ void Interactions::scoreObjectives(double time, std::vector<Event>& events) {
   if (next == RunState::Success)
     for (size_t i = 0; i < objectives_.size(); ++i)
       if (isLimit(def_.objectives[i].kind)) objectives_[i].done = true;
-  static const char* names[] = {"running", "success", "failure", "time-out"};
-  events.push_back({EventKind::RunFinished, time, position, names[int(next)]});
+  Event e{EventKind::RunFinished, time, position};
+  e.result = next;
+  events.push_back(e);
 }
 
 void Interactions::fillSnapshot(SimSnapshot& out) const {
@@ -391,11 +459,13 @@ void Interactions::fillSnapshot(SimSnapshot& out) const {
   }
   out.objectives = objectives_;
   out.run_state = run_state_;
-  // props are drawn with their models; the body snapshots name them
-  for (const PropState& p : props_)
-    if (!p.broken && p.body.valid())
-      for (BodySnapshot& b : out.bodies)
-        if (b.id == p.body.index && b.role == BodyRole::Prop) b.mesh = &p.def->mesh;
+  // props are drawn with their models
+  for (const PropState& p : props_) {
+    if (p.broken || p.lost) continue;
+    BodySnapshot body = physics_.snapshotOf(p.body);
+    body.mesh = p.mesh;
+    out.bodies.push_back(body);
+  }
 }
 
 }  // namespace rcvsim

@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "rcvsim/core/event.h"
+#include "rcvsim/core/snapshot.h"
 #include "rcvsim/physics/fracture.h"
 #include "rcvsim/physics/physics_world.h"
 #include "rcvsim/scenario/simulation_def.h"
-#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
 
 namespace rcvsim {
@@ -23,31 +25,28 @@ struct InteractionSettings {
   double fragment_life_min = 4.0;  ///< shortest fragment lifetime (s)
   double fragment_life_max = 8.0;  ///< longest fragment lifetime (s)
   double impact_force = 40000.0;   ///< a vehicle contact above this force is an impact (N)
+  double impact_gap = 0.5;         ///< impacts closer together than this count once (s)
 };
 
-/// One prop and its state in the run.
-struct PropState {
-  const PropDef* def = nullptr;                    ///< its definition
-  BodyId body;                                     ///< its body while whole
-  bool broken = false;                             ///< broken into fragments
-  bool carried = false;                            ///< on the vehicle's deck
-  bool towed = false;                              ///< on the tow rope
-  bool hit = false;                                ///< the vehicle has touched it
-  std::vector<Fragment> cells;                     ///< pre-computed fragments (breakables only)
-  std::deque<std::pair<double, double>> impulses;  ///< effective impulse of the recent steps (N s)
-  std::vector<std::pair<BodyId, double>> fragments;  ///< live fragments and their death time
+/// The static bodies of the world, so an impact can say what was hit.
+struct WorldBodyIds {
+  BodyId terrain;                 ///< the heightfield
+  std::vector<BodyId> obstacles;  ///< by ObstacleId
+  std::vector<BodyId> plants;     ///< by PlantId; invalid for plants without a body
 };
 
 class Interactions {
  public:
   Interactions(PhysicsWorld& physics, TrackedVehicle& vehicle, const SimulationDef& def,
-               const Heightfield& terrain, BodyId terrain_body, uint64_t seed,
+               const Heightfield& terrain, WorldBodyIds world, uint64_t seed,
                InteractionSettings settings = {});
   /// Acts on this step's tow and carry buttons.
   void beforeStep(const ControlFrame& control, double time, std::vector<Event>& events);
   /// Breaks, fragment lifetimes, the carried load, the rope; scores the objectives.
   void afterStep(double time, double dt, std::vector<Event>& events);
-  /// Ropes, objectives and the run's state.
+  /// Forgets a body the stability guard took out of the world.
+  void forget(BodyId body);
+  /// Props (with their models), ropes, objectives and the run's state.
   void fillSnapshot(SimSnapshot& out) const;
   /// A prop by name, or null.
   const PropState* prop(const std::string& name) const;
@@ -55,24 +54,36 @@ class Interactions {
   RopeState rope() const;
   /// How the run stands.
   RunState runState() const { return run_state_; }
+  /// Every model file the props are drawn with, by MeshId.
+  const std::vector<std::string>& meshes() const { return meshes_; }
 
  private:
   std::vector<BodyId> inReach() const;
   PropState* propOfBody(BodyId id);
-  void shatter(PropState& prop, const Vec3& where, double energy, double time,
+  Event propEvent(EventKind kind, double time, const Vec3& where, const PropState& prop,
+                  Hold hold = Hold::None) const;
+  Event impactEvent(const ContactImpulse& contact, bool vehicle_is_a, double time) const;
+  void shatter(PropState& prop, const Vec3& where, double energy, VehiclePart part, double time,
                std::vector<Event>& events);
   void toggleTow(std::vector<Event>& events, double time);
   void toggleCarry(std::vector<Event>& events, double time);
+  bool setDown(std::vector<Event>& events, double time);
+  void sumImpulses(double time, double dt, std::vector<Event>& events);
+  void breakProps(double time, double dt, std::vector<Event>& events);
+  void expireFragments(double time, std::vector<Event>& events);
+  void carryAndTow(double time, std::vector<Event>& events);
   void scoreObjectives(double time, std::vector<Event>& events);
+  void settleRun(double time, const Vec3& position, std::vector<Event>& events);
 
   PhysicsWorld& physics_;
   TrackedVehicle& vehicle_;
   const SimulationDef& def_;
   const Heightfield& terrain_;
-  BodyId terrain_body_;
+  WorldBodyIds world_;
   InteractionSettings settings_;
   uint64_t seed_;
   std::vector<PropState> props_;
+  std::vector<std::string> meshes_;
   RopeId rope_;
   PropState* towed_ = nullptr;
   PropState* carried_ = nullptr;
@@ -81,6 +92,10 @@ class Interactions {
   std::vector<ObjectiveSnapshot> objectives_;
   RunState run_state_ = RunState::Running;
   bool impacted_this_step_ = false;
+  // this step's summed contact impulses per prop: from the vehicle, from anything else
+  std::vector<double> step_impulse_, world_impulse_;
+  std::vector<Vec3> step_point_;
+  std::vector<VehiclePart> step_part_;
 };
 
 }  // namespace rcvsim

@@ -61,64 +61,92 @@ Status writeRecording(const std::string& path, const Recording& recording) {
   return Ok{};
 }
 
-Result<Recording> parseRecording(const std::string& text, const std::string& name) {
-  Recording r;
-  std::istringstream in(text);
-  std::string line;
-  int line_number = 0;
-  size_t offset = 0;  // bytes before the current line, for the checksum
-  auto fail = [&](const std::string& field, const std::string& message) {
-    return Error{name, line_number, 0, field, message};
-  };
-  auto header = [&](const char* key, std::string& value) -> bool {
-    if (!std::getline(in, line)) return false;
-    ++line_number;
-    offset += line.size() + 1;
+namespace {
+
+// reads a recording line by line, keeping the line number and the bytes the checksum covers
+class RecordingReader {
+ public:
+  RecordingReader(const std::string& text, const std::string& name)
+      : text_(text), in_(text), name_(name) {}
+
+  Error fail(const std::string& field, const std::string& message) const {
+    return Error{name_, line_number_, 0, field, message};
+  }
+  bool next(std::string& line) {
+    if (!std::getline(in_, line)) return false;
+    ++line_number_;
+    return true;
+  }
+  void covered(const std::string& line) { offset_ += line.size() + 1; }
+  // "key value" on the next line
+  bool header(const char* key, std::string& value) {
+    std::string line;
+    if (!next(line)) return false;
+    covered(line);
     const std::string prefix = std::string(key) + " ";
     if (line.rfind(prefix, 0) != 0) return false;
     value = line.substr(prefix.size());
     return true;
-  };
-  if (!std::getline(in, line) || line != kMagic)
-    return Error{name, 1, 1, "",
+  }
+  uint64_t checksumSoFar() const { return checksum(std::string_view(text_).substr(0, offset_)); }
+  int line() const { return line_number_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  const std::string& text_;
+  std::istringstream in_;
+  std::string name_;
+  int line_number_ = 0;
+  size_t offset_ = 0;
+};
+
+Status parseHeader(RecordingReader& in, Recording& r, size_t& frame_count) {
+  std::string magic, seed, hz, frames;
+  if (!in.next(magic) || magic != kMagic)
+    return Error{in.name(), 1, 1, "",
                  "not an rcvsim recording (expected \"" + std::string(kMagic) + "\")"};
-  line_number = 1;
-  offset = line.size() + 1;
-  std::string seed, hz, frames;
-  if (!header("seed", seed)) return fail("seed", "expected \"seed N\"");
-  if (!header("step_hz", hz)) return fail("step_hz", "expected \"step_hz N\"");
-  if (!header("world", r.world)) return fail("world", "expected \"world NAME\"");
-  if (!header("vehicle", r.vehicle)) return fail("vehicle", "expected \"vehicle PATH\"");
+  in.covered(magic);
+  if (!in.header("seed", seed)) return in.fail("seed", "expected \"seed N\"");
+  if (!in.header("step_hz", hz)) return in.fail("step_hz", "expected \"step_hz N\"");
+  if (!in.header("world", r.world)) return in.fail("world", "expected \"world NAME\"");
+  if (!in.header("vehicle", r.vehicle)) return in.fail("vehicle", "expected \"vehicle PATH\"");
   if (r.vehicle == "-") r.vehicle.clear();
-  if (!header("frames", frames)) return fail("frames", "expected \"frames N\"");
-  size_t frame_count = 0;
+  if (!in.header("frames", frames)) return in.fail("frames", "expected \"frames N\"");
   try {
     r.seed = std::stoull(seed);
     r.step_hz = std::stod(hz);
     frame_count = std::stoull(frames);
   } catch (const std::exception&) {
-    return fail("", "malformed header value");
+    return in.fail("", "malformed header value");
   }
-  if (!(r.step_hz >= 1 && r.step_hz <= 10000)) return fail("step_hz", "out of range [1, 10000]");
-  if (frame_count > 100'000'000) return fail("frames", "implausibly many frames");
+  if (!(r.step_hz >= 1 && r.step_hz <= 10000)) return in.fail("step_hz", "out of range [1, 10000]");
+  if (frame_count > 100'000'000) return in.fail("frames", "implausibly many frames");
+  return Ok{};
+}
 
+}  // namespace
+
+Result<Recording> parseRecording(const std::string& text, const std::string& name) {
+  Recording r;
+  RecordingReader in(text, name);
+  size_t frame_count = 0;
+  if (Status header = parseHeader(in, r, frame_count); !header) return header.errors();
   ControlFrame current;
   size_t next_step = 0;
-  bool ended = false;
-  while (std::getline(in, line)) {
-    ++line_number;
+  std::string line;
+  while (in.next(line)) {
     if (line.rfind("end ", 0) == 0) {
       char hash_text[17] = {}, sum_text[17] = {};
       if (std::sscanf(line.c_str(), "end %16s %16s", hash_text, sum_text) != 2)
-        return fail("end", "malformed end line");
-      const uint64_t expected = std::strtoull(sum_text, nullptr, 16);
-      if (expected != checksum(std::string_view(text).substr(0, offset)))
-        return fail("end", "checksum mismatch: the recording was altered or corrupted");
+        return in.fail("end", "malformed end line");
+      if (std::strtoull(sum_text, nullptr, 16) != in.checksumSoFar())
+        return in.fail("end", "checksum mismatch: the recording was altered or corrupted");
       r.final_hash = std::strtoull(hash_text, nullptr, 16);
-      ended = true;
-      break;
+      current.buttons = 0;
+      r.frames.resize(frame_count, current);
+      return r;
     }
-    offset += line.size() + 1;
+    in.covered(line);
     if (line.empty() || line[0] == '#') continue;
     unsigned long long step = 0;
     double throttle = 0, steering = 0;
@@ -127,12 +155,12 @@ Result<Recording> parseRecording(const std::string& text, const std::string& nam
     char extra = 0;
     if (std::sscanf(line.c_str(), "%llu %lf %lf %d %d %u %c", &step, &throttle, &steering, &gear,
                     &handbrake, &buttons, &extra) != 6)
-      return fail("frame", "expected \"step throttle steering gear handbrake buttons\"");
+      return in.fail("frame", "expected \"step throttle steering gear handbrake buttons\"");
     if (step < next_step || step >= frame_count)
-      return fail("frame", "step " + std::to_string(step) + " is out of order or beyond frames");
+      return in.fail("frame", "step " + std::to_string(step) + " is out of order or beyond frames");
     if (!(throttle >= -1 && throttle <= 1 && steering >= -1 && steering <= 1) ||
         (gear != 0 && gear != 1) || (handbrake != 0 && handbrake != 1))
-      return fail("frame", "value out of range");
+      return in.fail("frame", "value out of range");
     // steps between change lines repeat the last frame, without its one-shot buttons
     current.buttons = 0;
     r.frames.resize(step, current);
@@ -140,13 +168,9 @@ Result<Recording> parseRecording(const std::string& text, const std::string& nam
     r.frames.push_back(current);
     next_step = step + 1;
   }
-  if (!ended)
-    return Error{name, line_number, 0, "end",
-                 "recording is truncated: no end line after " + std::to_string(r.frames.size()) +
-                     " of " + std::to_string(frame_count) + " frames"};
-  current.buttons = 0;
-  r.frames.resize(frame_count, current);
-  return r;
+  return Error{name, in.line(), 0, "end",
+               "recording is truncated: no end line after " + std::to_string(r.frames.size()) +
+                   " of " + std::to_string(frame_count) + " frames"};
 }
 
 Result<Recording> readRecording(const std::string& path) {

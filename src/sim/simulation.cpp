@@ -2,17 +2,17 @@
 
 #include <cmath>
 
-#include "dust.h"
+#include "dust_emitter.h"
 #include "interactions.h"
+#include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
-#include "rcvsim/world/world_builder.h"
 
 namespace rcvsim {
 
 struct Simulation::Impl {
+  explicit Impl(const PhysicsSettings& settings) : physics(settings) {}
   PhysicsWorld physics;
   WorldBodies world;
-  std::vector<Event> events;
   Pose safe_pose;
   double last_safe_time = 0.0;
   ControlFrame previous_control;
@@ -41,41 +41,88 @@ std::vector<KeepOut> vegetationKeepOuts(const SimulationDef& def) {
   return out;
 }
 
+// the spawn's height is taken from the ground, with a centimetre to drop onto it
+Pose groundedSpawn(const SimulationDef& def, const Heightfield& terrain) {
+  Pose spawn = def.spawn;
+  spawn.position.z() = terrain.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;
+  return spawn;
+}
+
 }  // namespace
+
+std::vector<Error> validateSimulationDef(const SimulationDef& def) {
+  std::vector<Error> errors;
+  auto check = [&errors](bool ok, const char* field, const char* message) {
+    if (!ok) errors.push_back(Error{"", 0, 0, field, message});
+  };
+  check(def.step_hz >= 30 && def.step_hz <= 2000, "step_hz", "must lie in [30, 2000] Hz");
+  check(def.time_limit_s >= 0 && std::isfinite(def.time_limit_s), "time_limit_s",
+        "must be finite and not negative");
+  check(def.spawn.position.allFinite() && def.spawn.orientation.coeffs().allFinite(), "spawn",
+        "must be finite");
+  check(def.wind.allFinite(), "environment.wind_speed", "must be finite");
+  check(def.dust.density >= 0 && std::isfinite(def.dust.density), "dust.density",
+        "must be finite and not negative");
+  const StabilityLimits& s = def.stability;
+  check(s.max_linear_speed > 0 && s.max_angular_speed > 0 && s.safe_pose_interval > 0 &&
+            std::isfinite(s.max_linear_speed + s.max_angular_speed + s.safe_pose_interval),
+        "stability", "limits must be positive and finite");
+  return errors;
+}
 
 Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def) {
   Result<Heightfield> terrain = buildTerrain(def.world.terrain);
   if (!terrain) return terrain.errors();
-  return std::make_unique<Simulation>(def, std::move(terrain).value());
+  return create(def, std::move(terrain).value());
+}
+
+Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def,
+                                                       Heightfield terrain) {
+  if (std::vector<Error> errors = validateSimulationDef(def); !errors.empty()) return errors;
+  std::unique_ptr<Simulation> sim(new Simulation(def, std::move(terrain)));
+  if (Status built = sim->build(); !built) return built.errors();
+  return sim;
 }
 
 Simulation::Simulation(const SimulationDef& def, Heightfield terrain)
-    : def_(def), terrain_(std::move(terrain)), impl_(std::make_unique<Impl>()) {
+    : def_(def),
+      terrain_(std::move(terrain)),
+      impl_(std::make_unique<Impl>(rigPhysicsSettings(def.vehicle))) {}
+
+Status Simulation::build() {
+  PhysicsWorld& physics = impl_->physics;
   // the run's seed varies everything random in the world, the same seed repeats it exactly
   WorldDef world = def_.world;
   for (DebrisFieldDef& field : world.debris) field.seed ^= def_.seed * 0x9E3779B97F4A7C15ull;
-  impl_->world = buildWorld(impl_->physics, world, terrain_);
+  impl_->world = buildWorld(physics, world, terrain_);
   if (!def_.surfaces.empty())
-    impl_->physics.setGroundFriction(impl_->world.terrain, [this](double x, double y) {
+    physics.setGroundFriction(impl_->world.terrain, [this](double x, double y) {
       const SurfaceLayer* layer = surfaceAt(def_.surfaces, x, y);
       return layer ? layer->friction : def_.world.terrain.friction;
     });
   plants_ = placeVegetation(terrain_, def_.surfaces, vegetationKeepOuts(def_),
                             def_.seed ^ 0x5EEDF1E1D5ull);
-  addPlantBodies(impl_->physics, plants_);
-  Pose spawn = def_.spawn;
-  // the spawn's height is taken from the ground, with a centimetre to drop onto it
-  spawn.position.z() = terrain_.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;
-  vehicle_ = std::make_unique<TrackedVehicle>(impl_->physics, def_.vehicle, spawn, def_.tools);
+  std::vector<BodyId> plant_bodies = addPlantBodies(physics, plants_);
+  const Pose spawn = groundedSpawn(def_, terrain_);
+  Result<std::unique_ptr<TrackedVehicle>> vehicle =
+      TrackedVehicle::create(physics, def_.vehicle, spawn, def_.tools);
+  if (!vehicle) return vehicle.errors();
+  vehicle_ = std::move(vehicle).value();
   impl_->dust = std::make_unique<DustEmitter>(def_, def_.seed);
-  impl_->interactions = std::make_unique<Interactions>(impl_->physics, *vehicle_, def_, terrain_,
-                                                       impl_->world.terrain, def_.seed);
+  impl_->interactions = std::make_unique<Interactions>(
+      physics, *vehicle_, def_, terrain_,
+      WorldBodyIds{impl_->world.terrain, impl_->world.obstacles, std::move(plant_bodies)},
+      def_.seed);
   impl_->safe_pose = spawn;
+  // every shape a body will ever use is registered now: fragments were cut at load
+  model_.shapes = physics.shapes();
+  model_.meshes = impl_->interactions->meshes();
+  return Ok{};
 }
 
 Simulation::~Simulation() {
   // the props' and the vehicle's bodies live in the physics world, so they go first
-  impl_->interactions.reset();
+  if (impl_) impl_->interactions.reset();
   vehicle_.reset();
 }
 
@@ -83,59 +130,77 @@ double Simulation::time() const {
   return double(step_count_) / def_.step_hz;
 }
 
-PhysicsWorld& Simulation::physics() {
+const PhysicsWorld& Simulation::physics() const {
   return impl_->physics;
 }
 
+void Simulation::disturb(BodyId body, const Vec3& velocity) {
+  impl_->physics.setLinearVelocity(body, velocity);
+}
+
 void Simulation::step(const ControlFrame& control) {
+  RCVSIM_ASSERT(impl_->physics.shapes().size() == model_.shapes.size(),
+                "a shape was registered after the simulation was built");
+  events_.clear();
   const double dt = stepSeconds();
   const double now = time();
-  auto emit = [&](EventKind kind, const Vec3& where, std::string detail) {
-    impl_->events.push_back(Event{kind, now, where, std::move(detail)});
-  };
   const Pose before = vehicle_->chassisPose();
-  if (control.gear != impl_->previous_control.gear)
-    emit(EventKind::GearChanged, before.position, control.gear == Gear::Low ? "low" : "normal");
-  if (control.handbrake != impl_->previous_control.handbrake)
-    emit(EventKind::HandbrakeChanged, before.position, control.handbrake ? "set" : "released");
+  if (control.gear != impl_->previous_control.gear) {
+    Event e{EventKind::GearChanged, now, before.position};
+    e.gear = control.gear;
+    events_.push_back(e);
+  }
+  if (control.handbrake != impl_->previous_control.handbrake) {
+    Event e{EventKind::HandbrakeChanged, now, before.position};
+    e.engaged = control.handbrake;
+    events_.push_back(e);
+  }
   impl_->previous_control = control;
 
-  impl_->interactions->beforeStep(control, now, impl_->events);
+  impl_->interactions->beforeStep(control, now, events_);
   vehicle_->applyControls(control, dt);
   impl_->physics.step(dt);
   ++step_count_;
-  const size_t first_new_event = impl_->events.size();
-  impl_->interactions->afterStep(time(), dt, impl_->events);
+  const size_t first_new_event = events_.size();
+  impl_->interactions->afterStep(time(), dt, events_);
   impl_->dust->step(*vehicle_, impl_->physics, dt,
-                    std::span<const Event>(impl_->events).subspan(first_new_event));
-
-  // stability guard: a non-finite or absurd body must not poison the rest of the run
-  const StabilityLimits& limits = def_.stability;
-  bool reset_vehicle = false;
-  for (BodyId id :
-       impl_->physics.unstableBodies(limits.max_linear_speed, limits.max_angular_speed)) {
-    if (vehicle_->owns(id)) {
-      reset_vehicle = true;
-    } else {
-      emit(EventKind::BodyRemoved, before.position, "unstable body " + std::to_string(id.index));
-      impl_->physics.destroyBody(id);
-    }
-  }
-  if (reset_vehicle) {
-    ++stability_resets_;
-    Pose target = impl_->safe_pose;
-    target.position.z() += 0.05;
-    vehicle_->resetTo(target);
-    emit(EventKind::StabilityReset, target.position,
-         "vehicle reset to its pose at t=" + std::to_string(impl_->last_safe_time) + " s");
-    return;
-  }
+                    std::span<const Event>(events_).subspan(first_new_event));
+  if (guardStability(before)) return;
   const Pose after = vehicle_->chassisPose();
   distance_m_ += (after.position - before.position).head<2>().norm();
-  if (time() - impl_->last_safe_time >= limits.safe_pose_interval) {
+  if (time() - impl_->last_safe_time >= def_.stability.safe_pose_interval) {
     impl_->safe_pose = after;
     impl_->last_safe_time = time();
   }
+}
+
+// a non-finite or absurd body must not poison the rest of the run: other bodies are taken out,
+// the vehicle is put back where it last stood safely; returns whether it was
+bool Simulation::guardStability(const Pose& before) {
+  const StabilityLimits& limits = def_.stability;
+  PhysicsWorld& physics = impl_->physics;
+  bool reset_vehicle = false;
+  for (BodyId id : physics.unstableBodies(limits.max_linear_speed, limits.max_angular_speed)) {
+    if (vehicle_->owns(id)) {
+      reset_vehicle = true;
+      continue;
+    }
+    Event e{EventKind::BodyRemoved, time(), before.position};
+    e.body = id;
+    e.hit = physics.role(id);
+    events_.push_back(e);
+    impl_->interactions->forget(id);
+    physics.destroyBody(id);
+  }
+  if (!reset_vehicle) return false;
+  ++stability_resets_;
+  Pose target = impl_->safe_pose;
+  target.position.z() += 0.05;
+  vehicle_->resetTo(target);
+  Event e{EventKind::StabilityReset, time(), target.position};
+  e.safe_time = impl_->last_safe_time;
+  events_.push_back(e);
+  return true;
 }
 
 RunState Simulation::runState() const {
@@ -158,20 +223,15 @@ uint64_t Simulation::stateHash() const {
   return impl_->physics.stateHash();
 }
 
-std::vector<Event> Simulation::takeEvents() {
-  return std::exchange(impl_->events, {});
-}
-
-SimSnapshot Simulation::snapshot() {
+SimSnapshot Simulation::snapshot() const {
   SimSnapshot snap;
   snap.time = time();
   snap.step = step_count_;
   vehicle_->fillSnapshot(snap.vehicle);
-  impl_->physics.appendSnapshots(
-      snap.bodies, {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Prop, BodyRole::Fragment});
+  impl_->physics.appendSnapshots(snap.bodies,
+                                 {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Fragment});
   impl_->interactions->fillSnapshot(snap);
   impl_->dust->fillSnapshot(snap);
-  snap.events = takeEvents();
   return snap;
 }
 

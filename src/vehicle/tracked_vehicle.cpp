@@ -22,116 +22,129 @@
 
 #include <cmath>
 
-#include "bullet_world.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace rcvsim {
 
 namespace {
 
-btVector3 lateralAxis() {
-  return btVector3(0, 1, 0);
-}
+// a ramp from stall to the target speed over this share of a gear's top speed (applied torque)
+constexpr double kTorqueRampShare = 0.25;
+// the tanh width of the rolling resistance: smooth through zero, so it neither chatters nor
+// pushes a vehicle at rest (m/s)
+constexpr double kRollingSmoothing = 0.05;
+// guard and spike slides are thin hulls: a small margin keeps their faces where they are drawn
+constexpr double kThinHullMargin = 0.005;
 
-// Bullet scales a shape's contact-breaking distance with its size: for a 4 m chassis that is
-// ~4 cm, which reaches under the guards' 3 cm clearance and makes every step test them against
-// the ground triangles below (most of the rig's step time). The plain 2 cm default keeps them
-// clear on level ground; they still collide wherever the ground rises to meet them.
-class ChassisShape : public btCompoundShape {
- public:
-  btScalar getContactBreakingThreshold(btScalar threshold) const override { return threshold; }
-};
+double vehicleLength(const TrackedVehicleSettings& s) {
+  return s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
+}
 
 }  // namespace
 
-TrackedVehicle::TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings,
-                               const Pose& spawn, const FittedTools& tools)
-    : physics_(physics), settings_(settings) {
-  physics_.impl().world.getSolverInfo().m_numIterations = settings.solver_iterations;
+PhysicsSettings rigPhysicsSettings(const TrackedVehicleSettings& settings) {
+  PhysicsSettings physics;
+  physics.solver_iterations = settings.solver_iterations;
   // two friction directions let the anisotropic scaling act across the track as well as along
   // it; a randomised (seeded, so still deterministic) constraint order removes the sideways
   // creep a fixed Gauss-Seidel order gives a pivot turn (measured: 0.18 m -> 0.01 m per 90 deg)
-  physics_.impl().world.getSolverInfo().m_solverMode |=
-      SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_RANDMIZE_ORDER;
-  buildChassis(spawn, tools);
-  const TrackedVehicleSettings& s = settings_;
+  physics.two_friction_directions = true;
+  physics.randomize_constraint_order = true;
+  return physics;
+}
+
+Result<std::unique_ptr<TrackedVehicle>> TrackedVehicle::create(
+    PhysicsWorld& physics, const TrackedVehicleSettings& settings, const Pose& spawn,
+    const FittedTools& tools) {
+  std::vector<Error> errors = settings.validate();
+  const PhysicsSettings need = rigPhysicsSettings(settings), have = physics.settings();
+  if (have.solver_iterations != need.solver_iterations || !have.two_friction_directions ||
+      !have.randomize_constraint_order)
+    errors.push_back(Error{"", 0, 0, "physics",
+                           "the world must be created with rigPhysicsSettings() of these vehicle "
+                           "settings (solver iterations, friction directions, constraint order)"});
+  if (!spawn.position.allFinite() || !spawn.orientation.coeffs().allFinite())
+    errors.push_back(Error{"", 0, 0, "spawn", "the spawn pose is not finite"});
+  if (!errors.empty()) return errors;
+  std::unique_ptr<TrackedVehicle> vehicle(new TrackedVehicle(physics, settings));
+  vehicle->buildChassis(spawn, tools);
+  const TrackedVehicleSettings& s = settings;
   const double first_x = 0.5 * s.contactLength();
   for (Side side : {Side::Left, Side::Right}) {
     const double y = (side == Side::Left ? 0.5 : -0.5) * s.track_gauge;
-    addWheel(side, Vec3(first_x + s.idler_offset, y, s.idler_lift + s.idler_radius), s.idler_radius,
-             spawn);
+    vehicle->addWheel(side, Vec3(first_x + s.idler_offset, y, s.idler_lift + s.idler_radius),
+                      s.idler_radius, spawn);
     for (int i = 0; i < s.road_wheels_per_side; ++i)
-      addWheel(side, Vec3(first_x - i * s.road_wheel_pitch, y, s.road_wheel_radius),
-               s.road_wheel_radius, spawn);
-    addWheel(side, Vec3(-first_x - s.idler_offset, y, s.idler_lift + s.idler_radius),
-             s.idler_radius, spawn);
+      vehicle->addWheel(side, Vec3(first_x - i * s.road_wheel_pitch, y, s.road_wheel_radius),
+                        s.road_wheel_radius, spawn);
+    vehicle->addWheel(side, Vec3(-first_x - s.idler_offset, y, s.idler_lift + s.idler_radius),
+                      s.idler_radius, spawn);
   }
+  return vehicle;
 }
+
+TrackedVehicle::TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings)
+    : physics_(physics), settings_(settings) {}
 
 TrackedVehicle::~TrackedVehicle() {
   for (auto it = bodies_.rbegin(); it != bodies_.rend(); ++it) physics_.destroyBody(*it);
+}
+
+ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
+  const TrackedVehicleSettings& s = settings_;
+  const Vec3 com = s.comOffset();
+  ShapeInfo compound = compoundShape(s.hull_size / 2);
+  auto add = [&](ShapeInfo child, const Vec3& offset) {
+    Pose pose;
+    pose.position = offset;
+    compound.children.push_back({physics_.addShape(std::move(child)), pose});
+    return int(compound.children.size() - 1);
+  };
+  add(boxShape(s.hull_size / 2),
+      Vec3(0, 0, s.hull_bottom + s.hull_size.z() / 2) - com);
+
+  if (s.guard) {
+    // one convex guard per track: flat just above the contact line between the road wheels,
+    // rising along the track line to the raised idlers so it can slide onto obstacles
+    const double first_x = 0.5 * s.contactLength(), idler_x = first_x + s.idler_offset;
+    const double c = s.guard->clearance, lift = s.idler_lift + c, top = lift + s.guard->height;
+    const double half_width = 0.45 * s.track_width;
+    const double profile[][2] = {{-idler_x, lift}, {-first_x, c},  {first_x, c},
+                                 {idler_x, lift},  {idler_x, top}, {-idler_x, top}};
+    for (double side : {0.5, -0.5}) {
+      ShapeInfo guard = hullShape({}, kThinHullMargin);
+      for (const auto& p : profile)
+        for (double dy : {-half_width, half_width})
+          guard.hull_points.push_back(Vec3(p[0], side * s.track_gauge + dy, p[1]) - com);
+      guard_children_ |= 1u << add(std::move(guard), Vec3::Zero());
+    }
+  }
+  const double hull_top = s.hull_bottom + s.hull_size.z();
+  if (tools.spike) {
+    // a pointed ram ahead of the hull at bumper height, as in the model: a contact through it
+    // concentrates the load on a small area (see the simulation's break rule)
+    ShapeInfo spike = hullShape({}, kThinHullMargin);
+    const double front = s.hull_size.x() / 2, z = 0.60, r = 0.10;
+    for (double dy : {-r, r})
+      for (double dz : {-r, r}) spike.hull_points.push_back(Vec3(front, dy, z + dz) - com);
+    spike.hull_points.push_back(Vec3(front + 0.9, 0, z) - com);
+    spike_child_ = add(std::move(spike), Vec3::Zero());
+  }
+  if (tools.shield) {
+    // an armour plate standing across the deck in front of the carried load
+    shield_child_ = add(boxShape(Vec3(0.03, s.hull_size.y() / 2, 0.30)),
+                        Vec3(-0.25, 0, hull_top + 0.30) - com);
+  }
+  return compound;
 }
 
 void TrackedVehicle::buildChassis(const Pose& spawn, const FittedTools& tools) {
   const TrackedVehicleSettings& s = settings_;
   const int wheel_count = 2 * (s.road_wheels_per_side + 2);
   chassis_mass_ = s.mass_kg - wheel_count * s.wheel_mass_kg;
-  const btVector3 com = toBt(s.comOffset());
-
-  auto compound = std::make_unique<ChassisShape>();
-  std::vector<std::unique_ptr<btCollisionShape>> children;
-  auto hull = std::make_unique<btBoxShape>(toBt(s.hull_size / 2));
-  compound->addChildShape(btTransform(btQuaternion::getIdentity(),
-                                      btVector3(0, 0, s.hull_bottom + s.hull_size.z() / 2) - com),
-                          hull.get());
-  children.push_back(std::move(hull));
-
-  int guard_bits = 0;
-  if (s.guard_enabled) {
-    // one convex guard per track: flat just above the contact line between the road wheels,
-    // rising along the track line to the raised idlers so it can slide onto obstacles
-    const double first_x = 0.5 * s.contactLength(), idler_x = first_x + s.idler_offset;
-    const double c = s.guard_clearance, lift = s.idler_lift + c, top = lift + s.guard_height;
-    const double half_width = 0.45 * s.track_width;
-    const double profile[][2] = {{-idler_x, lift}, {-first_x, c},  {first_x, c},
-                                 {idler_x, lift},  {idler_x, top}, {-idler_x, top}};
-    for (double side : {0.5, -0.5}) {
-      auto guard = std::make_unique<btConvexHullShape>();
-      for (const auto& p : profile)
-        for (double dy : {-half_width, half_width})
-          guard->addPoint(btVector3(p[0], side * s.track_gauge + dy, p[1]) - com, false);
-      guard->recalcLocalAabb();
-      guard->setMargin(0.005);
-      guard_bits |= 1 << compound->getNumChildShapes();
-      guard_children_ = guard_bits;
-      compound->addChildShape(btTransform::getIdentity(), guard.get());
-      children.push_back(std::move(guard));
-    }
-  }
-
-  const double hull_top = s.hull_bottom + s.hull_size.z();
-  if (tools.spike) {
-    // a pointed ram ahead of the hull at bumper height, as in the model: a contact through it
-    // concentrates the load on a small area (see the simulation's break rule)
-    auto spike = std::make_unique<btConvexHullShape>();
-    const double front = s.hull_size.x() / 2, z = 0.60, r = 0.10;
-    for (double dy : {-r, r})
-      for (double dz : {-r, r}) spike->addPoint(btVector3(front, dy, z + dz) - com, false);
-    spike->addPoint(btVector3(front + 0.9, 0, z) - com, false);
-    spike->recalcLocalAabb();
-    spike->setMargin(0.005);
-    spike_child_ = compound->getNumChildShapes();
-    compound->addChildShape(btTransform::getIdentity(), spike.get());
-    children.push_back(std::move(spike));
-  }
-  if (tools.shield) {
-    // an armour plate standing across the deck in front of the carried load
-    auto shield = std::make_unique<btBoxShape>(btVector3(0.03, s.hull_size.y() / 2, 0.30));
-    compound->addChildShape(
-        btTransform(btQuaternion::getIdentity(), btVector3(-0.25, 0, hull_top + 0.30) - com),
-        shield.get());
-    children.push_back(std::move(shield));
-  }
-
   BodyDef def;
   def.role = BodyRole::Chassis;
   def.mass = chassis_mass_;
@@ -139,19 +152,12 @@ void TrackedVehicle::buildChassis(const Pose& spawn, const FittedTools& tools) {
   def.allow_sleep = false;
   def.group = kGroupVehicle;
   def.mask = kGroupStatic | kGroupDynamic;
-  def.pose = {spawn.transformPoint(fromBt(com)), spawn.orientation};
-  auto body = PhysicsWorld::Impl::makeBody(def, compound.get());
+  def.pose = {spawn.transformPoint(s.comOffset()), spawn.orientation};
   // inertia of the whole vehicle outline, not of the compound's bounding box
-  btVector3 inertia;
-  const double length = s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
-  btBoxShape(btVector3(length / 2, (s.track_gauge + s.track_width) / 2, 0.6))
-      .calculateLocalInertia(chassis_mass_, inertia);
-  body->setMassProps(chassis_mass_, inertia);
-  ShapeInfo info{ShapeKind::Compound, s.hull_size / 2, 0.0, {}};
-  bodies_.push_back(physics_.impl().adopt(std::move(body), std::move(compound), std::move(children),
-                                          std::move(info), BodyRole::Chassis, def.group, def.mask));
-  // Bullet cannot give a compound's children their own friction: the guards get none
-  physics_.setFrictionlessChildren(bodies_.front(), s.guard_frictionless ? guard_bits : 0);
+  def.inertia_box = Vec3(vehicleLength(s) / 2, (s.track_gauge + s.track_width) / 2, 0.6);
+  bodies_.push_back(physics_.createBody(def, physics_.addShape(chassisShape(tools))));
+  // Bullet cannot give a compound's children their own friction: the physics sets it per contact
+  if (s.guard) physics_.setChildFriction(chassis(), guard_children_, s.guard->friction);
 }
 
 void TrackedVehicle::addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn) {
@@ -159,41 +165,28 @@ void TrackedVehicle::addWheel(Side side, const Vec3& offset, double radius, cons
   def.role = BodyRole::Wheel;
   def.mass = settings_.wheel_mass_kg;
   def.friction = settings_.track_friction;
+  // the wheel's local y stays the axle under the hinge, so the scaling stays lateral as it spins
+  def.anisotropic_friction = Vec3(1, settings_.lateral_friction_scale, 1);
   def.allow_sleep = false;
   def.group = kGroupVehicle;
   def.mask = kGroupStatic | kGroupDynamic;
   def.pose = {spawn.transformPoint(offset), spawn.orientation};
   const BodyId id = physics_.createSphere(def, radius);
-  auto& impl = physics_.impl();
-  btRigidBody* wheel = impl.rigidBody(id);
-  // the wheel's local y stays the axle under the hinge, so the scaling stays lateral as it spins
-  wheel->setAnisotropicFriction(btVector3(1, settings_.lateral_friction_scale, 1),
-                                btCollisionObject::CF_ANISOTROPIC_FRICTION);
-  btRigidBody* chassis = impl.rigidBody(bodies_.front());
-  const btVector3 pivot = toBt(offset - settings_.comOffset());
-  auto hinge = std::make_unique<btHingeConstraint>(*chassis, *wheel, pivot, btVector3(0, 0, 0),
-                                                   lateralAxis(), lateralAxis());
-  void* handle = impl.addConstraint(std::move(hinge), true);
+  HingeDef hinge;
+  hinge.a = chassis();
+  hinge.b = id;
+  hinge.pivot_a = offset - settings_.comOffset();
   bodies_.push_back(id);
-  wheels_.push_back(Wheel{id, side, radius, offset, handle});
-}
-
-std::vector<bool> TrackedVehicle::wheelsInContact() const {
-  std::vector<bool> contact(wheels_.size(), false);
-  const auto& impl = physics_.impl();
-  const int manifolds = impl.dispatcher.getNumManifolds();
-  for (int m = 0; m < manifolds; ++m) {
-    const btPersistentManifold* manifold = impl.dispatcher.getManifoldByIndexInternal(m);
-    if (manifold->getNumContacts() == 0) continue;
-    for (size_t w = 0; w < wheels_.size(); ++w) {
-      const btRigidBody* body = impl.rigidBody(wheels_[w].body);
-      if (manifold->getBody0() == body || manifold->getBody1() == body) contact[w] = true;
-    }
-  }
-  return contact;
+  wheels_.push_back(Wheel{id, side, radius, offset, physics_.createHinge(hinge)});
 }
 
 void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
+  driveWheels(control, dt);
+  applyRollingResistance();
+  last_control_ = control;
+}
+
+void TrackedVehicle::driveWheels(const ControlFrame& control, double dt) {
   const TrackedVehicleSettings& s = settings_;
   const int gear = control.gear == Gear::Low ? 1 : 0;
   const double throttle = std::clamp<double>(control.throttle, -1, 1);
@@ -203,13 +196,8 @@ void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
                              std::clamp(throttle - s.steering_gain * steering, -1.0, 1.0)};
   const double per_wheel_force =
       (control.handbrake ? s.brake_force : s.gear_max_force[gear]) / (2.0 * s.road_wheels_per_side);
-  auto& impl = physics_.impl();
-  btRigidBody* chassis = impl.rigidBody(bodies_.front());
-  const btMatrix3x3& basis = chassis->getWorldTransform().getBasis();
-  const btVector3 axle = basis * lateralAxis();
-
+  const Vec3 axle = physics_.toWorldDirection(chassis(), Vec3::UnitY());
   for (const Wheel& wheel : wheels_) {
-    auto* hinge = static_cast<btHingeConstraint*>(wheel.hinge);
     const double target_speed =
         control.handbrake ? 0.0 : command[int(wheel.side)] * s.gear_max_speed[gear];
     const double target_omega = target_speed / wheel.radius;
@@ -218,42 +206,47 @@ void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
     // 40 kg wheel under a 5 t body creep (the solver does not converge on that mass ratio:
     // 2.5 cm/s on a 15 degree slope); a limit also corrects the position back, so it holds.
     if (control.handbrake && !last_control_.handbrake) {
-      const double angle = hinge->getHingeAngle();
-      hinge->setLimit(angle, angle);
+      const double angle = physics_.hingeAngle(wheel.hinge);
+      physics_.setHingeLimits(wheel.hinge, angle, angle);
     } else if (!control.handbrake && last_control_.handbrake) {
-      hinge->setLimit(1, -1);  // lower above upper: free again
+      physics_.setHingeLimits(wheel.hinge, 1, -1);  // lower above upper: free again
     }
     if (s.drive_mode == DriveMode::HingeMotor) {
-      // Bullet's hinge motor drives A relative to B, so a forward spin of the wheel is negative
-      hinge->enableAngularMotor(true, -target_omega, max_torque * dt);
+      // the hinge motor drives b relative to a, so a forward spin of the wheel is negative
+      physics_.setHingeMotor(wheel.hinge, -target_omega, max_torque * dt);
     } else {
       // a DC-motor-like curve per wheel: full torque at stall, none at the target speed
-      btRigidBody* body = impl.rigidBody(wheel.body);
-      const double omega = (body->getAngularVelocity() - chassis->getAngularVelocity()).dot(axle);
+      const double omega =
+          (physics_.angularVelocity(wheel.body) - physics_.angularVelocity(chassis())).dot(axle);
       const double omega_max = s.gear_max_speed[gear] / wheel.radius;
       const double torque =
-          max_torque * std::clamp((target_omega - omega) / (0.25 * omega_max), -1.0, 1.0);
-      body->applyTorque(axle * torque);
-      chassis->applyTorque(-axle * torque);
+          max_torque *
+          std::clamp((target_omega - omega) / (kTorqueRampShare * omega_max), -1.0, 1.0);
+      physics_.applyTorque(wheel.body, axle * torque);
+      physics_.applyTorque(chassis(), -axle * torque);
     }
   }
+}
 
-  // rolling resistance: a force on each track against its ground speed while it touches ground
-  const std::vector<bool> contact = wheelsInContact();
+// a force on each track against its ground speed while it touches ground
+void TrackedVehicle::applyRollingResistance() {
+  const TrackedVehicleSettings& s = settings_;
+  std::vector<BodyId> wheel_bodies;
+  for (const Wheel& wheel : wheels_) wheel_bodies.push_back(wheel.body);
+  const std::vector<bool> contact = physics_.inContact(wheel_bodies);
   bool side_grounded[2] = {false, false};
   for (size_t w = 0; w < wheels_.size(); ++w) side_grounded[int(wheels_[w].side)] |= contact[w];
-  const btVector3 forward = basis * btVector3(1, 0, 0);
-  const double weight = s.mass_kg * 9.81;
+  const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
+  const double weight = s.mass_kg * physics_.settings().gravity.norm();
   for (Side side : {Side::Left, Side::Right}) {
     if (!side_grounded[int(side)]) continue;
-    const btVector3 arm =
-        basis * toBt(Vec3(0, (side == Side::Left ? 0.5 : -0.5) * s.track_gauge, 0) - s.comOffset());
-    const double ground_speed = chassis->getVelocityInLocalPoint(arm).dot(forward);
-    // tanh makes it smooth through zero so it neither chatters nor pushes a vehicle at rest
-    const double force = -0.5 * s.rolling_resistance * weight * std::tanh(ground_speed / 0.05);
-    chassis->applyForce(forward * force, arm);
+    const Vec3 arm = physics_.toWorldDirection(
+        chassis(), Vec3(0, (side == Side::Left ? 0.5 : -0.5) * s.track_gauge, 0) - s.comOffset());
+    const double ground_speed = physics_.velocityAt(chassis(), arm).dot(forward);
+    const double force =
+        -0.5 * s.rolling_resistance * weight * std::tanh(ground_speed / kRollingSmoothing);
+    physics_.applyForce(chassis(), forward * force, arm);
   }
-  last_control_ = control;
 }
 
 void TrackedVehicle::resetTo(const Pose& pose) {
@@ -329,28 +322,14 @@ bool TrackedVehicle::owns(BodyId id) const {
   return std::find(bodies_.begin(), bodies_.end(), id) != bodies_.end();
 }
 
-GuardContactReport TrackedVehicle::guardContacts() const {
-  GuardContactReport report;
-  const auto& impl = physics_.impl();
-  const btRigidBody* body = impl.rigidBody(chassis());
-  const int guard_bits = guard_children_;
-  for (int m = 0; m < impl.dispatcher.getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = impl.dispatcher.getManifoldByIndexInternal(m);
-    const bool first = manifold->getBody0() == body;
-    if (!first && manifold->getBody1() != body) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& point = manifold->getContactPoint(p);
-      const int child = first ? point.m_index0 : point.m_index1;
-      if (child >= 0 && (guard_bits >> child & 1)) {
-        ++report.guard_contacts;
-        report.max_guard_friction =
-            std::max<double>(report.max_guard_friction, point.m_combinedFriction);
-      } else {
-        ++report.other_contacts;
-      }
-    }
+VehiclePart TrackedVehicle::partAt(BodyId body, int child) const {
+  if (body == chassis()) {
+    if (child == spike_child_ && spike_child_ >= 0) return VehiclePart::Spike;
+    if (child == shield_child_ && shield_child_ >= 0) return VehiclePart::Shield;
+    if (child >= 0 && child < 32 && (guard_children_ >> child & 1)) return VehiclePart::Guard;
+    return VehiclePart::Hull;
   }
-  return report;
+  return owns(body) ? VehiclePart::Wheel : VehiclePart::None;
 }
 
 }  // namespace rcvsim

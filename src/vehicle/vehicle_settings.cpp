@@ -2,25 +2,145 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
-#include "toml_reader.h"
+#include "rcvsim/core/toml_reader.h"
 
 namespace rcvsim {
 
-std::vector<Error> TrackedVehicleSettings::validate() const {
+namespace {
+
+using Settings = TrackedVehicleSettings;
+
+// one number of the vehicle file: where it is written, its range, and where it goes; the file
+// reader and validate() share this table, so a range is stated once
+struct NumberField {
+  const char* section;
+  const char* key;
+  double lo, hi;
+  double& (*get)(Settings&);
+};
+
+#define RCVSIM_FIELD(section, key, lo, hi, member)                        \
+  NumberField {                                                           \
+    section, key, lo, hi, [](Settings& s) -> double& { return s.member; } \
+  }
+
+const NumberField kNumbers[] = {
+    RCVSIM_FIELD("body", "mass_kg", 100, 100000, mass_kg),
+    RCVSIM_FIELD("body", "hull_bottom", 0.0, 2.0, hull_bottom),
+    RCVSIM_FIELD("body", "com_height", 0.05, 5.0, com_height),
+    RCVSIM_FIELD("body", "com_forward", -2.0, 2.0, com_forward),
+    RCVSIM_FIELD("tracks", "gauge", 0.2, 10, track_gauge),
+    RCVSIM_FIELD("tracks", "width", 0.05, 2, track_width),
+    RCVSIM_FIELD("tracks", "road_wheel_radius", 0.03, 1.5, road_wheel_radius),
+    RCVSIM_FIELD("tracks", "road_wheel_pitch", 0.05, 3, road_wheel_pitch),
+    RCVSIM_FIELD("tracks", "wheel_mass_kg", 0.5, 2000, wheel_mass_kg),
+    RCVSIM_FIELD("tracks", "idler_radius", 0.03, 1.5, idler_radius),
+    RCVSIM_FIELD("tracks", "idler_lift", 0.0, 1.5, idler_lift),
+    RCVSIM_FIELD("tracks", "idler_offset", 0.05, 3, idler_offset),
+    RCVSIM_FIELD("drive", "normal_max_speed", 0.1, 30, gear_max_speed[0]),
+    RCVSIM_FIELD("drive", "low_max_speed", 0.05, 30, gear_max_speed[1]),
+    RCVSIM_FIELD("drive", "normal_max_force", 100, 2e6, gear_max_force[0]),
+    RCVSIM_FIELD("drive", "low_max_force", 100, 2e6, gear_max_force[1]),
+    RCVSIM_FIELD("drive", "steering_gain", 0.05, 1.0, steering_gain),
+    RCVSIM_FIELD("drive", "brake_force", 100, 5e6, brake_force),
+    RCVSIM_FIELD("drive", "rolling_resistance", 0.0, 0.5, rolling_resistance),
+    RCVSIM_FIELD("contact", "track_friction", 0.05, 3.0, track_friction),
+    RCVSIM_FIELD("contact", "lateral_friction_scale", 0.05, 1.0, lateral_friction_scale),
+};
+
+#undef RCVSIM_FIELD
+
+struct IntegerField {
+  const char* section;
+  const char* key;
+  int lo, hi;
+  int& (*get)(Settings&);
+};
+
+const IntegerField kIntegers[] = {
+    {"tracks", "road_wheels", 2, 16, [](Settings& s) -> int& { return s.road_wheels_per_side; }},
+    {"contact", "solver_iterations", 1, 200,
+     [](Settings& s) -> int& { return s.solver_iterations; }},
+};
+
+constexpr double kHullSizeRange[2] = {0.1, 20};
+constexpr double kGuardClearance[2] = {0.0, 0.3}, kGuardHeight[2] = {0.02, 1.0};
+constexpr double kCameraReach = 20;  // a camera mount lies within this of the origin (m)
+
+std::string field(const char* section, const char* key) {
+  return std::string(section) + "." + key;
+}
+
+std::string formatRange(double lo, double hi) {
+  std::ostringstream out;
+  out << "[" << lo << ", " << hi << "]";
+  return out.str();
+}
+
+// a vehicle the tracks could not carry its own forces with: past about four times its weight
+// the solver flings a light body about (the stability guard then resets it every step)
+constexpr double kMaxForceOverWeight = 4.0;
+// wheels much lighter than the chassis they carry make the hinges' solver diverge
+constexpr double kMaxChassisOverWheel = 400.0;
+constexpr double kGravity = 9.81;
+
+void checkCamera(const CameraMount& c, size_t i, std::vector<Error>& errors) {
+  const std::string at = "cameras[" + std::to_string(i) + "]";
+  auto fail = [&](const char* key, const std::string& message) {
+    errors.push_back(Error{"", 0, 0, at + "." + key, message});
+  };
+  if (c.name.empty()) fail("name", "every camera needs a name");
+  if (!c.position.allFinite() || c.position.cwiseAbs().maxCoeff() > kCameraReach)
+    fail("position", "each coordinate must lie in " + formatRange(-kCameraReach, kCameraReach));
+  if (!(std::abs(c.yaw_deg) <= 180)) fail("yaw_deg", "must lie in [-180, 180]");
+  if (!(std::abs(c.pitch_deg) <= 90)) fail("pitch_deg", "must lie in [-90, 90]");
+  if (!(c.fov_deg >= 5 && c.fov_deg <= 170)) fail("fov_deg", "must lie in [5, 170]");
+}
+
+}  // namespace
+
+std::vector<Error> TrackedVehicleSettings::rangeErrors() const {
   std::vector<Error> errors;
-  auto check = [&errors](bool ok, const char* field, const std::string& message) {
-    if (!ok) errors.push_back(Error{"", 0, 0, field, message});
+  Settings copy = *this;  // the table's accessors hand out references to a mutable object
+  auto outside = [&](const std::string& path, double value, double lo, double hi) {
+    // written so that NaN is outside too
+    if (!(value >= lo && value <= hi))
+      errors.push_back(
+          Error{"", 0, 0, path, "value is not finite or out of range " + formatRange(lo, hi)});
+  };
+  for (const NumberField& f : kNumbers) outside(field(f.section, f.key), f.get(copy), f.lo, f.hi);
+  for (const IntegerField& f : kIntegers) outside(field(f.section, f.key), f.get(copy), f.lo, f.hi);
+  for (int i = 0; i < 3; ++i)
+    outside("body.hull_size", hull_size[i], kHullSizeRange[0], kHullSizeRange[1]);
+  if (guard) {
+    outside("guard.clearance", guard->clearance, kGuardClearance[0], kGuardClearance[1]);
+    outside("guard.height", guard->height, kGuardHeight[0], kGuardHeight[1]);
+    outside("guard.friction", guard->friction, 0.0, 3.0);
+  }
+  for (size_t i = 0; i < cameras.size(); ++i) checkCamera(cameras[i], i, errors);
+  return errors;
+}
+
+std::vector<Error> TrackedVehicleSettings::consistencyErrors() const {
+  std::vector<Error> errors;
+  auto check = [&errors](bool ok, const char* path, const std::string& message) {
+    if (!ok) errors.push_back(Error{"", 0, 0, path, message});
   };
   const int wheels = 2 * (road_wheels_per_side + 2);
-  check(mass_kg > wheels * wheel_mass_kg, "body.mass_kg",
+  const double chassis_mass = mass_kg - wheels * wheel_mass_kg;
+  check(chassis_mass > 0, "body.mass_kg",
         "must be more than the wheels' total mass (" + std::to_string(wheels * wheel_mass_kg) +
             " kg)");
+  check(chassis_mass <= kMaxChassisOverWheel * wheel_mass_kg, "tracks.wheel_mass_kg",
+        "wheels under 1/400 of the chassis' mass make the rig's joints diverge");
   check(track_gauge > track_width, "tracks.gauge", "must be wider than one track");
   check(road_wheel_pitch >= 2 * road_wheel_radius * 0.9, "tracks.road_wheel_pitch",
         "road wheels would overlap each other");
-  check(hull_bottom > guard_clearance, "body.hull_bottom", "hull would hang below the guards");
+  check(!guard || hull_bottom > guard->clearance, "body.hull_bottom",
+        "hull would hang below the guards");
   check(com_height > 0 && com_height < hull_bottom + hull_size.z(), "body.com_height",
         "centre of mass must lie within the hull's height");
   check(std::abs(com_forward) < 0.5 * contactLength(), "body.com_forward",
@@ -29,8 +149,64 @@ std::vector<Error> TrackedVehicleSettings::validate() const {
         "the low gear must give at least the normal gear's force");
   check(gear_max_speed[1] <= gear_max_speed[0], "drive.low_max_speed",
         "the low gear must not be faster than the normal gear");
+  const double weight = mass_kg * kGravity;
+  for (const auto& [path, force] : {std::pair{"drive.normal_max_force", gear_max_force[0]},
+                                    std::pair{"drive.low_max_force", gear_max_force[1]},
+                                    std::pair{"drive.brake_force", brake_force}})
+    check(force <= kMaxForceOverWeight * weight, path,
+          "more than 4 times the vehicle's weight (" + std::to_string(int(weight)) +
+              " N): no track carries that; lower the force or raise body.mass_kg");
   return errors;
 }
+
+std::vector<Error> TrackedVehicleSettings::validate() const {
+  std::vector<Error> errors = rangeErrors();
+  // consistency checks on out-of-range values would only repeat the same problem
+  if (errors.empty()) errors = consistencyErrors();
+  return errors;
+}
+
+namespace {
+
+void readNumbers(TomlTable& root, Settings& s) {
+  for (const char* section : {"body", "tracks", "drive", "contact"}) {
+    root.table(section, [&](TomlTable& t) {
+      for (const NumberField& f : kNumbers)
+        if (std::string(f.section) == section) t.number(f.key, f.get(s), f.lo, f.hi);
+      for (const IntegerField& f : kIntegers)
+        if (std::string(f.section) == section) t.integer(f.key, f.get(s), f.lo, f.hi);
+      if (std::string(section) == "body")
+        t.vec3("hull_size", s.hull_size, kHullSizeRange[0], kHullSizeRange[1]);
+      if (std::string(section) == "drive")
+        t.choice(
+            "mode", s.drive_mode,
+            {{"hinge_motor", DriveMode::HingeMotor}, {"applied_torque", DriveMode::AppliedTorque}});
+    });
+  }
+  root.table("guard", [&](TomlTable& t) {
+    t.number("clearance", s.guard->clearance, kGuardClearance[0], kGuardClearance[1]);
+    t.number("height", s.guard->height, kGuardHeight[0], kGuardHeight[1]);
+  });
+}
+
+void readCameras(TomlTable& root, Settings& s) {
+  bool cameras_given = false;
+  std::vector<CameraMount> cameras;
+  root.tables("cameras", [&](TomlTable& t, size_t) {
+    cameras_given = true;
+    CameraMount mount;
+    t.string("name", mount.name);
+    if (mount.name.empty()) t.fail(nullptr, "every camera needs a name");
+    t.vec3("position", mount.position, -kCameraReach, kCameraReach);
+    t.number("yaw_deg", mount.yaw_deg, -180, 180);
+    t.number("pitch_deg", mount.pitch_deg, -90, 90);
+    t.number("fov_deg", mount.fov_deg, 5, 170);
+    cameras.push_back(mount);
+  });
+  if (cameras_given) s.cameras = cameras;
+}
+
+}  // namespace
 
 Result<TrackedVehicleSettings> parseVehicleSettings(const std::string& text,
                                                     const std::string& source_name) {
@@ -40,66 +216,21 @@ Result<TrackedVehicleSettings> parseVehicleSettings(const std::string& text,
   std::vector<Error> errors;
   TomlTable root(&parsed.value(), "", source_name, errors);
   root.string("name", s.name);
-  root.table("body", [&](TomlTable& t) {
-    t.number("mass_kg", s.mass_kg, 100, 100000);
-    t.vec3("hull_size", s.hull_size, 0.1, 20);
-    t.number("hull_bottom", s.hull_bottom, 0.0, 2.0);
-    t.number("com_height", s.com_height, 0.05, 5.0);
-    t.number("com_forward", s.com_forward, -2.0, 2.0);
-  });
-  root.table("tracks", [&](TomlTable& t) {
-    t.number("gauge", s.track_gauge, 0.2, 10);
-    t.number("width", s.track_width, 0.05, 2);
-    t.integer("road_wheels", s.road_wheels_per_side, 2, 16);
-    t.number("road_wheel_radius", s.road_wheel_radius, 0.03, 1.5);
-    t.number("road_wheel_pitch", s.road_wheel_pitch, 0.05, 3);
-    t.number("wheel_mass_kg", s.wheel_mass_kg, 0.5, 2000);
-    t.number("idler_radius", s.idler_radius, 0.03, 1.5);
-    t.number("idler_lift", s.idler_lift, 0.0, 1.5);
-    t.number("idler_offset", s.idler_offset, 0.05, 3);
-  });
-  root.table("guard", [&](TomlTable& t) {
-    t.boolean("enabled", s.guard_enabled);
-    t.boolean("frictionless", s.guard_frictionless);
-    t.number("clearance", s.guard_clearance, 0.0, 0.3);
-    t.number("height", s.guard_height, 0.02, 1.0);
-  });
-  root.table("drive", [&](TomlTable& t) {
-    t.choice(
-        "mode", s.drive_mode,
-        {{"hinge_motor", DriveMode::HingeMotor}, {"applied_torque", DriveMode::AppliedTorque}});
-    t.number("normal_max_speed", s.gear_max_speed[0], 0.1, 30);
-    t.number("low_max_speed", s.gear_max_speed[1], 0.05, 30);
-    t.number("normal_max_force", s.gear_max_force[0], 100, 2e6);
-    t.number("low_max_force", s.gear_max_force[1], 100, 2e6);
-    t.number("steering_gain", s.steering_gain, 0.05, 1.0);
-    t.number("brake_force", s.brake_force, 100, 5e6);
-    t.number("rolling_resistance", s.rolling_resistance, 0.0, 0.5);
-  });
-  root.table("contact", [&](TomlTable& t) {
-    t.number("track_friction", s.track_friction, 0.05, 3.0);
-    t.number("lateral_friction_scale", s.lateral_friction_scale, 0.05, 1.0);
-    t.integer("solver_iterations", s.solver_iterations, 1, 200);
-  });
-  bool cameras_given = false;
-  std::vector<CameraMount> cameras;
-  root.tables("cameras", [&](TomlTable& t, size_t) {
-    cameras_given = true;
-    CameraMount mount;
-    t.string("name", mount.name);
-    if (mount.name.empty()) t.fail(nullptr, "every camera needs a name");
-    t.vec3("position", mount.position, -20, 20);
-    t.number("yaw_deg", mount.yaw_deg, -180, 180);
-    t.number("pitch_deg", mount.pitch_deg, -90, 90);
-    t.number("fov_deg", mount.fov_deg, 5, 170);
-    cameras.push_back(mount);
-  });
-  if (cameras_given) s.cameras = cameras;
+  readNumbers(root, s);
+  readCameras(root, s);
   root.finish();
-  // consistency checks name the field; they have no line of their own beyond the file
-  for (Error e : s.validate()) {
-    e.file = source_name;
-    errors.push_back(std::move(e));
+  // the reader checked each value's range where it stands; what is left is how they fit
+  if (errors.empty()) {
+    for (Error e : s.consistencyErrors()) {
+      e.file = source_name;
+      // point at the value where the file sets it (a default has no place in the file)
+      const auto node = parsed.value().at_path(e.field);
+      if (node) {
+        e.line = int(node.node()->source().begin.line);
+        e.column = int(node.node()->source().begin.column);
+      }
+      errors.push_back(std::move(e));
+    }
   }
   if (!errors.empty()) return errors;
   return s;

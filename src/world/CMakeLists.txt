@@ -1,2 +1,3 @@
-add_library(rcvsim_world STATIC heightfield.cpp world_def.cpp world_builder.cpp surface.cpp vegetation.cpp)
-target_link_libraries(rcvsim_world PUBLIC rcvsim_physics PRIVATE rcvsim_stb rcvsim_warnings)
+# the world as data: terrain, surface layers, vegetation, obstacles; no physics
+add_library(rcvsim_world STATIC terrain.cpp world_def.cpp surface.cpp vegetation.cpp)
+target_link_libraries(rcvsim_world PUBLIC rcvsim_core PRIVATE rcvsim_stb rcvsim_warnings)

@@ -79,45 +79,4 @@ std::vector<Plant> placeVegetation(const Heightfield& terrain,
   return plants;
 }
 
-std::vector<BodyId> addPlantBodies(PhysicsWorld& physics, const std::vector<Plant>& plants) {
-  std::vector<BodyId> bodies;
-  for (const Plant& plant : plants) {
-    if (!plantCollides(plant.kind)) continue;
-    const double s = plant.scale;
-    std::vector<Vec3> points;
-    double centre_z = 0.0;
-    if (plant.kind == PlantKind::Tree) {
-      // the trunk (tree.gltf: 0.18 m radius at the foot), sunk a little into the ground; the
-      // branches above give way
-      constexpr double kRadius = 0.18, kHeight = 3.2, kSink = 0.3;
-      centre_z = 0.5 * (kHeight - kSink) * s;
-      for (int i = 0; i < 8; ++i) {
-        const double a = i * M_PI / 4;
-        for (double z : {-kSink, kHeight})
-          points.emplace_back(kRadius * s * std::cos(a), kRadius * s * std::sin(a),
-                              z * s - centre_z);
-      }
-    } else {
-      // rock.gltf: a lumpy ellipsoid of half sizes 0.55 x 0.45 x 0.4 with its foot buried
-      const Vec3 half(0.55, 0.45, 0.40);
-      centre_z = 0.28 * s;
-      for (double elevation : {-0.35, 0.25, 0.8})
-        for (int i = 0; i < 8; ++i) {
-          const double a = (i + (elevation > 0 ? 0.5 : 0.0)) * M_PI / 4;
-          points.emplace_back(half.x() * s * std::cos(a) * std::cos(elevation),
-                              half.y() * s * std::sin(a) * std::cos(elevation),
-                              half.z() * s * std::sin(elevation));
-        }
-      points.emplace_back(0, 0, half.z() * s);
-    }
-    BodyDef def;
-    def.role = BodyRole::Plant;
-    def.pose.position = plant.position + Vec3(0, 0, centre_z);
-    def.pose.orientation = yawRotation(plant.yaw);
-    def.group = kGroupStatic;
-    bodies.push_back(physics.createConvexHull(def, points));
-  }
-  return bodies;
-}
-
 }  // namespace rcvsim

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rcvsim/audio/audio_engine.h"
@@ -54,12 +55,13 @@ Pose listenerPose() {
   return p;
 }
 
-// runs the app's loop for `seconds`: one update and one frame of rendering per 1/60 s
-std::vector<int16_t> run(AudioEngine& engine, SimSnapshot snap, double seconds) {
+// runs the app's loop for `seconds`: one update and one frame of rendering per 1/60 s; the
+// events come with the first update only, as the app hands each step's events on once
+std::vector<int16_t> run(AudioEngine& engine, SimSnapshot snap, double seconds,
+                         std::vector<Event> events = {}) {
   std::vector<int16_t> out;
   for (double t = 0.0; t < seconds - 1e-9; t += kFrame) {
-    engine.update(snap, listenerPose(), kFrame);
-    snap.events.clear();  // events belong to one snapshot only
+    engine.update(snap, std::exchange(events, {}), listenerPose(), kFrame);
     const std::vector<int16_t> frame = engine.renderLoopbackFor(kFrame);
     out.insert(out.end(), frame.begin(), frame.end());
   }
@@ -114,12 +116,12 @@ TEST(AudioEngine, EngineSpeedRampsWithALag) {
   std::unique_ptr<AudioEngine> engine = makeEngine(loopbackSettings());
   ASSERT_TRUE(engine);
   EXPECT_DOUBLE_EQ(engine->engineRpm(), 800.0);
-  engine->update(snapshotAt(1.0, 0.0), listenerPose(), 0.1);
+  engine->update(snapshotAt(1.0, 0.0), {}, listenerPose(), 0.1);
   EXPECT_GT(engine->engineRpm(), 850.0);
   EXPECT_LT(engine->engineRpm(), 1400.0);  // no jump to full speed
-  for (int i = 0; i < 300; ++i) engine->update(snapshotAt(1.0, 0.0), listenerPose(), kFrame);
+  for (int i = 0; i < 300; ++i) engine->update(snapshotAt(1.0, 0.0), {}, listenerPose(), kFrame);
   EXPECT_NEAR(engine->engineRpm(), 2200.0, 5.0);
-  for (int i = 0; i < 300; ++i) engine->update(snapshotAt(-1.0, 0.0), listenerPose(), kFrame);
+  for (int i = 0; i < 300; ++i) engine->update(snapshotAt(-1.0, 0.0), {}, listenerPose(), kFrame);
   EXPECT_NEAR(engine->engineRpm(), 2200.0, 5.0) << "reverse loads the engine as well";
 }
 
@@ -157,26 +159,28 @@ TEST(AudioEngine, EventsPlayTheirCuesAndUnknownEventsNothing) {
   s.tracks_gain = 0.0;
   std::unique_ptr<AudioEngine> engine = makeEngine(s);
   ASSERT_TRUE(engine);
-  SimSnapshot snap = snapshotAt(0.0, 0.0);
-  snap.events.push_back(Event{EventKind::StabilityReset, 0.0, Vec3::Zero(), ""});
-  snap.events.push_back(Event{static_cast<EventKind>(999), 0.0, Vec3::Zero(), "glass"});
-  EXPECT_EQ(rms(run(*engine, snap, 0.3)), 0.0);
-  snap.events = {Event{EventKind::GearChanged, 0.0, Vec3::Zero(), "low"}};
-  EXPECT_GT(rms(run(*engine, snap, 0.3)), 300.0);
+  const SimSnapshot snap = snapshotAt(0.0, 0.0);
+  Event unknown{static_cast<EventKind>(99), 0.0, Vec3::Zero()};
+  unknown.material = Material::Glass;
+  EXPECT_EQ(rms(run(*engine, snap, 0.3, {Event{EventKind::StabilityReset}, unknown})), 0.0);
+  EXPECT_GT(rms(run(*engine, snap, 0.3, {Event{EventKind::GearChanged}})), 300.0);
 }
 
 TEST(AudioEngine, CuesFollowTheEventKindAndTheMaterial) {
-  Event e{EventKind::StabilityReset, 0.0, Vec3::Zero(), ""};
+  Event e{EventKind::StabilityReset};
   EXPECT_FALSE(cueForEvent(e).has_value());
   e.kind = EventKind::GearChanged;
   EXPECT_EQ(cueForEvent(e), Cue::GearShift);
   e.kind = EventKind::HandbrakeChanged;
   EXPECT_FALSE(cueForEvent(e).has_value());
-  EXPECT_EQ(cueForMaterial("glass"), Cue::BreakGlass);
-  EXPECT_EQ(cueForMaterial("Wood crate"), Cue::BreakWood);
-  EXPECT_EQ(cueForMaterial("brick"), Cue::BreakBrick);
-  EXPECT_EQ(cueForMaterial("concrete"), Cue::BreakConcrete);
-  EXPECT_EQ(cueForMaterial("jelly"), Cue::Impact);
+  // a break sounds as its material, whatever the prop is called
+  e.kind = EventKind::Break;
+  e.material = Material::Wood;
+  EXPECT_EQ(cueForEvent(e), Cue::BreakWood);
+  EXPECT_EQ(cueForMaterial(Material::Glass), Cue::BreakGlass);
+  EXPECT_EQ(cueForMaterial(Material::Brick), Cue::BreakBrick);
+  EXPECT_EQ(cueForMaterial(Material::Concrete), Cue::BreakConcrete);
+  EXPECT_EQ(cueForMaterial(static_cast<Material>(9)), Cue::Impact);
 }
 
 // every cue buffer is loaded and the right one plays: each cue's rendered sound correlates
@@ -299,7 +303,7 @@ class AudioDevice : public ::testing::Test {
       std::fprintf(stderr, "%s", engine.describeErrors().c_str());
       std::exit(3);
     }
-    engine.value()->update(snapshotAt(1.0, 1.0), listenerPose(), kFrame);
+    engine.value()->update(snapshotAt(1.0, 1.0), {}, listenerPose(), kFrame);
     engine.value()->playCue(Cue::Attach, Vec3::Zero());
     std::exit(engine.value()->renderLoopback(64).empty() ? 0 : 4);
   }

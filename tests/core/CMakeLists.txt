@@ -1,3 +1,4 @@
-add_executable(rcvsim_core_tests terrain_test.cpp toml_reader_test.cpp vegetation_test.cpp)
-target_link_libraries(rcvsim_core_tests PRIVATE rcvsim_world rcvsim_toml rcvsim_stb GTest::gtest_main)
+add_executable(rcvsim_core_tests toml_reader_test.cpp core_test.cpp)
+target_link_libraries(rcvsim_core_tests PRIVATE rcvsim_core rcvsim_toml GTest::gtest_main
+                      rcvsim_warnings)
 gtest_discover_tests(rcvsim_core_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "toml_reader.h"
+#include "rcvsim/core/suggest.h"
+#include "rcvsim/core/toml_reader.h"
 
 namespace rcvsim {
 namespace {

@@ -1,6 +1,7 @@
 // PhysicsWorld::setGroundFriction: the ground's friction by position, on each new contact.
 #include <gtest/gtest.h>
 
+#include "flat_ground.h"
 #include "rcvsim/physics/physics_world.h"
 
 namespace rcvsim {
@@ -10,7 +11,7 @@ namespace {
 // ground of friction 0.8, or of the field's friction when one is given
 double slide(const std::function<double(double, double)>& field) {
   PhysicsWorld physics;
-  const BodyId ground = physics.createHeightfield(makeFlatTerrain(81, 81, 0.5), 0.8);
+  const BodyId ground = physics.createHeightfield(test::flatGround(81, 81, 0.5), 0.8);
   if (field) physics.setGroundFriction(ground, field);
   BodyDef def;
   def.mass = 100;

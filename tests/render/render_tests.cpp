@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "rcvsim/core/log.h"
 #include "rcvsim/hud/hud.h"
 #include "rcvsim/render/model.h"
 #include "rcvsim/render/renderer.h"
@@ -28,10 +29,13 @@ GlContext& context() {
 
 std::unique_ptr<Renderer> makeRenderer(const Heightfield& terrain,
                                        const TrackedVehicleSettings& vehicle = {},
-                                       RendererSettings settings = {}) {
+                                       RendererSettings settings = {},
+                                       const SceneModel& model = {}) {
   settings.width = settings.width == 1280 ? kWidth : settings.width;
   settings.height = settings.height == 720 ? kHeight : settings.height;
-  auto r = Renderer::create(context(), settings, terrain, vehicle);
+  Scenery scenery;
+  scenery.model = model;
+  auto r = Renderer::create(context(), settings, terrain, vehicle, scenery);
   EXPECT_TRUE(r.ok()) << r.describeErrors();
   return r ? std::move(r.value()) : nullptr;
 }
@@ -103,7 +107,7 @@ TEST(Headless, ContextIsGl45CoreOnAnyDriver) {
 TEST(HudFrame, SlotsShowTheirCamerasAndTheActivePassIsSkipped) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
-  auto renderer = makeRenderer(terrain);
+  auto renderer = makeRenderer(terrain, {}, {}, scene->model);
   ASSERT_TRUE(renderer);
   HudState hud;  // front active, 5 cameras + third person in slots
   FrameStats stats;
@@ -146,7 +150,7 @@ TEST(HudFrame, SlotsShowTheirCamerasAndTheActivePassIsSkipped) {
 TEST(HudFrame, SetupsRenderOnePassPerVisibleView) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
-  auto renderer = makeRenderer(terrain);
+  auto renderer = makeRenderer(terrain, {}, {}, scene->model);
   ASSERT_TRUE(renderer);
   for (const auto& [setup, passes] :
        {std::pair{"1", 1}, std::pair{"3", 3}, std::pair{"5", 5}, std::pair{"5+third", 6}}) {
@@ -159,7 +163,7 @@ TEST(HudFrame, SetupsRenderOnePassPerVisibleView) {
 TEST(HudFrame, CyclingChangesTheFullScreenViewAndTheMarkedSlot) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
-  auto renderer = makeRenderer(terrain);
+  auto renderer = makeRenderer(terrain, {}, {}, scene->model);
   ASSERT_TRUE(renderer);
   HudState hud;
   for (int i = 0; i < 2; ++i) renderer->render(scene->snapshot, hud);
@@ -194,7 +198,7 @@ TEST(HudFrame, CyclingChangesTheFullScreenViewAndTheMarkedSlot) {
 TEST(HudFrame, StatsCountDrawCallsAndTriangles) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
-  auto renderer = makeRenderer(terrain);
+  auto renderer = makeRenderer(terrain, {}, {}, scene->model);
   ASSERT_TRUE(renderer);
   const FrameStats stats = renderer->render(scene->snapshot, HudState{});
   int64_t triangles = 0;
@@ -210,7 +214,7 @@ TEST(HudFrame, StatsCountDrawCallsAndTriangles) {
 TEST(Screenshot, WritesAndReadsBackAPng) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
-  auto renderer = makeRenderer(terrain);
+  auto renderer = makeRenderer(terrain, {}, {}, scene->model);
   ASSERT_TRUE(renderer);
   renderer->render(scene->snapshot, HudState{});
   const Image frame = renderer->readFramebuffer();
@@ -268,9 +272,9 @@ TEST(Assets, ShippedModelsLoadWhenPresent) {
   RendererSettings settings;
   settings.assets_dir = dir.string();
   const Heightfield terrain = test::testTerrain();
-  auto renderer = makeRenderer(terrain, {}, settings);
-  ASSERT_TRUE(renderer);
   auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain, {}, settings, scene->model);
+  ASSERT_TRUE(renderer);
   HudState hud;
   hud.active_view = thirdPersonView(5);
   EXPECT_GT(renderer->render(scene->snapshot, hud).triangles, 0);
@@ -289,12 +293,13 @@ namespace {
 constexpr double kGoldenPsnr = 38.0;  // dB: a re-render scores ~54, a 2-degree turn ~30
 
 Image renderGolden(const TrackedVehicleSettings& vehicle, const RendererSettings& settings,
-                   const SimSnapshot& snapshot, const Scenery& scenery = {}) {
+                   const test::TestScene& scene, Scenery scenery = {}) {
   const Heightfield terrain = test::testTerrain();
+  scenery.model = scene.model;
   auto r = Renderer::create(context(), settings, terrain, vehicle, scenery);
   EXPECT_TRUE(r.ok()) << r.describeErrors();
   if (!r) return {};
-  for (int i = 0; i < 2; ++i) r.value()->render(snapshot, HudState{});  // slots lag one frame
+  for (int i = 0; i < 2; ++i) r.value()->render(scene.snapshot, HudState{});  // slots lag a frame
   return r.value()->readFramebuffer();
 }
 
@@ -330,7 +335,7 @@ void expectGolden(const Image& frame, const std::string& name) {
 
 TEST(Golden, FixedSceneMatchesTheCheckedInImage) {
   auto scene = test::testScene();
-  expectGolden(renderGolden({}, goldenSettings(), scene->snapshot), "hud_320x180.png");
+  expectGolden(renderGolden({}, goldenSettings(), *scene), "hud_320x180.png");
 }
 
 TEST(Golden, TurnedCameraFailsTheComparison) {
@@ -338,17 +343,17 @@ TEST(Golden, TurnedCameraFailsTheComparison) {
   auto scene = test::testScene();
   TrackedVehicleSettings turned;
   turned.cameras[2].yaw_deg += 2.0;  // the front camera fills the screen
-  EXPECT_LT(psnr(renderGolden(turned, goldenSettings(), scene->snapshot), golden()), kGoldenPsnr);
+  EXPECT_LT(psnr(renderGolden(turned, goldenSettings(), *scene), golden()), kGoldenPsnr);
   TrackedVehicleSettings tilted;
   tilted.cameras[2].pitch_deg -= 2.0;
-  EXPECT_LT(psnr(renderGolden(tilted, goldenSettings(), scene->snapshot), golden()), kGoldenPsnr);
+  EXPECT_LT(psnr(renderGolden(tilted, goldenSettings(), *scene), golden()), kGoldenPsnr);
 }
 
 TEST(Golden, MovedVehicleFailsTheComparison) {
   if (std::getenv("RCVSIM_UPDATE_GOLDEN")) GTEST_SKIP();
   auto scene = test::testScene();
   scene->snapshot.vehicle.chassis.position.x() += 0.3;
-  EXPECT_LT(psnr(renderGolden({}, goldenSettings(), scene->snapshot), golden()), kGoldenPsnr);
+  EXPECT_LT(psnr(renderGolden({}, goldenSettings(), *scene), golden()), kGoldenPsnr);
 }
 
 TEST(Golden, ChangedLightingFailsTheComparison) {
@@ -356,7 +361,7 @@ TEST(Golden, ChangedLightingFailsTheComparison) {
   auto scene = test::testScene();
   RendererSettings settings = goldenSettings();
   settings.sun_direction = {-0.45, 0.35, 0.82};
-  EXPECT_LT(psnr(renderGolden({}, settings, scene->snapshot), golden()), kGoldenPsnr);
+  EXPECT_LT(psnr(renderGolden({}, settings, *scene), golden()), kGoldenPsnr);
 }
 
 // ---- window ----
@@ -374,7 +379,9 @@ TEST(WindowContext, OpensRendersAndClosesUnderX) {
   {
     const Heightfield terrain = test::testTerrain();
     auto scene = test::testScene();
-    auto renderer = Renderer::create(*window.value(), goldenSettings(), terrain, {});
+    Scenery scenery;
+    scenery.model = scene->model;
+    auto renderer = Renderer::create(*window.value(), goldenSettings(), terrain, {}, scenery);
     ASSERT_TRUE(renderer.ok()) << renderer.describeErrors();
     for (int i = 0; i < 3; ++i)
       EXPECT_EQ(renderer.value()->render(scene->snapshot, HudState{}).passes, 6);
@@ -407,6 +414,11 @@ Eigen::Vector2f projectFront(const Pose& chassis, const Vec3& world) {
           (0.5f - 0.5f * clip.y() / clip.w()) * kHeight};
 }
 
+std::vector<std::string> g_warnings;
+void collectWarnings(LogLevel level, const std::string& message) {
+  if (level == LogLevel::Warning) g_warnings.push_back(message);
+}
+
 // Renders a snapshot twice (the slots lag one frame) and returns the HUD frame.
 Image renderTwice(Renderer& renderer, const SimSnapshot& snapshot) {
   for (int i = 0; i < 2; ++i) renderer.render(snapshot, HudState{});
@@ -422,19 +434,20 @@ TEST(Props, MeshDrawsTheModelInsteadOfTheBoxAndAMissingOneFallsBack) {
   RendererSettings settings;
   settings.assets_dir = modelsDir().string();
   const Heightfield terrain = test::testTerrain();
-  auto renderer = makeRenderer(terrain, {}, settings);
-  ASSERT_TRUE(renderer);
   test::TestScene scene;
   scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
   ShapeInfo box;
   box.half_extents = {0.5, 0.5, 0.5};
   const Vec3 centre(6.0, 0.0, terrain.heightAt(6.0, 0.0) + 0.5);
-  scene.add(BodyRole::Prop, box, centre, 0.4);
-  BodySnapshot& prop = scene.snapshot.bodies[0];
+  BodySnapshot& prop = scene.add(BodyRole::Prop, box, centre, 0.4);
+  const std::string crate = (modelsDir() / "crate.gltf").string();
+  const std::string missing = (scratchDir("prop_missing") / "crate.gltf").string();
+  const MeshId crate_mesh = scene.addMesh(crate), missing_mesh = scene.addMesh(missing);
+  auto renderer = makeRenderer(terrain, {}, settings, scene.model);
+  ASSERT_TRUE(renderer);
 
   const Image as_box = renderTwice(*renderer, scene.snapshot);
-  const std::string crate = (modelsDir() / "crate.gltf").string();
-  prop.mesh = &crate;
+  prop.mesh = crate_mesh;
   const Image as_model = renderTwice(*renderer, scene.snapshot);
   const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, centre);
   ASSERT_GT(at.x(), 40);
@@ -449,17 +462,15 @@ TEST(Props, MeshDrawsTheModelInsteadOfTheBoxAndAMissingOneFallsBack) {
   auto away = [&](const Image& i) { return i.crop(0, kHeight / 2, int(at.x()) - 60, 40); };
   EXPECT_LT(meanDifference(away(as_model), away(as_box)), 0.5);
 
-  const std::string missing = (scratchDir("prop_missing") / "crate.gltf").string();
-  prop.mesh = &missing;
-  testing::internal::CaptureStderr();
+  prop.mesh = missing_mesh;
+  g_warnings.clear();
+  const LogHandler previous = setLogHandler(collectWarnings);
   const Image fallback = renderTwice(*renderer, scene.snapshot);
   renderTwice(*renderer, scene.snapshot);
-  const std::string err = testing::internal::GetCapturedStderr();
+  setLogHandler(previous);
   EXPECT_EQ(meanDifference(fallback, as_box), 0.0);
-  const size_t first = err.find(missing);
-  EXPECT_NE(first, std::string::npos) << err;
-  EXPECT_EQ(err.find("warning", err.find('\n', first)), std::string::npos)
-      << "warned more than once: " << err;
+  ASSERT_EQ(g_warnings.size(), 1u) << "warned once, through the log hook";
+  EXPECT_NE(g_warnings[0].find(missing), std::string::npos) << g_warnings[0];
 }
 
 // The rope's yellow, lit or in shade: red over green well over blue (grass is greener, the sky
@@ -517,11 +528,8 @@ TEST(Rope, TautIsStraightBetweenTheAnchorsAndSlackSags) {
 
 TEST(Props, FragmentHullsAreDrawn) {
   const Heightfield terrain = test::testTerrain();
-  auto renderer = makeRenderer(terrain);
-  ASSERT_TRUE(renderer);
   test::TestScene scene;
   scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
-  const Image without = renderTwice(*renderer, scene.snapshot);
   ShapeInfo piece;
   piece.kind = ShapeKind::ConvexHull;
   for (int i = 0; i < 30; ++i) {  // a lumpy piece of about 0.8 m
@@ -530,8 +538,13 @@ TEST(Props, FragmentHullsAreDrawn) {
     piece.hull_points.push_back(
         {r * std::sin(v) * std::cos(u), r * std::sin(v) * std::sin(u), r * std::cos(v)});
   }
+  // fragments' shapes are registered when their prop is cut, before any of them exists
+  const ShapeId piece_shape = scene.addShape(piece);
+  auto renderer = makeRenderer(terrain, {}, {}, scene.model);
+  ASSERT_TRUE(renderer);
+  const Image without = renderTwice(*renderer, scene.snapshot);
   const Vec3 centre(6.0, 0.5, terrain.heightAt(6.0, 0.5) + 0.5);
-  scene.add(BodyRole::Fragment, piece, centre, 0.2);
+  scene.place(BodyRole::Fragment, piece_shape, centre, 0.2);
   const Image with = renderTwice(*renderer, scene.snapshot);
   const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, centre);
   auto region = [&](const Image& i) { return i.crop(int(at.x()) - 10, int(at.y()) - 10, 20, 20); };
@@ -550,7 +563,7 @@ bool hasColour(const Image& image, const Rect& r, uint32_t rgba) {
 TEST(HudFrame, ShowsObjectivesAndTheOutcome) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
-  auto renderer = makeRenderer(terrain);
+  auto renderer = makeRenderer(terrain, {}, {}, scene->model);
   ASSERT_TRUE(renderer);
   const Image plain = renderTwice(*renderer, scene->snapshot);
   scene->snapshot.objectives = {{"Reach the yard", true, false},
@@ -649,8 +662,6 @@ TEST(Dust, DenseCloudInFrontVeilsTheFrontViewAndItsSlot) {
 
 TEST(Dust, SpritesBehindAWallAreHidden) {
   const Heightfield terrain = test::testTerrain();
-  auto renderer = makeRenderer(terrain);
-  ASSERT_TRUE(renderer);
   test::TestScene scene;
   scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
   ShapeInfo wall;
@@ -658,6 +669,8 @@ TEST(Dust, SpritesBehindAWallAreHidden) {
   wall.half_extents = {0.2, 3.0, 2.0};
   const Vec3 wall_at(5.0, 0.0, terrain.heightAt(5.0, 0.0) + 1.5);
   scene.add(BodyRole::Obstacle, wall, wall_at, 0.0);
+  auto renderer = makeRenderer(terrain, {}, {}, scene.model);
+  ASSERT_TRUE(renderer);
   const Image bare = renderTwice(*renderer, scene.snapshot);
   // a thick cloud 3 m behind the wall, as large on screen as the wall
   addCloud(scene.snapshot, wall_at + Vec3(3.0, 0.0, 0.0), 1.2, 80);
@@ -783,7 +796,7 @@ RendererSettings sceneryGoldenSettings() {
 TEST(Golden, SceneryWithDustAndVegetationMatchesTheCheckedInImage) {
   if (!std::filesystem::exists(modelsDir() / "tree.gltf")) GTEST_SKIP() << "no assets/models";
   SceneryScene s;
-  const Image frame = renderGolden({}, sceneryGoldenSettings(), s.scene->snapshot, s.scenery);
+  const Image frame = renderGolden({}, sceneryGoldenSettings(), *s.scene, s.scenery);
   expectGolden(frame, "scenery_320x180.png");
 }
 
@@ -792,7 +805,7 @@ TEST(Golden, SceneryWithoutPlantsOrDustOrPaintFailsTheComparison) {
   if (!std::filesystem::exists(modelsDir() / "tree.gltf")) GTEST_SKIP() << "no assets/models";
   const Image reference = readGolden("scenery_320x180.png");
   auto score = [&](const SceneryScene& s) {
-    return psnr(renderGolden({}, sceneryGoldenSettings(), s.scene->snapshot, s.scenery), reference);
+    return psnr(renderGolden({}, sceneryGoldenSettings(), *s.scene, s.scenery), reference);
   };
   SceneryScene no_plants, no_dust, no_paint, calm;
   no_plants.scenery.plants.clear();

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
-#include "rcvsim/sim/snapshot.h"
-#include "rcvsim/world/heightfield.h"
+#include "rcvsim/core/heightfield.h"
+#include "rcvsim/core/shape.h"
+#include "rcvsim/core/snapshot.h"
 
 namespace rcvsim::test {
 
@@ -26,18 +28,33 @@ inline Heightfield testTerrain() {
 }
 
 struct TestScene {
-  std::vector<std::unique_ptr<ShapeInfo>> shapes;
+  SceneModel model;  ///< the shapes and models the snapshot's bodies name
   SimSnapshot snapshot;
 
-  void add(BodyRole role, ShapeInfo shape, Vec3 position, double yaw) {
-    shapes.push_back(std::make_unique<ShapeInfo>(std::move(shape)));
+  /// Registers a shape; its id.
+  ShapeId addShape(ShapeInfo shape) {
+    model.shapes.push_back(std::move(shape));
+    return ShapeId{uint32_t(model.shapes.size() - 1)};
+  }
+  /// Registers a model file; its id.
+  MeshId addMesh(std::string path) {
+    model.meshes.push_back(std::move(path));
+    return MeshId{uint32_t(model.meshes.size() - 1)};
+  }
+  /// Places a body of a new shape.
+  BodySnapshot& add(BodyRole role, ShapeInfo shape, Vec3 position, double yaw) {
+    return place(role, addShape(std::move(shape)), position, yaw);
+  }
+  /// Places a body of a registered shape; bodies are numbered from 1 in the order placed.
+  BodySnapshot& place(BodyRole role, ShapeId shape, Vec3 position, double yaw) {
     BodySnapshot b;
-    b.id = uint32_t(shapes.size());
+    b.shape = shape;
+    b.id = BodyId{uint32_t(snapshot.bodies.size() + 1)};
     b.role = role;
-    b.shape = shapes.back().get();
     b.pose.position = position;
     b.pose.orientation = yawRotation(yaw);
     snapshot.bodies.push_back(b);
+    return snapshot.bodies.back();
   }
 };
 

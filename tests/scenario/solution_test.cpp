@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
 
 #include "rcvsim/core/event.h"
+#include "rcvsim/core/hash.h"
 #include "rcvsim/scenario/scenario.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
@@ -18,26 +20,11 @@ namespace {
 const std::string kSource = RCVSIM_SOURCE_DIR;
 const std::string kAssets = kSource + "/assets";
 
-/// Always the all-zero frame: a run that does nothing.
-
-const char* runStateName(RunState state) {
-  switch (state) {
-    case RunState::Running:
-      return "running";
-    case RunState::Success:
-      return "success";
-    case RunState::Failure:
-      return "failure";
-    case RunState::TimeOut:
-      return "time-out";
-  }
-  return "?";
-}
-
 struct RunResult {
   RunState state = RunState::Running;
   double time = 0.0;
-  std::string log;  ///< every event, one a line, and the final pose
+  uint64_t hash = 0;  ///< the state hash at the end
+  std::string log;    ///< every event, one a line, and the final pose
 };
 
 /// Drives the simulation until the run ends or the time limit (plus a second) passes.
@@ -53,8 +40,8 @@ RunResult drive(const SimulationDef& def, Autopilot& autopilot) {
   const double end = def.time_limit_s + 1.0;
   while (sim.runState() == RunState::Running && sim.time() < end) {
     sim.step(autopilot.next(sim.time()));
-    for (const Event& e : sim.takeEvents())
-      log << e.time << " s  " << eventKindName(e.kind) << ": " << e.detail << "\n";
+    for (const Event& e : sim.events())
+      log << e.time << " s  " << eventKindName(e.kind) << ": " << describeEvent(e, def) << "\n";
   }
   const Pose pose = sim.vehicle().chassisPose();
   log << "end at " << sim.time() << " s: " << runStateName(sim.runState()) << ", chassis at ("
@@ -62,8 +49,21 @@ RunResult drive(const SimulationDef& def, Autopilot& autopilot) {
       << pose.yaw() * 180 / 3.14159265358979 << " deg\n";
   result.state = sim.runState();
   result.time = sim.time();
+  result.hash = sim.stateHash();
   result.log = log.str();
   return result;
+}
+
+// the golden hash of a scenario's solution run, from the committed table
+std::string expectedHash(const std::string& name) {
+  std::ifstream table(kSource + "/tests/scenario/solutions/state_hashes.txt");
+  std::string line;
+  while (std::getline(table, line)) {
+    std::istringstream fields(line);
+    std::string scenario, hash;
+    if (fields >> scenario >> hash && scenario == name) return hash;
+  }
+  return "(no hash recorded)";
 }
 
 class ScenarioSolution : public ::testing::TestWithParam<std::string> {};
@@ -78,6 +78,8 @@ TEST_P(ScenarioSolution, ScriptedRunMeetsTheObjectives) {
   const RunResult run = drive(scenario->sim, script.value());
   SCOPED_TRACE(run.log);
   EXPECT_EQ(runStateName(run.state), std::string("success"));
+  // bit for bit the run it was recorded as: any change to what the simulation does shows here
+  EXPECT_EQ(hashToHex(run.hash), expectedHash(name));
 }
 
 TEST_P(ScenarioIdle, IdleRunDoesNotSucceed) {

@@ -1,6 +1,8 @@
-add_executable(rcvsim_sim_tests determinism_test.cpp recording_test.cpp interactions_test.cpp dust_test.cpp
-               surface_test.cpp)
-target_link_libraries(rcvsim_sim_tests PRIVATE rcvsim_sim rcvsim_scenario GTest::gtest_main)
+add_executable(rcvsim_sim_tests determinism_test.cpp recording_test.cpp interactions_test.cpp
+                                dust_test.cpp surface_test.cpp world_bodies_test.cpp)
+target_link_libraries(rcvsim_sim_tests PRIVATE rcvsim_sim rcvsim_scenario GTest::gtest_main
+                      rcvsim_warnings)
+target_include_directories(rcvsim_sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_definitions(rcvsim_sim_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            RCVSIM_APP="$<TARGET_FILE:rcvsim>")
 add_dependencies(rcvsim_sim_tests rcvsim)

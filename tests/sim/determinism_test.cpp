@@ -73,11 +73,10 @@ TEST(Stability, NanVelocityIsCaughtAndTheVehicleReset) {
   Simulation& sim = *created.value();
   FlipFlopAutopilot driver;
   while (sim.time() < 2.0) sim.step(driver.next(sim.time()));
-  sim.takeEvents();
   const Vec3 before = sim.vehicle().chassisPose().position;
-  sim.physics().setLinearVelocity(sim.vehicle().chassis(), Vec3(std::nan(""), 0, 0));
+  sim.disturb(sim.vehicle().chassis(), Vec3(std::nan(""), 0, 0));
   sim.step(driver.next(sim.time()));
-  const std::vector<Event> events = sim.takeEvents();
+  const std::span<const Event> events = sim.events();
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, EventKind::StabilityReset);
   EXPECT_EQ(sim.stabilityResets(), 1);
@@ -101,12 +100,13 @@ TEST(Stability, AbsurdSpeedOfALooseBodyRemovesIt) {
                    [](const BodySnapshot& b) { return b.role == BodyRole::Debris; });
   ASSERT_NE(debris, snap.bodies.end());
   const int before = sim.physics().bodyCount();
-  // a debris body's id is its slot; generation 0 as none has been reused yet
-  sim.physics().setLinearVelocity(BodyId{debris->id, 0}, Vec3(1e4, 0, 0));
+  sim.disturb(debris->id, Vec3(1e4, 0, 0));
   sim.step(ControlFrame{});
-  const std::vector<Event> events = sim.takeEvents();
+  const std::span<const Event> events = sim.events();
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, EventKind::BodyRemoved);
+  EXPECT_EQ(events[0].body, debris->id);
+  EXPECT_EQ(events[0].hit, BodyRole::Debris);
   EXPECT_EQ(sim.physics().bodyCount(), before - 1);
   EXPECT_EQ(sim.stabilityResets(), 0);
 }

@@ -1,9 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "dust.h"
-#include "interactions.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
+#include "simulation_fixture.h"
 
 namespace rcvsim {
 namespace {
@@ -16,7 +15,9 @@ SimulationDef flatYard() {
 
 uint64_t emittedIn(double seconds, float throttle) {
   SimulationDef def = flatYard();
-  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  const std::unique_ptr<Simulation> made =
+      test::buildSimulation(def, makeFlatTerrain(121, 41, 0.5));
+  Simulation& sim = *made;
   ControlFrame control;
   control.throttle = throttle;
   while (sim.time() < seconds) sim.step(control);
@@ -40,7 +41,9 @@ TEST(Dust, TintFollowsTheSurfaceUnderTheTrack) {
   ash_layer.dust_colour = {0.20, 0.20, 0.20};
   ash_layer.zone = Zone{12.0, 0.0, 4.0};
   def.surfaces = {sand_layer, ash_layer};
-  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  const std::unique_ptr<Simulation> made =
+      test::buildSimulation(def, makeFlatTerrain(121, 41, 0.5));
+  Simulation& sim = *made;
   ControlFrame go;
   go.throttle = 1;
   int sand = 0, ash = 0, wrong = 0;
@@ -70,7 +73,9 @@ TEST(Dust, ABreakPuffsSmokeAndDisabledDustThrowsNone) {
   crate.mass_kg = 60;
   crate.breakable = Breakable{Material::Wood, 1500.0};
   def.props.push_back(crate);
-  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  const std::unique_ptr<Simulation> made =
+      test::buildSimulation(def, makeFlatTerrain(121, 41, 0.5));
+  Simulation& sim = *made;
   ControlFrame go;
   go.throttle = 1;
   size_t most = 0;

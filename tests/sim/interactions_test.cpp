@@ -1,10 +1,10 @@
 // End to end, headless, with scripted commands: breaking through, fragments, towing, carrying.
 #include <gtest/gtest.h>
 
-#include "interactions.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
+#include "simulation_fixture.h"
 
 namespace rcvsim {
 namespace {
@@ -35,7 +35,8 @@ int countRole(const SimSnapshot& snap, BodyRole role) {
 double ramWall(bool spike, SimulationDef def = flatYard()) {
   def.props.push_back(woodWall(5.0));
   def.tools.spike = spike;
-  Simulation sim(def, makeFlatTerrain(81, 41, 0.5));
+  const std::unique_ptr<Simulation> made = test::buildSimulation(def, makeFlatTerrain(81, 41, 0.5));
+  Simulation& sim = *made;
   ControlFrame go;
   go.throttle = 1;
   while (sim.time() < 8) sim.step(go);
@@ -52,18 +53,21 @@ TEST(Breach, FragmentsDisappearAfterTheirLifetimes) {
   SimulationDef def = flatYard();
   def.props.push_back(woodWall(5.0));
   def.tools.spike = true;
-  Simulation sim(def, makeFlatTerrain(81, 41, 0.5));
+  const std::unique_ptr<Simulation> made = test::buildSimulation(def, makeFlatTerrain(81, 41, 0.5));
+  Simulation& sim = *made;
   ControlFrame go;
   go.throttle = 1;
   double broke_at = -1;
   bool expired = false;
   while (sim.time() < 20) {
     sim.step(sim.time() < 6 ? go : ControlFrame{});
-    for (const Event& e : sim.takeEvents()) {
+    for (const Event& e : sim.events()) {
       if (e.kind == EventKind::Break) {
         broke_at = e.time;
-        EXPECT_GT(e.value, 1500.0);
-        EXPECT_NE(e.detail.find("wood"), std::string::npos);
+        EXPECT_GT(e.energy, 1500.0);
+        EXPECT_EQ(e.material, Material::Wood);
+        EXPECT_EQ(e.part, VehiclePart::Spike);
+        EXPECT_EQ(e.prop, sim.prop("door")->id);
       }
       if (e.kind == EventKind::FragmentsExpired) {
         expired = true;
@@ -72,8 +76,9 @@ TEST(Breach, FragmentsDisappearAfterTheirLifetimes) {
         EXPECT_LE(e.time - broke_at, 8.0 + 1e-6);
       }
     }
-    if (broke_at > 0 && std::abs(sim.time() - broke_at - 1.0) < 1e-9)
+    if (broke_at > 0 && std::abs(sim.time() - broke_at - 1.0) < 1e-9) {
       EXPECT_GT(countRole(sim.snapshot(), BodyRole::Fragment), 8);
+    }
   }
   ASSERT_GT(broke_at, 0);
   EXPECT_TRUE(expired);
@@ -90,7 +95,9 @@ TEST(Towing, TowsACarTenMetresWithinTheRopeLength) {
   car.mass_kg = 1200;
   car.towable = Towable{Vec3(2.0, 0, -0.3)};  // the front tow eye, in the car's frame
   def.props.push_back(car);
-  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  const std::unique_ptr<Simulation> made =
+      test::buildSimulation(def, makeFlatTerrain(121, 41, 0.5));
+  Simulation& sim = *made;
   ScriptedAutopilot script(
       {ScriptCommand{0.5, {}, {}, {}, {}, kButtonTow}, ScriptCommand{1.0, 1.0f, 0.0f, {}, {}, 0}});
   const double start = -5.0;
@@ -98,7 +105,7 @@ TEST(Towing, TowsACarTenMetresWithinTheRopeLength) {
   bool taut = false, attached = false;
   while (sim.time() < 14) {
     sim.step(script.next(sim.time()));
-    for (const Event& e : sim.takeEvents()) {
+    for (const Event& e : sim.events()) {
       taut |= e.kind == EventKind::RopeTaut;
       attached |= e.kind == EventKind::Attach;
     }
@@ -124,7 +131,9 @@ TEST(Carrying, PicksUpAStretcherCarriesItTenMetresAndSetsItDownOnTheRight) {
   stretcher.carryable = true;
   def.props.push_back(stretcher);
   def.tools.shield = true;
-  Simulation sim(def, makeFlatTerrain(121, 41, 0.5));
+  const std::unique_ptr<Simulation> made =
+      test::buildSimulation(def, makeFlatTerrain(121, 41, 0.5));
+  Simulation& sim = *made;
   ScriptedAutopilot script({ScriptCommand{0.5, {}, {}, {}, {}, kButtonCarry},
                             ScriptCommand{1.0, 1.0f, 0.0f, {}, {}, 0},
                             ScriptCommand{9.0, 0.0f, 0.0f, {}, {}, 0},
@@ -168,7 +177,9 @@ TEST(Breach, ADroppedCrateBreaksOnTheGroundAndAGentleOneDoesNot) {
     crate.mass_kg = 60;
     crate.breakable = Breakable{Material::Wood, 1500.0};
     def.props.push_back(crate);
-    Simulation sim(def, makeFlatTerrain(81, 41, 0.5));
+    const std::unique_ptr<Simulation> made =
+        test::buildSimulation(def, makeFlatTerrain(81, 41, 0.5));
+    Simulation& sim = *made;
     while (sim.time() < 3) sim.step(ControlFrame{});
     EXPECT_EQ(sim.prop("crate")->broken, height > 1.0) << "dropped from " << height << " m";
   }

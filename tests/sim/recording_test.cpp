@@ -19,7 +19,7 @@ Recording sample() {
     f.steering = i % 10 == 0 ? -0.1f : 0.7f;
     f.gear = i > 80 ? Gear::Low : Gear::Normal;
     f.handbrake = i > 95;
-    f.buttons = i == 20 ? kButtonNextCamera : 0;
+    f.buttons = i == 20 ? uint32_t(kButtonNextCamera) : 0u;
     r.frames.push_back(f);
   }
   r.final_hash = 0x0123456789abcdefull;
@@ -63,7 +63,9 @@ TEST(Recording, GarbageAndEmptyFilesAreErrors) {
         "frames 5\n3 1 0 0 0 0\n1 1 0 0 0 0\nend 0 0\n"}) {
     Result<Recording> parsed = parseRecording(text, "junk.rec");
     EXPECT_FALSE(parsed.ok()) << text;
-    if (!parsed.ok()) EXPECT_GT(parsed.errors()[0].line, 0) << parsed.describeErrors();
+    if (!parsed.ok()) {
+      EXPECT_GT(parsed.errors()[0].line, 0) << parsed.describeErrors();
+    }
   }
   EXPECT_FALSE(readRecording("/nonexistent/x.rec").ok());
 }

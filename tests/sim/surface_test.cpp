@@ -4,6 +4,7 @@
 
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
+#include "simulation_fixture.h"
 
 namespace rcvsim {
 namespace {
@@ -29,13 +30,15 @@ struct Drive {
 };
 
 Drive driveThrough(const SimulationDef& def) {
-  Simulation sim(def, makeFlatTerrain(161, 81, 0.5));
+  const std::unique_ptr<Simulation> made =
+      test::buildSimulation(def, makeFlatTerrain(161, 81, 0.5));
+  Simulation& sim = *made;
   ControlFrame go;
   go.throttle = 1;
   int impacts = 0;
   while (sim.time() < 25) {
     sim.step(go);
-    for (const Event& e : sim.takeEvents()) impacts += e.kind == EventKind::Impact;
+    for (const Event& e : sim.events()) impacts += e.kind == EventKind::Impact;
   }
   return {sim.vehicle().chassisPose().position.x(), sim.plants().size(), impacts};
 }
@@ -60,7 +63,9 @@ TEST(Vegetation, GrassAndBushesLetTheVehicleThrough) {
 TEST(Vegetation, PlantsAreTheSameForTheSameSeedAndKeepClearOfTheSpawn) {
   SimulationDef def = bandOf(PlantKind::Tree, 30);
   def.surfaces[1].zone = Zone{0.0, 0.0, 12.0};  // the band around the spawn
-  Simulation a(def, makeFlatTerrain(121, 81, 0.5)), b(def, makeFlatTerrain(121, 81, 0.5));
+  const auto made_a = test::buildSimulation(def, makeFlatTerrain(121, 81, 0.5));
+  const auto made_b = test::buildSimulation(def, makeFlatTerrain(121, 81, 0.5));
+  const Simulation &a = *made_a, &b = *made_b;
   ASSERT_EQ(a.plants().size(), b.plants().size());
   ASSERT_GT(a.plants().size(), 10u);
   for (size_t i = 0; i < a.plants().size(); ++i) {
@@ -68,8 +73,8 @@ TEST(Vegetation, PlantsAreTheSameForTheSameSeedAndKeepClearOfTheSpawn) {
     EXPECT_GT(a.plants()[i].position.head<2>().norm(), 6.0);
   }
   def.seed += 1;
-  Simulation c(def, makeFlatTerrain(121, 81, 0.5));
-  EXPECT_NE(c.plants().front().position, a.plants().front().position);
+  const auto c = test::buildSimulation(def, makeFlatTerrain(121, 81, 0.5));
+  EXPECT_NE(c->plants().front().position, a.plants().front().position);
 }
 
 // Full throttle up a 20 degree slope for 12 s on ground of `friction` (tan 20 = 0.36; the tracks'
@@ -83,7 +88,9 @@ double climb(double friction) {
   def.spawn.position = {-10.0, 0.0, 0.0};
   // standing on the slope, nose up
   def.spawn.orientation = Quat(Eigen::AngleAxisd(-20.0 * M_PI / 180, Vec3::UnitY()));
-  Simulation sim(def, makeSlopeTerrain(121, 41, 0.5, 20.0));
+  const std::unique_ptr<Simulation> made =
+      test::buildSimulation(def, makeSlopeTerrain(121, 41, 0.5, 20.0));
+  Simulation& sim = *made;
   ControlFrame go;
   go.throttle = 1;
   while (sim.time() < 12) sim.step(go);

@@ -1,10 +1,11 @@
 // Acceptance tests of the tracked-vehicle rig, through the same manoeuvres rcvsim-bench prints.
 #include <gtest/gtest.h>
 
-#include "rcvsim/sim/experiments.h"
+#include "experiments.h"
 #include "rcvsim/sim/simulation.h"
+#include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
-#include "rcvsim/world/world_builder.h"
+#include "simulation_fixture.h"
 
 namespace rcvsim {
 namespace {
@@ -39,7 +40,7 @@ TEST(Rig, HoldsStillOnFifteenDegreeSlopeWithHandbrake) {
 TEST(Rig, CrossesBarPatternWithGuardAndJamsWithout) {
   TrackedVehicleSettings guarded;
   TrackedVehicleSettings unguarded;
-  unguarded.guard_enabled = false;
+  unguarded.guard.reset();
   const double pitch = guarded.road_wheel_pitch;
   EXPECT_TRUE(crossBars(guarded, 0.10, 0.04, pitch, 8).crossed);
   EXPECT_FALSE(crossBars(unguarded, 0.10, 0.04, pitch, 8).crossed);
@@ -47,16 +48,16 @@ TEST(Rig, CrossesBarPatternWithGuardAndJamsWithout) {
 
 TEST(Rig, GuardWithFrictionGetsStuckOnBars) {
   TrackedVehicleSettings rubbing;
-  rubbing.guard_frictionless = false;
+  rubbing.guard->friction = rubbing.track_friction;
   EXPECT_FALSE(crossBars(rubbing, 0.10, 0.04, rubbing.road_wheel_pitch, 8).crossed);
 }
 
-TEST(Rig, GuardContactsHaveZeroFriction) {
+TEST(Rig, GuardContactsHaveTheGuardsFriction) {
   // park the rig across bars so the guards carry it, then read the live contact manifolds
-  for (bool frictionless : {true, false}) {
+  for (double friction : {0.0, 0.8}) {
     TrackedVehicleSettings vehicle;
-    vehicle.guard_frictionless = frictionless;
-    PhysicsWorld physics;
+    vehicle.guard->friction = friction;
+    PhysicsWorld physics(rigPhysicsSettings(vehicle));
     physics.createHeightfield(makeFlatTerrain(41, 41, 0.5), 0.8);
     for (int i = 0; i < 8; ++i) {
       ObstacleDef bar;
@@ -67,18 +68,46 @@ TEST(Rig, GuardContactsHaveZeroFriction) {
     }
     Pose spawn;
     spawn.position.z() = 0.12;
-    TrackedVehicle rig(physics, vehicle, spawn);
+    auto rig = TrackedVehicle::create(physics, vehicle, spawn);
+    ASSERT_TRUE(rig.ok()) << rig.describeErrors();
     for (int i = 0; i < 240; ++i) {
-      rig.applyControls(ControlFrame{}, 1.0 / 240);
+      rig.value()->applyControls(ControlFrame{}, 1.0 / 240);
       physics.step(1.0 / 240);
     }
-    const GuardContactReport report = rig.guardContacts();
-    ASSERT_GT(report.guard_contacts, 0) << "the guards should rest on the bars";
-    if (frictionless)
-      EXPECT_EQ(report.max_guard_friction, 0.0);
+    int guard_contacts = 0;
+    double max_guard_friction = 0;
+    const BodyId chassis = rig.value()->chassis();
+    for (const ContactPoint& p : physics.contactPoints(chassis)) {
+      if (rig.value()->partAt(chassis, p.child) != VehiclePart::Guard) continue;
+      ++guard_contacts;
+      max_guard_friction = std::max(max_guard_friction, p.friction);
+    }
+    ASSERT_GT(guard_contacts, 0) << "the guards should rest on the bars";
+    if (friction == 0)
+      EXPECT_EQ(max_guard_friction, 0.0);
     else
-      EXPECT_GT(report.max_guard_friction, 0.5);
+      EXPECT_GT(max_guard_friction, 0.5);
   }
+}
+
+TEST(Rig, SettingsBuiltInCodeAreCheckedWhenTheRigIsCreated) {
+  TrackedVehicleSettings none;
+  none.road_wheels_per_side = 0;  // was an infinite per-wheel force
+  PhysicsWorld physics(rigPhysicsSettings(TrackedVehicleSettings{}));
+  auto rig = TrackedVehicle::create(physics, none, Pose{});
+  ASSERT_FALSE(rig.ok());
+  EXPECT_EQ(rig.errors()[0].field, "tracks.road_wheels");
+  TrackedVehicleSettings nan;
+  nan.track_friction = std::nan("");
+  auto bad = TrackedVehicle::create(physics, nan, Pose{});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.errors()[0].field, "contact.track_friction");
+  // the rig's solver needs are the world's settings, not an override behind its back
+  PhysicsWorld plain;
+  auto wrong_world = TrackedVehicle::create(plain, TrackedVehicleSettings{}, Pose{});
+  ASSERT_FALSE(wrong_world.ok());
+  EXPECT_EQ(wrong_world.errors()[0].field, "physics");
+  EXPECT_EQ(physics.bodyCount(), 0) << "nothing is built from settings that fail";
 }
 
 TEST(Rig, LowGearPushesHarderAndSlower) {
@@ -86,14 +115,17 @@ TEST(Rig, LowGearPushesHarderAndSlower) {
   EXPECT_GT(v.gear_max_force[1], v.gear_max_force[0]);
   SimulationDef def;
   def.world.terrain.procedural.amplitude = 0;
-  Simulation sim(def, makeFlatTerrain(81, 41, 0.5));
+  const std::unique_ptr<Simulation> made = test::buildSimulation(def, makeFlatTerrain(81, 41, 0.5));
+  Simulation& sim = *made;
   ControlFrame low;
   low.throttle = 1;
   low.gear = Gear::Low;
-  for (int i = 0; i < 3 * 240; ++i) sim.step(low);
-  EXPECT_NEAR(sim.vehicle().forwardSpeed(), v.gear_max_speed[1], 0.05);
   bool saw_gear_event = false;
-  for (const Event& e : sim.takeEvents()) saw_gear_event |= e.kind == EventKind::GearChanged;
+  for (int i = 0; i < 3 * 240; ++i) {
+    sim.step(low);
+    for (const Event& e : sim.events()) saw_gear_event |= e.kind == EventKind::GearChanged;
+  }
+  EXPECT_NEAR(sim.vehicle().forwardSpeed(), v.gear_max_speed[1], 0.05);
   EXPECT_TRUE(saw_gear_event);
 }
 

@@ -257,7 +257,7 @@ int runCamerasBench(int argc, char** argv) {
       rs.width = m.w, rs.height = m.h, rs.camera_width = c.w, rs.camera_height = c.h;
       rs.assets_dir = assets;
       auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
-                                {def.surfaces, s.plants(), def.wind});
+                                {s.model(), def.surfaces, s.plants(), def.wind});
       if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
       if (renderers.empty()) {
         r.value()->render(s.snapshot(), HudState{});

@@ -5,7 +5,7 @@
 
 #include "bench_util.h"
 #include "benches.h"
-#include "rcvsim/sim/experiments.h"
+#include "experiments.h"
 
 namespace rcvsim::bench {
 
@@ -47,7 +47,7 @@ int runRigBench(int argc, char** argv) {
     const CrossingResult step = climbStep(v.settings, 0.20);
     const CrossingResult bars = crossBars(v.settings, 0.10, 0.04, v.settings.road_wheel_pitch, 8);
     TrackedVehicleSettings unguarded = v.settings;
-    unguarded.guard_enabled = false;
+    unguarded.guard.reset();
     const CrossingResult jam = crossBars(unguarded, 0.10, 0.04, v.settings.road_wheel_pitch, 8);
     // crossing times print as "-" when the rig did not get across
     auto seconds = [](const CrossingResult& r) {

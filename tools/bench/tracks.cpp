@@ -5,7 +5,7 @@
 
 #include "bench_util.h"
 #include "benches.h"
-#include "rcvsim/sim/experiments.h"
+#include "experiments.h"
 
 namespace rcvsim::bench {
 
@@ -31,7 +31,7 @@ int runTracksBench(int argc, char** argv) {
   const WheelTrace raycast = traceRaycastOverStep(vehicle, speed, height);
   // the jamming case: bars as tall as half a wheel radius, one per wheel gap, from a standstill
   TrackedVehicleSettings unguarded = vehicle;
-  unguarded.guard_enabled = false;
+  unguarded.guard.reset();
   const double bar_height = 0.10, bar_thickness = 0.04;
   const CrossingResult with_guard =
       crossBars(vehicle, bar_height, bar_thickness, vehicle.road_wheel_pitch, 8);

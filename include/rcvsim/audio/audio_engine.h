@@ -5,13 +5,14 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "rcvsim/core/event.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
-#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/core/snapshot.h"
 
 namespace rcvsim {
 
@@ -49,14 +50,11 @@ enum class Cue {
   GearShift,      ///< the operator changed gear
 };
 
-/// The cue an event sounds like, or none. Matched on eventKindName() ("impact", "break",
-/// "rope_taut", "attach", "release", "gear_changed") so kinds the simulation adds later sound
-/// without touching audio; a break's detail names its material (see cueForMaterial).
+/// The cue an event sounds like, or none; a break sounds as its material.
 std::optional<Cue> cueForEvent(const Event& event);
 
-/// The break cue for a material named in `material` (glass, wood, brick, concrete; any case,
-/// e.g. "wood crate"); anything else sounds as a plain impact rather than not at all.
-Cue cueForMaterial(const std::string& material);
+/// The break cue of a material.
+Cue cueForMaterial(Material material);
 
 /// Owns an OpenAL device and context and the sources placed at the vehicle.
 class AudioEngine {
@@ -72,8 +70,10 @@ class AudioEngine {
   AudioEngine& operator=(const AudioEngine&) = delete;
 
   /// Advances the engine-speed model by `dt` s, moves the loops to the vehicle and the
-  /// listener to `listener` (the active camera), and plays a cue for each new event.
-  void update(const SimSnapshot& snapshot, const Pose& listener, double dt);
+  /// listener to `listener` (the active camera), and plays a cue for each of `events` (those
+  /// of the steps since the last update).
+  void update(const SimSnapshot& snapshot, std::span<const Event> events, const Pose& listener,
+              double dt);
   /// Plays `cue` once at `position`; update() calls it for events.
   void playCue(Cue cue, const Vec3& position);
 

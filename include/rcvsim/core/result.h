@@ -7,6 +7,8 @@
 #include <variant>
 #include <vector>
 
+#include "rcvsim/core/assert.h"
+
 namespace rcvsim {
 
 /// One problem found in an input, located as precisely as the input allows.
@@ -29,13 +31,17 @@ class Result {
   Result(Error error) : errors_{std::move(error)} {}                 // NOLINT
   Result(std::vector<Error> errors) : errors_(std::move(errors)) {}  // NOLINT
 
+  /// Whether it holds a value.
   bool ok() const { return value_.has_value(); }
+  /// ok().
   explicit operator bool() const { return ok(); }
-  const T& value() const& { return *value_; }
-  T& value() & { return *value_; }
-  T&& value() && { return std::move(*value_); }
-  const T* operator->() const { return &*value_; }
-  T* operator->() { return &*value_; }
+  /// The value; reading it from a failed result is a programmer error (asserted).
+  const T& value() const& { return checked(); }
+  T& value() & { return checked(); }
+  T&& value() && { return std::move(checked()); }
+  const T* operator->() const { return &checked(); }
+  T* operator->() { return &checked(); }
+  /// Every problem; empty when ok().
   const std::vector<Error>& errors() const { return errors_; }
   /// Every error on its own line.
   std::string describeErrors() const {
@@ -45,6 +51,15 @@ class Result {
   }
 
  private:
+  T& checked() {
+    RCVSIM_ASSERT(value_.has_value(), "Result::value() read from a failed result");
+    return *value_;
+  }
+  const T& checked() const {
+    RCVSIM_ASSERT(value_.has_value(), "Result::value() read from a failed result");
+    return *value_;
+  }
+
   std::optional<T> value_;
   std::vector<Error> errors_;
 };

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/core/snapshot.h"
 
 namespace rcvsim {
 
@@ -61,6 +61,10 @@ struct HudLayout {
 
 /// Vehicle cameras in a row across the top, third person bottom left, operator bottom right.
 HudLayout layoutHud(int screen_w, int screen_h, int slot_w, int slot_h, int cameras);
+
+/// The camera row divides the screen's width into this many windows (the paper's Fig. 2), so
+/// a camera window of a fifth of the screen keeps the main view's pixel density.
+constexpr int kCameraSlotsAcross = 5;
 
 /// Border colour of the active view's (unrendered) slot; its inside is a translucent veil.
 constexpr uint32_t kActiveSlotBorder = 0xff20d0ffu;

@@ -1,24 +1,23 @@
-// The physics world behind a small handle-based API; Bullet stays inside src/physics.
+// The physics world behind a small handle-based API; Bullet stays inside src/physics. Bodies,
+// shapes, joints and ropes are named by ids; a stale id is a programmer error (asserted), except
+// where a function says it ignores one.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
+#include "rcvsim/core/heightfield.h"
+#include "rcvsim/core/ids.h"
 #include "rcvsim/core/math.h"
-#include "rcvsim/sim/snapshot.h"
-#include "rcvsim/world/heightfield.h"
+#include "rcvsim/core/shape.h"
+#include "rcvsim/core/snapshot.h"
 
 namespace rcvsim {
-
-/// Handle to a body; stale handles (of destroyed bodies) are detected, never dereferenced.
-struct BodyId {
-  uint32_t index = UINT32_MAX;  ///< slot in the world
-  uint32_t generation = 0;      ///< bumped each time the slot is reused
-  bool valid() const { return index != UINT32_MAX; }
-  bool operator==(const BodyId&) const = default;
-};
 
 /// Collision groups: the vehicle's own bodies never collide with each other.
 enum CollisionGroup : int {
@@ -38,9 +37,11 @@ struct BodyDef {
   double restitution = 0.0;             ///< bounciness
   double rolling_friction = 0.0;        ///< Bullet's rolling friction (lets piles come to rest)
   double spinning_friction = 0.0;       ///< Bullet's spinning friction
-  bool allow_sleep = true;              ///< may the body be put to sleep when it rests
-  int group = kGroupDynamic;            ///< collision group of the body
-  int mask = kGroupAll;                 ///< groups it collides with
+  Vec3 anisotropic_friction = Vec3::Ones();  ///< friction scale along the body's own axes
+  std::optional<Vec3> inertia_box;  ///< half sizes of a box whose inertia replaces the shape's
+  bool allow_sleep = true;          ///< may the body be put to sleep when it rests
+  int group = kGroupDynamic;        ///< collision group of the body
+  int mask = kGroupAll;             ///< groups it collides with
 };
 
 /// Where a ray hit.
@@ -60,10 +61,37 @@ struct ContactImpulse {
   Vec3 point = Vec3::Zero();       ///< a contact point (the one with the largest impulse)
 };
 
+/// One contact point of a body with another, as the solver last saw it.
+struct ContactPoint {
+  BodyId other;               ///< the body on the other side
+  int child = -1;             ///< the body's compound child at the point, -1 when not compound
+  double friction = 0.0;      ///< combined friction the solver used
+  double impulse = 0.0;       ///< normal impulse of the last step (N s)
+  Vec3 point = Vec3::Zero();  ///< on the body's surface (world)
+};
+
 /// Handle to a rope (a maximum-distance constraint between two anchors).
 struct RopeId {
   uint32_t index = UINT32_MAX;  ///< slot in the world
+  /// Whether it names a rope slot.
   bool valid() const { return index != UINT32_MAX; }
+};
+
+/// Handle to a hinge joint.
+struct JointId {
+  uint32_t index = UINT32_MAX;  ///< slot in the world
+  /// Whether it names a joint slot.
+  bool valid() const { return index != UINT32_MAX; }
+};
+
+/// A hinge that lets body b turn about one axis relative to body a.
+struct HingeDef {
+  BodyId a, b;                     ///< the two bodies
+  Vec3 pivot_a = Vec3::Zero();     ///< the pivot in a's frame (m, from its centre of mass)
+  Vec3 pivot_b = Vec3::Zero();     ///< the pivot in b's frame
+  Vec3 axis_a = Vec3::UnitY();     ///< the hinge axis in a's frame
+  Vec3 axis_b = Vec3::UnitY();     ///< the hinge axis in b's frame
+  bool collide_connected = false;  ///< whether the two bodies still collide with each other
 };
 
 /// A rope's state after a step.
@@ -75,50 +103,85 @@ struct RopeState {
   double tension = 0;            ///< the rope's pull in the last step (N); zero while slack
 };
 
-/// Solver and world parameters.
+/// Solver and world parameters, fixed when the world is created.
 struct PhysicsSettings {
   Vec3 gravity = {0.0, 0.0, -9.81};  ///< m/s^2
   int solver_iterations = 10;        ///< sequential-impulse iterations per step
+  /// Two friction directions per contact, so anisotropic friction acts across as well as along.
+  bool two_friction_directions = false;
+  /// A seeded random constraint order each iteration (deterministic; removes order bias).
+  bool randomize_constraint_order = false;
 };
 
-/// A dynamics world owning every body and constraint in it.
+/// A dynamics world owning every shape, body and constraint in it.
 class PhysicsWorld {
  public:
+  /// A world with these settings; asserts that they are finite and sensible.
   explicit PhysicsWorld(const PhysicsSettings& settings = {});
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-  /// A box with the given half sizes.
+  /// The settings the world was created with.
+  const PhysicsSettings& settings() const;
+
+  /// Registers a shape for any number of bodies; a compound's children must be registered.
+  ShapeId addShape(ShapeInfo shape);
+  /// Every registered shape, indexed by ShapeId.
+  const std::vector<ShapeInfo>& shapes() const;
+
+  /// A body of a registered shape.
+  BodyId createBody(const BodyDef& def, ShapeId shape);
+  /// A box with the given half sizes (registers its shape).
   BodyId createBox(const BodyDef& def, const Vec3& half_extents);
-  /// A sphere.
+  /// A sphere (registers its shape).
   BodyId createSphere(const BodyDef& def, double radius);
-  /// The convex hull of `points` (body frame, around the centre of mass).
+  /// The convex hull of `points` (body frame, around the centre of mass; registers its shape).
   BodyId createConvexHull(const BodyDef& def, const std::vector<Vec3>& points);
   /// Static terrain from a heightfield centred on the origin.
   BodyId createHeightfield(const Heightfield& field, double friction);
   /// Makes a static body's friction vary over the ground: every new contact with it takes
   /// `friction(x, y)` at its point, times the other body's friction (Bullet's product rule).
   void setGroundFriction(BodyId id, std::function<double(double x, double y)> friction);
-  /// Gives the listed children of a compound body (bit i: child i, for i < 31) no friction at
-  /// all; Bullet has no per-child friction, so this is set on every new contact point.
-  void setFrictionlessChildren(BodyId id, uint32_t child_mask);
-  /// Removes a body and everything constrained to it; the id becomes stale.
+  /// Gives the listed children of a compound body (bit i: child i, for i < 31) their own
+  /// friction (times the other body's); Bullet has no per-child friction, so this is set on
+  /// every new contact point. Zero friction also zeroes their rolling and spinning friction.
+  void setChildFriction(BodyId id, uint32_t child_mask, double friction);
+  /// Removes a body and everything constrained to it; the id becomes stale. A stale id is
+  /// ignored: the stability guard may have removed the body already.
   void destroyBody(BodyId id);
   /// Whether the id names a live body.
   bool exists(BodyId id) const;
 
   /// Pose of a body's centre of mass.
   Pose pose(BodyId id) const;
+  /// A direction in the body's frame, in the world frame.
+  Vec3 toWorldDirection(BodyId id, const Vec3& local) const;
   /// Linear velocity (m/s).
   Vec3 linearVelocity(BodyId id) const;
   /// Angular velocity (rad/s).
   Vec3 angularVelocity(BodyId id) const;
+  /// Velocity of the body's point at `offset` (world frame) from its centre of mass (m/s).
+  Vec3 velocityAt(BodyId id, const Vec3& offset) const;
   /// Moves a body and sets its velocities, waking it and dropping its stale contacts.
   void teleport(BodyId id, const Pose& pose, const Vec3& linear_velocity,
                 const Vec3& angular_velocity);
   /// Sets a body's linear velocity (also to non-finite values, to test the stability guard).
   void setLinearVelocity(BodyId id, const Vec3& velocity);
+  /// Applies a force for the next step at `offset` (world frame) from the centre of mass.
+  void applyForce(BodyId id, const Vec3& force, const Vec3& offset);
+  /// Applies a torque for the next step (world frame).
+  void applyTorque(BodyId id, const Vec3& torque);
+
+  /// A hinge between two live bodies; the world owns it until either body goes.
+  JointId createHinge(const HingeDef& def);
+  /// Drives the hinge towards `target_speed` (rad/s, b relative to a, negative about the
+  /// axis) with at most `max_impulse` per step (N m s).
+  void setHingeMotor(JointId id, double target_speed, double max_impulse);
+  /// Limits the hinge angle to [lower, upper] (rad); lower above upper leaves it free.
+  void setHingeLimits(JointId id, double lower, double upper);
+  /// The hinge's angle now (rad).
+  double hingeAngle(JointId id) const;
 
   /// Advances exactly one step of `dt` seconds.
   void step(double dt);
@@ -127,13 +190,17 @@ class PhysicsWorld {
 
   /// Every contact of the last step with a total normal impulse of at least `min_impulse`.
   std::vector<ContactImpulse> contactImpulses(double min_impulse) const;
+  /// For each body, whether it touches any other body now (one pass over the contacts).
+  std::vector<bool> inContact(std::span<const BodyId> bodies) const;
+  /// Every contact point of a body now.
+  std::vector<ContactPoint> contactPoints(BodyId id) const;
   /// Live bodies whose shape overlaps a box at `pose` with the given half sizes.
   std::vector<BodyId> overlapBox(const Pose& pose, const Vec3& half_extents, int mask) const;
   /// Ties two anchors (in their bodies' frames) so they stay at most `length` apart.
   RopeId createRope(BodyId a, const Vec3& anchor_a, BodyId b, const Vec3& anchor_b, double length);
-  /// Removes a rope; the id becomes invalid.
+  /// Removes a rope; the id becomes invalid. An invalid or removed rope is ignored.
   void destroyRope(RopeId id);
-  /// A live rope's state.
+  /// A rope's state (all zero for an invalid or removed rope).
   RopeState ropeState(RopeId id) const;
   /// Carried bodies are kinematic and collide with nothing; released ones are dynamic again.
   void setCarried(BodyId id, bool carried);
@@ -148,15 +215,17 @@ class PhysicsWorld {
   int bodyCount() const;
   /// Number of dynamic bodies that are awake.
   int awakeBodyCount() const;
-  /// Appends a snapshot of every live body of the given roles.
+  /// What a body is for.
+  BodyRole role(BodyId id) const;
+  /// A live body's snapshot (with no mesh).
+  BodySnapshot snapshotOf(BodyId id) const;
+  /// Appends a snapshot of every live body of the given roles (with no mesh).
   void appendSnapshots(std::vector<BodySnapshot>& out, std::initializer_list<BodyRole> roles) const;
 
-  struct Impl;
-  /// Bullet-level access for src/physics and the vehicle rig only (src/physics/bullet_world.h).
-  Impl& impl() { return *impl_; }
-  const Impl& impl() const { return *impl_; }
+  struct Impl;  ///< Bullet's side, for src/physics only
 
  private:
+  friend Impl& bulletWorld(PhysicsWorld& world);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -7,14 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "rcvsim/core/heightfield.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
+#include "rcvsim/core/shape.h"
+#include "rcvsim/core/snapshot.h"
 #include "rcvsim/hud/hud.h"
 #include "rcvsim/render/gl_context.h"
 #include "rcvsim/render/image.h"
-#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/render/view_pose.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
-#include "rcvsim/world/heightfield.h"
 #include "rcvsim/world/surface.h"
 #include "rcvsim/world/vegetation.h"
 
@@ -38,12 +40,13 @@ struct RendererSettings {
   /// more opaque sprites (blending costs about 4 ms per million fragments on llvmpipe); 0 draws
   /// no dust.
   double dust_overdraw = 3.0;
-  Vec3 operator_position{-9.0, 7.0, 0.0};    ///< where the operator stands (z taken from terrain)
-  Vec3 third_person_offset{-9.0, 0.0, 4.5};  ///< third-person eye in the vehicle's heading frame
+  ViewRig views;  ///< where the third-person view and the operator stand
 };
 
-/// What stands still for a whole run: how the ground is painted and what grows on it.
+/// What stands still for a whole run: the shapes and models bodies are drawn with, how the
+/// ground is painted and what grows on it.
 struct Scenery {
+  SceneModel model;                    ///< every shape and model a snapshot's bodies name
   std::vector<SurfaceLayer> surfaces;  ///< ground layers (see surface.h); none: grassland
   std::vector<Plant> plants;           ///< grass, bushes, trees and rocks
   Vec3 wind = Vec3::Zero();            ///< wind the plants sway in (m/s, the way it blows)

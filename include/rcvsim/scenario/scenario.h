@@ -62,6 +62,8 @@ Result<Scenario> parseScenario(const std::string& text, const std::string& sourc
 std::vector<std::string> scenarioKeyPaths();
 /// Name of a prop kind as written in scenario files ("barrel").
 const char* propKindName(PropKind kind);
+/// What an objective asks, for the trainee: its description, or one made from its kind.
+std::string describeObjective(const Objective& objective);
 /// Name of an objective kind as written in scenario files ("reach_zone").
 const char* objectiveKindName(ObjectiveKind kind);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "rcvsim/core/event.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 #include "rcvsim/world/surface.h"
@@ -16,9 +17,6 @@ namespace rcvsim {
 
 /// What a prop is; each kind has a default mesh, size and mass.
 enum class PropKind { Wall, Crate, Barrel, Rock, Tree, Car, Stretcher, Post };
-
-/// What a breakable prop is made of; each material has a default break threshold.
-enum class Material { Glass, Wood, Brick, Concrete };
 
 /// A prop that breaks when hit hard enough.
 struct Breakable {

@@ -1,12 +1,15 @@
-// The tracked-vehicle rig: sphere wheels on hinges, frictionless track guards, differential drive.
+// The tracked-vehicle rig: sphere wheels on hinges, frictionless track guards, differential
+// drive; built through the physics API only.
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
+#include "rcvsim/core/event.h"
+#include "rcvsim/core/result.h"
+#include "rcvsim/core/snapshot.h"
 #include "rcvsim/physics/physics_world.h"
-#include "rcvsim/sim/snapshot.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 
 namespace rcvsim {
@@ -14,19 +17,20 @@ namespace rcvsim {
 /// Left or right track.
 enum class Side { Left = 0, Right = 1 };
 
-/// Contacts between the guard cuboids and the world, read from the current contact manifolds.
-struct GuardContactReport {
-  int guard_contacts = 0;         ///< contact points on a guard child
-  double max_guard_friction = 0;  ///< largest combined friction among them
-  int other_contacts = 0;         ///< contact points on the hull child
-};
+/// The physics settings the rig needs from the world it is built in (solver iterations, and
+/// two friction directions with a randomised constraint order; see tracked_vehicle.cpp).
+PhysicsSettings rigPhysicsSettings(const TrackedVehicleSettings& settings);
 
 /// A rig built in a PhysicsWorld from settings; it owns its bodies' lifetime in that world.
 class TrackedVehicle {
  public:
   /// Builds the rig at `spawn` (chassis frame: origin on the track contact line, x forward).
-  TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings, const Pose& spawn,
-                 const FittedTools& tools = {});
+  /// Fails on settings out of range or inconsistent, and on a world not created with
+  /// rigPhysicsSettings(settings).
+  static Result<std::unique_ptr<TrackedVehicle>> create(PhysicsWorld& physics,
+                                                        const TrackedVehicleSettings& settings,
+                                                        const Pose& spawn,
+                                                        const FittedTools& tools = {});
   ~TrackedVehicle();
   TrackedVehicle(const TrackedVehicle&) = delete;
   TrackedVehicle& operator=(const TrackedVehicle&) = delete;
@@ -54,16 +58,14 @@ class TrackedVehicle {
   void fillSnapshot(VehicleSnapshot& out) const;
   /// Whether a body belongs to the rig.
   bool owns(BodyId id) const;
+  /// The part of the rig a contact on `body` (compound child `child`) touches; None if not ours.
+  VehiclePart partAt(BodyId body, int child) const;
   /// The chassis body.
   BodyId chassis() const { return bodies_.front(); }
   /// The chassis and every wheel body.
   const std::vector<BodyId>& bodies() const { return bodies_; }
   /// The settings the rig was built from.
   const TrackedVehicleSettings& settings() const { return settings_; }
-  /// Contacts on the guard cuboids right now (for the frictionless-guard test).
-  GuardContactReport guardContacts() const;
-  /// Compound child index of the spike on the chassis, -1 when none is fitted.
-  int spikeChild() const { return spike_child_; }
   /// Where a carried load sits, in the chassis frame (on the rear deck).
   Vec3 carrySocket() const;
   /// The tow eye at the rear, in the chassis frame.
@@ -77,19 +79,23 @@ class TrackedVehicle {
     Side side;
     double radius;
     Vec3 offset;  ///< centre in the chassis frame
-    void* hinge;  ///< btHingeConstraint*, owned by the physics world
+    JointId hinge;
   };
+  TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings);
   void buildChassis(const Pose& spawn, const FittedTools& tools);
+  ShapeInfo chassisShape(const FittedTools& tools);
   void addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn);
-  std::vector<bool> wheelsInContact() const;
+  void driveWheels(const ControlFrame& control, double dt);
+  void applyRollingResistance();
 
   PhysicsWorld& physics_;
   TrackedVehicleSettings settings_;
   std::vector<BodyId> bodies_;
   std::vector<Wheel> wheels_;
   double chassis_mass_ = 0;
-  int guard_children_ = 0;
-  int spike_child_ = -1;  ///< a bit per guard child index of the chassis compound
+  uint32_t guard_children_ = 0;  ///< a bit per guard child index of the chassis compound
+  int spike_child_ = -1;         ///< compound child of the spike, -1 when none is fitted
+  int shield_child_ = -1;        ///< compound child of the shield, -1 when none is fitted
   ControlFrame last_control_;
 };
 

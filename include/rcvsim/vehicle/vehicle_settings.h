@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,15 @@ struct FittedTools {
   bool shield = false;  ///< the armour plate on the rear deck
 };
 
+/// The hard guides along a track, modelled as one convex slide per track between the wheels.
+struct TrackGuard {
+  double clearance = 0.03;  ///< underside above the contact line (m)
+  double height = 0.18;     ///< height of the slide (m)
+  /// Friction against what it slides on: the real guides are hard and smooth, and any grip here
+  /// would hold the vehicle on bars it must slide over (rcvsim-bench rig shows it).
+  double friction = 0.0;
+};
+
 /// Geometry, mass, drive and friction of the rig. Everything has a sensible default.
 struct TrackedVehicleSettings {
   std::string name = "MV-3 class";  ///< display name
@@ -53,11 +63,8 @@ struct TrackedVehicleSettings {
   double idler_lift = 0.14;         ///< idler's lowest point above the contact line (m)
   double idler_offset = 0.55;  ///< idler centre ahead of (behind) the first (last) road wheel (m)
 
-  // guard: frictionless cuboids that keep thin obstacles out from between the wheels
-  bool guard_enabled = true;       ///< false only for the jamming experiment
-  bool guard_frictionless = true;  ///< false only to show why the guards must be frictionless
-  double guard_clearance = 0.03;   ///< guard's underside above the contact line (m)
-  double guard_height = 0.18;      ///< height of the guard cuboid (m)
+  /// the track guides: keep thin obstacles out from between the wheels (none: bare wheels)
+  std::optional<TrackGuard> guard = TrackGuard{};
 
   // drive
   DriveMode drive_mode = DriveMode::HingeMotor;  ///< how torque reaches the wheels
@@ -88,7 +95,11 @@ struct TrackedVehicleSettings {
   Vec3 comOffset() const { return {com_forward, 0.0, com_height}; }
   /// Length of the track's ground contact, first to last road-wheel centre (m).
   double contactLength() const { return road_wheel_pitch * (road_wheels_per_side - 1); }
-  /// Checks every value; returns one error per bad field (file left empty).
+  /// Every value out of its range or not finite, by field path (file left empty).
+  std::vector<Error> rangeErrors() const;
+  /// Values that are each in range but do not fit together, by field path.
+  std::vector<Error> consistencyErrors() const;
+  /// rangeErrors() then consistencyErrors(): what create() refuses.
   std::vector<Error> validate() const;
 };
 

@@ -5,8 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "rcvsim/physics/physics_world.h"
-#include "rcvsim/world/heightfield.h"
+#include "rcvsim/core/heightfield.h"
 #include "rcvsim/world/surface.h"
 
 namespace rcvsim {
@@ -33,8 +32,5 @@ struct KeepOut {
 std::vector<Plant> placeVegetation(const Heightfield& terrain,
                                    const std::vector<SurfaceLayer>& layers,
                                    const std::vector<KeepOut>& keep_out, uint64_t seed);
-
-/// Adds a static collision body for every tree (its trunk) and rock; grass and bushes get none.
-std::vector<BodyId> addPlantBodies(PhysicsWorld& physics, const std::vector<Plant>& plants);
 
 }  // namespace rcvsim

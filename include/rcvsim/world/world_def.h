@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "rcvsim/core/math.h"
-#include "rcvsim/world/heightfield.h"
+#include "rcvsim/world/terrain.h"
 
 namespace rcvsim {
 

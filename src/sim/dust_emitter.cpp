@@ -1,4 +1,4 @@
-#include "dust.h"
+#include "dust_emitter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +13,18 @@ constexpr double kSpritesPerMetre = 3.0;
 constexpr size_t kMaxSprites = 800;
 const Vec3 kDefaultDust = SurfaceLayer{}.dust_colour;  // ground no layer covers
 
-Vec3 smokeColour(const std::string& detail) {
-  if (detail.rfind("glass", 0) == 0) return {0.80, 0.83, 0.86};
-  if (detail.rfind("wood", 0) == 0) return {0.50, 0.40, 0.28};
-  if (detail.rfind("brick", 0) == 0) return {0.62, 0.38, 0.30};
-  return {0.65, 0.64, 0.62};  // concrete and anything else: grey dust
+Vec3 smokeColour(Material material) {
+  switch (material) {
+    case Material::Glass:
+      return {0.80, 0.83, 0.86};
+    case Material::Wood:
+      return {0.50, 0.40, 0.28};
+    case Material::Brick:
+      return {0.62, 0.38, 0.30};
+    case Material::Concrete:
+      break;
+  }
+  return {0.65, 0.64, 0.62};  // grey dust
 }
 
 }  // namespace
@@ -38,7 +45,7 @@ void DustEmitter::puff(const Vec3& at, const Vec3& colour, int count) {
 void DustEmitter::step(const TrackedVehicle& vehicle, const PhysicsWorld& physics, double dt,
                        std::span<const Event> events) {
   for (const Event& e : events)
-    if (e.kind == EventKind::Break) puff(e.position, smokeColour(e.detail), 14);
+    if (e.kind == EventKind::Break) puff(e.position, smokeColour(e.material), 14);
 
   if (def_.dust.enabled && def_.dust.density > 0) {
     const TrackedVehicleSettings& s = vehicle.settings();

@@ -1,4 +1,5 @@
-// Read-only view of the simulation for render, HUD and audio. Nothing here touches Bullet.
+// Value snapshots of a simulation step for views, sound and assessment: plain data and ids,
+// no pointers into the simulation. Bodies name their shape and model by id (core/shape.h).
 #pragma once
 
 #include <cstdint>
@@ -7,41 +8,20 @@
 
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/event.h"
+#include "rcvsim/core/ids.h"
 #include "rcvsim/core/math.h"
+#include "rcvsim/core/shape.h"
 
 namespace rcvsim {
 
-/// Geometry kind of a body's collision shape.
-enum class ShapeKind : uint8_t { Box, Sphere, ConvexHull, Heightfield, Compound };
-
-/// What a body is for, so a renderer can pick its look.
-enum class BodyRole : uint8_t {
-  Terrain,
-  Obstacle,
-  Debris,
-  Chassis,
-  Wheel,
-  Prop,
-  Fragment,
-  Plant,  ///< a tree trunk or a rock placed by the vegetation rules (drawn from its Plant)
-};
-
-/// Immutable description of one body's shape (set when the body is created).
-struct ShapeInfo {
-  ShapeKind kind = ShapeKind::Box;   ///< geometry kind
-  Vec3 half_extents = Vec3::Zero();  ///< box half sizes (m)
-  double radius = 0.0;               ///< sphere radius (m)
-  std::vector<Vec3> hull_points;     ///< convex hull points in the body frame (m)
-};
-
 /// One body in one frame.
 struct BodySnapshot {
-  uint32_t id = 0;                     ///< stable id for the body's lifetime
+  BodyId id;                           ///< the body, stable for its lifetime
   BodyRole role = BodyRole::Obstacle;  ///< what the body is
-  const ShapeInfo* shape = nullptr;  ///< shape, owned by the simulation, valid while the body lives
-  Pose pose;                         ///< world pose
-  bool awake = true;                 ///< false while the body sleeps
-  const std::string* mesh = nullptr;  ///< model file of a prop (owned by its def); null: the shape
+  ShapeId shape;                       ///< its collision shape (SceneModel::shape)
+  MeshId mesh;                         ///< a prop's model (SceneModel::mesh); invalid: its shape
+  Pose pose;                           ///< world pose
+  bool awake = true;                   ///< false while the body sleeps
 };
 
 /// The vehicle's state in one frame.
@@ -72,9 +52,6 @@ struct DustSnapshot {
   double opacity = 0.3;              ///< 0..1 at the centre; the edge fades to 0
 };
 
-/// How the run stands.
-enum class RunState : uint8_t { Running, Success, Failure, TimeOut };
-
 /// One objective's standing.
 struct ObjectiveSnapshot {
   std::string description;  ///< what the trainee is asked
@@ -88,7 +65,6 @@ struct SimSnapshot {
   uint64_t step = 0;                 ///< steps taken
   VehicleSnapshot vehicle;           ///< the vehicle
   std::vector<BodySnapshot> bodies;  ///< every body except the terrain and the vehicle's own
-  std::vector<Event> events;         ///< events emitted since the previous snapshot
   std::vector<RopeSnapshot> ropes;   ///< tow ropes in use
   std::vector<DustSnapshot> dust;    ///< dust and smoke sprites, oldest first
   std::vector<ObjectiveSnapshot> objectives;  ///< the scenario's objectives, in file order

@@ -1,11 +1,11 @@
-#include "vegetation.h"
+#include "vegetation_renderer.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 
+#include "rcvsim/core/log.h"
 #include "rcvsim/render/model.h"
 #include "scene_batch.h"
 
@@ -48,19 +48,13 @@ const KindLook kLooks[kPlantKinds] = {
 // how much larger a kind's far survivors grow when it thins out with distance (shaders.h)
 constexpr float kThinGrowth = 1.6f;
 
-struct Instance {
-  float place[4];  // foot x, y, z, yaw
-  float shape[3];  // scale, shade, rank
-};
-
 std::vector<ModelPart> kindParts(PlantKind kind, const std::string& assets_dir) {
   const KindLook& look = kLooks[int(kind)];
   if (!assets_dir.empty()) {
     const std::string path = (std::filesystem::path(assets_dir) / look.model).string();
     auto model = loadModel(path);
     if (model) return std::move(model.value().parts);
-    std::fprintf(stderr, "rcvsim: warning: plant model %s not loaded, drawing a box: %s\n",
-                 path.c_str(), model.describeErrors().c_str());
+    logWarning("plant model " + path + " not loaded, drawing a box: " + model.describeErrors());
   }
   ModelPart box = makeCube();
   for (Eigen::Vector3f& p : box.positions)
@@ -89,36 +83,45 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
   std::vector<uint32_t> indices;
   for (int k = 0; k < kPlantKinds; ++k) {
     const auto kind = static_cast<PlantKind>(k);
-    bool used = false;
-    for (const Plant& p : plants) used = used || p.kind == kind;
-    if (!used) continue;  // no model load for a kind that does not grow here
-    Kind& out = kinds_[k];
-    out.base_vertex = GLint(vertices.size());
-    out.index_offset = indices.size() * sizeof(uint32_t);
-    float top = 0.0f;
-    uint32_t base = 0;
-    for (const ModelPart& part : kindParts(kind, assets_dir)) {
-      for (size_t v = 0; v < part.positions.size(); ++v) {
-        const Eigen::Vector3f& p = part.positions[v];
-        // thin double-sided blades are lit as the ground they stand on, from either side
-        const Eigen::Vector3f n =
-            kLooks[k].double_sided ? Eigen::Vector3f::UnitZ() : part.normals[v];
-        Vertex vertex{{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {}, 0.0f};
-        for (int c = 0; c < 3; ++c)
-          vertex.rgba[c] = uint8_t(std::clamp(part.color[c], 0.0f, 1.0f) * 255.0f + 0.5f);
-        vertex.rgba[3] = 255;
-        vertices.push_back(vertex);
-        top = std::max(top, p.z());
-        out.radius = std::max(out.radius, p.head<2>().norm());
-      }
-      for (uint32_t i : part.indices) indices.push_back(base + i);
-      base += uint32_t(part.positions.size());
-    }
-    out.index_count = GLsizei(indices.size() - out.index_offset / sizeof(uint32_t));
-    out.height = std::max(top, 0.05f);
+    const bool used = std::any_of(plants.begin(), plants.end(),
+                                  [kind](const Plant& p) { return p.kind == kind; });
+    if (used) addMesh(kind, assets_dir, vertices, indices);  // no model load for an absent kind
   }
+  upload(vertices, indices, placeInstances(plants, wind_speed));
+}
 
-  // instances by kind, then by ground cell, so each visible run of cells is one draw
+// one kind's shared mesh, appended to the vertex and index buffers
+void VegetationRenderer::addMesh(PlantKind kind, const std::string& assets_dir,
+                                 std::vector<Vertex>& vertices, std::vector<uint32_t>& indices) {
+  const int k = int(kind);
+  Kind& out = kinds_[k];
+  out.base_vertex = GLint(vertices.size());
+  out.index_offset = indices.size() * sizeof(uint32_t);
+  float top = 0.0f;
+  uint32_t base = 0;
+  for (const ModelPart& part : kindParts(kind, assets_dir)) {
+    for (size_t v = 0; v < part.positions.size(); ++v) {
+      const Eigen::Vector3f& p = part.positions[v];
+      // thin double-sided blades are lit as the ground they stand on, from either side
+      const Eigen::Vector3f n = kLooks[k].double_sided ? Eigen::Vector3f::UnitZ() : part.normals[v];
+      Vertex vertex{{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {}, 0.0f};
+      for (int c = 0; c < 3; ++c)
+        vertex.rgba[c] = uint8_t(std::clamp(part.color[c], 0.0f, 1.0f) * 255.0f + 0.5f);
+      vertex.rgba[3] = 255;
+      vertices.push_back(vertex);
+      top = std::max(top, p.z());
+      out.radius = std::max(out.radius, p.head<2>().norm());
+    }
+    for (uint32_t i : part.indices) indices.push_back(base + i);
+    base += uint32_t(part.positions.size());
+  }
+  out.index_count = GLsizei(indices.size() - out.index_offset / sizeof(uint32_t));
+  out.height = std::max(top, 0.05f);
+}
+
+// instances by kind, then by ground cell, so each visible run of cells is one draw
+std::vector<VegetationRenderer::Instance> VegetationRenderer::placeInstances(
+    const std::vector<Plant>& plants, double wind_speed) {
   std::vector<Instance> instances;
   for (int k = 0; k < kPlantKinds; ++k) {
     std::map<std::pair<int, int>, std::vector<size_t>> by_cell;
@@ -149,7 +152,12 @@ VegetationRenderer::VegetationRenderer(const std::vector<Plant>& plants,
       out.cells.push_back(cell);
     }
   }
+  return instances;
+}
 
+void VegetationRenderer::upload(const std::vector<Vertex>& vertices,
+                                const std::vector<uint32_t>& indices,
+                                const std::vector<Instance>& instances) {
   glCreateVertexArrays(1, &vao_);
   glCreateBuffers(1, &vbo_);
   glCreateBuffers(1, &ibo_);

@@ -1,9 +1,11 @@
-// Puts a WorldDef's terrain, obstacles and debris into a physics world.
+// Puts a world's data into a physics world: terrain, obstacles, debris and the trees and rocks
+// the vegetation rules placed. Above both world (the data) and physics (the bodies).
 #pragma once
 
 #include <vector>
 
 #include "rcvsim/physics/physics_world.h"
+#include "rcvsim/world/vegetation.h"
 #include "rcvsim/world/world_def.h"
 
 namespace rcvsim {
@@ -24,5 +26,9 @@ BodyId addObstacle(PhysicsWorld& physics, const ObstacleDef& obstacle);
 /// Scatters a debris field over the terrain; pieces start just above the ground and settle.
 std::vector<BodyId> addDebrisField(PhysicsWorld& physics, const DebrisFieldDef& field,
                                    const Heightfield& terrain);
+
+/// Adds a static collision body for every tree (its trunk) and rock; grass and bushes get none
+/// (an invalid id in their place, so the result is indexed like `plants`).
+std::vector<BodyId> addPlantBodies(PhysicsWorld& physics, const std::vector<Plant>& plants);
 
 }  // namespace rcvsim

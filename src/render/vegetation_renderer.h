@@ -29,6 +29,10 @@ class VegetationRenderer {
   void draw(const ViewCamera& view, bool small, DrawCounters& counters) const;
 
  private:
+  struct Instance {
+    float place[4];  // foot x, y, z, yaw
+    float shape[3];  // scale, shade, rank
+  };
   struct Cell {
     Box3 bounds;
     GLuint first = 0;  // first instance
@@ -42,6 +46,12 @@ class VegetationRenderer {
     float radius = 0.0f;  // farthest vertex from the model's vertical axis (m)
     std::vector<Cell> cells;
   };
+  void addMesh(PlantKind kind, const std::string& assets_dir, std::vector<Vertex>& vertices,
+               std::vector<uint32_t>& indices);
+  std::vector<Instance> placeInstances(const std::vector<Plant>& plants, double wind_speed);
+  void upload(const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,
+              const std::vector<Instance>& instances);
+
   std::array<Kind, kPlantKinds> kinds_;
   GLuint program_ = 0, vao_ = 0, vbo_ = 0, ibo_ = 0, instance_vbo_ = 0;
   GLint sway_ = -1, height_ = -1, fade_ = -1, thin_ = -1;

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "rcvsim/core/random.h"
+#include "rcvsim/core/snapshot.h"
 #include "rcvsim/physics/physics_world.h"
 #include "rcvsim/scenario/simulation_def.h"
-#include "rcvsim/sim/snapshot.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
 
 namespace rcvsim {

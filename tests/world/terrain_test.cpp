@@ -6,8 +6,7 @@
 
 #include <fstream>
 
-#include "rcvsim/physics/physics_world.h"
-#include "rcvsim/world/heightfield.h"
+#include "rcvsim/world/terrain.h"
 #include "rcvsim/world/world_def.h"
 
 namespace rcvsim {
@@ -47,19 +46,6 @@ TEST(Terrain, BadHeightmapIsAnErrorNamingTheFile) {
   TerrainDef def;
   def.heightmap_path = testing::TempDir() + "/missing.png";
   EXPECT_FALSE(buildTerrain(def).ok());
-}
-
-TEST(Terrain, RayHitsTheHeightfieldWhereItsHeightSays) {
-  ProceduralTerrainDef def;
-  def.flat_radius = 0;
-  const Heightfield field = makeProceduralTerrain(def);
-  PhysicsWorld physics;
-  physics.createHeightfield(field, 0.8);
-  for (double x : {-40.0, 7.3, 51.0}) {
-    const RayHit hit = physics.rayCast(Vec3(x, 3, 50), Vec3(x, 3, -50));
-    ASSERT_TRUE(hit.hit);
-    EXPECT_NEAR(hit.point.z(), field.heightAt(x, 3), 0.05) << x;
-  }
 }
 
 }  // namespace

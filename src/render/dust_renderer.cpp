@@ -1,4 +1,4 @@
-#include "dust.h"
+#include "dust_renderer.h"
 
 #include <algorithm>
 #include <cmath>

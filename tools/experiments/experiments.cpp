@@ -1,12 +1,12 @@
-#include "rcvsim/sim/experiments.h"
+#include "experiments.h"
 
 #include <cmath>
 #include <functional>
 
+#include "rcvsim/physics/raycast_vehicle.h"
 #include "rcvsim/sim/simulation.h"
-#include "rcvsim/vehicle/raycast_reference.h"
+#include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
-#include "rcvsim/world/world_builder.h"
 
 namespace rcvsim {
 
@@ -23,6 +23,49 @@ SimulationDef flatGround(const TrackedVehicleSettings& vehicle, double spawn_x) 
 
 Heightfield flatField() {
   return makeFlatTerrain(121, 41, 0.5);
+}
+
+// the experiments' defs are built here from valid settings, so a failure is a bug of this file
+std::unique_ptr<Simulation> build(const SimulationDef& def, Heightfield terrain) {
+  Result<std::unique_ptr<Simulation>> sim = Simulation::create(def, std::move(terrain));
+  RCVSIM_ASSERT(sim.ok(), "an experiment's simulation could not be built");
+  return std::move(sim).value();
+}
+
+// Bullet's btRaycastVehicle as a near-rigid stand-in for the rig: the same mass and road-wheel
+// positions, a very stiff suspension. Stiffness is per unit chassis mass in Bullet's units:
+// with twelve wheels the static sag is g / (12 * 100) = 8 mm, as near rigid as the ray-cast
+// model stays stable at.
+constexpr double kRaycastStiffness = 100.0;
+constexpr double kRaycastRestLength = 0.10;
+
+RaycastVehicleDef raycastReference(const TrackedVehicleSettings& s, const Pose& spawn) {
+  RaycastVehicleDef def;
+  def.chassis.role = BodyRole::Chassis;
+  def.chassis.mass = s.mass_kg;
+  def.chassis.allow_sleep = false;
+  def.chassis.group = kGroupVehicle;
+  def.chassis.mask = kGroupStatic | kGroupDynamic;
+  def.chassis.pose = {spawn.transformPoint(s.comOffset()), spawn.orientation};
+  const double length = s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
+  def.chassis_half_extents = Vec3(length / 2, (s.track_gauge + s.track_width) / 2, 0.3);
+  def.rest_length = kRaycastRestLength;
+  def.stiffness = kRaycastStiffness;
+  def.damping = 4.0;
+  def.compression = 4.0;
+  def.max_travel_cm = 5.0;
+  def.friction_slip = 2.0;
+  def.max_suspension_force = 1e7;  // the default 6 kN cannot carry a 5.6 t body on 12 wheels
+  def.roll_influence = 0.1;
+  const double sag = 9.81 / (2 * s.road_wheels_per_side * kRaycastStiffness);
+  const double first_x = 0.5 * s.contactLength();
+  for (double side : {0.5, -0.5})
+    for (int i = 0; i < s.road_wheels_per_side; ++i)
+      def.wheels.push_back({Vec3(first_x - i * s.road_wheel_pitch, side * s.track_gauge,
+                                 s.road_wheel_radius + kRaycastRestLength - sag) -
+                                s.comOffset(),
+                            s.road_wheel_radius, i == 0});
+  return def;
 }
 
 ObstacleDef box(ObstacleKind kind, double x, Vec3 size) {
@@ -62,7 +105,8 @@ double rearmostX(const TrackedVehicleSettings& v, const Pose& chassis) {
 StraightResult driveStraight(const TrackedVehicleSettings& vehicle, double distance,
                              double timeout) {
   SimulationDef def = flatGround(vehicle, -20);
-  Simulation sim(def, flatField());
+  const std::unique_ptr<Simulation> made = build(def, flatField());
+  Simulation& sim = *made;
   StraightResult result;
   ControlFrame control;
   control.throttle = 1;
@@ -77,7 +121,8 @@ StraightResult driveStraight(const TrackedVehicleSettings& vehicle, double dista
 }
 
 PivotResult pivotInPlace(const TrackedVehicleSettings& vehicle, double angle_deg, double timeout) {
-  Simulation sim(flatGround(vehicle, 0), flatField());
+  const std::unique_ptr<Simulation> made = build(flatGround(vehicle, 0), flatField());
+  Simulation& sim = *made;
   PivotResult result;
   ControlFrame settle;
   runUntil(sim, settle, 0.5, [] { return false; });
@@ -104,7 +149,8 @@ PivotResult pivotInPlace(const TrackedVehicleSettings& vehicle, double angle_deg
 }
 
 TurnResult steadyTurn(const TrackedVehicleSettings& vehicle, double steering) {
-  Simulation sim(flatGround(vehicle, -15), flatField());
+  const std::unique_ptr<Simulation> made = build(flatGround(vehicle, -15), flatField());
+  Simulation& sim = *made;
   ControlFrame control;
   control.throttle = 1;
   control.steering = float(steering);
@@ -129,7 +175,8 @@ CrossingResult climbStep(const TrackedVehicleSettings& vehicle, double height, d
   const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
   SimulationDef def = flatGround(vehicle, -1.0 - front);
   def.world.obstacles.push_back(box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));
-  Simulation sim(def, flatField());
+  const std::unique_ptr<Simulation> made = build(def, flatField());
+  Simulation& sim = *made;
   CrossingResult result;
   ControlFrame control;
   control.throttle = 1;
@@ -151,7 +198,8 @@ CrossingResult crossBars(const TrackedVehicleSettings& vehicle, double height, d
   for (int i = 0; i < count; ++i)
     def.world.obstacles.push_back(
         box(ObstacleKind::Bar, thickness / 2 + i * spacing, {thickness, 6.0, height}));
-  Simulation sim(def, flatField());
+  const std::unique_ptr<Simulation> made = build(def, flatField());
+  Simulation& sim = *made;
   CrossingResult result;
   ControlFrame control;
   control.throttle = 1;
@@ -172,7 +220,8 @@ SlopeHoldResult holdOnSlope(const TrackedVehicleSettings& vehicle, double slope_
   const double slope = slope_deg * M_PI / 180;
   // nose uphill: the slope rises along +x; pitch the spawn to lie on it
   def.spawn.orientation = Quat(Eigen::AngleAxisd(-slope, Vec3::UnitY()));
-  Simulation sim(def, makeSlopeTerrain(121, 41, 0.5, slope_deg));
+  const std::unique_ptr<Simulation> made = build(def, makeSlopeTerrain(121, 41, 0.5, slope_deg));
+  Simulation& sim = *made;
   ControlFrame control;
   control.handbrake = handbrake;
   runUntil(sim, control, 1.0, [] { return false; });
@@ -194,7 +243,8 @@ WheelTrace traceSphereRigOverStep(const TrackedVehicleSettings& vehicle, double 
   // the experiment drives at about 1.5 m/s: cap the gear's speed there, at full throttle
   v.gear_max_speed[0] = speed;
   def.vehicle = v;
-  Simulation sim(def, flatField());
+  const std::unique_ptr<Simulation> made = build(def, flatField());
+  Simulation& sim = *made;
   WheelTrace trace;
   ControlFrame control;
   control.throttle = 1;
@@ -221,18 +271,22 @@ WheelTrace traceRaycastOverStep(const TrackedVehicleSettings& vehicle, double sp
   addObstacle(physics, box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));
   Pose spawn;
   spawn.position = Vec3(-3.0 - 0.5 * vehicle.contactLength() - vehicle.idler_offset, 0, 0);
-  RaycastReferenceVehicle car(physics, vehicle, spawn);
+  RaycastVehicle car(physics, raycastReference(vehicle, spawn));
   WheelTrace trace;
   const double dt = 1.0 / step_hz;
   for (double t = 0; t < 12; t += dt) {
-    car.drive(speed);
+    // a stiff proportional speed controller within the normal gear's force
+    const double force = std::clamp((speed - car.forwardSpeed()) * vehicle.mass_kg * 4.0,
+                                    -vehicle.gear_max_force[0], vehicle.gear_max_force[0]);
+    car.setEngineForce(force / car.wheelCount());
     physics.step(dt);
-    const Vec3 wheel = car.frontWheelPosition();
+    const Vec3 wheel = car.wheelPosition(0);
+    const Pose chassis = physics.pose(car.chassis());
     trace.time.push_back(t + dt);
     trace.x.push_back(wheel.x());
     trace.z.push_back(wheel.z());
-    trace.body_z.push_back(car.chassisPose().position.z());
-    if (car.chassisPose().position.x() - 0.5 * vehicle.contactLength() > 0.5) {
+    trace.body_z.push_back(chassis.position.z());
+    if (chassis.position.x() - 0.5 * vehicle.contactLength() > 0.5) {
       trace.crossed = true;
       break;
     }

@@ -5,8 +5,8 @@
 #include <map>
 
 #include "rcvsim/core/noise.h"
-#include "rcvsim/physics/physics_world.h"
 #include "rcvsim/world/surface.h"
+#include "rcvsim/world/terrain.h"
 #include "rcvsim/world/vegetation.h"
 
 namespace rcvsim {
@@ -58,8 +58,12 @@ TEST(Surface, ZoneEdgesAreFrayedByAtMostOneAndAHalfMetres) {
     const double a = i * M_PI / 360;
     for (double r : {18.4, 19.5, 20.5, 21.6}) {
       const bool yard = surfaceAt(layers, r * std::cos(a), r * std::sin(a))->name == "yard";
-      if (r < 19.0) EXPECT_TRUE(yard) << r << " at " << a;
-      if (r > 21.0) EXPECT_FALSE(yard) << r << " at " << a;
+      if (r < 19.0) {
+        EXPECT_TRUE(yard) << r << " at " << a;
+      }
+      if (r > 21.0) {
+        EXPECT_FALSE(yard) << r << " at " << a;
+      }
       if (r == 20.5 && yard) ++inside_past_radius;
       if (r == 19.5 && !yard) ++outside_within_radius;
     }
@@ -102,9 +106,11 @@ TEST(Surface, OnlyNaturalGroundSupportsPlants) {
   // and every default density respects that
   for (GroundKind g : {GroundKind::Grass, GroundKind::Dirt, GroundKind::Gravel, GroundKind::Sand,
                        GroundKind::Concrete, GroundKind::Asphalt})
-    for (int k = 0; k < kPlantKinds; ++k)
-      if (!groundSupports(g, static_cast<PlantKind>(k)))
+    for (int k = 0; k < kPlantKinds; ++k) {
+      if (!groundSupports(g, static_cast<PlantKind>(k))) {
         EXPECT_EQ(defaultSurfaceLayer(g).plants[k], 0.0) << groundKindName(g);
+      }
+    }
 }
 
 Heightfield flat() {
@@ -153,7 +159,9 @@ TEST(Vegetation, KeepOutsAndSeedsAreHonoured) {
     const double to_clearing = p.position.head<2>().norm();
     const double to_block = (p.position.head<2>() - Eigen::Vector2d(25, -25)).norm();
     EXPECT_GT(to_block, 6.0) << plantKindName(p.kind);
-    if (plantCollides(p.kind)) EXPECT_GT(to_clearing, 8.0) << plantKindName(p.kind);
+    if (plantCollides(p.kind)) {
+      EXPECT_GT(to_clearing, 8.0) << plantKindName(p.kind);
+    }
     if (p.kind == PlantKind::Grass && to_clearing < 8.0) ++grass_in_clearing;
   }
   EXPECT_GT(grass_in_clearing, 0);  // a trees-and-rocks keep-out lets grass grow
@@ -172,23 +180,6 @@ TEST(Vegetation, AHugeAskIsThinnedNotHung) {
   const std::vector<Plant> plants = placeVegetation(huge, {grass}, {}, 1);
   EXPECT_GT(plants.size(), 100000u);
   EXPECT_LE(plants.size(), 1000000u);
-}
-
-TEST(Vegetation, TreesAndRocksGetCollisionBodiesGrassAndBushesNone) {
-  PhysicsWorld physics;
-  const std::vector<Plant> plants = {{PlantKind::Tree, {0, 0, 0}, 0.3, 1.0},
-                                     {PlantKind::Rock, {5, 0, 0}, 0.0, 1.0},
-                                     {PlantKind::Grass, {10, 0, 0}, 0.0, 1.0},
-                                     {PlantKind::Bush, {15, 0, 0}, 0.0, 1.0}};
-  EXPECT_EQ(addPlantBodies(physics, plants).size(), 2u);
-  auto hitAt = [&](double x, double z) {
-    return physics.rayCast({x - 2, 0, z}, {x + 2, 0, z}, kGroupStatic);
-  };
-  EXPECT_TRUE(hitAt(0, 1.0).hit);  // the trunk at bumper height
-  EXPECT_NEAR(hitAt(0, 1.0).point.x(), -0.18, 0.03);
-  EXPECT_TRUE(hitAt(5, 0.3).hit);    // the rock
-  EXPECT_FALSE(hitAt(10, 0.2).hit);  // grass
-  EXPECT_FALSE(hitAt(15, 0.4).hit);  // bush
 }
 
 }  // namespace

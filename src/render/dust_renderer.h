@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "gl_util.h"
-#include "rcvsim/sim/snapshot.h"
+#include "rcvsim/core/snapshot.h"
 #include "view.h"
 
 namespace rcvsim::render {

@@ -1,0 +1,16 @@
+// What a finished run prints and writes: the summary on the terminal, the JSON summary, the
+// screenshot, the recording and the replay check.
+#pragma once
+
+#include "session.h"
+
+namespace rcvsim {
+
+/// Prints the run's figures, result and objectives.
+void printSummary(const Session& session, const AppOptions& options);
+/// Writes every output the options ask for; the first error stops it.
+Status writeOutputs(Session& session, const AppOptions& options);
+/// Whether a replay ended where its recording did (prints the verdict; true when no replay).
+bool replayMatches(const Session& session);
+
+}  // namespace rcvsim

@@ -1,0 +1,71 @@
+// Text for people, made from typed events when they are printed.
+#include <cstdio>
+
+#include "rcvsim/scenario/scenario.h"
+#include "rcvsim/sim/simulation.h"
+
+namespace rcvsim {
+
+namespace {
+
+std::string propName(const SimulationDef& def, PropId prop) {
+  return prop.index < def.props.size() ? "`" + def.props[prop.index].name + "`" : "a prop";
+}
+
+std::string objectiveText(const SimulationDef& def, ObjectiveId objective) {
+  if (objective.index >= def.objectives.size()) return "objective";
+  return describeObjective(def.objectives[objective.index]);
+}
+
+// what an impact hit, as specifically as the event says
+std::string hitText(const Event& e, const SimulationDef& def) {
+  if (e.prop.valid()) return propName(def, e.prop);
+  if (e.obstacle.valid()) return "obstacle " + std::to_string(e.obstacle.index);
+  if (e.plant.valid()) return "a tree or rock";
+  return bodyRoleName(e.hit);
+}
+
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+}  // namespace
+
+std::string describeEvent(const Event& e, const SimulationDef& def) {
+  switch (e.kind) {
+    case EventKind::StabilityReset:
+      return formatted("vehicle reset to its pose at t=%.3f s", e.safe_time);
+    case EventKind::BodyRemoved:
+      return std::string("unstable ") + bodyRoleName(e.hit) + " body removed";
+    case EventKind::GearChanged:
+      return e.gear == Gear::Low ? "low" : "normal";
+    case EventKind::HandbrakeChanged:
+      return e.engaged ? "set" : "released";
+    case EventKind::Impact:
+      return std::string(vehiclePartName(e.part)) + " hit " + hitText(e, def) +
+             formatted(" (%.0f N s)", e.impulse);
+    case EventKind::Break:
+      return std::string(materialName(e.material)) + " " + propName(def, e.prop) + " broke" +
+             formatted(" (%.0f J)", e.energy);
+    case EventKind::FragmentsExpired:
+      return "fragments of " + propName(def, e.prop) + " removed";
+    case EventKind::Attach:
+      return e.hold == Hold::TowRope ? "tow rope tied to " + propName(def, e.prop)
+                                     : propName(def, e.prop) + " picked up";
+    case EventKind::Release:
+      return e.hold == Hold::TowRope ? "tow rope released from " + propName(def, e.prop)
+                                     : propName(def, e.prop) + " set down";
+    case EventKind::RopeTaut:
+      return "tow rope taut on " + propName(def, e.prop);
+    case EventKind::ObjectiveDone:
+    case EventKind::ObjectiveFailed:
+      return objectiveText(def, e.objective);
+    case EventKind::RunFinished:
+      return runStateName(e.result);
+  }
+  return eventKindName(e.kind);
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,235 @@
+// PhysicsWorld through its handle API: shapes registered once, bodies and their ids, hinges and
+// their motors, per-child friction, contact queries, snapshots, and checked stale ids.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "flat_ground.h"
+#include "rcvsim/core/assert.h"
+#include "rcvsim/physics/physics_world.h"
+
+namespace rcvsim {
+namespace {
+
+constexpr double kDt = 1.0 / 240;
+
+BodyDef dynamicAt(const Vec3& position, double mass = 10) {
+  BodyDef def;
+  def.mass = mass;
+  def.pose.position = position;
+  return def;
+}
+
+void run(PhysicsWorld& physics, double seconds) {
+  for (int i = 0; i < int(seconds / kDt); ++i) physics.step(kDt);
+}
+
+TEST(PhysicsWorld, RayHitsTheHeightfieldWhereItsHeightSays) {
+  Heightfield field = test::flatGround(65, 65, 0.5);
+  for (int r = 0; r < field.rows; ++r)
+    for (int c = 0; c < field.columns; ++c)
+      field.heights[size_t(r) * field.columns + c] = 0.05 * c + 0.5 * std::sin(0.3 * r);
+  PhysicsWorld physics;
+  physics.createHeightfield(field, 0.8);
+  for (double x : {-14.0, 3.3, 11.0}) {
+    const RayHit hit = physics.rayCast(Vec3(x, 3, 50), Vec3(x, 3, -50));
+    ASSERT_TRUE(hit.hit);
+    EXPECT_NEAR(hit.point.z(), field.heightAt(x, 3), 0.05) << x;
+  }
+}
+
+TEST(PhysicsWorld, AShapeIsRegisteredOnceAndServesManyBodies) {
+  PhysicsWorld physics;
+  const ShapeId box = physics.addShape(boxShape(Vec3(0.5, 0.5, 0.5)));
+  const BodyId a = physics.createBody(dynamicAt({0, 0, 5}), box);
+  const BodyId b = physics.createBody(dynamicAt({3, 0, 5}), box);
+  EXPECT_EQ(physics.shapes().size(), 1u);
+  std::vector<BodySnapshot> snaps;
+  physics.appendSnapshots(snaps, {BodyRole::Obstacle});
+  ASSERT_EQ(snaps.size(), 2u);
+  EXPECT_EQ(snaps[0].id, a);
+  EXPECT_EQ(snaps[1].id, b);
+  EXPECT_EQ(snaps[0].shape, box);
+  EXPECT_EQ(snaps[1].shape, box);
+  EXPECT_FALSE(snaps[0].mesh.valid());
+  // a convenience creator registers its own shape
+  physics.createSphere(dynamicAt({6, 0, 5}), 0.3);
+  EXPECT_EQ(physics.shapes().size(), 2u);
+  EXPECT_EQ(physics.shapes()[1].kind, ShapeKind::Sphere);
+}
+
+TEST(PhysicsWorld, AReusedSlotGetsANewGenerationSoTheOldIdIsStale) {
+  PhysicsWorld physics;
+  const BodyId first = physics.createBox(dynamicAt({0, 0, 1}), Vec3::Constant(0.5));
+  physics.destroyBody(first);
+  EXPECT_FALSE(physics.exists(first));
+  physics.destroyBody(first);  // a stale id is ignored here: the guard may have got there first
+  const BodyId second = physics.createBox(dynamicAt({0, 0, 1}), Vec3::Constant(0.5));
+  EXPECT_EQ(second.index, first.index);
+  EXPECT_NE(second.generation, first.generation);
+  EXPECT_TRUE(physics.exists(second));
+  EXPECT_FALSE(physics.exists(first));
+  EXPECT_EQ(physics.bodyCount(), 1);
+}
+
+// the checks exist in debug and sanitizer builds (CI runs both); a release build has none
+#ifdef RCVSIM_ENABLE_ASSERTS
+std::string g_failed;
+struct CheckFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+void throwOnFailure(const char*, const char* message, const char*, int) {
+  g_failed = message;
+  throw CheckFailed(message);
+}
+
+TEST(PhysicsWorld, AStaleIdIsAProgrammerErrorNotAZeroPose) {
+  const AssertHandler previous = setAssertHandler(throwOnFailure);
+  PhysicsWorld physics;
+  const BodyId body = physics.createBox(dynamicAt({0, 0, 1}), Vec3::Constant(0.5));
+  physics.destroyBody(body);
+  EXPECT_THROW((void)physics.pose(body), CheckFailed);
+  EXPECT_NE(g_failed.find("stale"), std::string::npos);
+  EXPECT_THROW((void)physics.linearVelocity(BodyId{}), CheckFailed);
+  EXPECT_THROW(physics.createBody(dynamicAt({0, 0, 1}), ShapeId{42}), CheckFailed);
+  BodyDef bad = dynamicAt({std::nan(""), 0, 0});
+  EXPECT_THROW(physics.createBox(bad, Vec3::Ones()), CheckFailed);
+  setAssertHandler(previous);
+}
+
+#endif  // RCVSIM_ENABLE_ASSERTS
+
+TEST(PhysicsWorld, SettingsAreTheWorldsFromTheStart) {
+  PhysicsSettings settings;
+  settings.gravity = {0, 0, -3.7};  // Mars
+  settings.solver_iterations = 7;
+  settings.two_friction_directions = true;
+  PhysicsWorld physics(settings);
+  EXPECT_EQ(physics.settings().solver_iterations, 7);
+  EXPECT_TRUE(physics.settings().two_friction_directions);
+  const BodyId ball = physics.createSphere(dynamicAt({0, 0, 10}), 0.2);
+  run(physics, 1.0);
+  EXPECT_NEAR(physics.linearVelocity(ball).z(), -3.7, 0.05);
+}
+
+TEST(PhysicsWorld, AHingeMotorSpinsTheWheelAboutItsAxleOnly) {
+  PhysicsSettings settings;
+  settings.gravity = Vec3::Zero();
+  PhysicsWorld physics(settings);
+  const BodyId hub = physics.createBox(dynamicAt({0, 0, 0}, 100), Vec3::Constant(0.3));
+  const BodyId wheel = physics.createSphere(dynamicAt({0, 1, 0}, 5), 0.2);
+  HingeDef hinge;
+  hinge.a = hub;
+  hinge.b = wheel;
+  hinge.pivot_a = {0, 1, 0};
+  const JointId joint = physics.createHinge(hinge);
+  for (int i = 0; i < 240; ++i) {
+    physics.setHingeMotor(joint, -3.0, 50.0 * kDt);
+    physics.step(kDt);
+  }
+  const Vec3 relative = physics.angularVelocity(wheel) - physics.angularVelocity(hub);
+  EXPECT_NEAR(relative.y(), 3.0, 0.1);  // b relative to a, negated about the axis
+  EXPECT_NEAR(relative.x(), 0.0, 1e-3);
+  EXPECT_NEAR((physics.pose(wheel).position - physics.pose(hub).position).norm(), 1.0, 1e-3);
+  // a limit at the current angle locks it
+  const double angle = physics.hingeAngle(joint);
+  physics.setHingeLimits(joint, angle, angle);
+  physics.setHingeMotor(joint, 0.0, 0.0);
+  run(physics, 0.5);
+  EXPECT_NEAR(physics.hingeAngle(joint), angle, 0.02);
+}
+
+// a compound of a plain box (child 0) and a slide under it (child 1) resting on the ground
+BodyId sled(PhysicsWorld& physics) {
+  ShapeInfo compound = compoundShape(Vec3(1, 1, 0.3));
+  Pose top, bottom;
+  top.position = {0, 0, 0.2};
+  bottom.position = {0, 0, -0.1};
+  compound.children = {{physics.addShape(boxShape(Vec3(0.5, 0.5, 0.1))), top},
+                       {physics.addShape(boxShape(Vec3(1.0, 1.0, 0.1))), bottom}};
+  return physics.createBody(dynamicAt({0, 0, 0.21}, 200), physics.addShape(compound));
+}
+
+TEST(PhysicsWorld, AChildWithItsOwnFrictionSlidesWhereTheRestWouldGrip) {
+  for (double friction : {0.0, 0.8}) {
+    PhysicsWorld physics;
+    physics.createHeightfield(test::flatGround(41, 41, 0.5), 0.8);
+    const BodyId body = sled(physics);
+    physics.setChildFriction(body, 1u << 1, friction);
+    run(physics, 0.3);
+    const std::vector<ContactPoint> points = physics.contactPoints(body);
+    ASSERT_FALSE(points.empty());
+    for (const ContactPoint& p : points) {
+      EXPECT_EQ(p.child, 1);
+      EXPECT_NEAR(p.friction, friction * 0.8, 1e-12);
+    }
+    physics.setLinearVelocity(body, {2, 0, 0});
+    run(physics, 1.0);
+    const double slid = physics.pose(body).position.x();
+    if (friction == 0)
+      EXPECT_GT(slid, 1.8) << "a frictionless slide keeps its speed";
+    else
+      EXPECT_LT(slid, 0.5) << "a gripping one stops";
+  }
+}
+
+TEST(PhysicsWorld, InContactTellsWhichBodiesTouchSomething) {
+  PhysicsWorld physics;
+  physics.createHeightfield(test::flatGround(41, 41, 0.5), 0.8);
+  const BodyId resting = physics.createSphere(dynamicAt({0, 0, 0.2}), 0.2);
+  const BodyId flying = physics.createSphere(dynamicAt({3, 0, 5}), 0.2);
+  run(physics, 0.2);
+  const std::vector<BodyId> bodies = {resting, flying};
+  const std::vector<bool> touching = physics.inContact(bodies);
+  EXPECT_TRUE(touching[0]);
+  EXPECT_FALSE(touching[1]);
+}
+
+TEST(PhysicsWorld, ForcesAndVelocitiesAtAPointFollowTheBodysFrame) {
+  PhysicsSettings settings;
+  settings.gravity = Vec3::Zero();
+  PhysicsWorld physics(settings);
+  BodyDef def = dynamicAt({0, 0, 0}, 1);
+  def.pose.orientation = yawRotation(M_PI / 2);  // local x points along world y
+  const BodyId body = physics.createBox(def, Vec3::Constant(0.5));
+  EXPECT_TRUE(physics.toWorldDirection(body, Vec3::UnitX()).isApprox(Vec3::UnitY(), 1e-12));
+  physics.teleport(body, def.pose, Vec3::Zero(), Vec3(0, 0, 2));
+  EXPECT_TRUE(physics.velocityAt(body, Vec3(1, 0, 0)).isApprox(Vec3(0, 2, 0), 1e-12));
+  physics.teleport(body, def.pose, Vec3::Zero(), Vec3::Zero());
+  physics.applyForce(body, Vec3(240, 0, 0), Vec3::Zero());
+  physics.step(kDt);
+  EXPECT_NEAR(physics.linearVelocity(body).x(), 1.0, 1e-9);  // F dt / m
+  physics.applyTorque(body, Vec3(0, 0, 24));
+  physics.step(kDt);
+  EXPECT_GT(physics.angularVelocity(body).z(), 0.0);
+}
+
+TEST(PhysicsWorld, ACarriedBodyCollidesWithNothingAndFallsAgainWhenReleased) {
+  PhysicsWorld physics;
+  physics.createHeightfield(test::flatGround(41, 41, 0.5), 0.8);
+  const BodyId crate = physics.createBox(dynamicAt({0, 0, 2}, 50), Vec3::Constant(0.3));
+  physics.setCarried(crate, true);
+  EXPECT_EQ(physics.mass(crate), 0.0);
+  run(physics, 0.5);
+  EXPECT_NEAR(physics.pose(crate).position.z(), 2.0, 1e-9);  // kinematic: it stays put
+  physics.setCarried(crate, false);
+  EXPECT_EQ(physics.mass(crate), 50.0);
+  run(physics, 1.5);
+  EXPECT_NEAR(physics.pose(crate).position.z(), 0.3, 0.05);
+}
+
+TEST(PhysicsWorld, UnstableBodiesAreFoundAndTheHashFollowsTheState) {
+  PhysicsWorld physics;
+  const BodyId body = physics.createBox(dynamicAt({0, 0, 1}), Vec3::Constant(0.5));
+  const uint64_t before = physics.stateHash();
+  EXPECT_TRUE(physics.unstableBodies(60, 150).empty());
+  physics.setLinearVelocity(body, Vec3(std::nan(""), 0, 0));
+  EXPECT_NE(physics.stateHash(), before);
+  ASSERT_EQ(physics.unstableBodies(60, 150).size(), 1u);
+  EXPECT_EQ(physics.unstableBodies(60, 150)[0], body);
+}
+
+}  // namespace
+}  // namespace rcvsim
