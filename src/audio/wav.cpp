@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <iterator>
 #include <limits>
 #include <utility>
@@ -113,22 +114,18 @@ std::vector<uint8_t> encodeWav(std::span<const int16_t> samples, int sample_rate
 
 Status writeWav(const std::string& path, std::span<const int16_t> samples, int sample_rate) {
   const std::vector<uint8_t> bytes = encodeWav(samples, sample_rate);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  if (!out) return wavError(path, "cannot write the WAV file");
-  return Ok{};
+  return writeFileAtomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
-WavRecorder::WavRecorder(std::string path, std::ofstream out)
-    : path_(std::move(path)), out_(std::move(out)) {}
+WavRecorder::WavRecorder(AtomicFile file) : file_(std::move(file)) {}
 
 Result<std::unique_ptr<WavRecorder>> WavRecorder::open(const std::string& path, int sample_rate) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  Result<AtomicFile> file = AtomicFile::open(path);
+  if (!file) return file.errors();
   const std::vector<uint8_t> head = header(0, sample_rate);
-  out.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
-  if (!out) return wavError(path, "cannot create the WAV file");
-  return std::unique_ptr<WavRecorder>(new WavRecorder(path, std::move(out)));
+  if (Status s = file->write({reinterpret_cast<const char*>(head.data()), head.size()}); !s)
+    return s.errors();
+  return std::unique_ptr<WavRecorder>(new WavRecorder(std::move(file).value()));
 }
 
 WavRecorder::~WavRecorder() {
@@ -136,13 +133,12 @@ WavRecorder::~WavRecorder() {
 }
 
 Status WavRecorder::append(std::span<const int16_t> samples) {
-  if (finished_) return wavError(path_, "append after finish");
+  if (finished_) return wavError(file_.path(), "append after finish");
   std::vector<uint8_t> bytes;
   bytes.reserve(samples.size() * 2);
   putSamples(bytes, samples);
-  out_.write(reinterpret_cast<const char*>(bytes.data()),
-             static_cast<std::streamsize>(bytes.size()));
-  if (!out_) return wavError(path_, "cannot write the WAV file");
+  if (Status s = file_.write({reinterpret_cast<const char*>(bytes.data()), bytes.size()}); !s)
+    return s;
   frames_ += samples.size();
   return Ok{};
 }
@@ -153,17 +149,14 @@ Status WavRecorder::finish() {
   // a RIFF size field is 32 bits; past that the file is kept but its sizes saturate
   const uint64_t data_bytes =
       std::min<uint64_t>(frames_ * 2, std::numeric_limits<uint32_t>::max() - 36);
-  std::vector<uint8_t> sizes;
-  putU32(sizes, static_cast<uint32_t>(36 + data_bytes));
-  out_.seekp(4);
-  out_.write(reinterpret_cast<const char*>(sizes.data()), 4);
-  sizes.clear();
-  putU32(sizes, static_cast<uint32_t>(data_bytes));
-  out_.seekp(40);
-  out_.write(reinterpret_cast<const char*>(sizes.data()), 4);
-  out_.close();
-  if (!out_) return wavError(path_, "cannot finish the WAV file");
-  return Ok{};
+  for (const auto& [offset, value] :
+       {std::pair{size_t(4), uint32_t(36 + data_bytes)}, {size_t(40), uint32_t(data_bytes)}}) {
+    std::vector<uint8_t> size;
+    putU32(size, value);
+    if (Status s = file_.writeAt(offset, {reinterpret_cast<const char*>(size.data()), 4}); !s)
+      return s;
+  }
+  return file_.commit();
 }
 
 }  // namespace rcvsim

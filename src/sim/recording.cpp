@@ -2,16 +2,18 @@
 
 #include <charconv>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <string_view>
 
+#include "rcvsim/core/files.h"
 #include "rcvsim/core/hash.h"
 
 namespace rcvsim {
 
 namespace {
 
-constexpr const char* kMagic = "rcvsim-recording 1";
+constexpr std::string_view kMagic = "rcvsim-recording 2";
+// step rates the simulation accepts (validateSimulationDef)
+constexpr double kMinStepHz = 30, kMaxStepHz = 2000;
 
 uint64_t checksum(std::string_view text) {
   StateHasher hasher;
@@ -20,165 +22,203 @@ uint64_t checksum(std::string_view text) {
 }
 
 // %.9g prints a float that reads back to the same bits
-std::string formatFrame(uint64_t step, const ControlFrame& f) {
+std::string formatChange(const ControlChange& c) {
   char line[128];
   std::snprintf(line, sizeof line, "%llu %.9g %.9g %d %d %u\n",
-                static_cast<unsigned long long>(step), double(f.throttle), double(f.steering),
-                int(f.gear), int(f.handbrake), f.buttons);
+                static_cast<unsigned long long>(c.step), double(c.frame.throttle),
+                double(c.frame.steering), int(c.frame.gear), int(c.frame.handbrake),
+                c.frame.buttons);
   return line;
 }
 
+void appendBlock(std::string& out, const char* key, const std::string& bytes) {
+  out += std::string(key) + " " + std::to_string(bytes.size()) + "\n" + bytes + "\n";
+}
+
+template <typename T>
+bool parseNumber(std::string_view text, T& out) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+// walks the text line by line; errors carry the line they are on
+class Cursor {
+ public:
+  Cursor(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+
+  Error fail(const std::string& field, const std::string& message) const {
+    return Error{name_, line_, 0, field, message};
+  }
+  bool atEnd() const { return offset_ >= text_.size(); }
+  std::string_view line() {
+    ++line_;
+    const size_t end = text_.find('\n', offset_);
+    const size_t stop = end == std::string_view::npos ? text_.size() : end;
+    const std::string_view line = text_.substr(offset_, stop - offset_);
+    offset_ = stop + 1;
+    return line;
+  }
+  // "key value"; false when the line is something else
+  bool header(std::string_view key, std::string_view& value) {
+    const std::string_view l = line();
+    if (l.size() <= key.size() || !l.starts_with(key) || l[key.size()] != ' ') return false;
+    value = l.substr(key.size() + 1);
+    return true;
+  }
+  // `count` raw bytes and the newline after them; checked against what is left first
+  bool bytes(size_t count, std::string& out) {
+    if (offset_ >= text_.size() || count >= text_.size() - offset_ ||
+        text_[offset_ + count] != '\n')
+      return false;
+    out.assign(text_.substr(offset_, count));
+    for (char c : out) line_ += c == '\n';
+    offset_ += count + 1;
+    ++line_;
+    return true;
+  }
+
+ private:
+  std::string_view text_;
+  const std::string& name_;
+  size_t offset_ = 0;
+  int line_ = 0;
+};
+
+Status parseHeader(Cursor& in, Recording& r, const RecordingLimits& limits) {
+  std::string_view seed, hz, frames, scenario, folder;
+  if (!in.header("seed", seed) || !parseNumber(seed, r.seed))
+    return in.fail("seed", "expected \"seed N\" with a non-negative integer");
+  if (!in.header("step_hz", hz) || !parseNumber(hz, r.step_hz))
+    return in.fail("step_hz", "expected \"step_hz HZ\"");
+  if (!(r.step_hz >= kMinStepHz && r.step_hz <= kMaxStepHz))
+    return in.fail("step_hz", "out of the simulator's range [30, 2000] Hz");
+  if (!in.header("frames", frames) || !parseNumber(frames, r.frame_count))
+    return in.fail("frames", "expected \"frames N\"");
+  if (double(r.frame_count) > limits.max_hours * 3600.0 * r.step_hz)
+    return in.fail("frames", "more frames than " + std::to_string(int(limits.max_hours)) +
+                                 " hours of simulated time");
+  if (!in.header("scenario", scenario)) return in.fail("scenario", "expected \"scenario NAME\"");
+  r.scenario_name = std::string(scenario);
+  if (!in.header("folder", folder)) return in.fail("folder", "expected \"folder PATH\"");
+  r.scenario_folder = std::string(folder);
+  for (const auto& [key, out] : {std::pair{"scenario_bytes", &r.scenario_text},
+                                 std::pair{"vehicle_bytes", &r.vehicle_text}}) {
+    std::string_view count_text;
+    size_t count = 0;
+    if (!in.header(key, count_text) || !parseNumber(count_text, count))
+      return in.fail(key, std::string("expected \"") + key + " N\"");
+    if (count > limits.max_embedded_bytes)
+      return in.fail(key, "an embedded file over " + std::to_string(limits.max_embedded_bytes) +
+                              " bytes; not a recording this simulator writes");
+    if (!in.bytes(count, *out))
+      return in.fail(key, "the embedded file is cut short or not followed by a new line");
+  }
+  return Ok{};
+}
+
+Status parseChange(Cursor& in, std::string_view line, Recording& r) {
+  const std::string text(line);
+  unsigned long long step = 0;
+  double throttle = 0, steering = 0;
+  int gear = 0, handbrake = 0;
+  unsigned buttons = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%llu %lf %lf %d %d %u %c", &step, &throttle, &steering, &gear,
+                  &handbrake, &buttons, &extra) != 6)
+    return in.fail("frame", "expected \"step throttle steering gear handbrake buttons\"");
+  const uint64_t first_free = r.changes.empty() ? 0 : r.changes.back().step + 1;
+  if (step < first_free || step >= r.frame_count)
+    return in.fail("frame", "step " + std::to_string(step) + " is out of order or beyond frames");
+  if (!(throttle >= -1 && throttle <= 1 && steering >= -1 && steering <= 1) ||
+      (gear != 0 && gear != 1) || (handbrake != 0 && handbrake != 1))
+    return in.fail("frame", "value out of range");
+  r.changes.push_back(
+      {step, ControlFrame{float(throttle), float(steering), Gear(gear), handbrake != 0, buttons}});
+  return Ok{};
+}
+
 }  // namespace
 
+void Recording::append(const ControlFrame& frame) {
+  // steps between changes repeat the last frame without its one-shot buttons
+  ControlFrame held = changes.empty() ? ControlFrame{} : changes.back().frame;
+  held.buttons = 0;
+  if (changes.empty() || !(frame == held)) changes.push_back({frame_count, frame});
+  ++frame_count;
+}
+
 std::string formatRecording(const Recording& r) {
-  std::ostringstream body;
-  body << kMagic << "\n";
-  body << "seed " << r.seed << "\n";
-  body << "step_hz " << r.step_hz << "\n";
-  body << "world " << r.world << "\n";
-  body << "vehicle " << (r.vehicle.empty() ? "-" : r.vehicle) << "\n";
-  body << "frames " << r.frames.size() << "\n";
-  body << "# step throttle steering gear handbrake buttons (a line only where the frame changes)\n";
-  for (size_t i = 0; i < r.frames.size(); ++i)
-    if (i == 0 || !(r.frames[i] == r.frames[i - 1]) || r.frames[i].buttons)
-      body << formatFrame(i, r.frames[i]);
-  std::string text = body.str();
-  text += "end " + hashToHex(r.final_hash) + " " + hashToHex(checksum(text)) + "\n";
-  return text;
+  std::string body = std::string(kMagic) + "\n";
+  body += "seed " + std::to_string(r.seed) + "\n";
+  char hz[32];
+  std::snprintf(hz, sizeof hz, "%.17g", r.step_hz);
+  body += std::string("step_hz ") + hz + "\n";
+  body += "frames " + std::to_string(r.frame_count) + "\n";
+  body += "scenario " + r.scenario_name + "\n";
+  body += "folder " + r.scenario_folder + "\n";
+  appendBlock(body, "scenario_bytes", r.scenario_text);
+  appendBlock(body, "vehicle_bytes", r.vehicle_text);
+  body += "# step throttle steering gear handbrake buttons (a line only where the frame changes)\n";
+  for (const ControlChange& c : r.changes) body += formatChange(c);
+  body += "end " + hashToHex(r.final_hash) + " " + hashToHex(checksum(body)) + "\n";
+  return body;
 }
 
 Status writeRecording(const std::string& path, const Recording& recording) {
-  // write beside the target and rename, so a failed write never leaves half a recording
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return Error{path, 0, 0, "", "cannot write recording"};
-    out << formatRecording(recording);
-    if (!out.flush()) return Error{path, 0, 0, "", "cannot write recording"};
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    return Error{path, 0, 0, "", "cannot move the recording into place"};
-  return Ok{};
+  return writeFileAtomically(path, formatRecording(recording));
 }
 
-namespace {
-
-// reads a recording line by line, keeping the line number and the bytes the checksum covers
-class RecordingReader {
- public:
-  RecordingReader(const std::string& text, const std::string& name)
-      : text_(text), in_(text), name_(name) {}
-
-  Error fail(const std::string& field, const std::string& message) const {
-    return Error{name_, line_number_, 0, field, message};
+Result<Recording> parseRecording(const std::string& text, const std::string& name,
+                                 const RecordingLimits& limits) {
+  if (text.size() > limits.max_file_bytes)
+    return Error{name, 0, 0, "",
+                 "larger than " + std::to_string(limits.max_file_bytes) +
+                     " bytes; not a recording this simulator writes"};
+  if (!std::string_view(text).starts_with(std::string(kMagic) + "\n")) {
+    const bool old = std::string_view(text).starts_with("rcvsim-recording 1\n");
+    return Error{name, 1, 1, "",
+                 old ? "a recording of format 1, which did not keep its scenario; record it again"
+                     : "not an rcvsim recording (expected \"" + std::string(kMagic) + "\")"};
   }
-  bool next(std::string& line) {
-    if (!std::getline(in_, line)) return false;
-    ++line_number_;
-    return true;
-  }
-  void covered(const std::string& line) { offset_ += line.size() + 1; }
-  // "key value" on the next line
-  bool header(const char* key, std::string& value) {
-    std::string line;
-    if (!next(line)) return false;
-    covered(line);
-    const std::string prefix = std::string(key) + " ";
-    if (line.rfind(prefix, 0) != 0) return false;
-    value = line.substr(prefix.size());
-    return true;
-  }
-  uint64_t checksumSoFar() const { return checksum(std::string_view(text_).substr(0, offset_)); }
-  int line() const { return line_number_; }
-  const std::string& name() const { return name_; }
+  // the checksum first: nothing is built from a file that was altered or cut short
+  const size_t end = text.rfind("\nend ");
+  if (end == std::string::npos)
+    return Error{name, 0, 0, "end", "recording is truncated: it has no end line"};
+  char hash_text[17] = {}, sum_text[17] = {};
+  if (std::sscanf(text.c_str() + end + 1, "end %16s %16s", hash_text, sum_text) != 2)
+    return Error{name, 0, 0, "end", "malformed end line"};
+  if (std::strtoull(sum_text, nullptr, 16) != checksum(std::string_view(text).substr(0, end + 1)))
+    return Error{name, 0, 0, "end", "checksum mismatch: the recording was altered or corrupted"};
 
- private:
-  const std::string& text_;
-  std::istringstream in_;
-  std::string name_;
-  int line_number_ = 0;
-  size_t offset_ = 0;
-};
-
-Status parseHeader(RecordingReader& in, Recording& r, size_t& frame_count) {
-  std::string magic, seed, hz, frames;
-  if (!in.next(magic) || magic != kMagic)
-    return Error{in.name(), 1, 1, "",
-                 "not an rcvsim recording (expected \"" + std::string(kMagic) + "\")"};
-  in.covered(magic);
-  if (!in.header("seed", seed)) return in.fail("seed", "expected \"seed N\"");
-  if (!in.header("step_hz", hz)) return in.fail("step_hz", "expected \"step_hz N\"");
-  if (!in.header("world", r.world)) return in.fail("world", "expected \"world NAME\"");
-  if (!in.header("vehicle", r.vehicle)) return in.fail("vehicle", "expected \"vehicle PATH\"");
-  if (r.vehicle == "-") r.vehicle.clear();
-  if (!in.header("frames", frames)) return in.fail("frames", "expected \"frames N\"");
-  try {
-    r.seed = std::stoull(seed);
-    r.step_hz = std::stod(hz);
-    frame_count = std::stoull(frames);
-  } catch (const std::exception&) {
-    return in.fail("", "malformed header value");
-  }
-  if (!(r.step_hz >= 1 && r.step_hz <= 10000)) return in.fail("step_hz", "out of range [1, 10000]");
-  if (frame_count > 100'000'000) return in.fail("frames", "implausibly many frames");
-  return Ok{};
-}
-
-}  // namespace
-
-Result<Recording> parseRecording(const std::string& text, const std::string& name) {
   Recording r;
-  RecordingReader in(text, name);
-  size_t frame_count = 0;
-  if (Status header = parseHeader(in, r, frame_count); !header) return header.errors();
-  ControlFrame current;
-  size_t next_step = 0;
-  std::string line;
-  while (in.next(line)) {
-    if (line.rfind("end ", 0) == 0) {
-      char hash_text[17] = {}, sum_text[17] = {};
-      if (std::sscanf(line.c_str(), "end %16s %16s", hash_text, sum_text) != 2)
-        return in.fail("end", "malformed end line");
-      if (std::strtoull(sum_text, nullptr, 16) != in.checksumSoFar())
-        return in.fail("end", "checksum mismatch: the recording was altered or corrupted");
-      r.final_hash = std::strtoull(hash_text, nullptr, 16);
-      current.buttons = 0;
-      r.frames.resize(frame_count, current);
-      return r;
-    }
-    in.covered(line);
-    if (line.empty() || line[0] == '#') continue;
-    unsigned long long step = 0;
-    double throttle = 0, steering = 0;
-    int gear = 0, handbrake = 0;
-    unsigned buttons = 0;
-    char extra = 0;
-    if (std::sscanf(line.c_str(), "%llu %lf %lf %d %d %u %c", &step, &throttle, &steering, &gear,
-                    &handbrake, &buttons, &extra) != 6)
-      return in.fail("frame", "expected \"step throttle steering gear handbrake buttons\"");
-    if (step < next_step || step >= frame_count)
-      return in.fail("frame", "step " + std::to_string(step) + " is out of order or beyond frames");
-    if (!(throttle >= -1 && throttle <= 1 && steering >= -1 && steering <= 1) ||
-        (gear != 0 && gear != 1) || (handbrake != 0 && handbrake != 1))
-      return in.fail("frame", "value out of range");
-    // steps between change lines repeat the last frame, without its one-shot buttons
-    current.buttons = 0;
-    r.frames.resize(step, current);
-    current = ControlFrame{float(throttle), float(steering), Gear(gear), handbrake != 0, buttons};
-    r.frames.push_back(current);
-    next_step = step + 1;
+  r.final_hash = std::strtoull(hash_text, nullptr, 16);
+  Cursor in(std::string_view(text).substr(0, end + 1), name);
+  in.line();  // the magic line
+  if (Status header = parseHeader(in, r, limits); !header) return header.errors();
+  while (!in.atEnd()) {
+    const std::string_view line = in.line();
+    if (line.empty() || line.front() == '#') continue;
+    if (Status change = parseChange(in, line, r); !change) return change.errors();
   }
-  return Error{name, in.line(), 0, "end",
-               "recording is truncated: no end line after " + std::to_string(r.frames.size()) +
-                   " of " + std::to_string(frame_count) + " frames"};
+  return r;
 }
 
-Result<Recording> readRecording(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, 0, 0, "", "cannot open recording"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseRecording(text.str(), path);
+Result<Recording> readRecording(const std::string& path, const RecordingLimits& limits) {
+  Result<std::string> text = readFileLimited(path, limits.max_file_bytes, "recording");
+  if (!text) return text.errors();
+  return parseRecording(text.value(), path, limits);
+}
+
+ControlFrame ReplayAutopilot::next(double) {
+  ControlFrame frame = held_;
+  const std::vector<ControlChange>& changes = recording_.changes;
+  if (next_change_ < changes.size() && changes[next_change_].step == step_) {
+    frame = changes[next_change_++].frame;
+    held_ = frame;
+    held_.buttons = 0;
+  }
+  ++step_;
+  return frame;
 }
 
 }  // namespace rcvsim

@@ -1,17 +1,38 @@
-# A libFuzzer target for the scenario loader (parseScenario) and its short run, the
-# scenario_fuzz_short test. The project is built with g++, which has no libFuzzer, so the fuzzer is
-# built by a sub-build of this same source tree configured with clang (RCVSIM_FUZZ_INNER=ON) that
-# builds only the fuzz target and the libraries it links. Without clang++ and libFuzzer the test
-# passes after saying that it was skipped (a passing test, so that ctest's summary stays last).
-option(RCVSIM_FUZZ_INNER "Internal: this tree is the clang sub-build that builds the fuzzer" OFF)
+# libFuzzer targets for every untrusted input, and their short runs in the test suite:
+#   scenario_fuzz   scenario files (parseScenario)
+#   vehicle_fuzz    vehicle files (parseVehicleSettings)
+#   autopilot_fuzz  autopilot scripts (ScriptedAutopilot::parse)
+#   bindings_fuzz   input bindings files (parseInputConfig)
+#   recording_fuzz  recordings (parseRecording)
+#   model_fuzz      glTF models (loadModel, through a scratch file)
+#   heightmap_fuzz  PNG heightmaps (loadHeightmapImage, through a scratch file)
+# NAME_fuzz has its seeds in corpus/NAME, its dictionary in NAME.dict and the minimised inputs
+# of past findings in regressions/NAME, replayed before every run. The project is built with g++,
+# which has no libFuzzer, so the fuzzers are built by a sub-build of this same source tree
+# configured with clang (RCVSIM_FUZZ_INNER=ON) that builds only them and the libraries they link.
+# Each gets a short run, NAME_fuzz_short (8 s), through the NAME_fuzz.cmake written here, which
+# tools/fuzz runs for longer. Without clang++ and libFuzzer each short run passes after saying
+# that it was skipped (a passing test, so that ctest's summary stays last).
+option(RCVSIM_FUZZ_INNER "Internal: this tree is the clang sub-build that builds the fuzzers" OFF)
+
+set(fuzz_names scenario vehicle autopilot bindings recording model heightmap)
+set(fuzz_scenario_library rcvsim_scenario)
+set(fuzz_vehicle_library rcvsim_vehicle_settings)
+set(fuzz_autopilot_library rcvsim_sim)
+set(fuzz_bindings_library rcvsim_input)
+set(fuzz_recording_library rcvsim_sim)
+set(fuzz_model_library rcvsim_render)
+set(fuzz_heightmap_library rcvsim_world)
 
 if(RCVSIM_FUZZ_INNER)
-  add_executable(scenario_fuzz scenario_fuzz.cpp)
-  target_link_libraries(scenario_fuzz PRIVATE rcvsim_scenario rcvsim_warnings)
+  foreach(name IN LISTS fuzz_names)
+    add_executable(${name}_fuzz ${name}_fuzz.cpp)
+    target_link_libraries(${name}_fuzz PRIVATE ${fuzz_${name}_library} rcvsim_warnings)
+    target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  endforeach()
   target_compile_definitions(scenario_fuzz PRIVATE
                              RCVSIM_FUZZ_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios"
                              RCVSIM_FUZZ_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
-  target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
   return()
 endif()
 
@@ -33,16 +54,20 @@ if(RCVSIM_CLANGXX AND RCVSIM_CLANG AND NOT DEFINED RCVSIM_LIBFUZZER_WORKS)
 endif()
 
 if(NOT RCVSIM_LIBFUZZER_WORKS)
-  message(STATUS "rcvsim: fuzz target skipped: clang++ with libFuzzer not found")
-  add_test(NAME scenario_fuzz_short
-           COMMAND ${CMAKE_COMMAND} -E echo "fuzz target skipped: clang++ with libFuzzer not found")
+  message(STATUS "rcvsim: fuzz targets skipped: clang++ with libFuzzer not found")
+  foreach(name IN LISTS fuzz_names)
+    add_test(NAME ${name}_fuzz_short COMMAND ${CMAKE_COMMAND} -E echo
+             "${name}_fuzz skipped: clang++ with libFuzzer not found")
+  endforeach()
   return()
 endif()
 
 include(ExternalProject)
 set(fuzz_build ${CMAKE_BINARY_DIR}/fuzz-build)
 set(fuzz_flags "-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
-ExternalProject_Add(scenario_fuzz_build
+list(TRANSFORM fuzz_names APPEND _fuzz OUTPUT_VARIABLE fuzz_targets)
+list(TRANSFORM fuzz_targets PREPEND ${fuzz_build}/tests/fuzz/ OUTPUT_VARIABLE fuzz_binaries)
+ExternalProject_Add(rcvsim_fuzzers
   SOURCE_DIR ${CMAKE_SOURCE_DIR}
   BINARY_DIR ${fuzz_build}
   CMAKE_ARGS -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -52,21 +77,44 @@ ExternalProject_Add(scenario_fuzz_build
              -DCMAKE_CXX_FLAGS=${fuzz_flags}
              -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined
              -DRCVSIM_FUZZ_INNER=ON
-  BUILD_COMMAND ${CMAKE_COMMAND} --build ${fuzz_build} --target scenario_fuzz
-  BUILD_BYPRODUCTS ${fuzz_build}/tests/fuzz/scenario_fuzz
+  BUILD_COMMAND ${CMAKE_COMMAND} --build ${fuzz_build} --target ${fuzz_targets}
+  BUILD_BYPRODUCTS ${fuzz_binaries}
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
   CONFIGURE_HANDLED_BY_BUILD ON)
 
-# 20 s of fuzzing from the seed corpus, the shipped scenarios and the bad-scenario examples, in a
-# scratch copy so that nothing checked in is changed; a crash, hang, leak or UB fails it
-add_test(NAME scenario_fuzz_short
-         COMMAND ${CMAKE_COMMAND}
-                 -DFUZZER=${fuzz_build}/tests/fuzz/scenario_fuzz
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/scenario_fuzz_short
-                 -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus
-                 -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/scenario.dict
-                 -DSOURCE=${CMAKE_SOURCE_DIR}
-                 -DSECONDS=20
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
-set_tests_properties(scenario_fuzz_short PROPERTIES TIMEOUT 180)
+# the longest input each fuzzer makes, and seeds beyond its corpus (the scenario fuzzer also
+# starts from the shipped scenarios and the bad-scenario examples)
+set(fuzz_max_len 16384)
+set(fuzz_heightmap_max_len 8192)
+set(fuzz_scenario_seeds ${CMAKE_SOURCE_DIR}/scenarios/*.toml
+                        ${CMAKE_SOURCE_DIR}/tests/scenarios/bad/*.toml)
+
+foreach(name IN LISTS fuzz_names)
+  set(fuzzer ${fuzz_build}/tests/fuzz/${name}_fuzz)
+  set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/* ${fuzz_${name}_seeds})
+  set(max_len ${fuzz_max_len})
+  if(DEFINED fuzz_${name}_max_len)
+    set(max_len ${fuzz_${name}_max_len})
+  endif()
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzz.cmake @ONLY CONTENT [[
+# Written by tests/fuzz/CMakeLists.txt: runs @name@_fuzz through run_fuzz.cmake.
+#   cmake [-DSECONDS=8] [-DWORK=folder] -P @name@_fuzz.cmake
+set(NAME "@name@_fuzz")
+set(FUZZER "@fuzzer@")
+set(SEEDS "@seeds@")
+set(REGRESSIONS "@CMAKE_CURRENT_SOURCE_DIR@/regressions/@name@")
+set(DICT "@CMAKE_CURRENT_SOURCE_DIR@/@name@.dict")
+set(MAX_LEN @max_len@)
+if(NOT DEFINED SECONDS)
+  set(SECONDS 8)
+endif()
+if(NOT DEFINED WORK)
+  set(WORK "@CMAKE_CURRENT_BINARY_DIR@/@name@_fuzz_short")
+endif()
+include("@CMAKE_CURRENT_SOURCE_DIR@/run_fuzz.cmake")
+]])
+  add_test(NAME ${name}_fuzz_short
+           COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzz.cmake)
+  set_tests_properties(${name}_fuzz_short PROPERTIES TIMEOUT 120)
+endforeach()

@@ -1,4 +1,4 @@
-// libFuzzer target for the scenario loader: any bytes, read as scenario text, must give either a
+// libFuzzer target for scenario files (parseScenario): any bytes, read as scenario text, give a
 // scenario or a list of errors, never a crash, a hang or a leak. Built with clang by
 // tests/fuzz/CMakeLists.txt (a clang sub-build of this tree); run by the scenario_fuzz_short test.
 #include <cstddef>

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "rcvsim/core/hash.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/recording.h"
 #include "rcvsim/sim/simulation.h"
@@ -9,10 +10,8 @@
 namespace rcvsim {
 namespace {
 
-Recording sample() {
-  Recording r;
-  r.seed = 42;
-  r.step_hz = 240;
+std::vector<ControlFrame> sampleFrames() {
+  std::vector<ControlFrame> frames;
   for (int i = 0; i < 100; ++i) {
     ControlFrame f;
     f.throttle = i < 50 ? 1.0f : 0.3333333f;
@@ -20,21 +19,46 @@ Recording sample() {
     f.gear = i > 80 ? Gear::Low : Gear::Normal;
     f.handbrake = i > 95;
     f.buttons = i == 20 ? uint32_t(kButtonNextCamera) : 0u;
-    r.frames.push_back(f);
+    frames.push_back(f);
   }
+  return frames;
+}
+
+Recording sample() {
+  Recording r;
+  r.seed = 42;
+  r.step_hz = 240;
+  r.scenario_name = "yard.toml";
+  r.scenario_folder = "/nowhere";
+  r.scenario_text = "name = \"yard\"\n# a line\n";
+  r.vehicle_text = "name = \"v\"\n";
+  for (const ControlFrame& f : sampleFrames()) r.append(f);
   r.final_hash = 0x0123456789abcdefull;
   return r;
 }
 
-TEST(Recording, RoundTripsEveryFrameBitExactly) {
+// what a replay feeds the simulation, step by step
+std::vector<ControlFrame> played(const Recording& r) {
+  ReplayAutopilot replay(r);
+  std::vector<ControlFrame> frames;
+  for (uint64_t i = 0; i < r.frame_count; ++i) frames.push_back(replay.next(0));
+  return frames;
+}
+
+TEST(Recording, RoundTripsEveryFrameAndTheEmbeddedFilesBitExactly) {
   const Recording original = sample();
+  EXPECT_LT(original.changes.size(), 40u) << "only the changes are kept";
   Result<Recording> parsed = parseRecording(formatRecording(original), "mem.rec");
   ASSERT_TRUE(parsed.ok()) << parsed.describeErrors();
   EXPECT_EQ(parsed->seed, 42u);
   EXPECT_EQ(parsed->final_hash, original.final_hash);
-  ASSERT_EQ(parsed->frames.size(), original.frames.size());
-  for (size_t i = 0; i < original.frames.size(); ++i)
-    EXPECT_EQ(parsed->frames[i], original.frames[i]) << i;
+  EXPECT_EQ(parsed->scenario_text, original.scenario_text);
+  EXPECT_EQ(parsed->vehicle_text, original.vehicle_text);
+  EXPECT_EQ(parsed->scenario_folder, "/nowhere");
+  EXPECT_EQ(parsed->changes, original.changes);
+  const std::vector<ControlFrame> frames = sampleFrames(), replayed = played(parsed.value());
+  ASSERT_EQ(replayed.size(), frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(replayed[i], frames[i]) << i;
 }
 
 TEST(Recording, TruncatedFileIsAnErrorWithItsName) {
@@ -56,17 +80,63 @@ TEST(Recording, AlteredFrameFailsTheChecksum) {
   EXPECT_NE(parsed.errors()[0].message.find("checksum"), std::string::npos);
 }
 
-TEST(Recording, GarbageAndEmptyFilesAreErrors) {
-  for (const std::string text :
-       {"", "hello\n", "rcvsim-recording 1\nseed x\n",
-        "rcvsim-recording 1\nseed 1\nstep_hz 240\nworld default\nvehicle -\n"
-        "frames 5\n3 1 0 0 0 0\n1 1 0 0 0 0\nend 0 0\n"}) {
+// rewrites one header line and the checksum, as a careful hand edit would
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  const size_t end = text.rfind("\nend ");
+  StateHasher hasher;
+  hasher.addBytes(text.data(), end + 1);
+  const std::string hash = text.substr(end + 5, 16);
+  return text.substr(0, end + 1) + "end " + hash + " " + hashToHex(hasher.value()) + "\n";
+}
+
+TEST(Recording, AHugeFrameCountCostsNothingAndPastADayIsRefused) {
+  // 20 million steps (23 h) of one held frame: nothing is expanded, so it reads at once
+  const std::string text = formatRecording(sample());
+  Result<Recording> many = parseRecording(edited(text, "frames 100\n", "frames 20000000\n"), "m");
+  ASSERT_TRUE(many.ok()) << many.describeErrors();
+  EXPECT_EQ(many->frame_count, 20000000u);
+  EXPECT_LT(many->changes.size(), 40u);
+  // the reviewer's hand edit: 99 999 999 steps at 240 Hz are 116 h
+  Result<Recording> too_many =
+      parseRecording(edited(text, "frames 100\n", "frames 99999999\n"), "far.rec");
+  ASSERT_FALSE(too_many.ok());
+  EXPECT_EQ(too_many.errors()[0].field, "frames");
+}
+
+TEST(Recording, AStepRateTheSimulatorRefusesIsRefused) {
+  const std::string text = formatRecording(sample());
+  for (const char* hz : {"1", "5", "29", "2001", "nan"}) {
+    Result<Recording> r =
+        parseRecording(edited(text, "step_hz 240\n", std::string("step_hz ") + hz + "\n"), "r");
+    ASSERT_FALSE(r.ok()) << hz;
+    EXPECT_EQ(r.errors()[0].field, "step_hz") << hz;
+  }
+}
+
+TEST(Recording, AnEmbeddedFileLongerThanTheRecordingIsRefusedBeforeItIsRead) {
+  const std::string text = formatRecording(sample());
+  for (const char* bytes : {"scenario_bytes 99999999999\n", "scenario_bytes 3000\n"}) {
+    Result<Recording> r = parseRecording(edited(text, "scenario_bytes 23\n", bytes), "e.rec");
+    ASSERT_FALSE(r.ok()) << bytes;
+    EXPECT_EQ(r.errors()[0].field, "scenario_bytes") << r.describeErrors();
+  }
+}
+
+TEST(Recording, GarbageAndOldFilesAreErrors) {
+  for (const std::string text : {"", "hello\n", "rcvsim-recording 2\nseed x\n",
+                                 "rcvsim-recording 1\nseed 1\nstep_hz 240\nworld default\n"}) {
     Result<Recording> parsed = parseRecording(text, "junk.rec");
     EXPECT_FALSE(parsed.ok()) << text;
-    if (!parsed.ok()) {
-      EXPECT_GT(parsed.errors()[0].line, 0) << parsed.describeErrors();
-    }
   }
+  Result<Recording> old = parseRecording("rcvsim-recording 1\nseed 1\n", "old.rec");
+  ASSERT_FALSE(old.ok());
+  EXPECT_NE(old.errors()[0].message.find("record it again"), std::string::npos);
+  // steps out of order, though the checksum is right
+  const std::string text = formatRecording(sample());
+  Result<Recording> order = parseRecording(edited(text, "\n50 ", "\n5 "), "order.rec");
+  ASSERT_FALSE(order.ok());
+  EXPECT_GT(order.errors()[0].line, 8);
   EXPECT_FALSE(readRecording("/nonexistent/x.rec").ok());
 }
 
@@ -78,8 +148,9 @@ TEST(Recording, ReplayReproducesTheStateHash) {
   {
     auto sim = Simulation::create(def);
     while (sim.value()->time() < 5) {
-      r.frames.push_back(driver.next(sim.value()->time()));
-      sim.value()->step(r.frames.back());
+      const ControlFrame frame = driver.next(sim.value()->time());
+      r.append(frame);
+      sim.value()->step(frame);
     }
     r.final_hash = sim.value()->stateHash();
   }
@@ -88,7 +159,8 @@ TEST(Recording, ReplayReproducesTheStateHash) {
   Result<Recording> loaded = readRecording(path);
   ASSERT_TRUE(loaded.ok()) << loaded.describeErrors();
   auto sim = Simulation::create(def);
-  for (const ControlFrame& f : loaded->frames) sim.value()->step(f);
+  ReplayAutopilot replay(loaded.value());
+  for (uint64_t i = 0; i < loaded->frame_count; ++i) sim.value()->step(replay.next(0));
   EXPECT_EQ(sim.value()->stateHash(), r.final_hash);
 }
 

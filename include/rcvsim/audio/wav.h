@@ -3,12 +3,12 @@
 #pragma once
 
 #include <cstdint>
-#include <fstream>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "rcvsim/core/files.h"
 #include "rcvsim/core/result.h"
 
 namespace rcvsim {
@@ -34,7 +34,8 @@ Status writeWav(const std::string& path, std::span<const int16_t> samples, int s
 /// appends each frame's audio); the header's sizes are patched on finish().
 class WavRecorder {
  public:
-  /// Creates (or truncates) `path` and writes a header for an empty file.
+  /// Starts a temporary file beside `path` with a header for an empty file; finish() puts it in
+  /// place.
   static Result<std::unique_ptr<WavRecorder>> open(const std::string& path, int sample_rate);
   /// Finishes the file if finish() was not called, so an early exit still leaves a valid WAV.
   ~WavRecorder();
@@ -51,10 +52,9 @@ class WavRecorder {
   uint64_t frames() const { return frames_; }
 
  private:
-  WavRecorder(std::string path, std::ofstream out);
+  explicit WavRecorder(AtomicFile file);
 
-  std::string path_;
-  std::ofstream out_;
+  AtomicFile file_;
   uint64_t frames_ = 0;
   bool finished_ = false;
 };

@@ -1,6 +1,7 @@
 // CPU images for screenshots, golden tests and the benchmark plot.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,9 +23,15 @@ struct Image {
   Image crop(int x, int y, int w, int h) const;
 };
 
+/// Largest PNG readPng decodes, in pixels along each side.
+inline constexpr int kMaxPngSide = 8192;
+/// Largest PNG file readPng reads, in bytes.
+inline constexpr size_t kMaxPngFileBytes = size_t(64) << 20;
+
 /// Writes a PNG; the error names the file.
 Status writePng(const std::string& path, const Image& image);
-/// Reads a PNG as RGBA; the error names the file.
+/// Reads a PNG as RGBA. A file that is too large (checked before decoding), truncated or corrupt
+/// is an error naming it.
 Result<Image> readPng(const std::string& path);
 /// Peak signal-to-noise ratio over RGB in dB (infinity when identical, 0 on a size mismatch).
 double psnr(const Image& a, const Image& b);

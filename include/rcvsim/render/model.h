@@ -1,6 +1,7 @@
 // Models from glTF files through assimp, converted back from glTF's Y-up to the sim frame.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,6 +10,15 @@
 #include "rcvsim/core/result.h"
 
 namespace rcvsim {
+
+/// Most bytes loadModel reads for one model: its file and its buffer files together.
+inline constexpr size_t kMaxModelBytes = size_t(64) << 20;
+/// Most nodes a model may have.
+inline constexpr size_t kMaxModelNodes = 10'000;
+/// Deepest node hierarchy a model may have (a root alone is 1 deep).
+inline constexpr size_t kMaxModelNodeDepth = 64;
+/// Most vertices a model may draw over all its nodes, and most elements its accessors may hold.
+inline constexpr size_t kMaxModelVertices = 4'000'000;
 
 /// One named node's geometry, in the model frame (x forward, y left, z up), node transform baked.
 struct ModelPart {
@@ -28,7 +38,10 @@ struct ModelData {
   size_t triangleCount() const;
 };
 
-/// Loads a .gltf/.glb; a missing, truncated or mesh-less file gives an error naming it.
+/// Loads a .gltf/.glb. The file is checked before assimp reads it (triangles only, every
+/// reference in range, buffers inside the model's folder, the limits above) and assimp's result
+/// again after; a missing, truncated, hostile or mesh-less file gives an error naming the file
+/// and, where it can, the glTF element (e.g. "meshes[0].primitives[1].mode").
 Result<ModelData> loadModel(const std::string& path);
 
 }  // namespace rcvsim

@@ -1,33 +1,73 @@
-// A run's control-frame stream, written so that replaying it reproduces the run bit for bit.
+// A run's control stream with the scenario it ran, written so that replaying it anywhere
+// reproduces the run bit for bit. Recordings are untrusted input: sizes and the checksum are
+// checked before anything is built from them.
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/result.h"
+#include "rcvsim/sim/autopilot.h"
 
 namespace rcvsim {
 
-/// Everything needed to replay a run, plus the hash it ended with.
-struct Recording {
-  uint64_t seed = 1;                 ///< the run's seed
-  double step_hz = 240.0;            ///< fixed step rate
-  std::string world = "default";     ///< which world the run drove in
-  std::string vehicle;               ///< vehicle file, empty for the built-in defaults
-  std::vector<ControlFrame> frames;  ///< one frame per step
-  uint64_t final_hash = 0;           ///< state hash after the last step
+/// A control frame that differs from the one before it (or presses a button).
+struct ControlChange {
+  uint64_t step = 0;   ///< the step it applies from
+  ControlFrame frame;  ///< the frame; buttons are pressed in this step only
+  bool operator==(const ControlChange&) const = default;
 };
 
-/// Writes a recording as text (frames only where they change), ending in a checksum line.
-Status writeRecording(const std::string& path, const Recording& recording);
-/// Reads a recording; a truncated or altered file is an error naming the file and line.
-Result<Recording> readRecording(const std::string& path);
-/// Parses recording text; `source_name` names it in errors.
-Result<Recording> parseRecording(const std::string& text, const std::string& source_name);
-/// The text writeRecording writes.
+/// Everything needed to replay a run, plus the hash it ended with.
+struct Recording {
+  uint64_t seed = 1;          ///< the run's seed
+  double step_hz = 240.0;     ///< fixed step rate
+  uint64_t frame_count = 0;   ///< steps recorded
+  std::string scenario_name;  ///< the scenario's file name when recorded (for messages)
+  /// the scenario's folder when recorded: its own models and heightmap are looked for there
+  std::string scenario_folder;
+  std::string scenario_text;           ///< the scenario file, as it was
+  std::string vehicle_text;            ///< the vehicle file the run used, as it was
+  std::vector<ControlChange> changes;  ///< the control stream, one entry per change
+  uint64_t final_hash = 0;             ///< state hash after the last step
+
+  /// Adds the next step's frame (stored only where it differs from the last or has buttons).
+  void append(const ControlFrame& frame);
+};
+
+/// Limits past which a recording is refused before it is read further.
+struct RecordingLimits {
+  size_t max_file_bytes = 256u << 20;    ///< the whole file
+  size_t max_embedded_bytes = 4u << 20;  ///< the scenario or the vehicle file inside it
+  double max_hours = 24.0;               ///< frames may cover at most this much simulated time
+};
+
+/// The text writeRecording writes: a header, the scenario and vehicle files, the changes, and an
+/// end line with the final hash and a checksum of everything before it.
 std::string formatRecording(const Recording& recording);
+/// Writes a recording (to a temporary file beside it, then renamed into place).
+Status writeRecording(const std::string& path, const Recording& recording);
+/// Parses recording text; `source_name` names it in errors. The checksum is checked before the
+/// body is read; every count is checked against the limits and the file's own size.
+Result<Recording> parseRecording(const std::string& text, const std::string& source_name,
+                                 const RecordingLimits& limits = {});
+/// Reads a recording file (its size checked before it is read).
+Result<Recording> readRecording(const std::string& path, const RecordingLimits& limits = {});
+
+/// Plays a recording's control stream, step by step.
+class ReplayAutopilot : public Autopilot {
+ public:
+  /// Plays `recording`, which must outlive it.
+  explicit ReplayAutopilot(const Recording& recording) : recording_(recording) {}
+  ControlFrame next(double time) override;
+
+ private:
+  const Recording& recording_;
+  uint64_t step_ = 0;
+  size_t next_change_ = 0;
+  ControlFrame held_;
+};
 
 }  // namespace rcvsim

@@ -1,6 +1,7 @@
 // Terrain generators: procedural hills, flat and sloped test ground, PNG heightmaps.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,7 +30,15 @@ Heightfield makeProceduralTerrain(const ProceduralTerrainDef& def);
 Heightfield makeFlatTerrain(int columns, int rows, double spacing);
 /// Tilted plane rising along +x at `slope_deg`.
 Heightfield makeSlopeTerrain(int columns, int rows, double spacing, double slope_deg);
-/// Loads a grey-scale PNG (8 or 16 bit): black is `min_height`, white `max_height`.
+/// Largest heightmap, in pixels along each side.
+inline constexpr int kMaxHeightmapSide = 4097;
+/// Largest heightmap file, in bytes.
+inline constexpr size_t kMaxHeightmapFileBytes = size_t(64) << 20;
+
+/// Loads a PNG heightmap, 8 or 16 bit grey (colour counts as its luminance), from 2 x 2 to
+/// kMaxHeightmapSide pixels a side: black is `min_height`, white `max_height`. A file that is too
+/// large, truncated or corrupt is an error naming it, found before its pixels are decoded where
+/// the header shows it.
 Result<Heightfield> loadHeightmapImage(const std::string& path, double spacing, double min_height,
                                        double max_height);
 

@@ -1,0 +1,128 @@
+#include "rcvsim/core/files.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <utility>
+
+namespace rcvsim {
+
+namespace fs = std::filesystem;
+
+Result<std::string> readFileLimited(const std::string& path, size_t max_bytes, const char* what) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    return Error{path, 0, 0, "", std::string("is a folder, not a ") + what};
+  const auto size = fs::file_size(path, ec);
+  if (ec) return Error{path, 0, 0, "", std::string("cannot open ") + what};
+  if (size > max_bytes)
+    return Error{path, 0, 0, "",
+                 std::string(what) + " is " + std::to_string(size) + " bytes, more than the " +
+                     std::to_string(max_bytes) + " allowed"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, 0, 0, "", std::string("cannot open ") + what};
+  std::string text(size, '\0');
+  in.read(text.data(), std::streamsize(size));
+  // a file that grew or shrank while it was read is read as far as it goes, never further
+  text.resize(size_t(in.gcount()));
+  if (in.bad()) return Error{path, 0, 0, "", std::string("cannot read ") + what};
+  return text;
+}
+
+namespace {
+
+Error writeError(const std::string& path, const std::string& what) {
+  return Error{path, 0, 0, "", what + ": " + std::strerror(errno)};
+}
+
+// every byte, through short writes and interruptions
+bool writeAll(int fd, std::string_view bytes, off_t offset, bool positioned) {
+  while (!bytes.empty()) {
+    const ssize_t n = positioned ? ::pwrite(fd, bytes.data(), bytes.size(), offset)
+                                 : ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    bytes.remove_prefix(size_t(n));
+    offset += n;
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<AtomicFile> AtomicFile::open(const std::string& path) {
+  if (path.empty()) return Error{path, 0, 0, "", "no file name given"};
+  // a name nobody else picks, created exclusively: a link planted there is not followed
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  const int fd =
+      ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) return writeError(path, "cannot create a temporary file beside it");
+  return AtomicFile(path, temporary, fd);
+}
+
+AtomicFile::AtomicFile(AtomicFile&& other) noexcept
+    : path_(std::move(other.path_)),
+      temporary_(std::move(other.temporary_)),
+      fd_(std::exchange(other.fd_, -1)) {}
+
+AtomicFile& AtomicFile::operator=(AtomicFile&& other) noexcept {
+  if (this != &other) {
+    discard();
+    path_ = std::move(other.path_);
+    temporary_ = std::move(other.temporary_);
+    fd_ = std::exchange(other.fd_, -1);
+  }
+  return *this;
+}
+
+AtomicFile::~AtomicFile() {
+  discard();
+}
+
+void AtomicFile::discard() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temporary_.c_str());
+  fd_ = -1;
+}
+
+Status AtomicFile::write(std::string_view bytes) {
+  if (fd_ < 0 || !writeAll(fd_, bytes, 0, false)) return writeError(path_, "cannot write");
+  return Ok{};
+}
+
+Status AtomicFile::writeAt(size_t offset, std::string_view bytes) {
+  if (fd_ < 0 || !writeAll(fd_, bytes, off_t(offset), true))
+    return writeError(path_, "cannot write");
+  return Ok{};
+}
+
+Status AtomicFile::commit() {
+  if (fd_ < 0) return Error{path_, 0, 0, "", "already written or discarded"};
+  if (::fsync(fd_) != 0 || ::close(std::exchange(fd_, -1)) != 0) {
+    ::unlink(temporary_.c_str());
+    return writeError(path_, "cannot write");
+  }
+  // rename replaces a file or a link at `path` itself, never what a link points to
+  if (::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    const Error e = writeError(path_, "cannot move the finished file into place");
+    ::unlink(temporary_.c_str());
+    return e;
+  }
+  return Ok{};
+}
+
+Status writeFileAtomically(const std::string& path, std::string_view bytes) {
+  Result<AtomicFile> file = AtomicFile::open(path);
+  if (!file) return file.errors();
+  if (Status s = file->write(bytes); !s) return s;
+  return file->commit();
+}
+
+}  // namespace rcvsim
