@@ -8,6 +8,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+# Dear ImGui (libimgui-dev): the hud builds its screens with it, render draws them
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)

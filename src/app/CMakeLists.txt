@@ -1,7 +1,10 @@
 # the app's parts that tests link: options, paths, the session and its summary
-add_library(rcvsim_app STATIC options.cpp app_paths.cpp session.cpp summary.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(rcvsim_app STATIC options.cpp app_paths.cpp check.cpp session.cpp session_loop.cpp summary.cpp
+                              run_report.cpp)
 target_link_libraries(rcvsim_app PUBLIC rcvsim_sim rcvsim_scenario rcvsim_render rcvsim_input
-                                        rcvsim_audio PkgConfig::SDL2 PRIVATE rcvsim_warnings)
+                                        rcvsim_audio PkgConfig::SDL2 PRIVATE rcvsim_toml rcvsim_warnings
+                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(rcvsim_app PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(rcvsim main.cpp)

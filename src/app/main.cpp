@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app_paths.h"
+#include "check.h"
 #include "options.h"
 #include "rcvsim/core/log.h"
 #include "session.h"
@@ -12,8 +13,6 @@
 namespace rcvsim {
 
 namespace {
-
-constexpr int kExitBadInput = 2;
 
 int printErrors(const std::vector<Error>& errors) {
   for (const Error& e : errors) std::fprintf(stderr, "rcvsim: %s\n", e.describe().c_str());
@@ -24,20 +23,20 @@ void printLog(LogLevel level, const std::string& message) {
   if (level == LogLevel::Warning) std::fprintf(stderr, "rcvsim: warning: %s\n", message.c_str());
 }
 
-int checkScenarios(const std::vector<std::string>& paths, const AppPaths& app) {
-  int failed = 0;
-  for (const std::string& path : paths) {
-    Result<Scenario> scenario = loadScenario(path, app.assets);
-    if (scenario) {
-      std::printf("ok      %s (%s)\n", path.c_str(), scenario->name.c_str());
-    } else {
-      ++failed;
-      std::printf("invalid %s\n", path.c_str());
-      printErrors(scenario.errors());
-    }
+int exitCodeOf(RunState state) {
+  switch (state) {
+    case RunState::Success:
+      return kExitSuccess;
+    case RunState::Failure:
+      return kExitFailure;
+    case RunState::TimeOut:
+      return kExitTimeOut;
+    case RunState::Aborted:
+      return kExitAborted;
+    case RunState::Running:
+      break;
   }
-  std::printf("%zu checked, %d invalid\n", paths.size(), failed);
-  return failed ? 1 : 0;
+  return kExitStopped;
 }
 
 int run(const AppOptions& options, const AppPaths& paths) {
@@ -46,9 +45,12 @@ int run(const AppOptions& options, const AppPaths& paths) {
   Session& session = *made.value();
   session.run();
   printSummary(session, options);
-  if (Status written = writeOutputs(session, options); !written)
-    return printErrors(written.errors());
-  return replayMatches(session) ? 0 : 1;
+  if (Status written = writeOutputs(session, options); !written) {
+    printErrors(written.errors());
+    return kExitError;
+  }
+  if (session.replay()) return replayMatches(session) ? kExitSuccess : kExitError;
+  return exitCodeOf(session.simulation().runState());
 }
 
 }  // namespace
@@ -69,6 +71,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   const AppPaths paths = findAppPaths();
-  if (!options->check_paths.empty()) return checkScenarios(options->check_paths, paths);
+  if (!options->check_paths.empty()) return checkFiles(options->check_paths, paths);
   return run(options.value(), paths);
 }

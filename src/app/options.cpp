@@ -17,19 +17,33 @@ bool parseNumber(const std::string& text, T& out) {
 
 const char* appUsage() {
   return "usage: rcvsim [--scenario FILE] [--headless | --no-render] [--seconds S] [--size WxH]\n"
-         "              [--fps F] [--audio-wav FILE] [--volume V] [--mute]\n"
+         "              [--fps F] [--audio-wav FILE] [--volume V] [--mute] [--bindings FILE]\n"
          "              [--autopilot flipflop|none|script:FILE] [--screenshot FILE.png]\n"
          "              [--vehicle FILE] [--seed N] [--step-hz HZ] [--json FILE]\n"
-         "              [--record FILE | --replay FILE] [--quiet]\n"
-         "       rcvsim --check FILE...     validate scenario files and exit\n"
+         "              [--junit FILE] [--record FILE | --replay FILE] [--skip-briefing] "
+         "[--quiet]\n"
+         "       rcvsim --check FILE...     validate files and exit: scenarios, vehicle files,\n"
+         "                                  bindings, autopilot scripts and recordings\n"
          "  Without --scenario the training yard (scenarios/training_yard.toml) is loaded.\n"
-         "  A headless run ends when the scenario's objectives are met or failed, or at "
-         "--seconds.\n"
-         "  Without --headless a window opens and the operator drives with keyboard or gamepad\n"
-         "  (bindings in assets/input/bindings.toml) until Escape or --seconds.\n"
+         "  A headless run ends when the scenario's objectives are met or failed, or at\n"
+         "  --seconds (10 s when not given).\n"
+         "  Without --headless a window opens on the scenario's briefing (Enter or gamepad A\n"
+         "  starts; --skip-briefing starts at once) and the operator drives with keyboard or\n"
+         "  gamepad (bindings in assets/input/bindings.toml or --bindings FILE) until they quit\n"
+         "  from the pause menu (P, Escape or Start) or the end screen, or --seconds when given.\n"
          "  --headless renders through EGL with no display; --no-render runs physics only.\n"
-         "  Every run prints distance, final pose and the state hash. --record writes the\n"
-         "  control frames with the seed; --replay runs them again and checks the hash.\n";
+         "  --step-hz and --seed override the scenario's own.\n"
+         "  Every run prints distance, final pose and the state hash. --json writes the run's\n"
+         "  figures, objectives and events; --junit writes its objectives as a JUnit XML test\n"
+         "  report (one test case per objective) for CI. --record writes the run's\n"
+         "  controls with its scenario and seed; --replay runs them again anywhere and checks\n"
+         "  the hash (it takes no --scenario, --seed, --step-hz, --seconds, --vehicle or\n"
+         "  --autopilot: the recording has its own).\n"
+         "  Exit status: 0 success (or a matching replay), 3 an objective failed, 4 time-out,\n"
+         "  5 stopped before the end (quit, or --seconds ran out), 6 the vehicle could not be\n"
+         "  kept stable, 2 bad input (a flag, scenario, vehicle, bindings, script or recording;\n"
+         "  for --check: any file invalid), 1 an output could not be written or a replay\n"
+         "  diverged.\n";
 }
 
 namespace {
@@ -55,6 +69,8 @@ const Flag kFlags[] = {
      [](AppOptions& o, const std::string&) { return o.no_render = true, std::string(); }},
     {"--quiet", false,
      [](AppOptions& o, const std::string&) { return o.quiet = true, std::string(); }},
+    {"--skip-briefing", false,
+     [](AppOptions& o, const std::string&) { return o.skip_briefing = true, std::string(); }},
     {"--help", false,
      [](AppOptions& o, const std::string&) { return o.help = true, std::string(); }},
     {"-h", false, [](AppOptions& o, const std::string&) { return o.help = true, std::string(); }},
@@ -75,19 +91,23 @@ const Flag kFlags[] = {
      }},
     {"--seconds", true,
      [](AppOptions& o, const std::string& v) {
+       double seconds = 0;
+       o.seconds = 0.0;
        // written so that zero is refused while 1e-300 is not
-       if (parseNumber(v, o.seconds) && o.seconds > 0 && o.seconds <= 86400) return std::string();
+       if (parseNumber(v, seconds) && seconds > 0 && seconds <= 86400)
+         return o.seconds = seconds, std::string();
        return "expected seconds in (0, 86400], got '" + v + "'";
      }},
     {"--step-hz", true,
      [](AppOptions& o, const std::string& v) {
-       return readNumber(v, o.step_hz, 30.0, 2000.0, "a rate in [30, 2000] Hz");
+       return readNumber(v, o.step_hz.emplace(), 30.0, 2000.0, "a rate in [30, 2000] Hz");
      }},
     {"--seed", true,
      [](AppOptions& o, const std::string& v) {
-       o.seed_given = true;
-       return readNumber(v, o.seed, uint64_t(0), UINT64_MAX, "a non-negative integer");
+       return readNumber(v, o.seed.emplace(), uint64_t(0), UINT64_MAX, "a non-negative integer");
      }},
+    {"--bindings", true,
+     [](AppOptions& o, const std::string& v) { return o.bindings_path = v, std::string(); }},
     {"--volume", true,
      [](AppOptions& o, const std::string& v) {
        return readNumber(v, o.volume, 0.0, 1.0, "a volume in [0, 1]");
@@ -102,6 +122,8 @@ const Flag kFlags[] = {
      [](AppOptions& o, const std::string& v) { return o.screenshot_path = v, std::string(); }},
     {"--json", true,
      [](AppOptions& o, const std::string& v) { return o.json_path = v, std::string(); }},
+    {"--junit", true,
+     [](AppOptions& o, const std::string& v) { return o.junit_path = v, std::string(); }},
     {"--record", true,
      [](AppOptions& o, const std::string& v) { return o.record_path = v, std::string(); }},
     {"--replay", true,
@@ -127,6 +149,20 @@ void checkCombinations(const AppOptions& options, std::vector<Error>& errors) {
     fail("--audio-wav", "is for headless runs (add --headless or --no-render)");
   if (options.record_path && options.replay_path)
     fail("--replay", "cannot be combined with --record");
+  // a replay runs what was recorded; a flag it would ignore is a mistake worth saying
+  if (options.replay_path) {
+    const std::pair<bool, const char*> ignored[] = {{!options.scenario_path.empty(), "--scenario"},
+                                                    {options.seed.has_value(), "--seed"},
+                                                    {options.step_hz.has_value(), "--step-hz"},
+                                                    {options.seconds.has_value(), "--seconds"},
+                                                    {!options.vehicle_path.empty(), "--vehicle"},
+                                                    {!options.autopilot.empty(), "--autopilot"}};
+    for (const auto& [given, flag] : ignored)
+      if (given)
+        fail(flag,
+             "cannot be combined with --replay: a replay runs the recording's own scenario, "
+             "vehicle, seed, rate, length and controls");
+  }
 }
 
 }  // namespace

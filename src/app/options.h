@@ -12,28 +12,42 @@ namespace rcvsim {
 
 /// What the user asked the app to do.
 struct AppOptions {
-  bool headless = false;                       ///< render through EGL with no display at all
-  bool no_render = false;                      ///< physics only: no GL context, no frames
-  int width = 1280;                            ///< HUD frame width (px)
-  int height = 720;                            ///< HUD frame height (px)
-  double fps = 30.0;                           ///< headless frames per simulated second
-  double seconds = 10.0;                       ///< simulated time to run
+  bool headless = false;   ///< render through EGL with no display at all
+  bool no_render = false;  ///< physics only: no GL context, no frames
+  int width = 1280;        ///< HUD frame width (px)
+  int height = 720;        ///< HUD frame height (px)
+  double fps = 30.0;       ///< headless frames per simulated second
+  /// simulated time to run at most; unset: until the run ends (a window) or 10 s (headless)
+  std::optional<double> seconds;
   std::string autopilot;                       ///< flipflop, none, script:FILE; empty: operator
   std::optional<std::string> screenshot_path;  ///< PNG of the final HUD frame
   std::optional<std::string> json_path;        ///< write the summary as JSON here
+  std::optional<std::string> junit_path;       ///< write the objectives as a JUnit XML report
   std::optional<std::string> record_path;      ///< write the control stream here
   std::optional<std::string> replay_path;      ///< replay this recording instead of driving
   std::string vehicle_path;                    ///< vehicle file; empty: the scenario's
   std::string scenario_path;                   ///< scenario file; empty: the training yard
-  std::vector<std::string> check_paths;        ///< only validate these scenario files
+  std::vector<std::string> check_paths;        ///< only validate these files
+  std::optional<std::string> bindings_path;    ///< input bindings instead of the shipped ones
   std::optional<std::string> audio_wav_path;   ///< write what the listener heard (headless)
   double volume = 1.0;                         ///< master volume 0..1
   bool mute = false;                           ///< start muted
-  uint64_t seed = 1;                           ///< run seed (with seed_given)
-  bool seed_given = false;                     ///< --seed overrides the scenario's seed
-  double step_hz = 240.0;                      ///< fixed physics rate
+  std::optional<uint64_t> seed;                ///< overrides the scenario's seed
+  std::optional<double> step_hz;               ///< overrides the scenario's physics rate
   bool quiet = false;                          ///< print only the summary
+  bool skip_briefing = false;                  ///< a window run starts driving at once
   bool help = false;                           ///< print usage and stop
+};
+
+/// How a run ends, as its exit status: CI can gate on it.
+enum ExitCode : int {
+  kExitSuccess = 0,   ///< every objective met (or the replay matched)
+  kExitError = 1,     ///< an output could not be written, or a replay diverged
+  kExitBadInput = 2,  ///< a bad flag, scenario, vehicle file, script, bindings or recording
+  kExitFailure = 3,   ///< an objective failed
+  kExitTimeOut = 4,   ///< the scenario's time limit passed first
+  kExitStopped = 5,   ///< stopped before its end: the operator quit, or --seconds ran out
+  kExitAborted = 6,   ///< the vehicle could not be kept stable (a reset storm)
 };
 
 /// Parses argv; every bad flag or value is reported.

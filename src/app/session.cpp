@@ -3,42 +3,35 @@
 #include <SDL.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <future>
+#include <mutex>
 
+#include "rcvsim/core/files.h"
 #include "rcvsim/core/log.h"
+#include "rcvsim/input/controls_legend.h"
 #include "rcvsim/render/view_pose.h"
+#include "rcvsim/sim/build_cost.h"
 
 namespace rcvsim {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-const Clock::time_point kProcessStart = Clock::now();
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// a real-time loop catches up at most this much simulated time after a stall (s)
-constexpr double kMaxCatchUp = 0.25;
-
-// replays recorded frames in order
-class RecordedDriver : public Autopilot {
- public:
-  explicit RecordedDriver(const std::vector<ControlFrame>& frames) : frames_(frames) {}
-  ControlFrame next(double) override {
-    return index_ < frames_.size() ? frames_[index_++] : ControlFrame{};
-  }
-
- private:
-  const std::vector<ControlFrame>& frames_;
-  size_t index_ = 0;
-};
+// a headless run without --seconds stops here, if its scenario has not ended first (s)
+constexpr double kHeadlessSeconds = 10.0;
+// a vehicle file is a page of text; anything much larger is not one
+constexpr size_t kMaxVehicleFileBytes = 1u << 20;
 
 Result<std::unique_ptr<Autopilot>> makeDriver(const std::string& autopilot,
                                               const std::optional<Recording>& replay) {
-  if (replay) return std::unique_ptr<Autopilot>(new RecordedDriver(replay->frames));
+  if (replay) return std::unique_ptr<Autopilot>(new ReplayAutopilot(*replay));
   if (autopilot.empty()) return std::unique_ptr<Autopilot>();  // the operator drives
   if (autopilot == "flipflop") return std::unique_ptr<Autopilot>(new FlipFlopAutopilot());
   if (autopilot == "none") return std::unique_ptr<Autopilot>(new IdleAutopilot());
@@ -71,95 +64,242 @@ int startView(const Scenario& scenario, const TrackedVehicleSettings& vehicle, i
   return fallback;
 }
 
+// the controls of one device as the briefing lists them
+std::vector<LegendRow> legendRows(const InputConfig& config, ControlDevice device) {
+  std::vector<LegendRow> rows;
+  for (auto& [action, controls] : controlsLegend(config, device))
+    rows.push_back({action, controls});
+  return rows;
+}
+
+// the first control of `action` on `device`, as the legend names it
+std::string controlOf(const InputConfig& config, ControlDevice device, Action action) {
+  const std::string label(actionLabel(action));
+  for (auto& [name, controls] : controlsLegend(config, device))
+    if (name == label) return controls.substr(0, controls.find(" / "));
+  return "?";
+}
+
 }  // namespace
 
 Session::Session(const AppOptions& options, Scenario scenario)
     : options_(options), scenario_(std::move(scenario)) {}
 
-Session::~Session() = default;
+Session::~Session() {
+  // the renderer and the UI layer use the GL context, so they go before it
+  renderer_.reset();
+  ui_.reset();
+}
+
+Result<Scenario> replayScenario(const Recording& replay, const std::string& replay_path,
+                                const AppPaths& paths) {
+  std::error_code ec;
+  // the scenario's own files where it lay when recorded, else beside the recording
+  const std::filesystem::path folder = std::filesystem::is_directory(replay.scenario_folder, ec)
+                                           ? std::filesystem::path(replay.scenario_folder)
+                                           : std::filesystem::path(replay_path).parent_path();
+  Result<Scenario> scenario =
+      parseScenario(replay.scenario_text, replay_path + "#" + replay.scenario_name, folder.string(),
+                    paths.assets);
+  if (!scenario) return scenario.errors();
+  Result<TrackedVehicleSettings> vehicle =
+      parseVehicleSettings(replay.vehicle_text, replay_path + "#vehicle");
+  if (!vehicle) return vehicle.errors();
+  scenario->sim.vehicle = vehicle.value();
+  scenario->sim.seed = replay.seed;
+  scenario->sim.step_hz = replay.step_hz;
+  return scenario;
+}
+
+namespace {
+
+// what a new run runs: the scenario file, with the options' vehicle, seed and rate over its own
+Result<Scenario> runScenario(const AppOptions& options, const AppPaths& paths,
+                             std::string& vehicle_text) {
+  const std::string path =
+      options.scenario_path.empty() ? paths.defaultScenario() : options.scenario_path;
+  Result<Scenario> scenario = loadScenario(path, paths.assets);
+  if (!scenario) return scenario.errors();
+  const std::string vehicle_path =
+      options.vehicle_path.empty() ? scenario->vehicle_path : options.vehicle_path;
+  Result<std::string> text = readFileLimited(vehicle_path, kMaxVehicleFileBytes, "vehicle file");
+  if (!text) return text.errors();
+  Result<TrackedVehicleSettings> vehicle = parseVehicleSettings(text.value(), vehicle_path);
+  if (!vehicle) return vehicle.errors();
+  vehicle_text = std::move(text).value();
+  scenario->sim.vehicle = vehicle.value();
+  if (options.seed) scenario->sim.seed = *options.seed;
+  if (options.step_hz) scenario->sim.step_hz = *options.step_hz;
+  return scenario;
+}
+
+}  // namespace
 
 Result<std::unique_ptr<Session>> Session::create(const AppOptions& options, const AppPaths& paths) {
   std::optional<Recording> replay;
+  std::string vehicle_text;
   if (options.replay_path) {
     Result<Recording> loaded = readRecording(*options.replay_path);
     if (!loaded) return loaded.errors();
     replay = std::move(loaded).value();
   }
-  // the run's world, vehicle, props and objectives come from a scenario file
-  const std::string scenario_path =
-      replay ? replay->world
-             : (options.scenario_path.empty() ? paths.defaultScenario() : options.scenario_path);
-  Result<Scenario> scenario = loadScenario(scenario_path, paths.assets);
+  Result<Scenario> scenario = replay ? replayScenario(*replay, *options.replay_path, paths)
+                                     : runScenario(options, paths, vehicle_text);
   if (!scenario) return scenario.errors();
   std::unique_ptr<Session> session(new Session(options, std::move(scenario).value()));
   Session& s = *session;
-  s.scenario_path_ = scenario_path;
   s.replay_ = std::move(replay);
-  s.recording_ = s.replay_.value_or(Recording{});
-  if (!s.replay_) {
-    s.recording_.seed = options.seed;
-    s.recording_.step_hz = options.step_hz;
-    s.recording_.vehicle = options.vehicle_path;
-    s.recording_.world = scenario_path;
-  }
   s.def_ = s.scenario_.sim;
-  s.def_.seed = s.replay_ || options.seed_given ? s.recording_.seed : s.def_.seed;
-  s.recording_.seed = s.def_.seed;
-  s.def_.step_hz = s.recording_.step_hz;
-  if (!s.recording_.vehicle.empty()) {
-    Result<TrackedVehicleSettings> vehicle = loadVehicleSettings(s.recording_.vehicle);
-    if (!vehicle) return vehicle.errors();
-    s.def_.vehicle = vehicle.value();
-  }
+  Recording& header = s.recording_header_;
+  header.seed = s.def_.seed;
+  header.step_hz = s.def_.step_hz;
+  header.scenario_name = std::filesystem::path(s.scenario_.source_path).filename().string();
+  header.scenario_folder = s.scenario_.base_dir;
+  header.scenario_text = s.scenario_.source_text;
+  header.vehicle_text = vehicle_text;
+  s.recording_ = header;
   if (!options.quiet)
-    std::printf("scenario     %s (%s)\n", s.scenario_.name.c_str(), scenario_path.c_str());
-
-  // in a window with no autopilot the operator drives; without a window an autopilot must
-  s.windowed_ = !options.headless && !options.no_render;
-  const std::string autopilot =
-      options.autopilot.empty() && !s.windowed_ ? "flipflop" : options.autopilot;
-  Result<std::unique_ptr<Autopilot>> driver = makeDriver(autopilot, s.replay_);
-  if (!driver) return driver.errors();
-  s.driver_ = std::move(driver).value();
-  Result<std::unique_ptr<Simulation>> sim = Simulation::create(s.def_);
-  if (!sim) return sim.errors();
-  s.sim_ = std::move(sim).value();
-  const Vec3& op = RendererSettings{}.views.operator_position;
-  s.operator_ground_ = s.sim_->terrain().heightAt(op.x(), op.y());
-  if (Status views = s.openViews(paths); !views) return views.errors();
-  if (Status sound = s.openSound(paths); !sound) return sound.errors();
-  s.steps_ = s.replay_ ? s.replay_->frames.size()
-                       : static_cast<uint64_t>(std::llround(options.seconds * s.def_.step_hz));
-  s.hud_.active_view = startView(s.scenario_, s.def_.vehicle, s.hud_.active_view);
+    std::printf("scenario     %s (%s)\n", s.scenario_.name.c_str(),
+                s.scenario_.source_path.c_str());
+  if (Status prepared = s.prepare(paths); !prepared) return prepared.errors();
   return session;
 }
 
-// the view side: a window, or EGL with no display; the renderer only ever sees snapshots
-Status Session::openViews(const AppPaths& paths) {
-  if (!options_.no_render) {
-    Result<std::unique_ptr<GlContext>> made =
-        windowed_ ? createWindowContext("rcvsim", options_.width, options_.height, true)
-                  : createHeadlessContext();
-    if (!made) return made.errors();
-    context_ = std::move(made).value();
-    RendererSettings settings;
-    settings.width = options_.width;
-    settings.height = options_.height;
-    settings.assets_dir = paths.assets + "/models";
-    applyScenarioLook(scenario_, settings);
-    Result<std::unique_ptr<Renderer>> built =
-        Renderer::create(*context_, settings, sim_->terrain(), def_.vehicle,
-                         {sim_->model(), def_.surfaces, sim_->plants(), def_.wind});
-    if (!built) return built.errors();
-    renderer_ = std::move(built).value();
-    if (!options_.quiet) std::printf("rendering with %s\n", context_->rendererName().c_str());
-  }
-  if (windowed_ && !driver_) {
-    SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER);
-    Result<InputConfig> bindings = loadInputConfig(paths.assets + "/input/bindings.toml");
+// the driver, the window and its input, the simulation, the views and the sound
+Status Session::prepare(const AppPaths& paths) {
+  // in a window with no autopilot the operator drives; without a window an autopilot must
+  windowed_ = !options_.headless && !options_.no_render;
+  autopilot_ = options_.autopilot.empty() && !windowed_ ? "flipflop" : options_.autopilot;
+  Result<std::unique_ptr<Autopilot>> driver = makeDriver(autopilot_, replay_);
+  if (!driver) return driver.errors();
+  driver_ = std::move(driver).value();
+  // the bindings are read before any window opens, so a bad file costs no window
+  if (windowed_) {
+    Result<InputConfig> bindings =
+        loadInputConfig(options_.bindings_path.value_or(paths.assets + "/input/bindings.toml"));
     if (!bindings) return bindings.errors();
-    input_ = std::make_unique<ControlInput>(bindings.value());
+    bindings_ = bindings.value();
   }
+  if (Status opened = openContext(paths); !opened) return opened.errors();
+  Result<std::unique_ptr<Simulation>> sim = buildSimulation();
+  if (!sim) {
+    std::vector<Error> errors = sim.errors();
+    locateInScenario(errors, scenario_);
+    return errors;
+  }
+  sim_ = std::move(sim).value();
+  const Vec3& op = RendererSettings{}.views.operator_position;
+  operator_ground_ = sim_->terrain().heightAt(op.x(), op.y());
+  if (Status views = openViews(paths); !views) return views.errors();
+  if (Status sound = openSound(paths); !sound) return sound.errors();
+  // a replay runs as long as it was recorded; a headless run 10 s unless told; a window until
+  // the trainee quits, unless told
+  const double seconds = options_.seconds.value_or(windowed_ ? 1e9 : kHeadlessSeconds);
+  steps_ = replay_ ? replay_->frame_count
+                   : static_cast<uint64_t>(std::llround(std::min(seconds, 1e9) * def_.step_hz));
+  hud_.active_view = startView(scenario_, def_.vehicle, hud_.active_view);
+  // a window opens on the briefing; a replay, a headless run or --skip-briefing drive at once
+  const bool brief = windowed_ && !replay_ && !options_.skip_briefing;
+  muted_before_pause_ = options_.mute;
+  enterPhase(brief ? SessionPhase::Briefing : SessionPhase::Driving);
+  return Ok{};
+}
+
+// a window (titled with the scenario) or EGL with no display, its input and the UI layer, so a
+// slow build can already show its progress
+Status Session::openContext(const AppPaths& paths) {
+  if (options_.no_render) return Ok{};
+  Result<std::unique_ptr<GlContext>> made =
+      windowed_
+          ? createWindowContext("rcvsim - " + scenario_.name, options_.width, options_.height, true)
+          : createHeadlessContext();
+  if (!made) return made.errors();
+  context_ = std::move(made).value();
+  Result<std::unique_ptr<UiLayer>> ui = UiLayer::create({options_.height});
+  if (!ui) return ui.errors();
+  ui_ = std::move(ui).value();
+  if (bindings_) {
+    SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER);
+    // SDL does not announce a joystick again once it has a mapping: mappings go first
+    loadGamepadMappings(paths.assets + "/input/gamecontrollerdb.txt");
+    input_ = std::make_unique<ControlInput>(*bindings_);
+  }
+  training_ = std::make_unique<TrainingUi>(sessionInfo());
+  return Ok{};
+}
+
+SessionInfo Session::sessionInfo() const {
+  SessionInfo info;
+  info.name = scenario_.name;
+  info.description = scenario_.description;
+  for (const PropDef& p : def_.props) info.prop_names.push_back(p.name);
+  info.tip_roll_deg = def_.vehicle.tipOverRollDeg();
+  info.tip_pitch_deg = def_.vehicle.tipOverPitchDeg();
+  info.device = replay_ ? "replay" : !autopilot_.empty() ? "autopilot" : "keyboard";
+  if (bindings_) {
+    const bool pad = input_ && input_->connectedGamepads() > 0;
+    const ControlDevice device = pad ? ControlDevice::Gamepad : ControlDevice::Keyboard;
+    info.controls = legendRows(*bindings_, device);
+    if (autopilot_.empty() && !replay_) info.device = input_->deviceName();
+    info.start_control = pad ? "A" : "Enter";
+    info.pause_control = controlOf(*bindings_, device, Action::Pause);
+    info.tow_control = controlOf(*bindings_, device, Action::Tow);
+    info.carry_control = controlOf(*bindings_, device, Action::Carry);
+  }
+  return info;
+}
+
+// the simulation, on a worker thread with a progress bar in the window when its estimated
+// build time is long, with a line per stage on the terminal
+Result<std::unique_ptr<Simulation>> Session::buildSimulation() {
+  const BuildCost cost = estimateBuildCost(scenario_);
+  if (cost.seconds <= BuildLimits{}.warn_seconds) return Simulation::create(def_);
+  std::printf("building     %s: about %.0f s\n", scenario_.name.c_str(), cost.seconds);
+  std::mutex mutex;
+  std::string stage = "terrain";
+  double fraction = 0;
+  const BuildProgress progress = [&](const std::string& name, double done) {
+    std::printf("building     %s (%.0f %%)\n", name.c_str(), 100 * done);
+    std::fflush(stdout);
+    const std::lock_guard<std::mutex> lock(mutex);
+    stage = name;
+    fraction = done;
+  };
+  if (!windowed_ || !ui_) return Simulation::create(def_, progress);
+  const Clock::time_point start = Clock::now();
+  auto job = std::async(std::launch::async, [&] { return Simulation::create(def_, progress); });
+  while (job.wait_for(std::chrono::milliseconds(40)) != std::future_status::ready) {
+    pollEvents();  // the window stays responsive; a quit takes effect once it is built
+    const std::lock_guard<std::mutex> lock(mutex);
+    // between stages the bar moves on with the clock, never past the estimate's end
+    drawLoading(stage, std::max(fraction, std::min(0.95, secondsSince(start) / cost.seconds)));
+  }
+  return job.get();
+}
+
+void Session::drawLoading(const std::string& stage, double fraction) {
+  int w = options_.width, h = options_.height;
+  context_->drawableSize(w, h);
+  ui_->beginFrame(w, h, 0.04, {});
+  training_->drawLoading(stage, fraction, w, h);
+  ui_->present(*context_);
+}
+
+// the renderer only ever sees snapshots
+Status Session::openViews(const AppPaths& paths) {
+  if (!context_) return Ok{};
+  if (windowed_) drawLoading("the views", 0.95);
+  RendererSettings settings;
+  settings.width = options_.width;
+  settings.height = options_.height;
+  settings.assets_dir = paths.assets + "/models";
+  applyScenarioLook(scenario_, settings);
+  Result<std::unique_ptr<Renderer>> built =
+      Renderer::create(*context_, settings, sim_->terrain(), def_.vehicle,
+                       {sim_->model(), def_.surfaces, sim_->plants(), def_.wind});
+  if (!built) return built.errors();
+  renderer_ = std::move(built).value();
+  if (!options_.quiet) std::printf("rendering with %s\n", context_->rendererName().c_str());
   return Ok{};
 }
 
@@ -187,88 +327,33 @@ Status Session::openSound(const AppPaths& paths) {
   return Ok{};
 }
 
+// the same scenario from its start: a new simulation and driver, a fresh recording and HUD
+void Session::restart() {
+  Result<std::unique_ptr<Simulation>> sim = buildSimulation();
+  Result<std::unique_ptr<Autopilot>> driver = makeDriver(autopilot_, replay_);
+  if (!sim || !driver) {
+    logWarning("the scenario could not be built again; the session ends");
+    quit_ = true;
+    return;
+  }
+  sim_ = std::move(sim).value();
+  driver_ = std::move(driver).value();
+  recording_ = recording_header_;
+  events_.clear();
+  frame_events_.clear();
+  pending_buttons_ = 0;
+  held_control_.reset();
+  audio_time_ = 0;
+  hud_.active_view = startView(scenario_, def_.vehicle, HudState{}.active_view);
+  training_->reset();
+  ++restarts_;
+  enterPhase(SessionPhase::Driving);
+}
+
 Recording Session::recording() const {
   Recording r = recording_;
-  r.frames = recorded_;
   r.final_hash = sim_->stateHash();
   return r;
-}
-
-void Session::stepOnce(const ControlFrame& control) {
-  if (options_.record_path) recorded_.push_back(control);
-  const int views = viewCount(int(def_.vehicle.cameras.size()));
-  applyHudButtons(hud_, control.buttons, views);
-  frame_buttons_ |= control.buttons;
-  quit_ |= (control.buttons & kButtonQuit) != 0;
-  sim_->step(control);
-  for (const Event& e : sim_->events()) {
-    ++event_count_;
-    if (!options_.quiet)
-      std::printf("[t=%7.3f] %s: %s\n", e.time, eventKindName(e.kind),
-                  describeEvent(e, def_).c_str());
-    frame_events_.push_back(e);
-  }
-}
-
-// one view update: the sound heard since the last one, then (when rendering) a frame
-void Session::present(bool draw) {
-  const SimSnapshot snapshot = sim_->snapshot();
-  if (audio_) {
-    const double dt = sim_->time() - audio_time_;
-    audio_time_ = sim_->time();
-    audio_->handleButtons(std::exchange(frame_buttons_, 0));
-    const ViewPose view = viewPose(hud_.active_view, snapshot.vehicle.chassis, def_.vehicle.cameras,
-                                   RendererSettings{}.views, operator_ground_);
-    audio_->update(snapshot, frame_events_, {view.eye, view.orientation()}, dt);
-    if (wav_) wav_->append(audio_->renderLoopbackFor(dt));
-  }
-  frame_events_.clear();
-  if (!draw) return;
-  const Clock::time_point start = Clock::now();
-  renderer_->render(snapshot, hud_);
-  renderer_->finish();
-  timings_.frame_ms.push_back(1000 * secondsSince(start));
-  if (timings_.frame_ms.size() == 1) timings_.first_frame_s = secondsSince(kProcessStart);
-}
-
-// real time: as many fixed steps as the wall clock asks for, then one frame
-void Session::runWindowed() {
-  Clock::time_point last = Clock::now();
-  double pending = 0;
-  while (!quit_ && sim_->stepCount() < steps_) {
-    SDL_Event event;
-    while (SDL_PollEvent(&event)) {
-      if (input_ && input_->handleEvent(event)) continue;
-      quit_ |= event.type == SDL_QUIT;
-    }
-    const Clock::time_point now = Clock::now();
-    pending = std::min(pending + std::chrono::duration<double>(now - last).count(), kMaxCatchUp);
-    last = now;
-    for (; pending >= sim_->stepSeconds() && sim_->stepCount() < steps_;
-         pending -= sim_->stepSeconds())
-      stepOnce(input_ ? input_->frame(sim_->stepSeconds()) : driver_->next(sim_->time()));
-    present(true);
-  }
-}
-
-// as fast as it goes; a headless run ends with the scenario's result, or at --seconds
-void Session::runHeadless() {
-  const auto steps_per_frame = std::max<uint64_t>(1, std::llround(def_.step_hz / options_.fps));
-  while (sim_->stepCount() < steps_ && (replay_ || sim_->runState() == RunState::Running)) {
-    stepOnce(driver_->next(sim_->time()));
-    if (sim_->stepCount() % steps_per_frame == 0 || sim_->stepCount() == steps_ ||
-        sim_->runState() != RunState::Running)
-      present(renderer_ != nullptr);
-  }
-}
-
-void Session::run() {
-  const Clock::time_point start = Clock::now();
-  if (windowed_)
-    runWindowed();
-  else
-    runHeadless();
-  timings_.wall_s = secondsSince(start);
 }
 
 }  // namespace rcvsim

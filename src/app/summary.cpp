@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <fstream>
 
+#include "rcvsim/core/files.h"
 #include "rcvsim/core/hash.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
+#include "run_report.h"
 
 namespace rcvsim {
 
@@ -30,23 +32,6 @@ double percentile(std::vector<double> values, double fraction) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
   return values[std::min(values.size() - 1, size_t(fraction * double(values.size())))];
-}
-
-Status writeJson(const std::string& path, const Session& session) {
-  const Simulation& sim = session.simulation();
-  const Pose pose = sim.vehicle().chassisPose();
-  std::ofstream out(path);
-  out.precision(17);
-  out << "{\n  \"distance_m\": " << sim.distanceTravelled() << ",\n  \"state_hash\": \""
-      << hashToHex(sim.stateHash()) << "\",\n  \"seconds\": " << sim.time()
-      << ",\n  \"steps\": " << sim.stepCount()
-      << ",\n  \"final_pose\": {\"x\": " << pose.position.x() << ", \"y\": " << pose.position.y()
-      << ", \"z\": " << pose.position.z() << ", \"yaw_deg\": " << pose.yaw() * 180 / M_PI
-      << "},\n  \"stability_resets\": " << sim.stabilityResets()
-      << ",\n  \"events\": " << session.eventCount()
-      << ",\n  \"median_frame_ms\": " << percentile(session.timings().frame_ms, 0.5) << "\n}\n";
-  if (!out) return Error{path, 0, 0, "", "cannot write JSON summary"};
-  return Ok{};
 }
 
 const char* resultText(RunState state) {
@@ -78,9 +63,9 @@ void printSummary(const Session& session, const AppOptions& options) {
   std::printf("result       %s\n", resultText(sim.runState()));
   for (const ObjectiveSnapshot& o : sim.snapshot().objectives)
     std::printf("  [%s] %s\n",
-                o.done     ? "done"
-                : o.failed ? "FAILED"
-                           : "    ",
+                o.done()     ? "done"
+                : o.failed() ? "FAILED"
+                             : "    ",
                 o.description.c_str());
 }
 
@@ -94,12 +79,17 @@ Status writeOutputs(Session& session, const AppOptions& options) {
       return s;
     std::printf("screenshot   %s\n", options.screenshot_path->c_str());
   }
-  if (options.json_path)
-    if (Status s = writeJson(*options.json_path, session); !s) return s;
+  if (options.json_path || options.junit_path) {
+    const RunReport report = makeRunReport(session);
+    if (options.json_path)
+      if (Status s = writeFileAtomically(*options.json_path, runReportJson(report)); !s) return s;
+    if (options.junit_path)
+      if (Status s = writeFileAtomically(*options.junit_path, runReportJUnit(report)); !s) return s;
+  }
   if (options.record_path) {
     const Recording recording = session.recording();
     if (Status s = writeRecording(*options.record_path, recording); !s) return s;
-    std::printf("recorded     %zu frames to %s\n", recording.frames.size(),
+    std::printf("recorded     %llu frames to %s\n", (unsigned long long)recording.frame_count,
                 options.record_path->c_str());
   }
   return Ok{};

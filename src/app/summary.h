@@ -1,5 +1,5 @@
-// What a finished run prints and writes: the summary on the terminal, the JSON summary, the
-// screenshot, the recording and the replay check.
+// What a finished run prints and writes: the summary on the terminal, the JSON summary and the
+// JUnit report (made in run_report.cpp), the screenshot, the recording and the replay check.
 #pragma once
 
 #include "session.h"

@@ -17,10 +17,11 @@ const char* nameOf(const std::array<const char*, N>& names, Enum value) {
 }  // namespace
 
 const char* eventKindName(EventKind kind) {
-  static constexpr std::array<const char*, 13> kNames = {
+  static constexpr std::array<const char*, 15> kNames = {
       "stability_reset", "body_removed",      "gear_changed", "handbrake_changed", "impact",
       "break",           "fragments_expired", "attach",       "release",           "rope_taut",
-      "objective_done",  "objective_failed",  "run_finished"};
+      "objective_done",  "objective_failed",  "run_finished", "action_refused",    "vehicle_reset"};
+  static_assert(kNames.size() == size_t(EventKind::VehicleReset) + 1);
   return nameOf(kNames, kind);
 }
 
@@ -42,8 +43,8 @@ const char* bodyRoleName(BodyRole role) {
 }
 
 const char* runStateName(RunState state) {
-  static constexpr std::array<const char*, 4> kNames = {"running", "success", "failure",
-                                                        "time-out"};
+  static constexpr std::array<const char*, 5> kNames = {"running", "success", "failure", "time-out",
+                                                        "aborted"};
   return nameOf(kNames, state);
 }
 

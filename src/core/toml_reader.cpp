@@ -47,6 +47,11 @@ std::pair<int, int> TomlTable::position(const char* key, size_t index) const {
   return {int(node->source().begin.line), int(node->source().begin.column)};
 }
 
+std::pair<int, int> TomlTable::where() const {
+  if (!table_) return {0, 0};
+  return {int(table_->source().begin.line), int(table_->source().begin.column)};
+}
+
 const toml::node* TomlTable::find(const char* key) {
   known_.emplace_back(key);
   return table_ ? table_->get(key) : nullptr;
@@ -109,22 +114,54 @@ void TomlTable::string(const char* key, std::string& out) {
   readString(key, out);
 }
 
+namespace {
+
+// `count` numbers from an array, each in [lo, hi]; the problem, or empty when they are good
+std::string readNumbers(const toml::array& array, size_t count, double lo, double hi, double* out) {
+  if (array.size() != count) return "expected an array of " + std::to_string(count) + " numbers";
+  for (size_t i = 0; i < count; ++i) {
+    const std::optional<double> v = array[i].value<double>();
+    if (!v || !(array[i].is_integer() || array[i].is_floating_point()))
+      return "element " + std::to_string(i) + " is not a number";
+    if (!std::isfinite(*v) || *v < lo || *v > hi)
+      return "element " + std::to_string(i) + " = " + formatNumber(*v) + " is out of range [" +
+             formatNumber(lo) + ", " + formatNumber(hi) + "]";
+    out[i] = *v;
+  }
+  return "";
+}
+
+}  // namespace
+
 void TomlTable::vec3(const char* key, Vec3& out, double lo, double hi) {
   const toml::node* node = find(key);
   if (!node) return;
   const toml::array* array = node->as_array();
-  if (!array || array->size() != 3) return fail(key, "expected an array of 3 numbers");
+  if (!array) return fail(key, "expected an array of 3 numbers");
   Vec3 value;
-  for (size_t i = 0; i < 3; ++i) {
-    const std::optional<double> v = (*array)[i].value<double>();
-    if (!v || !((*array)[i].is_integer() || (*array)[i].is_floating_point()))
-      return fail(key, "element " + std::to_string(i) + " is not a number");
-    if (!std::isfinite(*v) || *v < lo || *v > hi)
-      return fail(key, "element " + std::to_string(i) + " = " + formatNumber(*v) +
-                           " is out of range [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
-    value[int(i)] = *v;
-  }
+  if (const std::string problem = readNumbers(*array, 3, lo, hi, value.data()); !problem.empty())
+    return fail(key, problem);
   out = value;
+}
+
+void TomlTable::points(const char* key, std::vector<Eigen::Vector2d>& out, double lo, double hi,
+                       size_t min_count) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  const toml::array* array = node->as_array();
+  if (!array || array->size() < min_count)
+    return fail(
+        key, "expected an array of at least " + std::to_string(min_count) + " points, each [x, y]");
+  std::vector<Eigen::Vector2d> value;
+  for (size_t i = 0; i < array->size(); ++i) {
+    const toml::array* point = (*array)[i].as_array();
+    Eigen::Vector2d p;
+    const std::string problem =
+        point ? readNumbers(*point, 2, lo, hi, p.data()) : "expected [x, y]";
+    if (!problem.empty()) return fail(key, i, problem);
+    value.push_back(p);
+  }
+  out = std::move(value);
 }
 
 void TomlTable::table(const char* key, const std::function<void(TomlTable&)>& read) {

@@ -61,6 +61,11 @@ void appendText(std::vector<HudQuad>& out, const std::string& text, float x, flo
   }
 }
 
+double displayedKmh(double metres_per_second) {
+  const double kmh = std::round(metres_per_second * 36.0) / 10.0;
+  return kmh == 0.0 ? 0.0 : kmh;  // -0.0 compares equal to 0 and becomes +0
+}
+
 float textWidth(const std::string& text, float scale) {
   std::string copy = text;
   return static_cast<float>(stb_easy_font_width(copy.data())) * scale;
@@ -72,7 +77,7 @@ constexpr uint32_t kPanel = 0x99000000u;  // translucent black behind text
 constexpr uint32_t kText = 0xffffffffu;
 constexpr uint32_t kWarning = 0xff3050ffu;  // handbrake in red
 constexpr uint32_t kSlotFrame = 0xff202020u;
-constexpr uint32_t kActiveVeil = 0x59ffffffu;  // 35 % white over the main view
+constexpr uint32_t kActiveVeil = 0x99000000u;  // 60 % black: the feed's last image, dimmed
 
 void frameRect(std::vector<HudQuad>& out, const Rect& r, float t, uint32_t rgba) {
   const float x0 = r.x, y0 = r.y, x1 = r.x + r.w, y1 = r.y + r.h;
@@ -101,6 +106,12 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
     if (static_cast<int>(v) == state.active_view) {
       out.push_back({float(r.x), float(r.y), float(r.x + r.w), float(r.y + r.h), kActiveVeil});
       frameRect(out, r, 2, kActiveSlotBorder);
+      const float scale = r.h >= 100 ? 2.0f : 1.0f;
+      // the short form where the long one would spill out of a small slot
+      const std::string note =
+          textWidth("ON MAIN VIEW", scale) + 4 <= float(r.w) ? "ON MAIN VIEW" : "MAIN";
+      appendText(out, note, float(r.x) + 0.5f * (float(r.w) - textWidth(note, scale)),
+                 float(r.y) + 0.5f * float(r.h) - 4 * scale, scale, kActiveSlotBorder);
     } else {
       frameRect(out, r, 1, kSlotFrame);
     }
@@ -119,8 +130,8 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
                 state.active_view >= 0 && size_t(state.active_view) < names.size()
                     ? upper(names[state.active_view]).c_str()
                     : "?",
-                readout.speed_mps * 3.6, readout.gear == Gear::Low ? "LOW" : "NORMAL", minutes,
-                readout.time_s - 60.0 * minutes);
+                displayedKmh(readout.speed_mps), readout.gear == Gear::Low ? "LOW" : "NORMAL",
+                minutes, readout.time_s - 60.0 * minutes);
   std::string text = line;
   const std::string brake = readout.handbrake ? "   HANDBRAKE" : "";
   if (state.show_frame_time) {

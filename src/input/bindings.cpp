@@ -198,7 +198,9 @@ InputConfig defaultInputConfig() {
   keys(Action::Carry, {SDL_SCANCODE_E});
   keys(Action::ToggleStats, {SDL_SCANCODE_F3});
   keys(Action::Mute, {SDL_SCANCODE_M});
-  keys(Action::Quit, {SDL_SCANCODE_ESCAPE});
+  // Escape pauses rather than quits: quitting and resetting the vehicle go through the pause
+  // menu, so that a stray key can neither end the session nor count a reset against the trainee
+  keys(Action::Pause, {SDL_SCANCODE_P, SDL_SCANCODE_ESCAPE});
 
   const auto buttons = [&](Action action, std::vector<SDL_GameControllerButton> list) {
     b.buttons[index(action)] = std::move(list);
@@ -210,7 +212,7 @@ InputConfig defaultInputConfig() {
   buttons(Action::Tow, {SDL_CONTROLLER_BUTTON_X});
   buttons(Action::Carry, {SDL_CONTROLLER_BUTTON_Y});
   buttons(Action::ToggleStats, {SDL_CONTROLLER_BUTTON_BACK});
-  buttons(Action::Quit, {SDL_CONTROLLER_BUTTON_START});
+  buttons(Action::Pause, {SDL_CONTROLLER_BUTTON_START});
 
   b.axes[index(AnalogTarget::Throttle)] = {{SDL_CONTROLLER_AXIS_LEFTY, true}};  // stick up = +
   b.axes[index(AnalogTarget::Steering)] = {{SDL_CONTROLLER_AXIS_LEFTX, false}};

@@ -29,6 +29,28 @@ bool hasContent(const std::string& path) {
   return false;
 }
 
+// The fixed menu keys, by position like the bindings: not rebindable, so that a bad bindings
+// file cannot lock the operator out of the menus.
+struct MenuKey {
+  SDL_Scancode code;
+  bool MenuInput::*edge;
+};
+constexpr MenuKey kMenuKeys[] = {
+    {SDL_SCANCODE_UP, &MenuInput::up},          {SDL_SCANCODE_W, &MenuInput::up},
+    {SDL_SCANCODE_KP_8, &MenuInput::up},        {SDL_SCANCODE_DOWN, &MenuInput::down},
+    {SDL_SCANCODE_S, &MenuInput::down},         {SDL_SCANCODE_KP_2, &MenuInput::down},
+    {SDL_SCANCODE_RETURN, &MenuInput::confirm}, {SDL_SCANCODE_KP_ENTER, &MenuInput::confirm},
+    {SDL_SCANCODE_SPACE, &MenuInput::confirm},  {SDL_SCANCODE_ESCAPE, &MenuInput::back},
+    {SDL_SCANCODE_BACKSPACE, &MenuInput::back},
+};
+constexpr bool MenuInput::*kMenuEdges[] = {&MenuInput::up, &MenuInput::down, &MenuInput::confirm,
+                                           &MenuInput::back};
+
+// Left stick travel that counts as a menu press, and the travel it must fall back below before
+// it can press again, so that a stick held near the threshold does not flicker presses.
+constexpr float kMenuStickPress = 0.5f;
+constexpr float kMenuStickRelease = 0.4f;
+
 }  // namespace
 
 int loadGamepadMappings(const std::string& path) {
@@ -58,6 +80,11 @@ ControlInput::ControlInput(const InputConfig& config)
       button_actions_[static_cast<std::size_t>(button)] = static_cast<Action>(i);
     }
   }
+  for (const MenuKey& key : kMenuKeys) menu_keys_.emplace(key.code, key.edge);
+  // the key that opened the pause menu closes it; a fixed menu key keeps its own meaning
+  for (SDL_Scancode key : bindings_.keys[index(Action::Pause)]) {
+    menu_keys_.emplace(key, &MenuInput::back);
+  }
   // devices plugged in before we existed; their added events may already have been pumped
   for (int device = 0; device < SDL_NumJoysticks(); ++device) {
     if (SDL_IsGameController(device)) {
@@ -72,20 +99,9 @@ ControlInput::~ControlInput() = default;
 
 bool ControlInput::handleEvent(const SDL_Event& event) {
   switch (event.type) {
-    case SDL_KEYDOWN: {
-      const SDL_Scancode key = event.key.keysym.scancode;
-      const auto it = key_actions_.find(key);
-      if (it == key_actions_.end()) return false;
-      if (held_keys_.insert(key).second) mapper_.press(it->second);  // auto-repeat is not a press
-      return true;
-    }
-    case SDL_KEYUP: {
-      const SDL_Scancode key = event.key.keysym.scancode;
-      const auto it = key_actions_.find(key);
-      if (it == key_actions_.end()) return false;
-      if (held_keys_.erase(key) > 0) mapper_.release(it->second);
-      return true;
-    }
+    case SDL_KEYDOWN:
+    case SDL_KEYUP:
+      return handleKey(event.key);
     case SDL_CONTROLLERDEVICEADDED:
       openPad(event.cdevice.which);  // a device index
       return true;
@@ -100,7 +116,67 @@ bool ControlInput::handleEvent(const SDL_Event& event) {
   }
 }
 
+bool ControlInput::handleKey(const SDL_KeyboardEvent& key) {
+  const SDL_Scancode code = key.keysym.scancode;
+  const auto action = key_actions_.find(code);
+  const auto menu_key = menu_keys_.find(code);
+  const bool bound = action != key_actions_.end();
+  const bool in_menu = menu_key != menu_keys_.end();
+  if (!bound && !in_menu) return false;
+  if (key.type == SDL_KEYUP) {
+    if (held_keys_.erase(code) > 0 && bound) mapper_.release(action->second);
+    return true;
+  }
+  const bool fresh = held_keys_.insert(code).second;  // auto-repeat is not a press
+  if (fresh && bound) mapper_.press(action->second);
+  if (in_menu) {
+    bool MenuInput::*edge = menu_key->second;
+    // except in a menu's list: holding Up or Down walks it, as in any list the operator knows
+    const bool walks = edge == &MenuInput::up || edge == &MenuInput::down;
+    if (fresh || (walks && key.repeat != 0)) menu_pressed_.*edge = true;
+  }
+  return true;
+}
+
 ControlFrame ControlInput::frame(double dt) {
+  pollButtons();
+  for (Pad& pad : pads_) {
+    for (std::size_t t = 0; t < kAnalogTargetCount; ++t) {
+      for (const AxisBinding& binding : bindings_.axes[t]) {
+        const float raw =
+            normalizedAxis(SDL_GameControllerGetAxis(pad.controller.get(), binding.axis));
+        mapper_.gamepadAxis(static_cast<AnalogTarget>(t), binding.inverted ? -raw : raw);
+      }
+    }
+  }
+  // presses while driving are no menu's: the Escape or Start that pauses must not also resume,
+  // so the next menu() sees only what goes down after this frame
+  pollMenu();
+  menu_pressed_ = {};
+  return mapper_.frame(dt);
+}
+
+MenuInput ControlInput::menu() {
+  MenuInput pressed = pollMenu();
+  for (bool MenuInput::*edge : kMenuEdges) pressed.*edge = pressed.*edge || menu_pressed_.*edge;
+  menu_pressed_ = {};
+  return pressed;
+}
+
+void ControlInput::dropPresses() {
+  // catch up with the pads first: a button pressed in the menu and still held (A chose Resume)
+  // is then held for the mapper, not a fresh press for the next frame() to toggle on
+  pollButtons();
+  mapper_.dropPresses();
+}
+
+std::string ControlInput::deviceName() const {
+  if (pads_.empty()) return "keyboard";
+  const char* name = SDL_GameControllerName(pads_.front().controller.get());
+  return std::string("gamepad: ") + (name != nullptr ? name : "unnamed");
+}
+
+void ControlInput::pollButtons() {
   for (Pad& pad : pads_) {
     SDL_GameController* controller = pad.controller.get();
     // buttons are polled rather than taken from events so that a frame sees one consistent state
@@ -116,14 +192,41 @@ ControlFrame ControlInput::frame(double dt) {
         mapper_.release(*button_actions_[b]);
       }
     }
-    for (std::size_t t = 0; t < kAnalogTargetCount; ++t) {
-      for (const AxisBinding& binding : bindings_.axes[t]) {
-        const float raw = normalizedAxis(SDL_GameControllerGetAxis(controller, binding.axis));
-        mapper_.gamepadAxis(static_cast<AnalogTarget>(t), binding.inverted ? -raw : raw);
-      }
+  }
+}
+
+MenuInput ControlInput::pollMenu() {
+  MenuInput pressed;
+  for (Pad& pad : pads_) {
+    const MenuInput now = padMenuState(pad.controller.get(), pad.menu_held);
+    for (bool MenuInput::*edge : kMenuEdges) {
+      if (now.*edge && !(pad.menu_held.*edge)) pressed.*edge = true;
+    }
+    pad.menu_held = now;
+  }
+  return pressed;
+}
+
+MenuInput ControlInput::padMenuState(SDL_GameController* controller,
+                                     const MenuInput& before) const {
+  const auto held = [controller](SDL_GameControllerButton button) {
+    return SDL_GameControllerGetButton(controller, button) != 0;
+  };
+  const float stick_y =
+      normalizedAxis(SDL_GameControllerGetAxis(controller, SDL_CONTROLLER_AXIS_LEFTY));
+  MenuInput now;
+  now.up = held(SDL_CONTROLLER_BUTTON_DPAD_UP) ||  // SDL reads stick up as negative
+           -stick_y > (before.up ? kMenuStickRelease : kMenuStickPress);
+  now.down = held(SDL_CONTROLLER_BUTTON_DPAD_DOWN) ||
+             stick_y > (before.down ? kMenuStickRelease : kMenuStickPress);
+  now.confirm = held(SDL_CONTROLLER_BUTTON_A);
+  now.back = held(SDL_CONTROLLER_BUTTON_B) || held(SDL_CONTROLLER_BUTTON_START);
+  for (std::size_t b = 0; b < button_actions_.size(); ++b) {
+    if (button_actions_[b] == Action::Pause && held(static_cast<SDL_GameControllerButton>(b))) {
+      now.back = true;
     }
   }
-  return mapper_.frame(dt);
+  return now;
 }
 
 void ControlInput::rumble(double strength, int milliseconds) {
@@ -150,7 +253,8 @@ void ControlInput::openPad(int device_index) {
                SDL_GetError());
     return;
   }
-  pads_.push_back(Pad{std::unique_ptr<SDL_GameController, CloseController>(controller), id, {}});
+  pads_.push_back(
+      Pad{std::unique_ptr<SDL_GameController, CloseController>(controller), id, {}, {}});
 }
 
 void ControlInput::closePad(SDL_JoystickID id) {

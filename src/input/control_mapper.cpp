@@ -21,6 +21,10 @@ uint32_t momentaryBit(Action action) {
       return kButtonToggleStats;
     case Action::Mute:
       return kButtonMute;
+    case Action::Pause:
+      return kButtonPause;
+    case Action::ResetVehicle:
+      return kButtonResetVehicle;
     case Action::Quit:
       return kButtonQuit;
     default:
@@ -93,7 +97,16 @@ ControlFrame ControlMapper::frame(double dt) {
   out.buttons = buttons_;
   buttons_ = 0;
   axes_.fill(0.0f);
+  framed_gear_ = gear_;
+  framed_handbrake_ = handbrake_;
   return out;
+}
+
+void ControlMapper::dropPresses() {
+  // going back to the last frame's toggles undoes any number of presses since, pairs included
+  buttons_ = 0;
+  gear_ = framed_gear_;
+  handbrake_ = framed_handbrake_;
 }
 
 }  // namespace rcvsim

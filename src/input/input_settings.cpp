@@ -6,9 +6,9 @@ namespace rcvsim {
 
 namespace {
 constexpr std::array<std::string_view, kActionCount> kActionNames = {
-    "throttle_forward", "throttle_back", "steer_left",  "steer_right", "gear_toggle",
-    "handbrake_toggle", "next_camera",   "prev_camera", "tow",         "carry",
-    "toggle_stats",     "mute",          "quit",
+    "throttle_forward", "throttle_back", "steer_left",  "steer_right",   "gear_toggle",
+    "handbrake_toggle", "next_camera",   "prev_camera", "tow",           "carry",
+    "toggle_stats",     "mute",          "pause",       "reset_vehicle", "quit",
 };
 constexpr std::array<std::string_view, kActionCount> kActionLabels = {
     "Throttle forward",
@@ -23,6 +23,8 @@ constexpr std::array<std::string_view, kActionCount> kActionLabels = {
     "Carry object",
     "Frame times on/off",
     "Mute sound",
+    "Pause / menu",
+    "Reset the vehicle to its last safe pose",
     "Quit",
 };
 constexpr std::array<std::string_view, kAnalogTargetCount> kAnalogTargetNames = {

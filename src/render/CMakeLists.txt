@@ -3,11 +3,12 @@
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(rcvsim_render STATIC
-  dust_renderer.cpp gl_context.cpp gl_util.cpp image.cpp model.cpp renderer.cpp scene_batch.cpp
-  terrain_mesh.cpp vegetation_renderer.cpp view.cpp view_pose.cpp)
+  dust_renderer.cpp gl_context.cpp gl_util.cpp image.cpp marker_renderer.cpp model.cpp renderer.cpp scene_batch.cpp
+  terrain_mesh.cpp ui_layer.cpp vegetation_renderer.cpp view.cpp view_pose.cpp)
 target_link_libraries(rcvsim_render
   PUBLIC rcvsim_core rcvsim_hud rcvsim_world rcvsim_vehicle_settings
   PRIVATE rcvsim_warnings rcvsim_stb PkgConfig::EGL PkgConfig::OPENGL PkgConfig::ASSIMP
-          PkgConfig::SDL2)
+          PkgConfig::SDL2 PkgConfig::IMGUI nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@
 
 #include "dust_renderer.h"
 #include "gl_util.h"
+#include "marker_renderer.h"
 #include "rcvsim/core/log.h"
 #include "rcvsim/render/model.h"
 #include "rcvsim/render/view_pose.h"
@@ -138,6 +139,7 @@ struct Renderer::Impl {
   std::optional<render::SceneBatch> batch;
   std::optional<render::VegetationRenderer> vegetation;
   render::DustRenderer dust;
+  render::MarkerRenderer markers;  // the objectives' zones, beacons and target chevrons
   ModelPart cube = render::makeCube();
   ModelPart sphere = render::makeSphere();
   SceneModel model;                             // shapes and models the bodies name
@@ -201,6 +203,10 @@ struct Renderer::Impl {
   Rect glRect(const Rect& r) const { return {r.x, settings.height - r.y - r.h, r.w, r.h}; }
   bool hasSlot(const HudState& hud, int view) const {
     return view != hud.active_view && !layout.slots[view].empty() && (hud.slot_mask & (1u << view));
+  }
+  bool activeSlotShown(const HudState& hud) const {
+    const int v = hud.active_view;
+    return v < int(layout.slots.size()) && !layout.slots[v].empty() && (hud.slot_mask & (1u << v));
   }
   std::vector<int> composeSlots(const HudState& hud, render::DrawCounters& counters);
   void drawView(const ViewCamera& camera, bool small, const Rect& viewport,
@@ -302,6 +308,7 @@ Status Renderer::Impl::buildPrograms() {
 void Renderer::Impl::buildScene(const Heightfield& ground, const Scenery& scenery) {
   terrain.emplace(ground, scenery.surfaces);
   vegetation.emplace(scenery.plants, settings.assets_dir, plant, scenery.wind.head<2>().norm());
+  markers.setGround(ground);
   const float cell = float(render::TerrainMesh::kChunkQuads * ground.spacing);
   batch.emplace(float(ground.minX()), float(ground.minY()), cell,
                 int(std::ceil(ground.width() / cell)), int(std::ceil(ground.depth() / cell)));
@@ -358,6 +365,7 @@ Status Renderer::Impl::setLight(const Scenery& scenery) {
   auto made = render::DustRenderer::create(dust_light, fog, density);
   if (!made) return made.errors();
   dust = std::move(made.value());
+  if (Status built = markers.build(density); !built) return built.errors();
   for (GLuint p : {quad, image})
     glProgramUniform2f(p, glGetUniformLocation(p, "u_screen"), float(settings.width),
                        float(settings.height));
@@ -621,6 +629,7 @@ void Renderer::Impl::drawView(const ViewCamera& camera, bool small, const Rect& 
   counters.triangles += 1;
 
   // translucent last: depth-tested against the scene (and the kept slots' depth 0), no writes
+  markers.draw(camera, float(settings.terrain_pixel_error), counters);  // over the sky too
   dust.draw(camera, viewport.w, viewport.h, float(settings.dust_overdraw), counters);
 }
 
@@ -637,59 +646,22 @@ void pushQuad(std::vector<QuadVertex>& out, const HudQuad& q) {
 }
 
 // The scenario's objectives, top left below the camera row, and the outcome once the run ends.
-void appendObjectives(std::vector<HudQuad>& out, const HudLayout& layout, int cameras,
-                      const SimSnapshot& snap) {
-  constexpr uint32_t kPanel = 0xa0000000u, kText = 0xffffffffu;
-  constexpr uint32_t kDone = rgba(90, 230, 90), kFailed = rgba(255, 70, 60);
-  const float scale = std::max(1.0f, std::round(layout.screen.h / 360.0f));
-  const float pad = 4 * scale, line = 10 * scale;
-  int top = 0;
-  for (int v = 0; v < cameras && v < int(layout.slots.size()); ++v)
-    top = std::max(top, layout.slots[v].y + layout.slots[v].h);
-  if (!snap.objectives.empty()) {
-    const float max_w = 0.45f * float(layout.screen.w) - 2 * pad;
-    std::vector<std::pair<std::string, uint32_t>> lines;
-    float w = 0;
-    for (const ObjectiveSnapshot& o : snap.objectives) {
-      std::string text = (o.failed ? "[FAILED] " : o.done ? "[done] " : "[ ] ") + o.description;
-      if (textWidth(text, scale) > max_w) {
-        while (text.size() > 4 && textWidth(text + "...", scale) > max_w) text.pop_back();
-        text += "...";
-      }
-      w = std::max(w, textWidth(text, scale));
-      lines.emplace_back(std::move(text), o.failed ? kFailed : o.done ? kDone : kText);
-    }
-    const float x = 2 * scale, y = float(top) + 2 * scale;
-    out.push_back(
-        {x, y, x + w + 2 * pad, y + float(lines.size()) * line + 2 * pad - 3 * scale, kPanel});
-    for (size_t i = 0; i < lines.size(); ++i)
-      appendText(out, lines[i].first, x + pad, y + pad + float(i) * line, scale, lines[i].second);
-  }
-  if (snap.run_state == RunState::Running) return;
-  const char* outcome = snap.run_state == RunState::Success   ? "SUCCESS"
-                        : snap.run_state == RunState::Failure ? "FAILED"
-                                                              : "TIME-OUT";
-  const uint32_t color = snap.run_state == RunState::Success   ? kDone
-                         : snap.run_state == RunState::Failure ? kFailed
-                                                               : rgba(255, 200, 40);
-  const float big = 4 * scale, w = textWidth(outcome, big) + 4 * pad, h = 7 * big + 4 * pad;
-  const float x = 0.5f * (float(layout.screen.w) - w), y = 0.5f * (float(layout.screen.h) - h);
-  out.push_back({x, y, x + w, y + h, kPanel});
-  appendText(out, outcome, x + 2 * pad, y + 2 * pad, big, color);
-}
-
 }  // namespace
 
 std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, render::DrawCounters& counters) {
   const int shown = int((frame + 1) % 2);  // the atlas the previous frame drew
   std::vector<int> views;
+  std::vector<int> sources;  // the atlas each slot's image comes from
   std::vector<QuadVertex> vertices;
-  for (int v = 0; v < int(layout.slots.size()); ++v) {
-    // a view that was active last frame has no fresh image yet: its slot shows the main view
-    if (!hasSlot(hud, v) || rendered_frame[shown][v] != frame - 1) continue;
+  const auto add = [&](int v, int atlas_index) {
     const Rect& r = layout.slots[v];
     views.push_back(v);
+    sources.push_back(atlas_index);
     pushQuad(vertices, {float(r.x), float(r.y), float(r.x + r.w), float(r.y + r.h), 0});
+  };
+  for (int v = 0; v < int(layout.slots.size()); ++v) {
+    // a view that was active last frame has no fresh image yet: its slot shows the main view
+    if (hasSlot(hud, v) && rendered_frame[shown][v] == frame - 1) add(v, shown);
   }
   if (views.empty()) return views;
   glNamedBufferData(quad_vbo, GLsizeiptr(vertices.size() * sizeof(QuadVertex)), vertices.data(),
@@ -700,9 +672,9 @@ std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, render::DrawC
   glViewport(0, 0, settings.width, settings.height);
   glBindVertexArray(quad_vao);
   glUseProgram(image);
-  glBindTextureUnit(0, atlas[shown].color);
   const GLint offset = glGetUniformLocation(image, "u_offset");
   for (size_t i = 0; i < views.size(); ++i) {
+    glBindTextureUnit(0, atlas[sources[i]].color);
     const Rect slot = glRect(layout.slots[views[i]]);
     const Rect region = atlasRegion(views[i]);
     glUniform2i(offset, region.x - slot.x, region.y - slot.y);
@@ -719,7 +691,6 @@ void Renderer::Impl::drawOverlay(const HudState& hud, const SimSnapshot& snap,
                            snap.vehicle.handbrake, frame_ms};
   std::vector<QuadVertex> vertices;
   std::vector<HudQuad> quads = buildHudOverlay(layout, hud, names, readout);
-  appendObjectives(quads, layout, cameras, snap);
   for (const HudQuad& q : quads) pushQuad(vertices, q);
   // respecifying orphans the slot quads' storage, which their queued draws keep using
   glNamedBufferData(quad_vbo, GLsizeiptr(vertices.size() * sizeof(QuadVertex)), vertices.data(),
@@ -736,7 +707,7 @@ void Renderer::Impl::drawOverlay(const HudState& hud, const SimSnapshot& snap,
   counters.triangles += int64_t(vertices.size() / 3);
 }
 
-FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in) {
+FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in, UiLayer* ui) {
   Impl& m = *impl_;
   const Clock::time_point start = Clock::now();
   if (m.last_start)
@@ -751,6 +722,7 @@ FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in) {
   hud.active_view = cycleView(hud.active_view, 0, viewCount(m.cameras));
   m.placeScene(snap);
   m.dust.setSprites(snap.dust);
+  m.markers.setObjectives(snap.objectives);
 
   FrameStats stats;
   render::DrawCounters hud_counters;
@@ -768,16 +740,33 @@ FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in) {
   glBindFramebuffer(GL_FRAMEBUFFER, m.screen.fbo);
   const std::vector<int> shown = m.composeSlots(hud, hud_counters);
   pass(hud.active_view, true, {0, 0, m.settings.width, m.settings.height}, shown);
+  // the active feed's slot shows this frame's main view in miniature (the overlay dims it and
+  // says so), from a blit of the part below the camera row instead of another pass
+  if (m.activeSlotShown(hud)) {
+    const Rect slot = m.glRect(m.layout.slots[hud.active_view]);
+    const int top = m.cameras > 0 ? m.layout.slots[0].h : 0;
+    const int height = m.settings.height - top;
+    const int width = std::min(m.settings.width, height * slot.w / std::max(1, slot.h));
+    const int x0 = (m.settings.width - width) / 2;
+    glBlitNamedFramebuffer(m.screen.fbo, m.screen.fbo, x0, 0, x0 + width, height, slot.x, slot.y,
+                           slot.x + slot.w, slot.y + slot.h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  }
+  const int current = int(m.frame % 2);
   m.drawOverlay(hud, snap, hud_counters);
   stats.draw_calls += hud_counters.draw_calls;
   stats.triangles += hud_counters.triangles;
 
-  const int current = int(m.frame % 2);
   glBindFramebuffer(GL_FRAMEBUFFER, m.atlas[current].fbo);
   for (int v = 0; v < int(m.layout.slots.size()); ++v) {
     if (!m.hasSlot(hud, v)) continue;
     pass(v, false, m.atlasRegion(v), {});
     m.rendered_frame[current][v] = m.frame;
+  }
+  // the training layer last, over everything, so screenshots show what the trainee saw
+  if (ui && ui->frameOpen()) {
+    glBindFramebuffer(GL_FRAMEBUFFER, m.screen.fbo);
+    glViewport(0, 0, m.settings.width, m.settings.height);
+    ui->draw();
   }
   if (m.context->hasWindow()) {
     int w = 0, h = 0;

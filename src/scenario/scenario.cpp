@@ -8,169 +8,21 @@
 #include <limits>
 #include <sstream>
 
+#include "objectives.h"
+#include "placement.h"
+#include "rcvsim/core/files.h"
 #include "rcvsim/core/suggest.h"
 #include "rcvsim/core/toml_reader.h"
+#include "reader.h"
 
 namespace rcvsim {
 
 namespace fs = std::filesystem;
+using namespace scenario_reading;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kWorld = 5000.0;  // |x|, |y| of anything placed (m)
 constexpr size_t kMaxFileBytes = 4u << 20;
-
-/// Wraps a TomlTable: the same reads, plus, in schema mode, every key path noted and every
-/// sub-table visited (with no data), so scenarioKeyPaths() lists exactly what is read.
-class Reader {
- public:
-  Reader(TomlTable& table, std::string schema_path, std::vector<std::string>* keys)
-      : t_(table), schema_path_(std::move(schema_path)), keys_(keys) {}
-
-  bool schema() const { return keys_ != nullptr; }
-  TomlTable& raw() { return t_; }
-
-  void number(const char* key, double& out, double lo, double hi) {
-    note(key);
-    t_.number(key, out, lo, hi);
-  }
-  void integer(const char* key, int& out, int lo, int hi) {
-    note(key);
-    t_.integer(key, out, lo, hi);
-  }
-  void unsignedInteger(const char* key, uint64_t& out) {
-    note(key);
-    t_.unsignedInteger(key, out);
-  }
-  void boolean(const char* key, bool& out) {
-    note(key);
-    t_.boolean(key, out);
-  }
-  void string(const char* key, std::string& out) {
-    note(key);
-    t_.string(key, out);
-  }
-  void vec3(const char* key, Vec3& out, double lo, double hi) {
-    note(key);
-    t_.vec3(key, out, lo, hi);
-  }
-  template <typename T>
-  void choice(const char* key, T& out, std::initializer_list<std::pair<const char*, T>> choices) {
-    note(key);
-    t_.choice(key, out, choices);
-  }
-  bool has(const char* key) { return t_.has(key); }
-  bool require(const char* key) { return t_.require(key); }
-  void fail(const char* key, const std::string& message) { t_.fail(key, message); }
-  const std::string& file() const { return t_.file(); }
-
-  void table(const char* key, const std::function<void(Reader&)>& read) {
-    if (schema()) {
-      std::vector<Error> scratch;
-      TomlTable child(nullptr, t_.pathOf(key), t_.file(), scratch);
-      Reader r(child, join(key), keys_);
-      read(r);
-      return;
-    }
-    t_.table(key, [&](TomlTable& child) {
-      Reader r(child, join(key), nullptr);
-      read(r);
-    });
-  }
-  void tables(const char* key, const std::function<void(Reader&, size_t)>& read) {
-    if (schema()) {
-      std::vector<Error> scratch;
-      TomlTable child(nullptr, t_.pathOf(key), t_.file(), scratch);
-      Reader r(child, join(key) + "[]", keys_);
-      read(r, 0);
-      return;
-    }
-    t_.tables(key, [&](TomlTable& child, size_t i) {
-      Reader r(child, join(key) + "[]", nullptr);
-      read(r, i);
-    });
-  }
-
- private:
-  std::string join(const char* key) const {
-    return schema_path_.empty() ? key : schema_path_ + "." + key;
-  }
-  void note(const char* key) {
-    if (keys_) keys_->push_back(join(key));
-  }
-
-  TomlTable& t_;
-  std::string schema_path_;
-  std::vector<std::string>* keys_;
-};
-
-/// Reads a string key: empty when absent or not a string (the latter is reported).
-std::optional<std::string> readString(Reader& t, const char* key) {
-  static const std::string unset = "\x01unset";
-  std::string value = unset;
-  t.string(key, value);
-  if (value == unset) return std::nullopt;
-  return value;
-}
-
-fs::path normalRoot(const std::string& dir) {
-  fs::path p = fs::absolute(dir.empty() ? fs::path(".") : fs::path(dir)).lexically_normal();
-  if (p.filename().empty()) p = p.parent_path();
-  return p;
-}
-
-bool inside(const fs::path& p, const fs::path& root) {
-  auto r = root.begin();
-  auto q = p.begin();
-  for (; r != root.end(); ++r, ++q)
-    if (q == p.end() || *q != *r) return false;
-  return true;
-}
-
-/// Where the loader looks for files.
-struct Context {
-  std::string source;
-  fs::path base;               // the scenario file's folder
-  fs::path assets;             // the assets folder
-  std::vector<Error>* errors;  // this file's problems
-  std::vector<Error>* extra;   // problems in files it refers to (the vehicle file)
-};
-
-/// Resolves an asset path written at `key`: the scenario's folder, then assets/<sub>, then
-/// assets; a path leading outside both folders is refused. Reports and returns empty on failure.
-std::string resolveAsset(Reader& t, const char* key, const std::string& text, const char* sub,
-                         const Context& ctx) {
-  if (t.schema()) return {};
-  if (text.empty()) {
-    t.fail(key, "expected a file name");
-    return {};
-  }
-  const fs::path p(text);
-  if (p.is_absolute() || p.has_root_name() || p.has_root_directory()) {
-    t.fail(key,
-           "absolute path `" + text +
-               "` refused; give a path relative to the scenario's folder or the assets folder");
-    return {};
-  }
-  bool any_inside = false;
-  std::string looked;
-  for (const fs::path& root : {ctx.base, ctx.assets / sub, ctx.assets}) {
-    const fs::path candidate = (root / p).lexically_normal();
-    if (!inside(candidate, ctx.base) && !inside(candidate, ctx.assets)) continue;
-    any_inside = true;
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return candidate.string();
-    looked += (looked.empty() ? "" : ", ") + candidate.string();
-  }
-  if (!any_inside) {
-    t.fail(key, "path `" + text +
-                    "` leads outside the scenario's folder and the assets folder; refused");
-  } else {
-    t.fail(key, "file `" + text + "` not found (looked for " + looked + ")");
-  }
-  return {};
-}
 
 Vec3 defaultSize(PropKind kind) {
   switch (kind) {
@@ -254,17 +106,10 @@ const std::initializer_list<std::pair<const char*, PropKind>> kPropKinds = {
     {"rock", PropKind::Rock},           {"tree", PropKind::Tree},   {"car", PropKind::Car},
     {"stretcher", PropKind::Stretcher}, {"post", PropKind::Post}};
 
-const std::initializer_list<std::pair<const char*, ObjectiveKind>> kObjectiveKinds = {
-    {"reach_zone", ObjectiveKind::ReachZone},
-    {"tow_into_zone", ObjectiveKind::TowIntoZone},
-    {"carry_into_zone", ObjectiveKind::CarryIntoZone},
-    {"break_through", ObjectiveKind::BreakThrough},
-    {"max_speed", ObjectiveKind::MaxSpeed},
-    {"avoid_hit", ObjectiveKind::AvoidHit}};
-
 void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
   TerrainDef& terrain = s.sim.world.terrain;
   root.table("terrain", [&](Reader& t) {
+    s.locations.terrain = t.where();
     const std::optional<std::string> heightmap = readString(t, "heightmap");
     const bool has_heightmap = t.has("heightmap");
     if (heightmap) {
@@ -289,6 +134,9 @@ void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
         t.fail("heightmap",
                "cannot use `" + *heightmap + "` as a heightmap: " + image.errors().front().message);
         terrain.heightmap_path.reset();
+      } else {
+        s.terrain_extent =
+            Vec3(image->width(), image->depth(), terrain.heightmap_max - terrain.heightmap_min);
       }
     }
     ProceduralTerrainDef& p = terrain.procedural;
@@ -305,10 +153,15 @@ void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
       g.unsignedInteger("seed", p.seed);
     });
   });
+  if (!terrain.heightmap_path) {
+    const ProceduralTerrainDef& p = terrain.procedural;
+    s.terrain_extent = Vec3(p.spacing * (p.columns - 1), p.spacing * (p.rows - 1), p.amplitude);
+  }
 }
 
 void readSurfaces(Reader& root, Scenario& s) {
   root.tables("surfaces", [&](Reader& t, size_t) {
+    s.locations.surfaces.push_back(t.where());
     // the ground kind comes first: it gives every other key its default
     GroundKind ground = GroundKind::Dirt;
     t.choice("ground", ground,
@@ -357,6 +210,7 @@ void readSurfaces(Reader& root, Scenario& s) {
 
 void readObstacles(Reader& root, Scenario& s) {
   root.tables("obstacles", [&](Reader& t, size_t) {
+    s.locations.obstacles.push_back(t.where());
     ObstacleDef o;
     t.require("kind");
     t.choice("kind", o.kind,
@@ -370,6 +224,11 @@ void readObstacles(Reader& root, Scenario& s) {
     t.number("yaw_deg", yaw_deg, -360.0, 360.0);
     t.vec3("size", o.size, 0.01, 100.0);
     t.number("friction", o.friction, 0.05, 3.0);
+    t.string("name", o.name);
+    t.strings("tags", o.tags);
+    for (const ObstacleDef& other : s.sim.world.obstacles)
+      if (!o.name.empty() && other.name == o.name)
+        t.fail("name", "duplicate obstacle name \"" + o.name + "\"");
     o.pose.position = Vec3(x, y, 0.0);
     o.pose.orientation = yawRotation(yaw_deg * kDeg);
     s.sim.world.obstacles.push_back(o);
@@ -394,6 +253,7 @@ void readObstacles(Reader& root, Scenario& s) {
 
 void readProps(Reader& root, Scenario& s, const Context& ctx) {
   root.tables("props", [&](Reader& t, size_t) {
+    s.locations.props.push_back(t.where());
     PropDef p;
     t.require("name");
     const std::optional<std::string> name = readString(t, "name");
@@ -433,6 +293,7 @@ void readProps(Reader& root, Scenario& s, const Context& ctx) {
       p.towable = tow;
     });
     t.boolean("carryable", p.carryable);
+    t.strings("tags", p.tags);
     const std::optional<std::string> mesh = readString(t, "mesh");
     if (t.has("mesh")) {
       if (mesh) p.mesh = resolveAsset(t, "mesh", *mesh, "models", ctx);
@@ -448,71 +309,6 @@ void readProps(Reader& root, Scenario& s, const Context& ctx) {
       }
     }
     s.sim.props.push_back(p);
-  });
-}
-
-void readObjectives(Reader& root, Scenario& s) {
-  std::vector<std::string> names;
-  for (const PropDef& p : s.sim.props) names.push_back(p.name);
-  root.tables("objectives", [&](Reader& t, size_t) {
-    Objective o;
-    t.require("kind");
-    const auto unset = static_cast<ObjectiveKind>(-1);
-    o.kind = unset;
-    t.choice("kind", o.kind, kObjectiveKinds);
-    const bool has_kind = o.kind != unset;  // present and valid
-    if (!has_kind) o.kind = ObjectiveKind::ReachZone;
-    t.string("description", o.description);
-    t.table("zone", [&](Reader& z) {
-      Zone zone;
-      z.require("x");
-      z.require("y");
-      z.number("x", zone.x, -kWorld, kWorld);
-      z.number("y", zone.y, -kWorld, kWorld);
-      z.number("radius", zone.radius, 0.5, 200.0);
-      o.zone = zone;
-    });
-    t.string("target", o.target);
-    t.number("speed", o.speed_mps, 0.1, 30.0);
-    if (t.schema() || !has_kind) {
-      s.sim.objectives.push_back(o);
-      return;
-    }
-    const bool zoned = o.kind == ObjectiveKind::ReachZone || o.kind == ObjectiveKind::TowIntoZone ||
-                       o.kind == ObjectiveKind::CarryIntoZone;
-    const bool targeted = o.kind == ObjectiveKind::TowIntoZone ||
-                          o.kind == ObjectiveKind::CarryIntoZone ||
-                          o.kind == ObjectiveKind::BreakThrough;
-    const std::string kind = objectiveKindName(o.kind);
-    if (zoned)
-      t.require("zone");
-    else if (t.has("zone"))
-      t.fail("zone", "not used by " + kind);
-    if (targeted)
-      t.require("target");
-    else if (t.has("target") && o.kind != ObjectiveKind::AvoidHit)
-      t.fail("target", "not used by " + kind);
-    if (o.kind == ObjectiveKind::MaxSpeed)
-      t.require("speed");
-    else if (t.has("speed"))
-      t.fail("speed", "only used by max_speed");
-    if (!t.has("target")) {
-      s.sim.objectives.push_back(o);
-      return;
-    }
-    const PropDef* prop = s.findProp(o.target);
-    if (!prop) {
-      const std::string match = closestMatch(o.target, names);
-      t.fail("target", "no prop named \"" + o.target + "\"" +
-                           (match.empty() ? "" : " (did you mean `" + match + "`?)"));
-    } else if (o.kind == ObjectiveKind::TowIntoZone && !prop->towable) {
-      t.fail("target", "prop \"" + o.target + "\" is not towable (give it `towable = {}`)");
-    } else if (o.kind == ObjectiveKind::CarryIntoZone && !prop->carryable) {
-      t.fail("target", "prop \"" + o.target + "\" is not carryable (give it `carryable = true`)");
-    } else if (o.kind == ObjectiveKind::BreakThrough && !prop->breakable) {
-      t.fail("target", "prop \"" + o.target + "\" is not breakable (give it `breakable = {...}`)");
-    }
-    s.sim.objectives.push_back(o);
   });
 }
 
@@ -565,6 +361,7 @@ bool readVehicle(Reader& root, Scenario& s, const Context& ctx) {
 // where the vehicle starts and with what, and how the operator station looks
 void readStation(Reader& root, Scenario& s, bool vehicle_ok) {
   root.table("spawn", [&](Reader& t) {
+    s.locations.spawn = t.where();
     double x = 0, y = 0, yaw_deg = 0;
     t.number("x", x, -kWorld, kWorld);
     t.number("y", y, -kWorld, kWorld);
@@ -609,26 +406,6 @@ void readStation(Reader& root, Scenario& s, bool vehicle_ok) {
   });
 }
 
-// what the world must hold: the spawn and every prop over the terrain
-void checkOnTerrain(const Scenario& s, const Context& ctx) {
-  const TerrainDef& terrain = s.sim.world.terrain;
-  if (!terrain.heightmap_path) {
-    const ProceduralTerrainDef& p = terrain.procedural;
-    const double half_x = 0.5 * p.spacing * (p.columns - 1);
-    const double half_y = 0.5 * p.spacing * (p.rows - 1);
-    auto on = [&](double x, double y) { return std::abs(x) < half_x && std::abs(y) < half_y; };
-    const Vec3 spawn = s.sim.spawn.position;
-    if (!on(spawn.x(), spawn.y()))
-      ctx.errors->push_back(Error{ctx.source, 0, 0, "spawn", "the spawn lies off the terrain"});
-    for (size_t i = 0; i < s.sim.props.size(); ++i) {
-      const Vec3 q = s.sim.props[i].pose.position;
-      if (!on(q.x(), q.y()))
-        ctx.errors->push_back(Error{ctx.source, 0, 0, "props[" + std::to_string(i) + "]",
-                                    "prop \"" + s.sim.props[i].name + "\" lies off the terrain"});
-    }
-  }
-}
-
 /// Reads every key of a scenario into `s`; in schema mode only notes the key paths.
 void readScenario(Reader& root, Scenario& s, const Context& ctx) {
   root.require("name");
@@ -646,11 +423,36 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
   readObstacles(root, s);
   readProps(root, s, ctx);
   readObjectives(root, s);  // after the props: targets are checked against them
-
-  if (!root.schema()) checkOnTerrain(s, ctx);
 }
 
 }  // namespace
+
+void locateInScenario(std::vector<Error>& errors, const Scenario& s) {
+  const ScenarioLocations& at = s.locations;
+  auto entry = [](const std::vector<EntryLocation>& list, const std::string& field,
+                  const std::string& key) -> EntryLocation {
+    if (!field.starts_with(key + "["))
+      return list.empty() || field != key ? EntryLocation{} : list.front();
+    const size_t index = std::strtoul(field.c_str() + key.size() + 1, nullptr, 10);
+    return index < list.size() ? list[index] : EntryLocation{};
+  };
+  for (Error& e : errors) {
+    if (!e.file.empty()) continue;
+    e.file = s.source_path;
+    EntryLocation where;
+    if (e.field == "spawn") where = at.spawn;
+    if (e.field == "terrain") where = at.terrain;
+    for (const auto& [list, key] : {std::pair{&at.props, "props"},
+                                    {&at.obstacles, "obstacles"},
+                                    {&at.objectives, "objectives"},
+                                    {&at.surfaces, "surfaces"}}) {
+      const EntryLocation found = entry(*list, e.field, key);
+      if (found.line > 0) where = found;
+    }
+    e.line = where.line;
+    e.column = where.column;
+  }
+}
 
 const PropDef* Scenario::findProp(const std::string& prop_name) const {
   for (const PropDef& p : sim.props)
@@ -664,31 +466,6 @@ const char* propKindName(PropKind kind) {
   return "?";
 }
 
-std::string describeObjective(const Objective& o) {
-  if (!o.description.empty()) return o.description;
-  switch (o.kind) {
-    case ObjectiveKind::ReachZone:
-      return "reach the zone";
-    case ObjectiveKind::TowIntoZone:
-      return "tow " + o.target + " into the zone";
-    case ObjectiveKind::CarryIntoZone:
-      return "carry " + o.target + " into the zone";
-    case ObjectiveKind::BreakThrough:
-      return "break through " + o.target;
-    case ObjectiveKind::MaxSpeed:
-      return "stay below " + std::to_string(o.speed_mps) + " m/s";
-    case ObjectiveKind::AvoidHit:
-      return o.target.empty() ? "hit nothing" : "do not hit " + o.target;
-  }
-  return "objective";
-}
-
-const char* objectiveKindName(ObjectiveKind kind) {
-  for (const auto& [name, value] : kObjectiveKinds)
-    if (value == kind) return name;
-  return "?";
-}
-
 Result<Scenario> parseScenario(const std::string& text, const std::string& source_name,
                                const std::string& base_dir, const std::string& assets_dir) {
   Result<toml::table> parsed = parseToml(text, source_name);
@@ -697,11 +474,15 @@ Result<Scenario> parseScenario(const std::string& text, const std::string& sourc
   Context ctx{source_name, normalRoot(base_dir), normalRoot(assets_dir), &errors, &extra};
   Scenario s;
   s.source_path = source_name;
+  s.source_text = text;
+  s.base_dir = ctx.base.string();
   s.sim.time_limit_s = 600.0;  // a scenario always ends; ten minutes unless it says otherwise
   TomlTable table(&parsed.value(), "", source_name, errors);
   Reader root(table, "", nullptr);
   readScenario(root, s, ctx);
   table.finish();
+  // where things stand is only worth checking in a file that reads well
+  if (errors.empty() && extra.empty()) checkPlacement(s, source_name, errors);
   // this file's problems in reading order (unlocated ones last), then the vehicle file's
   std::stable_sort(errors.begin(), errors.end(), [](const Error& a, const Error& b) {
     auto key = [](const Error& e) {
@@ -734,18 +515,9 @@ Daylight daylightFor(const EnvironmentSettings& env) {
 }
 
 Result<Scenario> loadScenario(const std::string& path, const std::string& assets_dir) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return Error{path, 0, 0, "", "is a folder, not a scenario file"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, 0, 0, "", "cannot open scenario file"};
-  std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, size_t(in.gcount()));
-    if (text.size() > kMaxFileBytes)
-      return Error{path, 0, 0, "", "file is larger than 4 MiB; not a scenario file"};
-  }
-  return parseScenario(text, path, fs::path(path).parent_path().string(), assets_dir);
+  Result<std::string> text = readFileLimited(path, kMaxFileBytes, "scenario file");
+  if (!text) return text.errors();
+  return parseScenario(text.value(), path, fs::path(path).parent_path().string(), assets_dir);
 }
 
 std::vector<std::string> scenarioKeyPaths() {

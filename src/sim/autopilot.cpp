@@ -18,6 +18,28 @@ ControlFrame FlipFlopAutopilot::next(double time) {
   return frame;
 }
 
+WaypointDriver::WaypointDriver(std::vector<Vec3> waypoints, const WaypointSettings& settings)
+    : waypoints_(std::move(waypoints)), settings_(settings) {}
+
+ControlFrame WaypointDriver::drive(const Pose& chassis) {
+  ControlFrame frame;
+  if (waypoints_.empty() || finished()) return frame;
+  Vec3 to = waypoints_[next_] - chassis.position;
+  if (to.head<2>().norm() < settings_.reach_m) {
+    ++passed_;
+    next_ = settings_.loop ? (next_ + 1) % waypoints_.size() : next_ + 1;
+    if (finished()) return frame;
+    to = waypoints_[next_] - chassis.position;
+  }
+  // heading error, positive when the waypoint is to the left
+  const double error = wrapAngle(std::atan2(to.y(), to.x()) - chassis.yaw());
+  // steering + turns right, so a waypoint on the left asks for negative steering
+  frame.steering = float(std::clamp(-settings_.steering_gain * error, -1.0, 1.0));
+  frame.throttle =
+      std::abs(error) > settings_.pivot_error_deg * M_PI / 180 ? 0.0f : settings_.throttle;
+  return frame;
+}
+
 ScriptedAutopilot::ScriptedAutopilot(std::vector<ScriptCommand> commands)
     : commands_(std::move(commands)) {
   std::stable_sort(commands_.begin(), commands_.end(),

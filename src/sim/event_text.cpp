@@ -20,7 +20,11 @@ std::string objectiveText(const SimulationDef& def, ObjectiveId objective) {
 // what an impact hit, as specifically as the event says
 std::string hitText(const Event& e, const SimulationDef& def) {
   if (e.prop.valid()) return propName(def, e.prop);
-  if (e.obstacle.valid()) return "obstacle " + std::to_string(e.obstacle.index);
+  if (e.obstacle.valid()) {
+    const size_t i = e.obstacle.index;
+    const bool named = i < def.world.obstacles.size() && !def.world.obstacles[i].name.empty();
+    return named ? "`" + def.world.obstacles[i].name + "`" : "obstacle " + std::to_string(i);
+  }
   if (e.plant.valid()) return "a tree or rock";
   return bodyRoleName(e.hit);
 }
@@ -64,6 +68,12 @@ std::string describeEvent(const Event& e, const SimulationDef& def) {
       return objectiveText(def, e.objective);
     case EventKind::RunFinished:
       return runStateName(e.result);
+    case EventKind::ActionRefused:
+      return std::string(e.hold == Hold::TowRope ? "tow" : "carry") +
+             (e.refusal == Refusal::NoRoomToSetDown ? ": no free ground to set the load down"
+                                                    : ": nothing in reach");
+    case EventKind::VehicleReset:
+      return formatted("vehicle put back to its safe pose of t=%.3f s", e.safe_time);
   }
   return eventKindName(e.kind);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "rcvsim/core/random.h"
 #include "rcvsim/scenario/scenario.h"
@@ -30,15 +31,6 @@ MaterialInfo materialInfo(Material m) {
   return {16, 1000};
 }
 
-bool inZone(const Vec3& p, const Zone& zone) {
-  return std::hypot(p.x() - zone.x, p.y() - zone.y) <= zone.radius;
-}
-
-// limits (max speed, avoid hit) are met by not failing until the end; goals by happening
-bool isLimit(ObjectiveKind kind) {
-  return kind == ObjectiveKind::MaxSpeed || kind == ObjectiveKind::AvoidHit;
-}
-
 template <typename Id>
 Id indexOf(const std::vector<BodyId>& bodies, BodyId body) {
   const auto it = std::find(bodies.begin(), bodies.end(), body);
@@ -52,7 +44,6 @@ Interactions::Interactions(PhysicsWorld& physics, TrackedVehicle& vehicle, const
                            InteractionSettings settings)
     : physics_(physics),
       vehicle_(vehicle),
-      def_(def),
       terrain_(terrain),
       world_(std::move(world)),
       settings_(settings),
@@ -83,13 +74,11 @@ Interactions::Interactions(PhysicsWorld& physics, TrackedVehicle& vehicle, const
       cut.seed = seed ^ std::hash<std::string>{}(p.name);
       state.cells = fractureBox(p.size / 2, cut);
       for (const Fragment& cell : state.cells)
-        state.cell_shapes.push_back(
-            physics.addShape(hullShape(cell.points)));
+        state.cell_shapes.push_back(physics.addShape(hullShape(cell.points)));
     }
     props_.push_back(std::move(state));
   }
-  for (const Objective& o : def.objectives)
-    objectives_.push_back({describeObjective(o), false, false});
+  obstacle_touched_.assign(world_.obstacles.size(), false);
 }
 
 const PropState* Interactions::prop(const std::string& name) const {
@@ -99,9 +88,55 @@ const PropState* Interactions::prop(const std::string& name) const {
 }
 
 PropState* Interactions::propOfBody(BodyId id) {
-  for (PropState& p : props_)
+  return const_cast<PropState*>(std::as_const(*this).propOfBody(id));
+}
+
+const PropState* Interactions::propOfBody(BodyId id) const {
+  for (const PropState& p : props_)
     if (!p.broken && !p.lost && p.body == id) return &p;
   return nullptr;
+}
+
+// the towable prop nearest the tow eye within the rope's length
+const PropState* Interactions::towCandidate() const {
+  const Vec3 eye = vehicle_.chassisPose().transformPoint(vehicle_.towAnchor());
+  const PropState* best = nullptr;
+  double best_distance = settings_.rope_length;
+  for (BodyId id : inReach()) {
+    const PropState* p = propOfBody(id);
+    if (!p || !p->def->towable || p->carried) continue;
+    const double d = (physics_.pose(p->body).transformPoint(p->def->towable->anchor) - eye).norm();
+    if (d <= best_distance) best = p, best_distance = d;
+  }
+  return best;
+}
+
+// the carryable prop in reach nearest the vehicle
+const PropState* Interactions::carryCandidate() const {
+  const Vec3 centre = vehicle_.chassisPose().position;
+  const PropState* best = nullptr;
+  double best_distance = 1e9;
+  for (BodyId id : inReach()) {
+    const PropState* p = propOfBody(id);
+    if (!p || !p->def->carryable || p->towed) continue;
+    const double d = (physics_.pose(p->body).position - centre).norm();
+    if (d < best_distance) best = p, best_distance = d;
+  }
+  return best;
+}
+
+Event Interactions::refused(double time, Hold hold, Refusal why) const {
+  Event e(EventKind::ActionRefused, time, vehicle_.chassisPose().position);
+  e.hold = hold;
+  e.refusal = why;
+  return e;
+}
+
+std::vector<Vec3> Interactions::propPositions() const {
+  std::vector<Vec3> out;
+  for (const PropState& p : props_)
+    out.push_back(p.body.valid() ? physics_.pose(p.body).position : p.def->pose.position);
+  return out;
 }
 
 RopeState Interactions::rope() const {
@@ -144,15 +179,11 @@ void Interactions::toggleTow(std::vector<Event>& events, double time) {
     towed_ = nullptr;
     return;
   }
-  PropState* best = nullptr;
-  double best_distance = settings_.rope_length;
-  for (BodyId id : inReach()) {
-    PropState* p = propOfBody(id);
-    if (!p || !p->def->towable || p->carried) continue;
-    const double d = (physics_.pose(p->body).transformPoint(p->def->towable->anchor) - eye).norm();
-    if (d <= best_distance) best = p, best_distance = d;
+  PropState* best = const_cast<PropState*>(towCandidate());
+  if (!best) {
+    events.push_back(refused(time, Hold::TowRope, Refusal::NothingInReach));
+    return;
   }
-  if (!best) return;
   // anchors in the bodies' own frames (centres of mass) for the constraint
   const Pose com = physics_.pose(vehicle_.chassis());
   const Vec3 eye_local = com.orientation.inverse() * (eye - com.position);
@@ -166,23 +197,20 @@ void Interactions::toggleTow(std::vector<Event>& events, double time) {
 
 void Interactions::toggleCarry(std::vector<Event>& events, double time) {
   if (carried_) {
-    setDown(events, time);  // no free ground on the right: it stays on the deck
+    // no free ground on the right: it stays on the deck, and the operator is told
+    if (!setDown(events, time))
+      events.push_back(refused(time, Hold::Deck, Refusal::NoRoomToSetDown));
     return;
   }
-  const Pose chassis = vehicle_.chassisPose();
-  PropState* best = nullptr;
-  double best_distance = 1e9;
-  for (BodyId id : inReach()) {
-    PropState* p = propOfBody(id);
-    if (!p || !p->def->carryable || p->towed) continue;
-    const double d = (physics_.pose(p->body).position - chassis.position).norm();
-    if (d < best_distance) best = p, best_distance = d;
+  PropState* best = const_cast<PropState*>(carryCandidate());
+  if (!best) {
+    events.push_back(refused(time, Hold::Deck, Refusal::NothingInReach));
+    return;
   }
-  if (!best) return;
   // the paper found the attachment unstable with physics on: the load becomes kinematic and
   // collides with nothing while it rides on the deck
   physics_.setCarried(best->body, true);
-  best->carried = true;
+  best->carried = best->was_carried = true;
   carried_ = best;
   events.push_back(
       propEvent(EventKind::Attach, time, physics_.pose(best->body).position, *best, Hold::Deck));
@@ -267,7 +295,6 @@ void Interactions::sumImpulses(double time, double dt, std::vector<Event>& event
   world_impulse_.assign(props_.size(), 0.0);
   step_point_.assign(props_.size(), Vec3::Zero());
   step_part_.assign(props_.size(), VehiclePart::None);
-  impacted_this_step_ = false;
   for (const ContactImpulse& c : physics_.contactImpulses(1.0)) {
     const bool vehicle_a = vehicle_.owns(c.a), vehicle_b = vehicle_.owns(c.b);
     if (!vehicle_a && !vehicle_b) {
@@ -287,9 +314,10 @@ void Interactions::sumImpulses(double time, double dt, std::vector<Event>& event
     if (!rolling && c.impulse / dt > settings_.impact_force &&
         time - last_impact_time_ > settings_.impact_gap) {
       last_impact_time_ = time;
-      impacted_this_step_ = true;
       events.push_back(impactEvent(c, vehicle_a, time));
     }
+    const ObstacleId obstacle = indexOf<ObstacleId>(world_.obstacles, other);
+    if (obstacle.valid()) obstacle_touched_[obstacle.index] = true;
     PropState* p = propOfBody(other);
     if (!p) continue;
     p->hit = true;
@@ -358,7 +386,6 @@ void Interactions::afterStep(double time, double dt, std::vector<Event>& events)
   breakProps(time, dt, events);
   expireFragments(time, events);
   carryAndTow(time, events);
-  scoreObjectives(time, events);
 }
 
 void Interactions::forget(BodyId body) {
@@ -378,87 +405,15 @@ void Interactions::forget(BodyId body) {
   }
 }
 
-void Interactions::scoreObjectives(double time, std::vector<Event>& events) {
-  if (run_state_ != RunState::Running || def_.objectives.empty()) return;
-  const Vec3 position = vehicle_.chassisPose().position;
-  for (size_t i = 0; i < def_.objectives.size(); ++i) {
-    const Objective& o = def_.objectives[i];
-    ObjectiveSnapshot& state = objectives_[i];
-    if (state.done || state.failed) continue;
-    const PropState* target = o.target.empty() ? nullptr : prop(o.target);
-    const bool target_here = target && !target->broken && !target->lost;
-    const Vec3 target_at = target_here ? physics_.pose(target->body).position : Vec3::Zero();
-    bool done = false, failed = false;
-    switch (o.kind) {
-      case ObjectiveKind::ReachZone:
-        done = o.zone && inZone(position, *o.zone);
-        break;
-      case ObjectiveKind::TowIntoZone:
-        done = target_here && target->towed && o.zone && inZone(target_at, *o.zone);
-        break;
-      case ObjectiveKind::CarryIntoZone:
-        done = target_here && o.zone && inZone(target_at, *o.zone);
-        break;
-      case ObjectiveKind::BreakThrough:
-        done = target && target->broken;
-        break;
-      case ObjectiveKind::MaxSpeed:
-        failed = vehicle_.velocity().norm() > o.speed_mps;
-        break;
-      case ObjectiveKind::AvoidHit:
-        failed = target ? target->hit : impacted_this_step_;
-        break;
-    }
-    Event e{EventKind::ObjectiveDone, time, position};
-    e.objective = ObjectiveId{uint32_t(i)};
-    if (done && !isLimit(o.kind)) {
-      state.done = true;
-      events.push_back(e);
-    }
-    if (failed) {
-      state.failed = true;
-      e.kind = EventKind::ObjectiveFailed;
-      events.push_back(e);
-    }
-  }
-  settleRun(time, position, events);
-}
-
-// the run ends at the first failure, when every goal is met, or at its time limit
-void Interactions::settleRun(double time, const Vec3& position, std::vector<Event>& events) {
-  const bool any_failed =
-      std::any_of(objectives_.begin(), objectives_.end(), [](auto& s) { return s.failed; });
-  bool goals_left = false, has_goal = false;
-  for (size_t i = 0; i < def_.objectives.size(); ++i) {
-    if (isLimit(def_.objectives[i].kind)) continue;
-    has_goal = true;
-    goals_left |= !objectives_[i].done;
-  }
-  const bool timed_out = def_.time_limit_s > 0 && time >= def_.time_limit_s;
-  RunState next = RunState::Running;
-  if (any_failed)
-    next = RunState::Failure;
-  else if (has_goal && !goals_left)
-    next = RunState::Success;
-  else if (timed_out)
-    next = has_goal ? RunState::TimeOut : RunState::Success;
-  if (next == RunState::Running) return;
-  run_state_ = next;
-  if (next == RunState::Success)
-    for (size_t i = 0; i < objectives_.size(); ++i)
-      if (isLimit(def_.objectives[i].kind)) objectives_[i].done = true;
-  Event e{EventKind::RunFinished, time, position};
-  e.result = next;
-  events.push_back(e);
-}
-
 void Interactions::fillSnapshot(SimSnapshot& out) const {
   if (towed_) {
     const RopeState r = physics_.ropeState(rope_);
     out.ropes.push_back({r.anchor_a, r.anchor_b, r.length, r.tension});
   }
-  out.objectives = objectives_;
-  out.run_state = run_state_;
+  if (const PropState* p = towed_ ? nullptr : towCandidate()) out.hold.tow_in_reach = p->id;
+  if (const PropState* p = carried_ ? nullptr : carryCandidate()) out.hold.carry_in_reach = p->id;
+  if (towed_) out.hold.towed = towed_->id;
+  if (carried_) out.hold.carried = carried_->id;
   // props are drawn with their models
   for (const PropState& p : props_) {
     if (p.broken || p.lost) continue;

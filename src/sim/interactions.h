@@ -42,24 +42,35 @@ class Interactions {
                InteractionSettings settings = {});
   /// Acts on this step's tow and carry buttons.
   void beforeStep(const ControlFrame& control, double time, std::vector<Event>& events);
-  /// Breaks, fragment lifetimes, the carried load, the rope; scores the objectives.
+  /// Breaks, fragment lifetimes, the carried load, the rope.
   void afterStep(double time, double dt, std::vector<Event>& events);
   /// Forgets a body the stability guard took out of the world.
   void forget(BodyId body);
-  /// Props (with their models), ropes, objectives and the run's state.
+  /// Props (with their models), ropes and the tow and carry prompts.
   void fillSnapshot(SimSnapshot& out) const;
   /// A prop by name, or null.
   const PropState* prop(const std::string& name) const;
   /// The tow rope's state (zero length when there is none).
   RopeState rope() const;
-  /// How the run stands.
-  RunState runState() const { return run_state_; }
+  /// Every prop, by PropId.
+  const std::vector<PropState>& props() const { return props_; }
+  /// Where each whole prop is now (a broken one: where it broke), by PropId.
+  std::vector<Vec3> propPositions() const;
+  /// Whether the vehicle has touched each obstacle, by ObstacleId.
+  const std::vector<bool>& obstaclesTouched() const { return obstacle_touched_; }
+  /// Whether it carries or tows something now.
+  bool carrying() const { return carried_ != nullptr; }
+  bool towing() const { return towed_ != nullptr; }
   /// Every model file the props are drawn with, by MeshId.
   const std::vector<std::string>& meshes() const { return meshes_; }
 
  private:
   std::vector<BodyId> inReach() const;
   PropState* propOfBody(BodyId id);
+  const PropState* propOfBody(BodyId id) const;
+  const PropState* towCandidate() const;
+  const PropState* carryCandidate() const;
+  Event refused(double time, Hold hold, Refusal why) const;
   Event propEvent(EventKind kind, double time, const Vec3& where, const PropState& prop,
                   Hold hold = Hold::None) const;
   Event impactEvent(const ContactImpulse& contact, bool vehicle_is_a, double time) const;
@@ -72,12 +83,9 @@ class Interactions {
   void breakProps(double time, double dt, std::vector<Event>& events);
   void expireFragments(double time, std::vector<Event>& events);
   void carryAndTow(double time, std::vector<Event>& events);
-  void scoreObjectives(double time, std::vector<Event>& events);
-  void settleRun(double time, const Vec3& position, std::vector<Event>& events);
 
   PhysicsWorld& physics_;
   TrackedVehicle& vehicle_;
-  const SimulationDef& def_;
   const Heightfield& terrain_;
   WorldBodyIds world_;
   InteractionSettings settings_;
@@ -89,9 +97,7 @@ class Interactions {
   PropState* carried_ = nullptr;
   bool rope_was_taut_ = false;
   double last_impact_time_ = -1e9;
-  std::vector<ObjectiveSnapshot> objectives_;
-  RunState run_state_ = RunState::Running;
-  bool impacted_this_step_ = false;
+  std::vector<bool> obstacle_touched_;
   // this step's summed contact impulses per prop: from the vehicle, from anything else
   std::vector<double> step_impulse_, world_impulse_;
   std::vector<Vec3> step_point_;

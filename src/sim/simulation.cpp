@@ -1,9 +1,14 @@
 #include "rcvsim/sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
+#include <optional>
 
 #include "dust_emitter.h"
 #include "interactions.h"
+#include "objective_tracker.h"
+#include "rcvsim/sim/build_cost.h"
 #include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
 
@@ -15,8 +20,11 @@ struct Simulation::Impl {
   WorldBodies world;
   Pose safe_pose;
   double last_safe_time = 0.0;
+  std::deque<double> reset_times;  ///< the stability resets of the storm window
+  bool aborted = false;
   ControlFrame previous_control;
   std::unique_ptr<Interactions> interactions;
+  std::unique_ptr<ObjectiveTracker> objectives;
   std::unique_ptr<DustEmitter> dust;
 };
 
@@ -29,7 +37,17 @@ std::vector<KeepOut> vegetationKeepOuts(const SimulationDef& def) {
   const Vec3& spawn = def.spawn.position;
   out.push_back({{spawn.x(), spawn.y(), 6.0}, false});
   for (const Objective& o : def.objectives)
-    if (o.zone) out.push_back({{o.zone->x, o.zone->y, o.zone->radius + 1.0}, false});
+    if (o.zone) {
+      // a circle around the zone: its own for a circle zone, else one through its farthest point
+      const GroundPoint centre =
+          o.zone->shape == Region::Shape::Circle ? o.zone->centre : o.zone->anchor();
+      double reach = o.zone->radius;
+      if (o.zone->shape != Region::Shape::Circle) {
+        reach = 0;
+        for (const GroundPoint& p : o.zone->outline()) reach = std::max(reach, (p - centre).norm());
+      }
+      out.push_back({{centre.x(), centre.y(), reach + 1.0}, false});
+    }
   auto footprint = [&](const Pose& pose, const Vec3& size, double margin) {
     out.push_back(
         {{pose.position.x(), pose.position.y(), 0.5 * size.head<2>().norm() + margin}, true});
@@ -65,22 +83,29 @@ std::vector<Error> validateSimulationDef(const SimulationDef& def) {
         "must be finite and not negative");
   const StabilityLimits& s = def.stability;
   check(s.max_linear_speed > 0 && s.max_angular_speed > 0 && s.safe_pose_interval > 0 &&
-            std::isfinite(s.max_linear_speed + s.max_angular_speed + s.safe_pose_interval),
+            s.max_below_ground > 0 && s.storm_window > 0 && s.storm_resets >= 1 &&
+            std::isfinite(s.max_linear_speed + s.max_angular_speed + s.safe_pose_interval +
+                          s.max_below_ground + s.storm_window),
         "stability", "limits must be positive and finite");
   return errors;
 }
 
-Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def) {
+Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def,
+                                                       const BuildProgress& progress) {
+  if (progress) progress("terrain", 0.0);
   Result<Heightfield> terrain = buildTerrain(def.world.terrain);
   if (!terrain) return terrain.errors();
-  return create(def, std::move(terrain).value());
+  return create(def, std::move(terrain).value(), progress);
 }
 
 Result<std::unique_ptr<Simulation>> Simulation::create(const SimulationDef& def,
-                                                       Heightfield terrain) {
+                                                       Heightfield terrain,
+                                                       const BuildProgress& progress) {
   if (std::vector<Error> errors = validateSimulationDef(def); !errors.empty()) return errors;
+  const BuildCost cost = estimateBuildCost(def, terrain.width(), terrain.depth(), terrain.spacing);
+  if (std::vector<Error> errors = buildCostErrors(cost); !errors.empty()) return errors;
   std::unique_ptr<Simulation> sim(new Simulation(def, std::move(terrain)));
-  if (Status built = sim->build(); !built) return built.errors();
+  if (Status built = sim->build(progress, cost); !built) return built.errors();
   return sim;
 }
 
@@ -89,8 +114,13 @@ Simulation::Simulation(const SimulationDef& def, Heightfield terrain)
       terrain_(std::move(terrain)),
       impl_(std::make_unique<Impl>(rigPhysicsSettings(def.vehicle))) {}
 
-Status Simulation::build() {
+Status Simulation::build(const BuildProgress& progress, const BuildCost& cost) {
+  // each stage starts at the estimated share of the work before it
+  const auto stage = [&](const char* name, double seconds_before) {
+    if (progress) progress(name, std::min(1.0, seconds_before / cost.seconds));
+  };
   PhysicsWorld& physics = impl_->physics;
+  stage("ground and obstacles", cost.terrain_seconds);
   // the run's seed varies everything random in the world, the same seed repeats it exactly
   WorldDef world = def_.world;
   for (DebrisFieldDef& field : world.debris) field.seed ^= def_.seed * 0x9E3779B97F4A7C15ull;
@@ -100,9 +130,11 @@ Status Simulation::build() {
       const SurfaceLayer* layer = surfaceAt(def_.surfaces, x, y);
       return layer ? layer->friction : def_.world.terrain.friction;
     });
+  stage("plants", cost.terrain_seconds + cost.body_seconds);
   plants_ = placeVegetation(terrain_, def_.surfaces, vegetationKeepOuts(def_),
                             def_.seed ^ 0x5EEDF1E1D5ull);
   std::vector<BodyId> plant_bodies = addPlantBodies(physics, plants_);
+  stage("the vehicle and props", cost.seconds - cost.body_seconds / 2);
   const Pose spawn = groundedSpawn(def_, terrain_);
   Result<std::unique_ptr<TrackedVehicle>> vehicle =
       TrackedVehicle::create(physics, def_.vehicle, spawn, def_.tools);
@@ -113,6 +145,7 @@ Status Simulation::build() {
       physics, *vehicle_, def_, terrain_,
       WorldBodyIds{impl_->world.terrain, impl_->world.obstacles, std::move(plant_bodies)},
       def_.seed);
+  impl_->objectives = std::make_unique<ObjectiveTracker>(def_);
   impl_->safe_pose = spawn;
   // every shape a body will ever use is registered now: fragments were cut at load
   model_.shapes = physics.shapes();
@@ -142,6 +175,10 @@ void Simulation::step(const ControlFrame& control) {
   RCVSIM_ASSERT(impl_->physics.shapes().size() == model_.shapes.size(),
                 "a shape was registered after the simulation was built");
   events_.clear();
+  if (impl_->aborted) {  // nothing moves after an abort; the clock goes on, so loops end
+    ++step_count_;
+    return;
+  }
   const double dt = stepSeconds();
   const double now = time();
   const Pose before = vehicle_->chassisPose();
@@ -157,6 +194,7 @@ void Simulation::step(const ControlFrame& control) {
   }
   impl_->previous_control = control;
 
+  if (control.buttons & kButtonResetVehicle) resetToSafePose(now);
   impl_->interactions->beforeStep(control, now, events_);
   vehicle_->applyControls(control, dt);
   impl_->physics.step(dt);
@@ -165,10 +203,14 @@ void Simulation::step(const ControlFrame& control) {
   impl_->interactions->afterStep(time(), dt, events_);
   impl_->dust->step(*vehicle_, impl_->physics, dt,
                     std::span<const Event>(events_).subspan(first_new_event));
+  const std::vector<Vec3> prop_positions = impl_->interactions->propPositions();
+  impl_->objectives->update(objectiveInputs(dt, prop_positions), events_);
+  impacts_ += int(std::count_if(events_.begin(), events_.end(),
+                                [](const Event& e) { return e.kind == EventKind::Impact; }));
   if (guardStability(before)) return;
   const Pose after = vehicle_->chassisPose();
   distance_m_ += (after.position - before.position).head<2>().norm();
-  if (time() - impl_->last_safe_time >= def_.stability.safe_pose_interval) {
+  if (time() - impl_->last_safe_time >= def_.stability.safe_pose_interval && onTheGround(after)) {
     impl_->safe_pose = after;
     impl_->last_safe_time = time();
   }
@@ -192,19 +234,94 @@ bool Simulation::guardStability(const Pose& before) {
     impl_->interactions->forget(id);
     physics.destroyBody(id);
   }
+  // a vehicle that fell through the ground or off the terrain is as lost as a non-finite one
+  if (!reset_vehicle && !onTheGround(vehicle_->chassisPose())) reset_vehicle = true;
   if (!reset_vehicle) return false;
-  ++stability_resets_;
-  Pose target = impl_->safe_pose;
-  target.position.z() += 0.05;
-  vehicle_->resetTo(target);
-  Event e{EventKind::StabilityReset, time(), target.position};
-  e.safe_time = impl_->last_safe_time;
-  events_.push_back(e);
+  resetVehicle();
   return true;
 }
 
+bool Simulation::onTheGround(const Pose& chassis) const {
+  const Vec3& p = chassis.position;
+  return p.allFinite() && terrain_.contains(p.x(), p.y()) &&
+         p.z() > terrain_.heightAt(p.x(), p.y()) - def_.stability.max_below_ground;
+}
+
+// the last safe pose, or the nearest place around it where the vehicle stands on the ground clear
+// of every body; none when there is no such place within a few metres
+std::optional<Pose> Simulation::clearPoseNear(const Pose& pose) const {
+  const TrackedVehicleSettings& s = def_.vehicle;
+  const double length = s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
+  const Vec3 half(length / 2, (s.track_gauge + s.track_width) / 2,
+                  (s.hull_bottom + s.hull_size.z()) / 2);
+  for (double ring : {0.0, 1.0, 2.0, 4.0}) {
+    for (int k = 0; k < (ring == 0 ? 1 : 8); ++k) {
+      Pose candidate = pose;
+      candidate.position += ring * Vec3(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4), 0);
+      const Vec3& p = candidate.position;
+      if (!terrain_.contains(p.x(), p.y())) continue;
+      candidate.position.z() = terrain_.heightAt(p.x(), p.y()) + 0.05;
+      // the box the vehicle fills, lifted clear of the ground it stands on
+      Pose box = candidate;
+      box.position = candidate.transformPoint(Vec3(0, 0, half.z() + 0.15));
+      bool blocked = false;
+      for (BodyId id : impl_->physics.overlapBox(box, half, kGroupStatic | kGroupDynamic))
+        blocked |= id != impl_->world.terrain && !vehicle_->owns(id);
+      if (!blocked) return candidate;
+    }
+  }
+  return std::nullopt;
+}
+
+void Simulation::resetVehicle() {
+  ++stability_resets_;
+  const StabilityLimits& limits = def_.stability;
+  std::deque<double>& resets = impl_->reset_times;
+  resets.push_back(time());
+  while (!resets.empty() && resets.front() < time() - limits.storm_window) resets.pop_front();
+  const std::optional<Pose> target = clearPoseNear(impl_->safe_pose);
+  // the vehicle is put back in any case, so what is left to draw and report stays finite
+  if (target) vehicle_->resetTo(*target);
+  if (int(resets.size()) >= limits.storm_resets || !target) {
+    // resetting again and again helps nobody: the run ends, saying why
+    impl_->aborted = true;
+    Event e{EventKind::RunFinished, time(), impl_->safe_pose.position};
+    e.result = RunState::Aborted;
+    events_.push_back(e);
+    return;
+  }
+  Event e{EventKind::StabilityReset, time(), target->position};
+  e.safe_time = impl_->last_safe_time;
+  events_.push_back(e);
+}
+
 RunState Simulation::runState() const {
-  return impl_->interactions->runState();
+  return impl_->aborted ? RunState::Aborted : impl_->objectives->runState();
+}
+
+ObjectiveInputs Simulation::objectiveInputs(double dt, const std::vector<Vec3>& positions) const {
+  ObjectiveInputs in;
+  in.time = time();
+  in.dt = dt;
+  in.chassis = vehicle_->chassisPose();
+  in.ground_speed = vehicle_->velocity().head<2>().norm();
+  in.props = &impl_->interactions->props();
+  in.prop_positions = &positions;
+  in.obstacle_touched = &impl_->interactions->obstaclesTouched();
+  in.carrying = impl_->interactions->carrying();
+  in.towing = impl_->interactions->towing();
+  return in;
+}
+
+// the operator's reset: back to the last safe pose, recorded in the run as an event
+void Simulation::resetToSafePose(double now) {
+  const std::optional<Pose> target = clearPoseNear(impl_->safe_pose);
+  if (!target) return;
+  vehicle_->resetTo(*target);
+  Event e(EventKind::VehicleReset, now, target->position);
+  e.safe_time = impl_->last_safe_time;
+  events_.push_back(e);
+  ++operator_resets_;
 }
 
 const PropState* Simulation::prop(const std::string& name) const {
@@ -231,6 +348,11 @@ SimSnapshot Simulation::snapshot() const {
   impl_->physics.appendSnapshots(snap.bodies,
                                  {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Fragment});
   impl_->interactions->fillSnapshot(snap);
+  const std::vector<Vec3> prop_positions = impl_->interactions->propPositions();
+  snap.objectives = impl_->objectives->snapshots(objectiveInputs(stepSeconds(), prop_positions));
+  snap.run_state = runState();
+  snap.time_limit = def_.time_limit_s;
+  snap.tally = {distance_m_, impacts_, stability_resets_, operator_resets_};
   impl_->dust->fillSnapshot(snap);
   return snap;
 }

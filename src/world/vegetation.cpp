@@ -22,6 +22,18 @@ constexpr KindRules kRules[kPlantKinds] = {
 
 constexpr double kMaxCandidates = 1e6;  // per kind
 
+// one candidate per cell at twice the densest layer's density, at most kMaxCandidates of them
+double candidateCell(double area, double densest) {
+  return std::max(10.0 / std::sqrt(2.0 * densest), std::sqrt(area / kMaxCandidates));
+}
+
+double densestSupporting(const std::vector<SurfaceLayer>& layers, int kind) {
+  double densest = 0.0;
+  for (const SurfaceLayer& l : layers)
+    if (groundSupports(l.ground, PlantKind(kind))) densest = std::max(densest, l.plants[kind]);
+  return densest;
+}
+
 double slopeDeg(const Heightfield& terrain, double x, double y) {
   const double h = terrain.spacing;
   const double dx = terrain.heightAt(x + h, y) - terrain.heightAt(x - h, y);
@@ -39,23 +51,38 @@ bool keptOut(const std::vector<KeepOut>& keep_out, PlantKind kind, double x, dou
 
 }  // namespace
 
+std::array<double, kPlantKinds> expectedPlants(double width, double depth,
+                                               const std::vector<SurfaceLayer>& layers) {
+  std::array<double, kPlantKinds> expected{};
+  const double area = width * depth;
+  for (int k = 0; k < kPlantKinds; ++k) {
+    const double densest = densestSupporting(layers, k);
+    if (densest <= 0.0 || area <= 0.0) continue;
+    const double cell = candidateCell(area, densest), candidates = area / (cell * cell);
+    // each layer's share of the candidates, each kept with half its density over the densest
+    for (const SurfaceLayer& l : layers) {
+      if (!groundSupports(l.ground, PlantKind(k))) continue;
+      const double covered = l.zone ? std::min(area, M_PI * l.zone->radius * l.zone->radius) : area;
+      expected[k] += candidates * covered / area * 0.5 * l.plants[k] / densest;
+    }
+  }
+  return expected;
+}
+
 std::vector<Plant> placeVegetation(const Heightfield& terrain,
                                    const std::vector<SurfaceLayer>& layers,
                                    const std::vector<KeepOut>& keep_out, uint64_t seed) {
   std::vector<Plant> plants;
   for (int k = 0; k < kPlantKinds; ++k) {
     const auto kind = static_cast<PlantKind>(k);
-    double densest = 0.0;
-    for (const SurfaceLayer& l : layers)
-      if (groundSupports(l.ground, kind)) densest = std::max(densest, l.plants[k]);
+    const double densest = densestSupporting(layers, k);
     if (densest <= 0.0) continue;
     const KindRules& rules = kRules[k];
     // one candidate per cell at twice the densest layer's density; a candidate stays with a
     // probability of its layer's share times a clumping factor that averages 1
     // on a huge terrain the candidates are capped (and the plants thinned) so a scenario cannot
     // ask for billions
-    const double area = terrain.width() * terrain.depth();
-    const double cell = std::max(10.0 / std::sqrt(2.0 * densest), std::sqrt(area / kMaxCandidates));
+    const double cell = candidateCell(terrain.width() * terrain.depth(), densest);
     const int nx = int(terrain.width() / cell), ny = int(terrain.depth() / cell);
     SplitMix64 rng(seed ^ (0xC2B2AE3D27D4EB4Full * uint64_t(k + 1)));
     for (int j = 0; j < ny; ++j)

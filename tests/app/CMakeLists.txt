@@ -1,5 +1,20 @@
-# the app's own parts: option parsing, where assets are found
-add_executable(rcvsim_app_tests options_test.cpp)
-target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings)
+# the app's own parts (option parsing) and the executable as its users run it
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp)
+target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
+                                               nlohmann_json::nlohmann_json)
 target_include_directories(rcvsim_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
-gtest_discover_tests(rcvsim_app_tests DISCOVERY_TIMEOUT 60)
+target_compile_definitions(rcvsim_app_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           RCVSIM_APP="$<TARGET_FILE:rcvsim>")
+add_dependencies(rcvsim_app_tests rcvsim)
+gtest_discover_tests(rcvsim_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# the training session in a window, driven with synthetic SDL events: it needs an X server, so
+# it runs inside a virtual one (xvfb-run, which tools/setup installs)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(rcvsim_window_tests window_session_test.cpp)
+target_link_libraries(rcvsim_window_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings)
+target_include_directories(rcvsim_window_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
+add_test(NAME window_session_xvfb
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:rcvsim_window_tests>)
+set_tests_properties(window_session_xvfb PROPERTIES TIMEOUT 300)

@@ -26,7 +26,9 @@ TEST(AppOptions, DefaultsAreAWindowOnTheTrainingYard) {
   EXPECT_EQ(r->height, 720);
   EXPECT_TRUE(r->scenario_path.empty());
   EXPECT_TRUE(r->autopilot.empty());
-  EXPECT_FALSE(r->seed_given);
+  EXPECT_FALSE(r->seed.has_value());
+  EXPECT_FALSE(r->seconds.has_value()) << "a window runs until the scenario ends";
+  EXPECT_FALSE(r->step_hz.has_value()) << "the scenario's own rate";
 }
 
 TEST(AppOptions, ReadsEveryFlagAndItsValue) {
@@ -53,7 +55,6 @@ TEST(AppOptions, ReadsEveryFlagAndItsValue) {
   EXPECT_EQ(r->vehicle_path, "v.toml");
   EXPECT_EQ(r->scenario_path, "x.toml");
   EXPECT_EQ(r->seed, 18446744073709551615ull);  // seeds are 64-bit
-  EXPECT_TRUE(r->seed_given);
   EXPECT_EQ(r->step_hz, 480);
   EXPECT_EQ(r->audio_wav_path, "a.wav");
   EXPECT_EQ(r->volume, 0.5);
@@ -89,6 +90,18 @@ TEST(AppOptions, FlagsThatCannotGoTogetherAreRefused) {
   EXPECT_FALSE(errorFor(parse({"--record", "a", "--replay", "b"}), "--replay").empty());
 }
 
+TEST(AppOptions, AReplayRefusesTheFlagsItWouldIgnore) {
+  for (const char* flag :
+       {"--scenario", "--seed", "--step-hz", "--seconds", "--vehicle", "--autopilot"}) {
+    const std::string value = std::string(flag) == "--autopilot" ? "none" : "60";
+    const Result<AppOptions> r = parse({"--replay", "run.rec", flag, value});
+    ASSERT_FALSE(r.ok()) << flag;
+    EXPECT_NE(errorFor(r, flag).find("cannot be combined with --replay"), std::string::npos)
+        << flag;
+  }
+  EXPECT_TRUE(parse({"--replay", "run.rec", "--headless", "--json", "r.json"}).ok());
+}
+
 TEST(AppOptions, CheckTakesEveryFileUpToTheNextFlag) {
   const Result<AppOptions> r = parse({"--check", "a.toml", "b.toml", "--quiet"});
   ASSERT_TRUE(r.ok()) << r.describeErrors();
@@ -101,10 +114,10 @@ TEST(AppOptions, HelpIsAskedForAndTheUsageNamesEveryFlag) {
   EXPECT_TRUE(parse({"--help"})->help);
   EXPECT_TRUE(parse({"-h"})->help);
   const std::string usage = appUsage();
-  for (const char* flag :
-       {"--scenario", "--headless", "--no-render", "--seconds", "--size", "--fps", "--audio-wav",
-        "--volume", "--mute", "--autopilot", "--screenshot", "--vehicle", "--seed", "--step-hz",
-        "--json", "--record", "--replay", "--quiet", "--check"})
+  for (const char* flag : {"--scenario",   "--headless",  "--no-render", "--seconds", "--size",
+                           "--fps",        "--audio-wav", "--volume",    "--mute",    "--autopilot",
+                           "--screenshot", "--vehicle",   "--seed",      "--step-hz", "--json",
+                           "--record",     "--replay",    "--quiet",     "--check",   "--bindings"})
     EXPECT_NE(usage.find(flag), std::string::npos) << flag;
 }
 

@@ -86,6 +86,8 @@ TEST(Log, MessagesGoToTheInstalledHandlerOnly) {
 TEST(Event, NamesForLogsAndReports) {
   EXPECT_STREQ(eventKindName(EventKind::RopeTaut), "rope_taut");
   EXPECT_STREQ(eventKindName(EventKind::RunFinished), "run_finished");
+  EXPECT_STREQ(eventKindName(EventKind::ActionRefused), "action_refused");
+  EXPECT_STREQ(eventKindName(EventKind::VehicleReset), "vehicle_reset");
   EXPECT_STREQ(eventKindName(static_cast<EventKind>(200)), "unknown");
   EXPECT_STREQ(materialName(Material::Concrete), "concrete");
   EXPECT_STREQ(vehiclePartName(VehiclePart::Spike), "spike");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace rcvsim {
@@ -25,6 +27,27 @@ TEST(Bindings, ShippedFileLoadsAndSpellsOutTheDefaults) {
   ASSERT_TRUE(config.ok()) << config.describeErrors();
   EXPECT_EQ(config.value().settings, InputSettings{});
   EXPECT_EQ(config.value().bindings, defaultInputConfig().bindings);
+  EXPECT_EQ(config.value(), defaultInputConfig());
+}
+
+TEST(Bindings, ShippedFileListsEveryActionItCanBind) {
+  // an action left out of the file would still load (as its default), but the file would no
+  // longer show the operator what can be bound
+  std::ifstream in(kShipped);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_FALSE(text.empty());
+  const std::size_t gamepad = text.find("\n[gamepad.buttons]\n");
+  ASSERT_NE(gamepad, std::string::npos);
+  for (std::size_t i = 0; i < kActionCount; ++i) {
+    std::string line = "\n";  // at the start of a line, so `tow` is not found in `prev_camera`
+    line.append(actionName(static_cast<Action>(i))).append(" = [");
+    const std::size_t keyboard = text.find(line, text.find("\n[keyboard]\n"));
+    EXPECT_LT(keyboard, gamepad) << line << " missing under [keyboard]";
+    // a pad drives the ramped actions through [gamepad.axes]; every button action is listed
+    if (i >= index(Action::GearToggle)) {
+      EXPECT_NE(text.find(line, gamepad), std::string::npos) << line << " missing under buttons";
+    }
+  }
 }
 
 TEST(Bindings, DefaultsAreTheDocumentedOnes) {
@@ -34,7 +57,14 @@ TEST(Bindings, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(b.keys[index(Action::SteerRight)], (Keys{SDL_SCANCODE_D, SDL_SCANCODE_RIGHT}));
   EXPECT_EQ(b.keys[index(Action::HandbrakeToggle)], (Keys{SDL_SCANCODE_SPACE}));
   EXPECT_EQ(b.keys[index(Action::NextCamera)], (Keys{SDL_SCANCODE_C, SDL_SCANCODE_TAB}));
-  EXPECT_EQ(b.keys[index(Action::Quit)], (Keys{SDL_SCANCODE_ESCAPE}));
+  // Escape and Start pause; quitting and resetting go through the pause menu
+  EXPECT_EQ(b.keys[index(Action::Pause)], (Keys{SDL_SCANCODE_P, SDL_SCANCODE_ESCAPE}));
+  EXPECT_EQ(b.buttons[index(Action::Pause)],
+            (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_START}));
+  for (Action unbound : {Action::Quit, Action::ResetVehicle}) {
+    EXPECT_TRUE(b.keys[index(unbound)].empty()) << actionName(unbound);
+    EXPECT_TRUE(b.buttons[index(unbound)].empty()) << actionName(unbound);
+  }
   EXPECT_EQ(b.buttons[index(Action::HandbrakeToggle)],
             (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_A}));
   EXPECT_EQ(b.axes[index(AnalogTarget::ThrottleForward)],
@@ -72,12 +102,64 @@ tow = ["dpup"]
   // key names are positions, read case-insensitively
   EXPECT_EQ(c.bindings.keys[index(Action::Tow)], (Keys{SDL_SCANCODE_LSHIFT, SDL_SCANCODE_K}));
   EXPECT_TRUE(c.bindings.keys[index(Action::Mute)].empty());
-  EXPECT_EQ(c.bindings.keys[index(Action::Quit)], (Keys{SDL_SCANCODE_ESCAPE}));
+  EXPECT_EQ(c.bindings.keys[index(Action::Pause)], (Keys{SDL_SCANCODE_P, SDL_SCANCODE_ESCAPE}));
   EXPECT_EQ(c.bindings.keys[index(Action::Carry)], (Keys{SDL_SCANCODE_E}));
   EXPECT_EQ(c.bindings.axes[index(AnalogTarget::Steering)],
             (std::vector<AxisBinding>{{SDL_CONTROLLER_AXIS_RIGHTX, true}}));
   EXPECT_EQ(c.bindings.buttons[index(Action::Tow)],
             (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_DPAD_UP}));
+}
+
+TEST(Bindings, PauseResetAndQuitAreReadFromTheFile) {
+  // pause moved off Escape, which frees it for quit
+  const Result<InputConfig> config = parseInputConfig(R"([keyboard]
+pause = ["F1"]
+reset_vehicle = ["F5"]
+quit = ["Escape"]
+[gamepad.buttons]
+pause = ["back"]
+toggle_stats = []
+reset_vehicle = ["guide"]
+)",
+                                                      "pause.toml");
+  ASSERT_TRUE(config.ok()) << config.describeErrors();
+  const Bindings& b = config.value().bindings;
+  EXPECT_EQ(b.keys[index(Action::Pause)], (Keys{SDL_SCANCODE_F1}));
+  EXPECT_EQ(b.keys[index(Action::ResetVehicle)], (Keys{SDL_SCANCODE_F5}));
+  EXPECT_EQ(b.keys[index(Action::Quit)], (Keys{SDL_SCANCODE_ESCAPE}));
+  EXPECT_EQ(b.buttons[index(Action::Pause)],
+            (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_BACK}));
+  EXPECT_EQ(b.buttons[index(Action::ResetVehicle)],
+            (std::vector<SDL_GameControllerButton>{SDL_CONTROLLER_BUTTON_GUIDE}));
+  EXPECT_TRUE(b.buttons[index(Action::Quit)].empty());
+}
+
+TEST(Bindings, QuitOnEscapeAsBeforeSaysToFreeItFromPause) {
+  // a file written when Escape quit: the message must say how to get that back
+  const Result<InputConfig> result =
+      parseInputConfig("[keyboard]\nquit = [\"Escape\"]\n", "old.toml");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 1u) << result.describeErrors();
+  EXPECT_EQ(result.errors()[0].describe(),
+            "old.toml:2:9: keyboard.quit[0]: key `Escape` is already bound to `pause` by "
+            "default; set `keyboard.pause` to free it");
+}
+
+TEST(Bindings, MisspeltNewActionsSuggestTheirNames) {
+  const Result<InputConfig> result = parseInputConfig(R"([keyboard]
+paus = ["F1"]
+[gamepad.buttons]
+reset_vehicel = ["x"]
+)",
+                                                      "typo.toml");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 2u) << result.describeErrors();
+  EXPECT_EQ(result.errors()[0].field, "keyboard.paus");
+  EXPECT_NE(result.errors()[0].message.find("did you mean `pause`?"), std::string::npos)
+      << result.errors()[0].message;
+  EXPECT_EQ(result.errors()[1].field, "gamepad.buttons.reset_vehicel");
+  EXPECT_NE(result.errors()[1].message.find("did you mean `reset_vehicle`?"), std::string::npos)
+      << result.errors()[1].message;
 }
 
 TEST(Bindings, BrokenFileReportsEveryProblemWithLineFieldAndSuggestion) {

@@ -296,6 +296,111 @@ TEST_F(VirtualGamepad, FrameMapsTriggersSticksAndButtons) {
   EXPECT_FALSE(input.frame(kDt).handbrake);
 }
 
+TEST_F(VirtualGamepad, MenuReadsTheDpadTheStickAndTheButtonsOnce) {
+  ControlInput input;
+  const int device = attach();
+  ASSERT_GE(device, 0) << SDL_GetError();
+  drain(&input);
+  SDL_GameController* pad = open(device);
+  ASSERT_NE(pad, nullptr) << SDL_GetError();
+  const auto menuAfter = [&](SDL_GameControllerButton button, bool down) {
+    setButton(pad, button, down);
+    SDL_GameControllerUpdate();
+    return input.menu();
+  };
+
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu(), MenuInput{});
+  EXPECT_TRUE(menuAfter(SDL_CONTROLLER_BUTTON_DPAD_DOWN, true).down);
+  EXPECT_EQ(input.menu(), MenuInput{});  // held: once
+  EXPECT_EQ(menuAfter(SDL_CONTROLLER_BUTTON_DPAD_DOWN, false), MenuInput{});
+  EXPECT_TRUE(menuAfter(SDL_CONTROLLER_BUTTON_DPAD_UP, true).up);
+  menuAfter(SDL_CONTROLLER_BUTTON_DPAD_UP, false);
+  EXPECT_TRUE(menuAfter(SDL_CONTROLLER_BUTTON_A, true).confirm);
+  menuAfter(SDL_CONTROLLER_BUTTON_A, false);
+  EXPECT_TRUE(menuAfter(SDL_CONTROLLER_BUTTON_B, true).back);
+  menuAfter(SDL_CONTROLLER_BUTTON_B, false);
+  EXPECT_TRUE(menuAfter(SDL_CONTROLLER_BUTTON_START, true).back);
+  menuAfter(SDL_CONTROLLER_BUTTON_START, false);
+  EXPECT_EQ(menuAfter(SDL_CONTROLLER_BUTTON_X, true), MenuInput{});  // tow only
+
+  // the stick presses when it crosses half travel (SDL reads up as negative)
+  setAxis(pad, SDL_CONTROLLER_AXIS_LEFTY, -13000);  // 0.4 of travel
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu(), MenuInput{});
+  setAxis(pad, SDL_CONTROLLER_AXIS_LEFTY, -20000);  // 0.61
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu().up, true);
+  setAxis(pad, SDL_CONTROLLER_AXIS_LEFTY, -15000);  // 0.46: eased off, not let go
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu(), MenuInput{});
+  setAxis(pad, SDL_CONTROLLER_AXIS_LEFTY, -20000);
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu(), MenuInput{});  // no flicker near the threshold
+  setAxis(pad, SDL_CONTROLLER_AXIS_LEFTY, 0);
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu(), MenuInput{});
+  setAxis(pad, SDL_CONTROLLER_AXIS_LEFTY, 32767);
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu().down, true);
+}
+
+TEST_F(VirtualGamepad, StartPausesWithoutAlsoResumingAndAChoosesWithoutBraking) {
+  ControlInput input;
+  const int device = attach();
+  ASSERT_GE(device, 0) << SDL_GetError();
+  drain(&input);
+  SDL_GameController* pad = open(device);
+  ASSERT_NE(pad, nullptr) << SDL_GetError();
+
+  setButton(pad, SDL_CONTROLLER_BUTTON_START, true);
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.frame(kDt).buttons, kButtonPause);
+  EXPECT_EQ(input.menu(), MenuInput{});  // Start still held as the pause menu opens
+  setButton(pad, SDL_CONTROLLER_BUTTON_START, false);
+  setButton(pad, SDL_CONTROLLER_BUTTON_A, true);  // A (handbrake when driving) chooses Resume
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu(), (MenuInput{false, false, true, false}));
+  input.dropPresses();
+  EXPECT_EQ(input.frame(kDt), ControlFrame{});
+  setButton(pad, SDL_CONTROLLER_BUTTON_A, false);
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.frame(kDt), ControlFrame{});
+  setButton(pad, SDL_CONTROLLER_BUTTON_A, true);  // pressed while driving: brakes
+  SDL_GameControllerUpdate();
+  EXPECT_TRUE(input.frame(kDt).handbrake);
+}
+
+TEST_F(VirtualGamepad, ButtonBoundToPauseAlsoGoesBack) {
+  const Result<InputConfig> config =
+      parseInputConfig("[gamepad.buttons]\npause = [\"back\"]\ntoggle_stats = []\n", "p.toml");
+  ASSERT_TRUE(config.ok()) << config.describeErrors();
+  ControlInput input(config.value());
+  const int device = attach();
+  ASSERT_GE(device, 0) << SDL_GetError();
+  drain(&input);
+  SDL_GameController* pad = open(device);
+  ASSERT_NE(pad, nullptr) << SDL_GetError();
+  setButton(pad, SDL_CONTROLLER_BUTTON_BACK, true);
+  SDL_GameControllerUpdate();
+  EXPECT_EQ(input.menu(), (MenuInput{false, false, false, true}));
+}
+
+TEST_F(VirtualGamepad, DeviceNameIsTheFirstOpenPads) {
+  ControlInput input;
+  EXPECT_EQ(input.deviceName(), "keyboard");
+  SDL_VirtualJoystickDesc named = gamepadDesc();
+  named.name = "Trainer pad";
+  const int device = attach(named);
+  ASSERT_GE(device, 0) << SDL_GetError();
+  drain(&input);
+  ASSERT_EQ(input.connectedGamepads(), 1);
+  EXPECT_EQ(input.deviceName(), "gamepad: Trainer pad");
+  ASSERT_EQ(SDL_JoystickDetachVirtual(device), 0) << SDL_GetError();
+  drain(&input);
+  EXPECT_EQ(input.deviceName(), "keyboard");
+}
+
 TEST_F(VirtualGamepad, HotPlugOpensAndClosesControllers) {
   ControlInput input;
   EXPECT_EQ(input.connectedGamepads(), 0);

@@ -100,6 +100,8 @@ TEST(ControlMapper, EveryMomentaryActionHasItsBit) {
       {Action::Carry, kButtonCarry},
       {Action::ToggleStats, kButtonToggleStats},
       {Action::Mute, kButtonMute},
+      {Action::Pause, kButtonPause},
+      {Action::ResetVehicle, kButtonResetVehicle},
       {Action::Quit, kButtonQuit},
   };
   for (const auto& [action, bit] : pairs) {
@@ -127,6 +129,50 @@ TEST(ControlMapper, GearAndHandbrakeToggleOnPressAndStay) {
   frame = mapper.frame(kDt);
   EXPECT_EQ(frame.gear, Gear::Normal);
   EXPECT_FALSE(frame.handbrake);
+}
+
+TEST(ControlMapper, DroppedPressesNeitherToggleNorFire) {
+  ControlMapper mapper;
+  mapper.press(Action::GearToggle);  // pressed in a menu
+  mapper.press(Action::HandbrakeToggle);
+  mapper.press(Action::Tow);
+  mapper.press(Action::Pause);
+  mapper.dropPresses();
+  EXPECT_EQ(mapper.frame(kDt), ControlFrame{});
+  // still held from the menu: no new press, the release changes nothing
+  mapper.press(Action::GearToggle);
+  mapper.release(Action::GearToggle);
+  mapper.release(Action::GearToggle);
+  mapper.release(Action::Tow);
+  EXPECT_EQ(mapper.frame(kDt), ControlFrame{});
+  mapper.press(Action::GearToggle);  // a press after the menu counts again
+  EXPECT_EQ(mapper.frame(kDt).gear, Gear::Low);
+}
+
+TEST(ControlMapper, DroppingKeepsTogglesOfEarlierFramesAndUndoesPairs) {
+  ControlMapper mapper;
+  mapper.press(Action::HandbrakeToggle);
+  mapper.release(Action::HandbrakeToggle);
+  EXPECT_TRUE(mapper.frame(kDt).handbrake);  // set while driving
+  mapper.press(Action::HandbrakeToggle);     // released, then set again, in the menu
+  mapper.release(Action::HandbrakeToggle);
+  mapper.press(Action::HandbrakeToggle);
+  mapper.press(Action::GearToggle);
+  mapper.dropPresses();
+  const ControlFrame frame = mapper.frame(kDt);
+  EXPECT_TRUE(frame.handbrake);
+  EXPECT_EQ(frame.gear, Gear::Normal);
+}
+
+TEST(ControlMapper, HeldThrottleKeepsRampingAcrossDroppedPresses) {
+  ControlMapper mapper;  // throttle 1.0 s rise
+  mapper.press(Action::ThrottleForward);
+  EXPECT_FLOAT_EQ(mapper.frame(0.25).throttle, 0.25f);
+  mapper.press(Action::SteerRight);  // pressed in the menu and still held on resume
+  mapper.dropPresses();
+  const ControlFrame frame = mapper.frame(0.25);
+  EXPECT_FLOAT_EQ(frame.throttle, 0.5f);
+  EXPECT_GT(frame.steering, 0.0f);
 }
 
 TEST(ControlMapper, GamepadAxisInsideDeadZoneLeavesTheKeyboardRamp) {

@@ -23,19 +23,11 @@ TEST(ControlsLegend, KeyLabelFallsBackToThePositionNameWithoutALayout) {
 
 TEST(ControlsLegend, KeyboardListsEveryActionWithItsKeys) {
   const Legend expected = {
-      {"Throttle forward", "W / Up"},
-      {"Throttle back", "S / Down"},
-      {"Steer left", "A / Left"},
-      {"Steer right", "D / Right"},
-      {"Low gear on/off", "G"},
-      {"Handbrake on/off", "Space"},
-      {"Next camera", "C / Tab"},
-      {"Previous camera", "V"},
-      {"Tow rope", "T"},
-      {"Carry object", "E"},
-      {"Frame times on/off", "F3"},
-      {"Mute sound", "M"},
-      {"Quit", "Escape"},
+      {"Throttle forward", "W / Up"}, {"Throttle back", "S / Down"}, {"Steer left", "A / Left"},
+      {"Steer right", "D / Right"},   {"Low gear on/off", "G"},      {"Handbrake on/off", "Space"},
+      {"Next camera", "C / Tab"},     {"Previous camera", "V"},      {"Tow rope", "T"},
+      {"Carry object", "E"},          {"Frame times on/off", "F3"},  {"Mute sound", "M"},
+      {"Pause / menu", "P / Escape"},
   };
   EXPECT_EQ(controlsLegend(defaultInputConfig(), ControlDevice::Keyboard), expected);
 }
@@ -51,6 +43,18 @@ mute = []
   for (const auto& [action, controls] : legend) EXPECT_NE(action, "Mute sound");
 }
 
+TEST(ControlsLegend, ResetAndQuitShowOnceBound) {
+  const Legend legend = controlsLegend(parsed(R"([keyboard]
+reset_vehicle = ["F5"]
+quit = ["F10"]
+)"),
+                                       ControlDevice::Keyboard);
+  ASSERT_GE(legend.size(), 2u);
+  EXPECT_EQ(legend[legend.size() - 2],
+            (std::pair<std::string, std::string>{"Reset the vehicle to its last safe pose", "F5"}));
+  EXPECT_EQ(legend.back(), (std::pair<std::string, std::string>{"Quit", "F10"}));
+}
+
 TEST(ControlsLegend, GamepadNamesButtonsAndStickDirections) {
   const Legend expected = {
       {"Throttle forward", "Left stick up / Right trigger"},
@@ -64,7 +68,7 @@ TEST(ControlsLegend, GamepadNamesButtonsAndStickDirections) {
       {"Tow rope", "X"},
       {"Carry object", "Y"},
       {"Frame times on/off", "Back"},
-      {"Quit", "Start"},
+      {"Pause / menu", "Start"},
   };
   EXPECT_EQ(controlsLegend(defaultInputConfig(), ControlDevice::Gamepad), expected);
 }
@@ -84,7 +88,7 @@ prev_camera = []
 tow = ["dpup"]
 carry = []
 toggle_stats = []
-quit = []
+pause = []
 )"),
                                        ControlDevice::Gamepad);
   // an inverted trigger on a half axis never pushes, so throttle back is left with nothing

@@ -7,8 +7,10 @@
 
 #include "rcvsim/core/log.h"
 #include "rcvsim/hud/hud.h"
+#include "rcvsim/hud/objective_colours.h"
 #include "rcvsim/render/model.h"
 #include "rcvsim/render/renderer.h"
+#include "rcvsim/render/ui_layer.h"
 #include "scene_fixture.h"
 #include "view.h"
 
@@ -560,28 +562,61 @@ bool hasColour(const Image& image, const Rect& r, uint32_t rgba) {
   return false;
 }
 
+// Renders the training layer of `phase` over the HUD, twice (the slots lag a frame).
+Image renderWithUi(Renderer& renderer, UiLayer& ui, TrainingUi& training, SessionPhase phase,
+                   const SimSnapshot& snap) {
+  for (int i = 0; i < 2; ++i) {
+    ui.beginFrame(kWidth, kHeight, 1.0 / 60.0, UiInput{});
+    (void)training.draw(phase, snap, renderer.layout(), UiInput{});
+    renderer.render(snap, HudState{}, &ui);
+  }
+  return renderer.readFramebuffer();
+}
+
 TEST(HudFrame, ShowsObjectivesAndTheOutcome) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
   auto renderer = makeRenderer(terrain, {}, {}, scene->model);
   ASSERT_TRUE(renderer);
-  const Image plain = renderTwice(*renderer, scene->snapshot);
-  scene->snapshot.objectives = {{"Reach the yard", true, false},
-                                {"Stay below 10 km/h", false, true},
-                                {"Tow the car", false, false}};
+  UiLayerSettings look;
+  look.height = kHeight;
+  auto ui = UiLayer::create(look);
+  ASSERT_TRUE(ui.ok()) << ui.describeErrors();
+  SessionInfo info;
+  info.name = "Test yard";
+  TrainingUi training(info);
+  const Image plain =
+      renderWithUi(*renderer, *ui.value(), training, SessionPhase::Driving, scene->snapshot);
+  const auto objective = [](const char* text, ObjectiveState state) {
+    ObjectiveSnapshot o;
+    o.description = text;
+    o.state = state;
+    return o;
+  };
+  scene->snapshot.objectives = {objective("Reach the yard", ObjectiveState::Done),
+                                objective("Stay below 10 km/h", ObjectiveState::Failed),
+                                objective("Tow the car", ObjectiveState::Current)};
+  const Image driving =
+      renderWithUi(*renderer, *ui.value(), training, SessionPhase::Driving, scene->snapshot);
   scene->snapshot.run_state = RunState::Failure;
-  const Image shown = renderTwice(*renderer, scene->snapshot);
+  const Image ended =
+      renderWithUi(*renderer, *ui.value(), training, SessionPhase::Ended, scene->snapshot);
   const int top = renderer->layout().slots[0].h;
-  const Rect panel{0, top, kWidth / 2, 40},
-      centre{kWidth / 4, kHeight / 3, kWidth / 2, kHeight / 3};
-  EXPECT_TRUE(hasColour(shown, panel, 0xff5ae65au));   // [done], green
-  EXPECT_TRUE(hasColour(shown, panel, 0xff3c46ffu));   // [FAILED], red
-  EXPECT_TRUE(hasColour(shown, centre, 0xff3c46ffu));  // FAILED in the middle
-  EXPECT_FALSE(hasColour(plain, panel, 0xff5ae65au));
-  EXPECT_FALSE(hasColour(plain, centre, 0xff3c46ffu));
-  if (std::getenv("RCVSIM_RENDER_SHOTS"))
-    (void)writePng((std::filesystem::temp_directory_path() / "rcvsim_objectives.png").string(),
-                   shown);
+  const Rect panel{0, top, kWidth / 2, kHeight / 3},
+      centre{kWidth / 4, kHeight / 6, kWidth / 2, kHeight / 2};
+  // the objectives panel marks each line in its state's colour, as the world's markers do
+  EXPECT_TRUE(hasColour(driving, panel, kObjectiveDoneRgba));
+  EXPECT_TRUE(hasColour(driving, panel, kObjectiveFailedRgba));
+  EXPECT_TRUE(hasColour(driving, panel, kObjectiveCurrentRgba));
+  EXPECT_FALSE(hasColour(plain, panel, kObjectiveDoneRgba));
+  // the end screen says FAILED in the failure colour, where driving showed no such thing
+  EXPECT_TRUE(hasColour(ended, centre, kObjectiveFailedRgba));
+  EXPECT_FALSE(hasColour(plain, centre, kObjectiveFailedRgba));
+  if (std::getenv("RCVSIM_RENDER_SHOTS")) {
+    const auto tmp = std::filesystem::temp_directory_path();
+    (void)writePng((tmp / "rcvsim_objectives.png").string(), driving);
+    (void)writePng((tmp / "rcvsim_end_screen.png").string(), ended);
+  }
 }
 
 }  // namespace
@@ -676,7 +711,9 @@ TEST(Dust, SpritesBehindAWallAreHidden) {
   addCloud(scene.snapshot, wall_at + Vec3(3.0, 0.0, 0.0), 1.2, 80);
   const Image hidden = renderTwice(*renderer, scene.snapshot);
   const Eigen::Vector2f at = projectFront(scene.snapshot.vehicle.chassis, wall_at);
-  auto region = [&](const Image& i) { return i.crop(int(at.x()) - 25, int(at.y()) - 25, 50, 50); };
+  // below the camera row, whose active slot shows the main view in miniature
+  const int top = std::max(int(at.y()) - 25, renderer->layout().slots[0].h + 2);
+  auto region = [&](const Image& i) { return i.crop(int(at.x()) - 25, top, 50, 50); };
   EXPECT_LT(meanDifference(region(bare), region(hidden)), 0.5);
   // the same cloud in front of the wall shows
   scene.snapshot.dust.clear();

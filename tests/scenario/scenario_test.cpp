@@ -216,9 +216,10 @@ TEST(AssetPaths, EscapingPathsAreRefused) {
     EXPECT_NE(s.errors()[0].message.find("refused"), std::string::npos) << s.describeErrors();
   }
   // leading out of the scenario's folder into the assets folder is allowed
-  Result<Scenario> into_assets =
-      parse("[[props]]\nname = \"c\"\nkind = \"crate\"\nmesh = \"../assets/models/crate.gltf\"\n",
-            kSource + "/scenarios");
+  Result<Scenario> into_assets = parse(
+      "[[props]]\nname = \"c\"\nkind = \"crate\"\nx = 10\n"
+      "mesh = \"../assets/models/crate.gltf\"\n",
+      kSource + "/scenarios");
   EXPECT_TRUE(into_assets.ok()) << into_assets.describeErrors();
 }
 
@@ -252,8 +253,8 @@ TEST(AssetPaths, AHeightmapThatIsNotAnImageIsAnError) {
 TEST(AssetPaths, ResolveAgainstTheScenarioFolderThenTheAssetsFolder) {
   Result<Scenario> s = parse(
       "[vehicle]\nfile = \"mv3.toml\"\n"
-      "[[props]]\nname = \"b\"\nkind = \"barrel\"\nmesh = \"crate.gltf\"\n"
-      "[[props]]\nname = \"r\"\nkind = \"crate\"\nmesh = \"README.md\"\n",
+      "[[props]]\nname = \"b\"\nkind = \"barrel\"\nx = 10\nmesh = \"crate.gltf\"\n"
+      "[[props]]\nname = \"r\"\nkind = \"crate\"\nx = 15\nmesh = \"README.md\"\n",
       kSource + "/assets/models");
   ASSERT_TRUE(s.ok()) << s.describeErrors();
   EXPECT_EQ(fs::path(s->vehicle_path), fs::path(kAssets + "/vehicles/mv3.toml").lexically_normal());
@@ -265,9 +266,9 @@ TEST(AssetPaths, ResolveAgainstTheScenarioFolderThenTheAssetsFolder) {
 
 TEST(Loader, DefaultsAndTags) {
   Result<Scenario> s = parse(
-      "[[props]]\nname = \"w\"\nkind = \"wall\"\nbreakable = { material = \"glass\" }\n"
-      "[[props]]\nname = \"c\"\nkind = \"car\"\ntowable = { anchor = [2, 0, 0.4] }\n"
-      "[[props]]\nname = \"p\"\nkind = \"post\"\n");
+      "[[props]]\nname = \"w\"\nkind = \"wall\"\nx = 10\nbreakable = { material = \"glass\" }\n"
+      "[[props]]\nname = \"c\"\nkind = \"car\"\nx = 20\ntowable = { anchor = [2, 0, 0.4] }\n"
+      "[[props]]\nname = \"p\"\nkind = \"post\"\nx = 30\n");
   ASSERT_TRUE(s.ok()) << s.describeErrors();
   EXPECT_EQ(s->sim.props[0].breakable->threshold_j, 200.0);
   EXPECT_NE(s->sim.props[0].mesh.find("wall_glass.gltf"), std::string::npos);
@@ -498,7 +499,9 @@ TEST(Reference, EveryDocumentedExampleIsAccepted) {
       // no heightmap ships with the assets, so the heightmap keys cannot load on their own
       const bool heightmap_only = e.message.find("not found") != std::string::npos ||
                                   e.message.find("only used with `heightmap`") != std::string::npos;
-      if (!heightmap_only) EXPECT_NE(e.field, instance) << e.describe();
+      // and a zone's heading needs the rectangle's sides beside it
+      const bool rectangle_only = e.message.find("only a rectangle") != std::string::npos;
+      if (!heightmap_only && !rectangle_only) EXPECT_NE(e.field, instance) << e.describe();
     }
     ++checked;
   }

@@ -1,5 +1,6 @@
 // The same inputs and seed give a bit-identical run, in one process and across processes.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
@@ -36,7 +37,9 @@ std::string appHash(const std::string& json_path) {
   const std::string command = std::string(RCVSIM_APP) + " --scenario " + kOpenGround +
                               " --no-render --quiet --seconds 60 --autopilot flipflop --json " +
                               json_path + " > /dev/null";
-  EXPECT_EQ(std::system(command.c_str()), 0);
+  // 60 s end the run before its objectives are settled: "stopped before its end"
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 5) << status;
   std::ifstream in(json_path);
   std::stringstream text;
   text << in.rdbuf();

@@ -120,6 +120,12 @@ const std::vector<LibraryRule>& libraryRules() {
        {"input"}},
       {"OpenAL", {"audio"}, {"AL/"}, {}, {"PkgConfig::OPENAL"}},
       {"assimp", {"render"}, {"assimp/"}, {}, {"PkgConfig::ASSIMP"}},
+      // the hud fills ImGui's draw lists; render owns its GL back end; app feeds it input
+      {"Dear ImGui",
+       {"hud", "render", "app"},
+       {"imgui.h", "imgui_", "backends/imgui_impl", "imgui/"},
+       {},
+       {"PkgConfig::IMGUI"}},
   };
   return rules;
 }

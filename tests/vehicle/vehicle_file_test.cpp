@@ -68,5 +68,22 @@ TEST(VehicleFile, SyntaxErrorAndInconsistentValuesAreReported) {
   EXPECT_EQ(missing.errors()[0].file, "/nonexistent/vehicle.toml");
 }
 
+TEST(VehicleFile, ForcesTheMassCannotCarryAreRefused) {
+  // in range one by one, together an endless reset loop: 100 kg pushed by 2 MN
+  const std::string text =
+      "[body]\nmass_kg = 700\n[tracks]\nwheel_mass_kg = 5\n[drive]\n"
+      "normal_max_force = 2000000\nlow_max_force = 2000000\n";
+  Result<TrackedVehicleSettings> parsed = parseVehicleSettings(text, "light.toml");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.errors()[0].field, "drive.normal_max_force");
+  EXPECT_EQ(parsed.errors()[0].line, 6);  // where the file sets it
+  EXPECT_NE(parsed.errors()[0].message.find("4 times the vehicle's weight"), std::string::npos);
+  // wheels far too light for their chassis make the joints diverge
+  Result<TrackedVehicleSettings> wheels =
+      parseVehicleSettings("[body]\nmass_kg = 100000\n[tracks]\nwheel_mass_kg = 1\n", "w.toml");
+  ASSERT_FALSE(wheels.ok());
+  EXPECT_EQ(wheels.errors()[0].field, "tracks.wheel_mass_kg");
+}
+
 }  // namespace
 }  // namespace rcvsim

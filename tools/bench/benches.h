@@ -9,5 +9,9 @@ int runRigBench(int argc, char** argv);
 int runTracksBench(int argc, char** argv);
 /// `physics`: microseconds per step, rig alone and among debris.
 int runPhysicsBench(int argc, char** argv);
+/// `soak`: a scenario driven in laps for a long while, sampling resident memory.
+int runSoak(int argc, char** argv);
+/// `record-solution`: a scenario driven along a plan, written as an autopilot script.
+int runRecordSolution(int argc, char** argv);
 
 }  // namespace rcvsim::bench

@@ -14,13 +14,15 @@ enum class Gear : uint8_t {
 /// Momentary buttons; a bit is set for the one frame in which the button went down.
 enum ControlButton : uint32_t {
   kButtonNone = 0,
-  kButtonNextCamera = 1u << 0,   ///< cycle the active camera forwards
-  kButtonPrevCamera = 1u << 1,   ///< cycle the active camera backwards
-  kButtonTow = 1u << 2,          ///< attach or release the tow rope
-  kButtonCarry = 1u << 3,        ///< pick up or set down a carryable object
-  kButtonToggleStats = 1u << 4,  ///< show or hide the frame-time readout
-  kButtonMute = 1u << 5,         ///< mute or unmute sound
-  kButtonQuit = 1u << 6,         ///< leave the session
+  kButtonNextCamera = 1u << 0,    ///< cycle the active camera forwards
+  kButtonPrevCamera = 1u << 1,    ///< cycle the active camera backwards
+  kButtonTow = 1u << 2,           ///< attach or release the tow rope
+  kButtonCarry = 1u << 3,         ///< pick up or set down a carryable object
+  kButtonToggleStats = 1u << 4,   ///< show or hide the frame-time readout
+  kButtonMute = 1u << 5,          ///< mute or unmute sound
+  kButtonQuit = 1u << 6,          ///< leave the session
+  kButtonResetVehicle = 1u << 7,  ///< put the vehicle back to its last safe pose
+  kButtonPause = 1u << 8,         ///< pause the session and open its menu
 };
 
 /// What the operator commands in one simulation step. Produced by src/input or an autopilot.

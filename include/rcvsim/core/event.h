@@ -26,7 +26,12 @@ enum class EventKind : uint8_t {
   ObjectiveDone,     ///< an objective was met (objective)
   ObjectiveFailed,   ///< an objective was failed (objective)
   RunFinished,       ///< the run ended (result)
+  ActionRefused,     ///< tow or carry pressed with nothing to do it on (hold, refusal)
+  VehicleReset,      ///< the operator put the vehicle back to its last safe pose
 };
+
+/// Why a tow or carry press did nothing.
+enum class Refusal : uint8_t { None, NothingInReach, NoRoomToSetDown };
 
 /// The part of the vehicle a contact went through.
 enum class VehiclePart : uint8_t { None, Hull, Guard, Spike, Shield, Wheel };
@@ -38,7 +43,13 @@ enum class Material : uint8_t { Glass, Wood, Brick, Concrete };
 enum class Hold : uint8_t { None, TowRope, Deck };
 
 /// How the run stands.
-enum class RunState : uint8_t { Running, Success, Failure, TimeOut };
+enum class RunState : uint8_t {
+  Running,
+  Success,
+  Failure,
+  TimeOut,
+  Aborted,  ///< the vehicle could not be kept stable: resets came too fast, or no safe place
+};
 
 /// One event, stamped with the simulation time it happened at. Each kind sets the fields its
 /// comment names; the others keep their defaults.
@@ -64,6 +75,7 @@ struct Event {
   Gear gear = Gear::Normal;              ///< gear changed: the new gear
   bool engaged = false;                  ///< handbrake changed: set (true) or released
   RunState result = RunState::Running;   ///< run finished: how
+  Refusal refusal = Refusal::None;       ///< action refused: why
   double impulse = 0.0;                  ///< impact: normal impulse of the contact (N s)
   double energy = 0.0;                   ///< break: energy the impulses took out (J)
   double safe_time = 0.0;                ///< stability reset: when the restored pose was taken (s)

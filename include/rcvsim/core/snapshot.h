@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,11 +53,51 @@ struct DustSnapshot {
   double opacity = 0.3;              ///< 0..1 at the centre; the edge fades to 0
 };
 
+/// Where an objective stands.
+enum class ObjectiveState : uint8_t {
+  Pending,  ///< not met yet (or waiting for the objective it comes after)
+  Current,  ///< the goal to work on now: the first pending one whose turn it is
+  Done,     ///< met (a limit: not broken by the end of a successful run)
+  Failed,   ///< failed for good
+};
+
+/// A region on the ground as views draw it.
+struct ZoneSnapshot {
+  std::vector<Eigen::Vector2d> outline;              ///< closed ring on the ground (world x, y)
+  Eigen::Vector2d anchor = Eigen::Vector2d::Zero();  ///< where a beacon stands, a bearing aims
+  bool no_go = false;                                ///< a zone to keep out of
+  bool lane = false;  ///< a lane to keep to (the outline runs along both edges)
+};
+
 /// One objective's standing.
 struct ObjectiveSnapshot {
-  std::string description;  ///< what the trainee is asked
-  bool done = false;        ///< met (for limits such as max speed: not yet broken at the end)
-  bool failed = false;      ///< failed for good
+  std::string description;                         ///< what the trainee is asked
+  ObjectiveState state = ObjectiveState::Pending;  ///< how it stands
+  bool limit = false;     ///< a limit (speed, no touching, no-go): met by not breaking it
+  bool optional = false;  ///< does not decide the run's result
+  std::optional<ZoneSnapshot> zone;     ///< where it points, when it has a place
+  PropId target;                        ///< the prop it is about (tow, carry, break), if any
+  Vec3 target_position = Vec3::Zero();  ///< where that prop is now
+  double settled_time = -1.0;           ///< when it was met or failed (s); -1 while open
+  double progress = 0.0;                ///< 0..1 for goals held over time (stopping in a zone)
+  bool done() const { return state == ObjectiveState::Done; }      ///< met
+  bool failed() const { return state == ObjectiveState::Failed; }  ///< failed
+};
+
+/// What the tow and carry buttons would act on now.
+struct HoldSnapshot {
+  PropId tow_in_reach;    ///< the prop T would tie the rope to (invalid: none)
+  PropId carry_in_reach;  ///< the prop E would pick up (invalid: none)
+  PropId towed;           ///< on the rope now
+  PropId carried;         ///< on the deck now
+};
+
+/// Running totals of a run, for the end screen and reports.
+struct RunTally {
+  double distance_m = 0.0;   ///< distance the chassis travelled over the ground (m)
+  int impacts = 0;           ///< hard knocks of the vehicle on anything (impact events)
+  int stability_resets = 0;  ///< resets by the stability guard
+  int operator_resets = 0;   ///< resets the operator asked for
 };
 
 /// Everything a view needs for one frame; copied out of the simulation after a step.
@@ -69,6 +110,9 @@ struct SimSnapshot {
   std::vector<DustSnapshot> dust;    ///< dust and smoke sprites, oldest first
   std::vector<ObjectiveSnapshot> objectives;  ///< the scenario's objectives, in file order
   RunState run_state = RunState::Running;     ///< how the run stands
+  double time_limit = 0.0;                    ///< the run ends in a time-out then (s); 0: none
+  HoldSnapshot hold;                          ///< the tow and carry prompts
+  RunTally tally;                             ///< totals so far
 };
 
 }  // namespace rcvsim

@@ -32,6 +32,9 @@ class TomlTable {
   void string(const char* key, std::string& out);
   /// Reads a 3-element array of numbers, each in [lo, hi].
   void vec3(const char* key, Vec3& out, double lo, double hi);
+  /// Reads an array of at least `min_count` points [x, y], each number in [lo, hi].
+  void points(const char* key, std::vector<Eigen::Vector2d>& out, double lo, double hi,
+              size_t min_count);
   /// Reads a string that must be one of the named choices.
   template <typename T>
   void choice(const char* key, T& out, std::initializer_list<std::pair<const char*, T>> choices) {
@@ -68,6 +71,8 @@ class TomlTable {
   /// Line and column of element `index` of the array at `key` ({0, 0} when there is none), to
   /// tell which of two entries comes later in the file.
   std::pair<int, int> position(const char* key, size_t index) const;
+  /// Line and column where this table starts ({0, 0} when unknown).
+  std::pair<int, int> where() const;
   /// Field path of a key in this table, e.g. "cameras[2].fov_deg".
   std::string pathOf(const char* key) const;
   /// The file this table was read from.

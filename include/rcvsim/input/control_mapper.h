@@ -27,6 +27,10 @@ class ControlMapper {
   /// Advances the keyboard ramps by dt seconds and returns the frame. A gamepad axis outside the
   /// dead zone overrides the ramp; momentary buttons and axis readings are cleared afterwards.
   ControlFrame frame(double dt);
+  /// Forgets the momentary buttons and toggles (gear, handbrake) pressed since the last frame(),
+  /// leaving what is held as it is: a key pressed to leave a menu must not tow or shift gear when
+  /// driving resumes, but a throttle key still held keeps ramping.
+  void dropPresses();
 
  private:
   bool held(Action action) const { return held_[static_cast<std::size_t>(action)] > 0; }
@@ -42,6 +46,8 @@ class ControlMapper {
   uint32_t buttons_ = 0;                          // momentary bits since the last frame
   Gear gear_ = Gear::Normal;
   bool handbrake_ = false;
+  Gear framed_gear_ = Gear::Normal;  // gear_ and handbrake_ as the last frame() returned them,
+  bool framed_handbrake_ = false;    // what dropPresses() goes back to
 };
 
 }  // namespace rcvsim

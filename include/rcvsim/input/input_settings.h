@@ -23,10 +23,12 @@ enum class Action : uint8_t {
   Carry,            ///< momentary kButtonCarry
   ToggleStats,      ///< momentary kButtonToggleStats
   Mute,             ///< momentary kButtonMute
+  Pause,            ///< momentary kButtonPause: pause the session and open its menu
+  ResetVehicle,     ///< momentary kButtonResetVehicle: back to the last safe pose
   Quit,             ///< momentary kButtonQuit
 };
 /// Number of Action values, for arrays indexed by action.
-inline constexpr std::size_t kActionCount = 13;
+inline constexpr std::size_t kActionCount = 15;
 static_assert(static_cast<std::size_t>(Action::Quit) + 1 == kActionCount);
 
 /// Where a gamepad axis goes. Full axes (sticks) give -1..1; half axes (triggers, or one side of

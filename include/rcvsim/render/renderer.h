@@ -15,6 +15,7 @@
 #include "rcvsim/hud/hud.h"
 #include "rcvsim/render/gl_context.h"
 #include "rcvsim/render/image.h"
+#include "rcvsim/render/ui_layer.h"
 #include "rcvsim/render/view_pose.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 #include "rcvsim/world/surface.h"
@@ -84,9 +85,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Draws one HUD frame. Small windows show the images their cameras took in the previous
-  /// frame (like a video feed), so the rasteriser never stalls the next pass. A window
-  /// context is presented.
-  FrameStats render(const SimSnapshot& snapshot, const HudState& hud);
+  /// frame (like a video feed), so the rasteriser never stalls the next pass. A UI frame open
+  /// in `ui` is drawn over it. A window context is presented.
+  FrameStats render(const SimSnapshot& snapshot, const HudState& hud, UiLayer* ui = nullptr);
   /// Blocks until every submitted pass is rasterised (for timing).
   void finish();
   /// The last HUD frame.

@@ -38,15 +38,35 @@ struct CameraSetup {
   int resolution_divisor = 1;    ///< small windows render at 1/(5 N) of the window width
 };
 
+/// Where an entry of a scenario file is written, for problems found after it was read.
+struct EntryLocation {
+  int line = 0;    ///< 1-based; 0 when unknown
+  int column = 0;  ///< 1-based; 0 when unknown
+};
+
+/// Where the scenario's entries are written, by their index in the SimulationDef.
+struct ScenarioLocations {
+  EntryLocation spawn;                    ///< the [spawn] table
+  EntryLocation terrain;                  ///< the [terrain] table
+  std::vector<EntryLocation> obstacles;   ///< each [[obstacles]] entry
+  std::vector<EntryLocation> props;       ///< each [[props]] entry
+  std::vector<EntryLocation> objectives;  ///< each [[objectives]] entry
+  std::vector<EntryLocation> surfaces;    ///< each [[surfaces]] entry
+};
+
 /// A complete scenario, ready to build a Simulation from `sim`.
 struct Scenario {
-  std::string name;                 ///< shown to the trainee
-  std::string description;          ///< briefing text
-  std::string source_path;          ///< the file it was read from (or the source name)
-  SimulationDef sim;                ///< world, vehicle, props, tools, objectives, seed
-  std::string vehicle_path;         ///< resolved path of the vehicle file
-  EnvironmentSettings environment;  ///< fog and sun
-  CameraSetup cameras;              ///< operator station at start
+  std::string name;                    ///< shown to the trainee
+  std::string description;             ///< briefing text
+  std::string source_path;             ///< the file it was read from (or the source name)
+  std::string source_text;             ///< the text it was parsed from (a recording keeps it)
+  std::string base_dir;                ///< the folder its own files are looked for in
+  SimulationDef sim;                   ///< world, vehicle, props, tools, objectives, seed
+  std::string vehicle_path;            ///< resolved path of the vehicle file
+  EnvironmentSettings environment;     ///< fog and sun
+  CameraSetup cameras;                 ///< operator station at start
+  ScenarioLocations locations;         ///< where each entry is written in the file
+  Vec3 terrain_extent = Vec3::Zero();  ///< the terrain's width (x), depth (y) and relief (m)
 
   /// The prop with this name, or null.
   const PropDef* findProp(const std::string& prop_name) const;
@@ -55,6 +75,9 @@ struct Scenario {
 /// Reads and checks a scenario file; every problem in it is reported, none is fatal alone.
 /// Asset paths resolve against the file's folder first, then `assets_dir`.
 Result<Scenario> loadScenario(const std::string& path, const std::string& assets_dir);
+/// Gives problems found after loading, which name only a field ("surfaces", "props[2]"), the
+/// scenario's file and, where the field is an entry of it, that entry's line and column.
+void locateInScenario(std::vector<Error>& errors, const Scenario& scenario);
 /// Parses scenario text; `source_name` appears in errors, `base_dir` is its folder.
 Result<Scenario> parseScenario(const std::string& text, const std::string& source_name,
                                const std::string& base_dir, const std::string& assets_dir);

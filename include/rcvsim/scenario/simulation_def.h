@@ -10,6 +10,7 @@
 #include "rcvsim/core/event.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
+#include "rcvsim/world/region.h"
 #include "rcvsim/world/surface.h"
 #include "rcvsim/world/world_def.h"
 
@@ -40,17 +41,24 @@ struct PropDef {
   std::optional<Breakable> breakable;  ///< set when it can be broken
   std::optional<Towable> towable;      ///< set when it can be towed
   bool carryable = false;              ///< whether the vehicle can carry it on its rear deck
+  std::vector<std::string> tags;       ///< words objectives and criteria pick props by
 };
 
 /// What an objective asks of the operator.
 enum class ObjectiveKind {
-  ReachZone,
-  TowIntoZone,
-  CarryIntoZone,
-  BreakThrough,
-  MaxSpeed,
-  AvoidHit
+  ReachZone,      ///< the chassis enters the zone
+  TowIntoZone,    ///< the target, on the tow rope, is in the zone
+  CarryIntoZone,  ///< the target, carried (on the deck or set down after), is in the zone
+  BreakThrough,   ///< the target is broken
+  StopInZone,     ///< the vehicle stands still in the zone for `hold_s`
+  KeepInLane,     ///< from entering the lane to reaching its end, the chassis keeps inside it
+  MaxSpeed,       ///< limit: the ground speed never passes `speed_mps` (where `applies`)
+  AvoidHit,       ///< limit: the vehicle touches none of the named props and obstacles
+  AvoidZone,      ///< limit: the chassis never enters the zone (a no-go zone)
 };
+
+/// Where a speed limit applies.
+enum class SpeedApplies { Always, InZone, Carrying, Towing };
 
 /// Dust thrown up by the tracks.
 struct DustSettings {
@@ -61,10 +69,18 @@ struct DustSettings {
 /// One thing to achieve (or to avoid) within the time limit.
 struct Objective {
   ObjectiveKind kind = ObjectiveKind::ReachZone;  ///< what is asked
-  std::string description;   ///< what the trainee is told; empty: generated from the kind
-  std::optional<Zone> zone;  ///< reach_zone, tow_into_zone, carry_into_zone: where to go
-  std::string target;      ///< prop name: tow/carry/break_through (required), avoid_hit (optional)
-  double speed_mps = 0.0;  ///< max_speed: the speed not to exceed (m/s)
+  std::string name;            ///< how other objectives (`after`) and reports name it; may be empty
+  std::string description;     ///< what the trainee is told; empty: generated from the kind
+  std::optional<Region> zone;  ///< where: the goal's zone, a no-go zone, a lane, a limit's area
+  std::string target;          ///< tow/carry/break_through: the prop (by name)
+  std::vector<std::string> avoid;  ///< avoid_hit: props and named obstacles; empty: every prop
+  std::string avoid_tag;           ///< avoid_hit: every prop and obstacle with this tag
+  double speed_mps = 0.0;          ///< max_speed: the speed not to exceed (m/s)
+  SpeedApplies applies = SpeedApplies::Always;  ///< max_speed: where or when it applies
+  double hold_s = 0.0;                          ///< stop_in_zone: how long to stand still there (s)
+  double grace_s = 1.0;   ///< keep_in_lane: how long the chassis may be outside (s)
+  std::string after;      ///< counts only once the objective of this name is met
+  bool optional = false;  ///< met or not, it does not decide the run's result
 };
 
 /// Limits past which a body counts as unstable and is reset or removed.
@@ -72,6 +88,9 @@ struct StabilityLimits {
   double max_linear_speed = 60.0;    ///< m/s; nothing in these worlds moves this fast
   double max_angular_speed = 150.0;  ///< rad/s
   double safe_pose_interval = 0.5;   ///< how often a stable vehicle pose is kept (s)
+  double max_below_ground = 0.5;     ///< the chassis this far under the terrain is lost (m)
+  int storm_resets = 5;              ///< this many resets ...
+  double storm_window = 10.0;        ///< ... within this long (s) abort the run
 };
 
 /// Everything needed to build a simulation; the same def and control stream give the same run.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
+#include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
 
 namespace rcvsim {
@@ -67,6 +68,35 @@ class ScriptedAutopilot : public Autopilot {
   std::vector<ScriptCommand> commands_;
   size_t next_index_ = 0;
   ControlFrame held_;
+};
+
+/// How the waypoint driver steers.
+struct WaypointSettings {
+  double reach_m = 2.0;         ///< a waypoint is passed within this distance (m)
+  double steering_gain = 1.2;   ///< steering per radian of heading error
+  double pivot_error_deg = 50;  ///< past this heading error it turns on the spot
+  float throttle = 1.0f;        ///< throttle on the way
+  bool loop = true;             ///< start again at the first waypoint after the last
+};
+
+/// A closed-loop driver: steers the chassis towards each ground point in turn (the soak's laps,
+/// the proving ground's lanes).
+class WaypointDriver {
+ public:
+  /// Drives through `waypoints` (x, y) in order.
+  WaypointDriver(std::vector<Vec3> waypoints, const WaypointSettings& settings = {});
+  /// The frame for a chassis at `chassis`; passes each waypoint it reaches.
+  ControlFrame drive(const Pose& chassis);
+  /// How many waypoints it has passed.
+  uint64_t passed() const { return passed_; }
+  /// Whether a driver that does not loop has passed its last waypoint.
+  bool finished() const { return !settings_.loop && next_ >= waypoints_.size(); }
+
+ private:
+  std::vector<Vec3> waypoints_;
+  WaypointSettings settings_;
+  size_t next_ = 0;
+  uint64_t passed_ = 0;
 };
 
 }  // namespace rcvsim

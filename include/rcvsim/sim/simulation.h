@@ -4,12 +4,14 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/event.h"
+#include "rcvsim/core/progress.h"
 #include "rcvsim/core/result.h"
 #include "rcvsim/core/shape.h"
 #include "rcvsim/core/snapshot.h"
@@ -33,6 +35,7 @@ struct PropState {
   bool broken = false;                             ///< broken into fragments
   bool lost = false;                               ///< taken out by the stability guard
   bool carried = false;                            ///< on the vehicle's deck
+  bool was_carried = false;                        ///< has been on the deck
   bool towed = false;                              ///< on the tow rope
   bool hit = false;                                ///< the vehicle has touched it
   std::vector<Fragment> cells;                     ///< pre-computed fragments (breakables only)
@@ -41,14 +44,19 @@ struct PropState {
   std::vector<std::pair<BodyId, double>> fragments;  ///< live fragments and their death time
 };
 
+struct BuildCost;
+
 /// Runs the world one fixed step at a time. Not copyable; one per session.
 class Simulation {
  public:
   /// Builds the terrain the def describes, then the simulation; fails on a bad heightmap or a
   /// def out of range (it is checked here, whether it came from a file or from code).
-  static Result<std::unique_ptr<Simulation>> create(const SimulationDef& def);
+  /// `progress`, when given, hears each stage as it starts, with the estimated share done.
+  static Result<std::unique_ptr<Simulation>> create(const SimulationDef& def,
+                                                    const BuildProgress& progress = {});
   /// Builds a simulation on an already built terrain.
-  static Result<std::unique_ptr<Simulation>> create(const SimulationDef& def, Heightfield terrain);
+  static Result<std::unique_ptr<Simulation>> create(const SimulationDef& def, Heightfield terrain,
+                                                    const BuildProgress& progress = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -93,12 +101,21 @@ class Simulation {
   RopeState rope() const;
   /// Number of stability resets so far.
   int stabilityResets() const { return stability_resets_; }
+  /// Number of times the operator put the vehicle back (kButtonResetVehicle).
+  int operatorResets() const { return operator_resets_; }
+  /// Number of impact events so far.
+  int impacts() const { return impacts_; }
 
  private:
   struct Impl;
   Simulation(const SimulationDef& def, Heightfield terrain);
-  Status build();
+  Status build(const BuildProgress& progress, const BuildCost& cost);
   bool guardStability(const Pose& before);
+  bool onTheGround(const Pose& chassis) const;
+  std::optional<Pose> clearPoseNear(const Pose& pose) const;
+  void resetVehicle();
+  void resetToSafePose(double now);
+  struct ObjectiveInputs objectiveInputs(double dt, const std::vector<Vec3>& positions) const;
 
   SimulationDef def_;
   Heightfield terrain_;
@@ -110,6 +127,8 @@ class Simulation {
   uint64_t step_count_ = 0;
   double distance_m_ = 0.0;
   int stability_resets_ = 0;
+  int operator_resets_ = 0;
+  int impacts_ = 0;
 };
 
 /// Checks what a simulation needs of its def (rates, limits, spawn); one error per bad field.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,6 +96,15 @@ struct TrackedVehicleSettings {
   Vec3 comOffset() const { return {com_forward, 0.0, com_height}; }
   /// Length of the track's ground contact, first to last road-wheel centre (m).
   double contactLength() const { return road_wheel_pitch * (road_wheels_per_side - 1); }
+  /// Roll at which the vehicle standing still tips over the outer edge of its lower track (deg):
+  /// the centre of mass passes over that edge.
+  double tipOverRollDeg() const {
+    return std::atan2((track_gauge + track_width) / 2, com_height) * 180.0 / M_PI;
+  }
+  /// Pitch at which it tips over the end of its track contact nearer the centre of mass (deg).
+  double tipOverPitchDeg() const {
+    return std::atan2(contactLength() / 2 - std::abs(com_forward), com_height) * 180.0 / M_PI;
+  }
   /// Every value out of its range or not finite, by field path (file left empty).
   std::vector<Error> rangeErrors() const;
   /// Values that are each in range but do not fit together, by field path.

@@ -2,6 +2,7 @@
 // supports them, clumped by noise, clear of what a scenario puts on the ground.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -32,5 +33,11 @@ struct KeepOut {
 std::vector<Plant> placeVegetation(const Heightfield& terrain,
                                    const std::vector<SurfaceLayer>& layers,
                                    const std::vector<KeepOut>& keep_out, uint64_t seed);
+
+/// About how many plants of each kind placeVegetation places on a terrain of this size, before
+/// keep-outs and slopes take theirs (so at most about this many): the cost of a scenario can be
+/// told before it is built.
+std::array<double, kPlantKinds> expectedPlants(double width, double depth,
+                                               const std::vector<SurfaceLayer>& layers);
 
 }  // namespace rcvsim

@@ -25,6 +25,8 @@ struct ObstacleDef {
   Pose pose;                                ///< footprint centre at the base, yaw about z
   Vec3 size = {1.0, 1.0, 1.0};              ///< see ObstacleKind (m)
   double friction = 0.8;                    ///< surface friction
+  std::string name;                         ///< how objectives name it; may be empty
+  std::vector<std::string> tags;            ///< words objectives and criteria pick it by
 };
 
 /// A pile of loose convex rubble scattered over a disc.

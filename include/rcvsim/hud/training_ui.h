@@ -1,0 +1,152 @@
+// The training layer over the operator's HUD: the briefing, the panels while driving (objectives,
+// time left, the way to the current goal, a map, tow and carry prompts, tilt), the pause menu and
+// the end screen. Drawn with Dear ImGui and no graphics API: it fills ImGui's draw lists, which
+// the render module draws (rcvsim/render/ui_layer.h), so it needs a current ImGui context.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rcvsim/core/event.h"
+#include "rcvsim/core/snapshot.h"
+#include "rcvsim/hud/hud.h"
+
+namespace rcvsim {
+
+/// Where a training session stands.
+enum class SessionPhase : uint8_t {
+  Loading,   ///< the world is being built
+  Briefing,  ///< the scenario is presented; nothing moves until the trainee starts
+  Driving,   ///< the simulation runs
+  Paused,    ///< the simulation stands still; the pause menu is open
+  Ended,     ///< the run has a result; the end screen is open
+};
+
+/// What the trainee chose on a screen.
+enum class UiChoice : uint8_t { None, Start, Resume, Restart, ResetVehicle, Quit };
+
+/// The fonts the UI layer loads, in this order.
+enum class UiFont : uint8_t { Body, Heading, Banner };
+/// Number of UiFont values.
+inline constexpr int kUiFontCount = 3;
+
+/// The UI's input for one frame: the pointer, and menu keys or buttons that went down.
+struct UiInput {
+  float pointer_x = -1.0f;    ///< pointer position in the HUD frame (px); negative: none
+  float pointer_y = -1.0f;    ///< pointer position, from the top (px)
+  bool pointer_down = false;  ///< left button held
+  bool up = false;            ///< menu: previous entry
+  bool down = false;          ///< menu: next entry
+  bool confirm = false;       ///< menu: choose the entry
+  bool back = false;          ///< menu: leave it (resume from pause)
+};
+
+/// One row of the controls legend.
+struct LegendRow {
+  std::string action;    ///< what it does ("Tow rope")
+  std::string controls;  ///< what does it ("T", "X button")
+};
+
+/// What stays the same through a session, for the screens and panels.
+struct SessionInfo {
+  std::string name;                     ///< the scenario's name
+  std::string description;              ///< its briefing text
+  std::vector<LegendRow> controls;      ///< the controls of the device in use
+  std::string device;                   ///< "keyboard", "gamepad: ...", "autopilot", "replay"
+  std::string start_control = "Enter";  ///< what starts the run from the briefing
+  std::string pause_control;            ///< what opens the pause menu; empty: nothing can
+  std::string tow_control = "T";        ///< what ties or unties the rope
+  std::string carry_control = "E";      ///< what picks up or sets down a load
+  std::vector<std::string> prop_names;  ///< by PropId index, for prompts and messages
+  double tip_roll_deg = 35.0;           ///< roll at which the vehicle tips over (deg)
+  double tip_pitch_deg = 45.0;          ///< pitch at which it tips over (deg)
+  bool can_restart = true;              ///< whether the menus offer a restart
+};
+
+/// The way to the current goal.
+struct Guidance {
+  std::string what;          ///< the goal's description
+  double distance_m = 0.0;   ///< from the vehicle to its place (m)
+  double bearing_deg = 0.0;  ///< from the vehicle's heading to it, + to the right (deg)
+};
+
+/// The first goal open now and the way to its place; none when no goal has one.
+std::optional<Guidance> currentGuidance(const SimSnapshot& snap);
+
+/// The vehicle's tilt against the angles it tips over at.
+struct Tilt {
+  double roll_deg = 0.0;   ///< right side down is +
+  double pitch_deg = 0.0;  ///< nose up is +
+  double risk = 0.0;       ///< the larger of |roll| / tip roll and |pitch| / tip pitch
+};
+
+/// Tilt of `chassis` against the tip-over angles.
+Tilt tiltOf(const Pose& chassis, double tip_roll_deg, double tip_pitch_deg);
+/// The share of the tip-over angle from which the gauge warns.
+inline constexpr double kTiltWarning = 0.6;
+/// The share from which it warns loudly.
+inline constexpr double kTiltDanger = 0.8;
+
+/// "09:05" for 545 s; "1:02:03" past an hour; negative times count as 0.
+std::string formatClock(double seconds);
+
+/// The prompt for what the tow and carry controls would do now ("E  pick up stretcher"), one
+/// line each; empty when there is nothing to do.
+std::vector<std::string> holdPrompts(const HoldSnapshot& hold, const SessionInfo& info);
+/// What the trainee is told when an event happens; empty for events that need no message.
+std::string eventMessage(const Event& e, const SessionInfo& info,
+                         const std::vector<ObjectiveSnapshot>& objectives);
+
+/// Keyboard and gamepad selection in a menu of `count` entries.
+struct MenuCursor {
+  int selected = 0;  ///< the entry a confirm chooses
+  /// Moves with up and down (wrapping) and returns the entry chosen this frame, or -1.
+  int navigate(const UiInput& input, int count);
+};
+
+/// The training layer: screens, panels and the messages of recent events.
+class TrainingUi {
+ public:
+  /// A layer for one session.
+  explicit TrainingUi(SessionInfo info);
+
+  /// Turns the events of the last steps into messages shown for a few seconds.
+  void takeEvents(const std::vector<Event>& events, const SimSnapshot& snap);
+  /// Draws this frame's panels and the screen of `phase`; returns what the trainee chose.
+  UiChoice draw(SessionPhase phase, const SimSnapshot& snap, const HudLayout& layout,
+                const UiInput& input);
+  /// Draws the loading screen: `stage` and a bar at `fraction` (0..1) on a `width` x `height`
+  /// frame.
+  void drawLoading(const std::string& stage, double fraction, int width, int height);
+  /// Clears the messages and the menu cursors, for a restarted run.
+  void reset();
+  /// The session's fixed information.
+  const SessionInfo& info() const { return info_; }
+  /// Updates the device shown (a gamepad plugged in or out).
+  void setDevice(std::string device, std::vector<LegendRow> controls);
+
+  /// A message and when it was given (simulation time, s).
+  struct Message {
+    std::string text;  ///< what it says
+    double time = 0;   ///< when
+    bool bad = false;  ///< a refusal or a failure: drawn in the warning colour
+  };
+  /// The messages shown now.
+  const std::vector<Message>& messages() const { return messages_; }
+
+ private:
+  UiChoice drawBriefing(const SimSnapshot& snap, const HudLayout& layout, const UiInput& input);
+  UiChoice drawPauseMenu(const HudLayout& layout, const UiInput& input);
+  UiChoice drawEndScreen(const SimSnapshot& snap, const HudLayout& layout, const UiInput& input);
+  UiChoice drawMenuButtons(const std::vector<std::pair<UiChoice, std::string>>& entries,
+                           MenuCursor& cursor, const UiInput& input);
+  void drawDrivingPanels(SessionPhase phase, const SimSnapshot& snap, const HudLayout& layout);
+
+  SessionInfo info_;
+  std::vector<Message> messages_;
+  MenuCursor briefing_cursor_, pause_cursor_, end_cursor_;
+};
+
+}  // namespace rcvsim

@@ -1,0 +1,422 @@
+#include "run_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "options.h"
+#include "rcvsim/core/hash.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
+#include "session.h"
+
+namespace rcvsim {
+
+namespace {
+
+using Json = nlohmann::ordered_json;  // keys in the order written: a person reads it too
+
+// JSON has no NaN or infinity; a figure that is not a number is reported as unknown
+Json finite(double value) {
+  return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[std::min(values.size() - 1, size_t(fraction * double(values.size())))];
+}
+
+const char* objectiveStateName(ObjectiveState state) {
+  switch (state) {
+    case ObjectiveState::Pending:
+      return "pending";
+    case ObjectiveState::Current:
+      return "current";
+    case ObjectiveState::Done:
+      return "done";
+    case ObjectiveState::Failed:
+      return "failed";
+  }
+  return "pending";
+}
+
+bool settled(const ObjectiveOutcome& o) {
+  return o.state == ObjectiveState::Done || o.state == ObjectiveState::Failed;
+}
+
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+// ---- JSON ----
+
+Json objectivesJson(const RunReport& report) {
+  Json out = Json::array();
+  for (const ObjectiveOutcome& o : report.objectives)
+    out.push_back({{"description", o.description},
+                   {"kind", o.limit ? "limit" : "goal"},
+                   {"optional", o.optional},
+                   {"state", objectiveStateName(o.state)},
+                   {"settled_s", settled(o) ? finite(o.settled_s) : Json(nullptr)}});
+  return out;
+}
+
+Json frameJson(const std::vector<double>& frame_ms) {
+  if (frame_ms.empty()) return {{"count", 0}, {"p50", nullptr}, {"p90", nullptr}, {"max", nullptr}};
+  return {{"count", frame_ms.size()},
+          {"p50", finite(percentile(frame_ms, 0.5))},
+          {"p90", finite(percentile(frame_ms, 0.9))},
+          {"max", finite(*std::max_element(frame_ms.begin(), frame_ms.end()))}};
+}
+
+Json positionJson(const Vec3& p) {
+  return Json::array({finite(p.x()), finite(p.y()), finite(p.z())});
+}
+
+// the fields of an event that its kind sets (see Event), named as the JSON reader wants them
+void addEventFields(Json& out, const EventRecord& record) {
+  const Event& e = record.event;
+  if (e.prop.valid()) out["prop"] = e.prop.index, out["prop_name"] = record.prop_name;
+  if (e.objective.valid()) out["objective"] = e.objective.index;
+  switch (e.kind) {
+    case EventKind::Impact:
+      out["part"] = vehiclePartName(e.part), out["hit"] = bodyRoleName(e.hit);
+      if (e.obstacle.valid()) out["obstacle"] = e.obstacle.index;
+      if (e.plant.valid()) out["plant"] = e.plant.index;
+      out["impulse_ns"] = finite(e.impulse), out["position"] = positionJson(e.position);
+      break;
+    case EventKind::Break:
+      out["material"] = materialName(e.material), out["part"] = vehiclePartName(e.part);
+      out["energy_j"] = finite(e.energy), out["position"] = positionJson(e.position);
+      break;
+    case EventKind::BodyRemoved:
+      out["hit"] = bodyRoleName(e.hit);
+      break;
+    case EventKind::Attach:
+    case EventKind::Release:
+    case EventKind::ActionRefused:
+      out["hold"] = e.hold == Hold::TowRope ? "tow_rope" : e.hold == Hold::Deck ? "deck" : "none";
+      if (e.kind == EventKind::ActionRefused)
+        out["refusal"] = e.refusal == Refusal::NothingInReach    ? "nothing_in_reach"
+                         : e.refusal == Refusal::NoRoomToSetDown ? "no_room_to_set_down"
+                                                                 : "none";
+      break;
+    case EventKind::GearChanged:
+      out["gear"] = e.gear == Gear::Low ? "low" : "normal";
+      break;
+    case EventKind::HandbrakeChanged:
+      out["engaged"] = e.engaged;
+      break;
+    case EventKind::StabilityReset:
+      out["safe_time_s"] = finite(e.safe_time), out["position"] = positionJson(e.position);
+      break;
+    case EventKind::VehicleReset:
+      out["position"] = positionJson(e.position);
+      break;
+    case EventKind::RunFinished:
+      out["result"] = runStateName(e.result);
+      break;
+    default:
+      break;
+  }
+}
+
+Json eventsJson(const RunReport& report) {
+  Json out = Json::array();
+  for (const EventRecord& record : report.events) {
+    Json e = {{"time_s", finite(record.event.time)},
+              {"kind", eventKindName(record.event.kind)},
+              {"text", record.text}};
+    addEventFields(e, record);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// ---- JUnit ----
+
+// XML 1.0 allows no control characters but tab, newline and return; an attribute's own
+// newlines would be folded to spaces by the reader, so they are written as references
+std::string xmlEscaped(const std::string& text, bool attribute) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\n':
+        out += attribute ? "&#10;" : "\n";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      case '\t':
+        out += attribute ? "&#9;" : "\t";
+        break;
+      default:
+        out += (static_cast<unsigned char>(c) < 0x20) ? '?' : c;
+    }
+  }
+  return out;
+}
+
+/// One test case of the report and how it went.
+struct TestCase {
+  enum class Verdict { Passed, Failed, Error, Skipped };
+  TestCase(std::string name, double time) : name(std::move(name)), time(time) {}
+  std::string name;
+  double time = 0.0;
+  Verdict verdict = Verdict::Passed;
+  std::string type;     ///< failure or error type
+  std::string message;  ///< one line: what went wrong
+  std::string text;     ///< the details
+};
+
+// what an objective's failure says beyond its time: where the vehicle was, and what it hit or
+// broke in the half second before (the objective event itself names neither)
+std::string failureContext(const RunReport& report, uint32_t objective, double time) {
+  std::string out;
+  std::vector<const EventRecord*> near;
+  for (const EventRecord& r : report.events) {
+    const EventKind k = r.event.kind;
+    if (k == EventKind::ObjectiveFailed && r.event.objective.index == objective)
+      out += formatted(" with the vehicle at x %.2f", r.event.position.x()) +
+             formatted(", y %.2f", r.event.position.y());
+    const bool view_only = k == EventKind::GearChanged || k == EventKind::HandbrakeChanged ||
+                           k == EventKind::ObjectiveDone || k == EventKind::ObjectiveFailed ||
+                           k == EventKind::RunFinished;
+    if (!view_only && r.event.time <= time + 1e-9 && r.event.time >= time - 0.5) near.push_back(&r);
+  }
+  for (size_t i = near.size() > 3 ? near.size() - 3 : 0; i < near.size(); ++i)
+    out += formatted("\n[t=%.3f] ", near[i]->event.time) + eventKindName(near[i]->event.kind) +
+           ": " + near[i]->text;
+  return out;
+}
+
+// why an objective still open at the end is not met: the run's end is to blame for a goal
+// that counts, nothing is to blame for a limit or an optional goal (they are skipped)
+void judgeOpen(const RunReport& report, const ObjectiveOutcome& o, TestCase& c) {
+  const std::string at = formatted("%.2f s", report.seconds);
+  c.verdict = TestCase::Verdict::Skipped;
+  if (o.limit) {
+    c.message = "not broken in the " + at +
+                " the run lasted; a limit is met only when the run "
+                "succeeds";
+  } else if (o.optional) {
+    c.message = "optional, not met in the " + at + " the run lasted";
+  } else if (report.state == RunState::TimeOut) {
+    c.verdict = TestCase::Verdict::Failed, c.type = "time_out";
+    c.message = "not met before the time-out";
+    c.text = o.description + "\nnot met when the time limit" +
+             formatted(" of %g s", report.time_limit_s) + " passed at t=" + at;
+  } else if (report.state == RunState::Running) {
+    c.verdict = TestCase::Verdict::Failed, c.type = "stopped";
+    c.message = "run stopped before it was met";
+    c.text = o.description + "\nnot met when the run was stopped at t=" + at;
+  } else {
+    c.message = std::string("not settled: the run ended (") + runResultName(report.state) +
+                ") at t=" + at + " first";
+  }
+}
+
+TestCase objectiveCase(const RunReport& report, uint32_t index) {
+  const ObjectiveOutcome& o = report.objectives[index];
+  TestCase c(o.description, settled(o) ? o.settled_s : report.seconds);
+  if (o.state == ObjectiveState::Done) return c;
+  if (o.state != ObjectiveState::Failed) {
+    judgeOpen(report, o, c);
+    return c;
+  }
+  const std::string when = formatted("t=%.3f s", o.settled_s);
+  // an optional objective does not decide the result: failing it leaves the run green
+  c.verdict = o.optional ? TestCase::Verdict::Skipped : TestCase::Verdict::Failed;
+  c.type = "objective_failed";
+  c.message = (o.optional ? "optional, failed at " : "failed at ") + when;
+  c.text = o.description + "\nfailed at " + when + failureContext(report, index, o.settled_s);
+  return c;
+}
+
+std::vector<TestCase> junitCases(const RunReport& report) {
+  std::vector<TestCase> cases;
+  for (uint32_t i = 0; i < report.objectives.size(); ++i) cases.push_back(objectiveCase(report, i));
+  if (report.state == RunState::Aborted) {
+    TestCase c("vehicle kept stable", report.seconds);
+    c.verdict = TestCase::Verdict::Error, c.type = "aborted";
+    c.message =
+        formatted("run aborted at t=%.2f s: the vehicle could not be kept stable", report.seconds);
+    c.text = c.message + " (" + std::to_string(report.stability_resets) + " stability resets)";
+    cases.push_back(c);
+  }
+  if (report.replay) {
+    TestCase c("replay matches its recording", report.seconds);
+    if (report.state_hash != report.recorded_hash) {
+      c.verdict = TestCase::Verdict::Failed, c.type = "replay_diverged";
+      c.message = "replay diverged: state hash " + hashToHex(report.state_hash) +
+                  ", recording says " + hashToHex(report.recorded_hash);
+      c.text = c.message;
+    }
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+// a JUnit time is a non-negative decimal; a figure that is none (NaN) is written as zero
+std::string xmlSeconds(double seconds) {
+  return std::isfinite(seconds) && seconds > 0 ? formatted("%.3f", seconds) : "0.000";
+}
+
+void writeCase(std::string& out, const TestCase& c, const std::string& classname) {
+  out += "    <testcase classname=\"" + xmlEscaped(classname, true) + "\" name=\"" +
+         xmlEscaped(c.name, true) + "\" time=\"" + xmlSeconds(c.time) + "\"";
+  if (c.verdict == TestCase::Verdict::Passed) {
+    out += "/>\n";
+    return;
+  }
+  out += ">\n";
+  const std::string message = "message=\"" + xmlEscaped(c.message, true) + "\"";
+  if (c.verdict == TestCase::Verdict::Skipped) {
+    out += "      <skipped " + message + "/>\n";
+  } else {
+    const char* tag = c.verdict == TestCase::Verdict::Error ? "error" : "failure";
+    out += std::string("      <") + tag + " " + message + " type=\"" + xmlEscaped(c.type, true) +
+           "\">" + xmlEscaped(c.text, false) + "</" + tag + ">\n";
+  }
+  out += "    </testcase>\n";
+}
+
+std::string property(const char* name, const std::string& value) {
+  return std::string("      <property name=\"") + name + "\" value=\"" + xmlEscaped(value, true) +
+         "\"/>\n";
+}
+
+}  // namespace
+
+const char* runResultName(RunState state) {
+  return state == RunState::Running ? "stopped" : runStateName(state);
+}
+
+int runExitCode(const Session& session) {
+  const Simulation& sim = session.simulation();
+  if (session.replay())
+    return sim.stateHash() == session.replay()->final_hash ? kExitSuccess : kExitError;
+  switch (sim.runState()) {
+    case RunState::Success:
+      return kExitSuccess;
+    case RunState::Failure:
+      return kExitFailure;
+    case RunState::TimeOut:
+      return kExitTimeOut;
+    case RunState::Aborted:
+      return kExitAborted;
+    case RunState::Running:
+      break;
+  }
+  return kExitStopped;
+}
+
+RunReport makeRunReport(const Session& session) {
+  const Simulation& sim = session.simulation();
+  const Scenario& scenario = session.scenario();
+  const SimSnapshot snapshot = sim.snapshot();
+  const Pose pose = sim.vehicle().chassisPose();
+  RunReport r;
+  r.scenario_name = scenario.name, r.scenario_file = scenario.source_path;
+  r.seed = scenario.sim.seed, r.step_hz = scenario.sim.step_hz;
+  r.time_limit_s = snapshot.time_limit, r.state = sim.runState();
+  r.exit_code = runExitCode(session);
+  r.seconds = sim.time(), r.steps = sim.stepCount(), r.distance_m = sim.distanceTravelled();
+  r.state_hash = sim.stateHash();
+  r.final_position = pose.position, r.final_yaw_deg = pose.yaw() * 180 / M_PI;
+  r.stability_resets = sim.stabilityResets(), r.operator_resets = sim.operatorResets();
+  for (const ObjectiveSnapshot& o : snapshot.objectives)
+    r.objectives.push_back({o.description, o.limit, o.optional, o.state, o.settled_time});
+  r.frame_ms = session.timings().frame_ms;
+  const SimulationDef& def = sim.def();
+  for (const Event& e : session.events())
+    r.events.push_back({e, describeEvent(e, def),
+                        e.prop.index < def.props.size() ? def.props[e.prop.index].name : ""});
+  r.replay = session.replay().has_value();
+  if (r.replay) r.recorded_hash = session.replay()->final_hash;
+  return r;
+}
+
+std::string runReportJson(const RunReport& r) {
+  Json out = {
+      {"schema", "rcvsim-run/1"},
+      {"scenario",
+       {{"name", r.scenario_name},
+        {"file", r.scenario_file},
+        {"seed", r.seed},
+        {"step_hz", finite(r.step_hz)}}},
+      {"result", runResultName(r.state)},
+      {"exit_code", r.exit_code},
+      {"distance_m", finite(r.distance_m)},
+      {"state_hash", hashToHex(r.state_hash)},
+      {"seconds", finite(r.seconds)},
+      {"steps", r.steps},
+      {"final_pose",
+       {{"x", finite(r.final_position.x())},
+        {"y", finite(r.final_position.y())},
+        {"z", finite(r.final_position.z())},
+        {"yaw_deg", finite(r.final_yaw_deg)}}},
+      {"stability_resets", r.stability_resets},
+      {"operator_resets", r.operator_resets},
+      {"median_frame_ms", r.frame_ms.empty() ? Json(nullptr) : finite(percentile(r.frame_ms, 0.5))},
+      {"frame_ms", frameJson(r.frame_ms)},
+      {"objectives", objectivesJson(r)},
+      {"events", eventsJson(r)},
+  };
+  // text that is not UTF-8 (a scenario's own) is replaced rather than refused: the report
+  // is written either way
+  return out.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+std::string runReportJUnit(const RunReport& r) {
+  const std::vector<TestCase> cases = junitCases(r);
+  int failures = 0, errors = 0, skipped = 0;
+  for (const TestCase& c : cases) {
+    failures += c.verdict == TestCase::Verdict::Failed;
+    errors += c.verdict == TestCase::Verdict::Error;
+    skipped += c.verdict == TestCase::Verdict::Skipped;
+  }
+  const std::string counts = "tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
+                             std::to_string(failures) + "\" errors=\"" + std::to_string(errors) +
+                             "\" skipped=\"" + std::to_string(skipped) + "\" time=\"" +
+                             xmlSeconds(r.seconds) + "\"";
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<testsuites name=\"rcvsim\" " + counts + ">\n";
+  // a replayed scenario is named "run.rec#breach.toml": its test cases keep the scenario's
+  // class name, so a CI history lines a replay up with the runs of the scenario
+  const std::string file = r.scenario_file.substr(r.scenario_file.rfind('#') + 1);
+  const std::string stem = std::filesystem::path(file).stem().string();
+  const std::string suite = r.scenario_name.empty() ? stem : r.scenario_name;
+  out += "  <testsuite name=\"" + xmlEscaped(suite, true) + "\" " + counts + ">\n";
+  out += "    <properties>\n" + property("scenario_file", r.scenario_file) +
+         property("seed", std::to_string(r.seed)) +
+         property("step_hz", formatted("%g", r.step_hz)) +
+         property("result", runResultName(r.state)) +
+         property("exit_code", std::to_string(r.exit_code)) +
+         property("state_hash", hashToHex(r.state_hash)) + "    </properties>\n";
+  for (const TestCase& c : cases) writeCase(out, c, "rcvsim." + stem);
+  out += "  </testsuite>\n</testsuites>\n";
+  return out;
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,259 @@
+// The training layer's screens (briefing, pause menu, end screen, loading) and the frame that
+// puts them over the driving panels.
+#include "rcvsim/hud/training_ui.h"
+
+#include <cstdio>
+
+#include "ui_style.h"
+
+namespace rcvsim {
+
+namespace {
+
+using ui::font;
+
+// a centred screen window of the given share of the frame; its height fits its content
+bool beginScreen(const char* id, const HudLayout& layout, float width_share) {
+  const ImVec2 size{float(layout.screen.w), float(layout.screen.h)};
+  ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(0, 0), size, IM_COL32(0, 0, 0, 110));
+  ImGui::SetNextWindowPos(ImVec2(size.x / 2, size.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(width_share * size.x, 0.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(size.x, 0.92f * size.y));
+  ImGui::SetNextWindowBgAlpha(0.88f);
+  return ImGui::Begin(id, nullptr, ui::kScreenFlags);
+}
+
+void heading(const char* text, ImU32 colour = ui::kText) {
+  ImGui::PushFont(font(UiFont::Heading));
+  ImGui::TextColored(ImColor(colour), "%s", text);
+  ImGui::PopFont();
+}
+
+const char* objectiveStateText(const ObjectiveSnapshot& o) {
+  switch (o.state) {
+    case ObjectiveState::Done:
+      return o.limit ? "kept" : "done";
+    case ObjectiveState::Failed:
+      return "FAILED";
+    case ObjectiveState::Current:
+    case ObjectiveState::Pending:
+      return o.limit ? "kept so far" : "not met";
+  }
+  return "";
+}
+
+void briefingObjectives(const SimSnapshot& snap) {
+  heading("Objectives");
+  for (const ObjectiveSnapshot& o : snap.objectives) {
+    std::string line = (o.limit ? "Limit: " : "") + o.description;
+    if (o.optional) line += "  (optional)";
+    ImGui::Bullet();
+    ImGui::TextWrapped("%s", line.c_str());
+  }
+  if (snap.time_limit > 0)
+    ImGui::TextColored(ImColor(ui::kDim), "Time allowed: %s", formatClock(snap.time_limit).c_str());
+}
+
+void controlsTable(const SessionInfo& info) {
+  char title[96];
+  std::snprintf(title, sizeof title, "Controls (%s)", info.device.c_str());
+  heading(title);
+  if (!ImGui::BeginTable("##controls", 2, ImGuiTableFlags_SizingStretchProp)) return;
+  for (const LegendRow& row : info.controls) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextColored(ImColor(ui::kDim), "%s", row.action.c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(row.controls.c_str());
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+TrainingUi::TrainingUi(SessionInfo info) : info_(std::move(info)) {}
+
+void TrainingUi::reset() {
+  messages_.clear();
+  briefing_cursor_ = pause_cursor_ = end_cursor_ = MenuCursor{};
+}
+
+void TrainingUi::setDevice(std::string device, std::vector<LegendRow> controls) {
+  info_.device = std::move(device);
+  info_.controls = std::move(controls);
+}
+
+void TrainingUi::takeEvents(const std::vector<Event>& events, const SimSnapshot& snap) {
+  for (const Event& e : events) {
+    std::string text = eventMessage(e, info_, snap.objectives);
+    if (text.empty()) continue;
+    const bool bad = e.kind == EventKind::ActionRefused || e.kind == EventKind::ObjectiveFailed ||
+                     e.kind == EventKind::StabilityReset;
+    messages_.push_back({std::move(text), e.time, bad});
+  }
+  // the newest few; older ones have faded anyway
+  constexpr size_t kKept = 3;
+  if (messages_.size() > kKept)
+    messages_.erase(messages_.begin(), messages_.end() - std::ptrdiff_t(kKept));
+}
+
+UiChoice TrainingUi::drawMenuButtons(const std::vector<std::pair<UiChoice, std::string>>& entries,
+                                     MenuCursor& cursor, const UiInput& input) {
+  const int chosen = cursor.navigate(input, int(entries.size()));
+  UiChoice choice = chosen >= 0 ? entries[size_t(chosen)].first : UiChoice::None;
+  const float width = ImGui::GetContentRegionAvail().x;
+  ImGui::PushFont(font(UiFont::Heading));
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const bool selected = int(i) == cursor.selected;
+    if (selected) {
+      ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, 2.0f);
+    }
+    if (ImGui::Button(entries[i].second.c_str(), ImVec2(width, 0))) choice = entries[i].first;
+    if (ImGui::IsItemHovered() && ImGui::GetIO().MouseDelta.x != 0) cursor.selected = int(i);
+    if (selected) {
+      ImGui::PopStyleVar();
+      ImGui::PopStyleColor();
+    }
+  }
+  ImGui::PopFont();
+  ImGui::TextColored(ImColor(ui::kDim), "Up / Down to choose, Enter or (A) to confirm");
+  return choice;
+}
+
+UiChoice TrainingUi::drawBriefing(const SimSnapshot& snap, const HudLayout& layout,
+                                  const UiInput& input) {
+  UiChoice choice = UiChoice::None;
+  if (beginScreen("##briefing", layout, 0.78f)) {
+    ImGui::PushFont(font(UiFont::Banner));
+    ImGui::TextUnformatted(info_.name.c_str());
+    ImGui::PopFont();
+    ImGui::Separator();
+    if (ImGui::BeginTable("##briefing_columns", 2, ImGuiTableFlags_SizingStretchSame)) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextWrapped("%s", info_.description.c_str());
+      ImGui::Spacing();
+      briefingObjectives(snap);
+      ImGui::TableNextColumn();
+      controlsTable(info_);
+      ImGui::EndTable();
+    }
+    ImGui::Separator();
+    choice = drawMenuButtons(
+        {{UiChoice::Start, "Start  (" + info_.start_control + ")"}, {UiChoice::Quit, "Quit"}},
+        briefing_cursor_, input);
+  }
+  ImGui::End();
+  return choice;
+}
+
+UiChoice TrainingUi::drawPauseMenu(const HudLayout& layout, const UiInput& input) {
+  UiChoice choice = input.back ? UiChoice::Resume : UiChoice::None;
+  if (beginScreen("##pause", layout, 0.3f)) {
+    ImGui::PushFont(font(UiFont::Banner));
+    ImGui::TextColored(ImColor(ui::kWarning), "PAUSED");
+    ImGui::PopFont();
+    std::vector<std::pair<UiChoice, std::string>> entries = {
+        {UiChoice::Resume, "Resume  (" + info_.pause_control + ")"}};
+    if (info_.can_restart) entries.push_back({UiChoice::Restart, "Restart the scenario"});
+    entries.push_back({UiChoice::ResetVehicle, "Reset the vehicle"});
+    entries.push_back({UiChoice::Quit, "Quit"});
+    if (const UiChoice chosen = drawMenuButtons(entries, pause_cursor_, input);
+        chosen != UiChoice::None)
+      choice = chosen;
+    ImGui::TextColored(ImColor(ui::kDim), "Reset: back where the vehicle last stood safely");
+  }
+  ImGui::End();
+  return choice;
+}
+
+UiChoice TrainingUi::drawEndScreen(const SimSnapshot& snap, const HudLayout& layout,
+                                   const UiInput& input) {
+  UiChoice choice = UiChoice::None;
+  if (beginScreen("##end", layout, 0.5f)) {
+    const RunState r = snap.run_state;
+    const ImU32 colour = r == RunState::Success   ? ui::kGood
+                         : r == RunState::TimeOut ? ui::kWarning
+                                                  : ui::kDanger;
+    const char* banner = r == RunState::Success   ? "SUCCESS"
+                         : r == RunState::Failure ? "FAILED"
+                         : r == RunState::TimeOut ? "TIME-OUT"
+                         : r == RunState::Aborted ? "ABORTED"
+                                                  : "STOPPED";
+    ImGui::PushFont(font(UiFont::Banner));
+    ImGui::TextColored(ImColor(colour), "%s", banner);
+    ImGui::PopFont();
+    ImGui::TextUnformatted(info_.name.c_str());
+    ImGui::Separator();
+    if (ImGui::BeginTable("##results", 2)) {
+      // fixed widths: the table is the same size on its first frame, when the window is sized
+      ImGui::TableSetupColumn("objective", ImGuiTableColumnFlags_WidthStretch);
+      ImGui::TableSetupColumn("result", ImGuiTableColumnFlags_WidthFixed,
+                              ImGui::CalcTextSize("kept so far at 00:00:00").x);
+      for (const ObjectiveSnapshot& o : snap.objectives) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextWrapped("%s", o.description.c_str());
+        ImGui::TableNextColumn();
+        std::string state = objectiveStateText(o);
+        if (o.settled_time >= 0 && !o.limit) state += " at " + formatClock(o.settled_time);
+        ImGui::TextColored(ImColor(ui::stateColour(o.state)), "%s", state.c_str());
+      }
+      ImGui::EndTable();
+    }
+    ImGui::Separator();
+    const RunTally& t = snap.tally;
+    ImGui::Text("Time %s    Distance %.1f m    Impacts %d    Resets %d",
+                formatClock(snap.time).c_str(), t.distance_m, t.impacts,
+                t.stability_resets + t.operator_resets);
+    std::vector<std::pair<UiChoice, std::string>> entries;
+    if (info_.can_restart) entries.push_back({UiChoice::Restart, "Restart the scenario"});
+    entries.push_back({UiChoice::Quit, "Quit"});
+    choice = drawMenuButtons(entries, end_cursor_, input);
+  }
+  ImGui::End();
+  return choice;
+}
+
+void TrainingUi::drawDrivingPanels(SessionPhase phase, const SimSnapshot& snap,
+                                   const HudLayout& layout) {
+  ui::drawObjectivesPanel(snap, layout);
+  ui::drawGuidancePanel(snap, layout);
+  ui::drawMap(snap, layout);
+  ui::drawTiltGauge(snap, layout, info_);
+  ui::drawPromptsAndMessages(snap, layout, info_, messages_);
+  ui::drawStatus(phase, layout, info_);
+}
+
+UiChoice TrainingUi::draw(SessionPhase phase, const SimSnapshot& snap, const HudLayout& layout,
+                          const UiInput& input) {
+  if (phase != SessionPhase::Briefing && phase != SessionPhase::Loading)
+    drawDrivingPanels(phase, snap, layout);
+  switch (phase) {
+    case SessionPhase::Briefing:
+      return drawBriefing(snap, layout, input);
+    case SessionPhase::Paused:
+      return drawPauseMenu(layout, input);
+    case SessionPhase::Ended:
+      return drawEndScreen(snap, layout, input);
+    case SessionPhase::Loading:
+    case SessionPhase::Driving:
+      break;
+  }
+  return UiChoice::None;
+}
+
+void TrainingUi::drawLoading(const std::string& stage, double fraction, int width, int height) {
+  const ImVec2 size{float(width), float(height)};
+  ImGui::SetNextWindowPos(ImVec2(size.x / 2, size.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(0.5f * size.x, 0.0f));
+  if (ImGui::Begin("##loading", nullptr, ui::kPanelFlags & ~ImGuiWindowFlags_AlwaysAutoResize)) {
+    heading(info_.name.c_str());
+    ImGui::Text("Building %s", stage.c_str());
+    ImGui::ProgressBar(float(std::clamp(fraction, 0.0, 1.0)), ImVec2(-1, 0));
+  }
+  ImGui::End();
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,255 @@
+// The training session in a real window (under Xvfb), driven as a trainee drives it: synthetic SDL
+// key events between frames, the screens read back from the frame the window shows. Briefing,
+// start, drive, pause, restart, drive into the goal, the end screen, quit; and a pause that does
+// not change where the run goes.
+#include <SDL.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app_paths.h"
+#include "options.h"
+#include "rcvsim/hud/objective_colours.h"
+#include "rcvsim/render/image.h"
+#include "session.h"
+
+namespace rcvsim {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWidth = 960;
+constexpr int kHeight = 540;
+// ImGui's default colour of an active button: the menus' selected entry
+constexpr uint32_t kSelectedButton = 0xfffa870fu;  // (15, 135, 250)
+
+// a level field with one goal 5 m ahead of the spawn, which faces +x
+constexpr const char* kGoalAhead = R"(name = "Window yard"
+description = "Drive forward into the zone ahead."
+time_limit_s = 120
+seed = 3
+
+[terrain.procedural]
+columns = 129
+rows = 129
+amplitude = 0.0
+
+[[objectives]]
+kind = "reach_zone"
+description = "Park in the zone ahead."
+zone = { x = 6.5, y = 0.0, radius = 1.5 }
+)";
+
+fs::path writeScenario() {
+  const fs::path dir = fs::path(testing::TempDir()) / "rcvsim_window_session";
+  fs::create_directories(dir);
+  const fs::path file = dir / "goal_ahead.toml";
+  std::ofstream(file) << kGoalAhead;
+  return file;
+}
+
+void key(SDL_Scancode code, bool down) {
+  SDL_Event e{};
+  e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
+  e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
+  e.key.keysym.scancode = code;
+  e.key.keysym.sym = SDL_GetKeyFromScancode(code);
+  ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+}
+
+void tap(SDL_Scancode code) {
+  key(code, true);
+  key(code, false);
+}
+
+// frames until `done` holds or `seconds` of wall time pass; false on a timeout or session end
+template <typename Done>
+bool framesUntil(Session& s, Done done, double seconds) {
+  const Clock::time_point start = Clock::now();
+  while (!done()) {
+    if (!s.frame()) return done();
+    if (std::chrono::duration<double>(Clock::now() - start).count() > seconds) return false;
+  }
+  return true;
+}
+
+void frames(Session& s, int n) {
+  for (int i = 0; i < n; ++i) ASSERT_TRUE(s.frame());
+}
+
+// pixels of `image` in `r` within `tolerance` of `rgba` in every channel
+int countColour(const Image& image, int x0, int y0, int w, int h, uint32_t rgba,
+                int tolerance = 10) {
+  int count = 0;
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x) {
+      const uint8_t* p = &image.rgba[size_t(y * image.width + x) * 4];
+      bool near = true;
+      for (int c = 0; c < 3; ++c)
+        near &= std::abs(int(p[c]) - int((rgba >> (8 * c)) & 0xff)) <= tolerance;
+      count += near;
+    }
+  return count;
+}
+
+// pixels of the current goal's amber (ring, beacon) in the region, lit or shaded
+int countAmber(const Image& image, int x0, int y0, int w, int h) {
+  int count = 0;
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x) {
+      const uint8_t* p = &image.rgba[size_t(y * image.width + x) * 4];
+      count += p[0] > 170 && p[1] > 110 && p[1] < 215 && p[2] < 100 && p[0] > p[1] + 30;
+    }
+  return count;
+}
+
+// mean brightness of a region, 0..255
+double brightness(const Image& image, int x0, int y0, int w, int h) {
+  double sum = 0;
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x) {
+      const uint8_t* p = &image.rgba[size_t(y * image.width + x) * 4];
+      sum += (p[0] + p[1] + p[2]) / 3.0;
+    }
+  return sum / (w * h);
+}
+
+Image shot(Session& s, const char* name) {
+  Image image = s.renderer()->readFramebuffer();
+  (void)writePng((fs::path(testing::TempDir()) / name).string(), image);
+  return image;
+}
+
+AppOptions windowOptions(const fs::path& scenario) {
+  AppOptions o;
+  o.scenario_path = scenario.string();
+  o.width = kWidth;
+  o.height = kHeight;
+  o.mute = true;
+  o.quiet = true;
+  return o;
+}
+
+TEST(WindowSession, BriefingDrivePauseRestartSuccessAndQuit) {
+  auto made = Session::create(windowOptions(writeScenario()), findAppPaths());
+  ASSERT_TRUE(made.ok()) << made.describeErrors();
+  Session& s = *made.value();
+
+  // briefing: the scenario is presented over a darkened view, and nothing moves
+  ASSERT_EQ(s.phase(), SessionPhase::Briefing);
+  frames(s, 3);
+  const Image briefing = shot(s, "rcvsim_window_briefing.png");
+  EXPECT_EQ(s.simulation().stepCount(), 0u);
+  // a panel over the middle: the name in large white letters, and the Start button selected
+  // (ImGui's active-button blue) in its lower half
+  EXPECT_GT(countColour(briefing, kWidth / 8, kHeight / 6, kWidth / 2, kHeight / 6, 0xffffffffu),
+            500);
+  EXPECT_GT(
+      countColour(briefing, kWidth / 8, kHeight / 2, 3 * kWidth / 4, kHeight / 3, kSelectedButton),
+      2000);
+
+  // Enter starts; W drives forward
+  tap(SDL_SCANCODE_RETURN);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.phase() == SessionPhase::Driving; }, 5));
+  key(SDL_SCANCODE_W, true);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.simulation().time() > 1.0; }, 20));
+  const Image driving = shot(s, "rcvsim_window_driving.png");
+  EXPECT_GT(s.simulation().snapshot().vehicle.chassis.position.x(), 0.3);
+  // the zone ahead: a large amber ring and beacon in the main view
+  EXPECT_GT(countAmber(driving, 0, kHeight / 4, kWidth, 3 * kHeight / 4), 5000);
+  // the middle of the screen is the open view, brighter than under the briefing's panel
+  EXPECT_GT(brightness(driving, kWidth / 3, kHeight / 3, kWidth / 3, kHeight / 3),
+            brightness(briefing, kWidth / 3, kHeight / 3, kWidth / 3, kHeight / 3) + 10);
+
+  // P pauses: the simulation stands exactly still while frames go on
+  tap(SDL_SCANCODE_P);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.phase() == SessionPhase::Paused; }, 5));
+  const uint64_t paused_at = s.simulation().stepCount();
+  const uint64_t hash = s.simulation().stateHash();
+  frames(s, 20);
+  EXPECT_EQ(s.simulation().stepCount(), paused_at);
+  EXPECT_EQ(s.simulation().stateHash(), hash);
+  const Image paused = shot(s, "rcvsim_window_paused.png");
+  // "PAUSED" in amber at the top right, under the camera row
+  EXPECT_GT(countColour(paused, kWidth / 2, 0, kWidth / 2, kHeight / 2, 0xff28beffu), 20);
+
+  // Down, Enter: restart; the run starts over from its spawn
+  tap(SDL_SCANCODE_DOWN);
+  tap(SDL_SCANCODE_RETURN);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.restarts() == 1; }, 10));
+  EXPECT_EQ(s.phase(), SessionPhase::Driving);
+  EXPECT_LT(s.simulation().time(), 0.5);
+
+  // still holding W: into the zone, to the end screen
+  key(SDL_SCANCODE_W, false);
+  key(SDL_SCANCODE_W, true);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.phase() == SessionPhase::Ended; }, 90));
+  EXPECT_EQ(s.simulation().runState(), RunState::Success);
+  key(SDL_SCANCODE_W, false);
+  frames(s, 3);
+  const uint64_t ended_at = s.simulation().stepCount();
+  const Image ended = shot(s, "rcvsim_window_end.png");
+  // SUCCESS in the goal's green in the middle; the simulation no longer steps
+  EXPECT_GT(
+      countColour(ended, kWidth / 4, kHeight / 6, kWidth / 2, kHeight / 2, kObjectiveDoneRgba),
+      200);
+  frames(s, 5);
+  EXPECT_EQ(s.simulation().stepCount(), ended_at);
+
+  // Down, Enter: quit ends the session
+  tap(SDL_SCANCODE_DOWN);
+  tap(SDL_SCANCODE_RETURN);
+  int more = 0;
+  while (s.frame() && more < 10) ++more;
+  EXPECT_LT(more, 10) << "the session went on after Quit";
+}
+
+// A pause in the middle of a window run leaves the state it reaches the same as a run without
+// one: the same autopilot for the same simulated time, headless and without frames.
+TEST(WindowSession, APausedRunEndsInTheSameStateAsAnUnpausedOne) {
+  const fs::path scenario = writeScenario();
+  AppOptions options = windowOptions(scenario);
+  options.autopilot = "flipflop";
+  options.seconds = 2.0;
+  options.skip_briefing = true;
+
+  AppOptions plain = options;
+  plain.no_render = true;
+  auto reference = Session::create(plain, findAppPaths());
+  ASSERT_TRUE(reference.ok()) << reference.describeErrors();
+  reference.value()->run();
+
+  auto made = Session::create(options, findAppPaths());
+  ASSERT_TRUE(made.ok()) << made.describeErrors();
+  Session& s = *made.value();
+  ASSERT_EQ(s.phase(), SessionPhase::Driving);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.simulation().time() > 0.7; }, 20));
+  tap(SDL_SCANCODE_P);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.phase() == SessionPhase::Paused; }, 5));
+  const uint64_t paused_at = s.simulation().stepCount();
+  frames(s, 15);
+  EXPECT_EQ(s.simulation().stepCount(), paused_at);
+  tap(SDL_SCANCODE_P);  // P again resumes
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.phase() == SessionPhase::Driving; }, 5));
+  // on to --seconds, where a bounded window run ends by itself
+  framesUntil(
+      s, [] { return false; }, 60);
+  EXPECT_EQ(s.simulation().stepCount(), reference.value()->simulation().stepCount());
+  EXPECT_EQ(s.simulation().stateHash(), reference.value()->simulation().stateHash());
+  EXPECT_GT(paused_at, 0u);
+}
+
+}  // namespace
+}  // namespace rcvsim
