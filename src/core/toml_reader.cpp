@@ -28,7 +28,9 @@ std::string TomlTable::pathOf(const char* key) const {
 }
 
 void TomlTable::fail(const char* key, const std::string& message) {
-  const toml::node* node = key && table_ ? table_->get(key) : table_;
+  // a problem with a key that is not there is reported where its table starts
+  const toml::node* node = key && table_ ? table_->get(key) : nullptr;
+  if (!node) node = table_;
   const toml::source_region region = node ? node->source() : toml::source_region{};
   errors_.push_back(
       Error{file_, int(region.begin.line), int(region.begin.column), pathOf(key), message});

@@ -56,8 +56,20 @@ constexpr float kMenuStickRelease = 0.4f;
 int loadGamepadMappings(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) return 0;
+  // read here, not by SDL: SDL sizes its buffer from the file and asks for an absurd one for a
+  // folder or a device; gamecontrollerdb.txt is well under a megabyte
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!std::filesystem::is_regular_file(path, error) || error || size > kMaxBytes) {
+    logWarning("cannot read game controller mappings from " + path +
+               ": not a regular text file of at most 16 MB");
+    return -1;
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   SDL_ClearError();
-  const int added = SDL_GameControllerAddMappingsFromFile(path.c_str());
+  const int added =
+      SDL_GameControllerAddMappingsFromRW(SDL_RWFromConstMem(text.data(), int(text.size())), 1);
   if (added < 0) {
     logWarning("cannot read game controller mappings from " + path + ": " + SDL_GetError());
     return -1;
