@@ -3,6 +3,8 @@
 #include <array>
 #include <cstddef>
 
+#include "rcvsim/core/snapshot.h"
+
 namespace rcvsim {
 
 namespace {
@@ -40,6 +42,11 @@ const char* bodyRoleName(BodyRole role) {
   static constexpr std::array<const char*, 8> kNames = {
       "terrain", "obstacle", "debris", "chassis", "wheel", "prop", "fragment", "plant"};
   return nameOf(kNames, role);
+}
+
+const char* objectiveStateName(ObjectiveState state) {
+  static constexpr std::array<const char*, 4> kNames = {"pending", "current", "done", "failed"};
+  return nameOf(kNames, state);
 }
 
 const char* runStateName(RunState state) {

@@ -46,16 +46,6 @@ std::optional<Guidance> currentGuidance(const SimSnapshot& snap) {
   return std::nullopt;
 }
 
-Tilt tiltOf(const Pose& chassis, double tip_roll_deg, double tip_pitch_deg) {
-  const Vec3 forward = chassis.orientation * Vec3::UnitX();
-  const Vec3 left = chassis.orientation * Vec3::UnitY();
-  Tilt t;
-  t.pitch_deg = std::asin(std::clamp(forward.z(), -1.0, 1.0)) * kDegrees;
-  t.roll_deg = std::asin(std::clamp(left.z(), -1.0, 1.0)) * kDegrees;  // left side up: right down
-  t.risk = std::max(std::abs(t.roll_deg) / tip_roll_deg, std::abs(t.pitch_deg) / tip_pitch_deg);
-  return t;
-}
-
 std::string formatClock(double seconds) {
   const long total = std::lround(std::floor(std::max(0.0, seconds)));
   char text[32];

@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "criteria_reading.h"
 #include "objectives.h"
 #include "placement.h"
 #include "rcvsim/core/files.h"
@@ -423,6 +424,7 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
   readObstacles(root, s);
   readProps(root, s, ctx);
   readObjectives(root, s);  // after the props: targets are checked against them
+  readCriteria(root, s);
 }
 
 }  // namespace
@@ -445,6 +447,7 @@ void locateInScenario(std::vector<Error>& errors, const Scenario& s) {
     for (const auto& [list, key] : {std::pair{&at.props, "props"},
                                     {&at.obstacles, "obstacles"},
                                     {&at.objectives, "objectives"},
+                                    {&at.criteria, "criteria"},
                                     {&at.surfaces, "surfaces"}}) {
       const EntryLocation found = entry(*list, e.field, key);
       if (found.line > 0) where = found;

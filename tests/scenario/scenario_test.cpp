@@ -510,3 +510,48 @@ TEST(Reference, EveryDocumentedExampleIsAccepted) {
 
 }  // namespace
 }  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+TEST(Criteria, AreReadWithTheirBandsScalesAndParameters) {
+  Result<Scenario> s = parse(
+      "[[criteria]]\nmetric = \"impacts\"\nsuccess = 0\nacceptable = 2\nweight = 2\nabort = 6\n"
+      "[[criteria]]\nmetric = \"speed_mps\"\nband = { min = 0.0, max = 1.0 }\nskill = "
+      "\"precision\"\n"
+      "[[criteria]]\nmetric = \"camera_time_s\"\nview = \"rear_left\"\nsuccess = 20\n"
+      "acceptable = 5\n");
+  ASSERT_TRUE(s.ok()) << s.describeErrors();
+  ASSERT_EQ(s->criteria.size(), 3u);
+  EXPECT_EQ(s->criteria[0].metric, Metric::Impacts);
+  EXPECT_EQ(s->criteria[0].skill, Skill::Safety);
+  EXPECT_EQ(s->criteria[0].abort_at, 6.0);
+  EXPECT_EQ(s->criteria[1].band, (std::pair{0.0, 1.0}));
+  EXPECT_EQ(s->criteria[1].deduction, 10.0) << "a band's default deduction";
+  EXPECT_EQ(s->criteria[1].skill, Skill::Precision);
+  EXPECT_EQ(s->criteria[2].view, "rear_left");
+}
+
+TEST(Criteria, MistakesAreReportedAtTheirKey) {
+  Result<Scenario> s = parse(
+      "[[criteria]]\nmetric = \"impact\"\nsuccess = 0\nacceptable = 1\n"
+      "[[criteria]]\nmetric = \"impacts\"\nsuccess = 2\nacceptable = 1\n"
+      "[[criteria]]\nmetric = \"time_s\"\nsuccess = 60\n"
+      "[[criteria]]\nmetric = \"speed_mps\"\nsuccess = 1\nacceptable = 2\n"
+      "[[criteria]]\nmetric = \"camera_time_s\"\nview = \"rear_lft\"\nsuccess = 5\nacceptable = 1\n"
+      "[[criteria]]\nmetric = \"objectives_met_pct\"\nsuccess = 100\nacceptable = 50\nabort = 20\n"
+      "[[criteria]]\nmetric = \"hazard_contacts\"\ntag = \"nothing_has_it\"\nsuccess = 0\n"
+      "acceptable = 1\n");
+  ASSERT_FALSE(s.ok());
+  EXPECT_TRUE(anyErrorMentions(s, "criteria[0].metric", "did you mean `impacts`?"));
+  EXPECT_TRUE(anyErrorMentions(s, "criteria[1].acceptable", "worse than success"));
+  EXPECT_TRUE(anyErrorMentions(s, "criteria[2].acceptable", "`deduction`"));
+  EXPECT_TRUE(anyErrorMentions(s, "criteria[3].metric", "band"));
+  EXPECT_TRUE(anyErrorMentions(s, "criteria[4].view", "did you mean `rear_left`?"));
+  EXPECT_TRUE(anyErrorMentions(s, "criteria[5].abort", "only grow"));
+  EXPECT_TRUE(anyErrorMentions(s, "criteria[6].tag", "no prop or obstacle"));
+  for (const Error& e : s.errors()) EXPECT_GT(e.line, 0) << e.describe();
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -1,4 +1,4 @@
-add_executable(rcvsim_sim_tests determinism_test.cpp recording_test.cpp interactions_test.cpp objectives_test.cpp
+add_executable(rcvsim_sim_tests determinism_test.cpp recording_test.cpp interactions_test.cpp objectives_test.cpp assessment_test.cpp
                                 dust_test.cpp surface_test.cpp world_bodies_test.cpp guard_test.cpp)
 target_link_libraries(rcvsim_sim_tests PRIVATE rcvsim_sim rcvsim_scenario GTest::gtest_main
                       rcvsim_warnings)

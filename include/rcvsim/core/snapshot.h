@@ -100,6 +100,9 @@ struct RunTally {
   int operator_resets = 0;   ///< resets the operator asked for
 };
 
+/// Name of an objective state as reports write it ("done").
+const char* objectiveStateName(ObjectiveState state);
+
 /// Everything a view needs for one frame; copied out of the simulation after a step.
 struct SimSnapshot {
   double time = 0.0;                 ///< simulation time (s)

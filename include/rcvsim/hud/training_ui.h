@@ -11,6 +11,7 @@
 
 #include "rcvsim/core/event.h"
 #include "rcvsim/core/snapshot.h"
+#include "rcvsim/core/tilt.h"
 #include "rcvsim/hud/hud.h"
 
 namespace rcvsim {
@@ -74,20 +75,6 @@ struct Guidance {
 
 /// The first goal open now and the way to its place; none when no goal has one.
 std::optional<Guidance> currentGuidance(const SimSnapshot& snap);
-
-/// The vehicle's tilt against the angles it tips over at.
-struct Tilt {
-  double roll_deg = 0.0;   ///< right side down is +
-  double pitch_deg = 0.0;  ///< nose up is +
-  double risk = 0.0;       ///< the larger of |roll| / tip roll and |pitch| / tip pitch
-};
-
-/// Tilt of `chassis` against the tip-over angles.
-Tilt tiltOf(const Pose& chassis, double tip_roll_deg, double tip_pitch_deg);
-/// The share of the tip-over angle from which the gauge warns.
-inline constexpr double kTiltWarning = 0.6;
-/// The share from which it warns loudly.
-inline constexpr double kTiltDanger = 0.8;
 
 /// "09:05" for 545 s; "1:02:03" past an hour; negative times count as 0.
 std::string formatClock(double seconds);

@@ -8,6 +8,7 @@
 
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
+#include "rcvsim/scenario/criteria.h"
 #include "rcvsim/scenario/simulation_def.h"
 
 namespace rcvsim {
@@ -52,6 +53,7 @@ struct ScenarioLocations {
   std::vector<EntryLocation> props;       ///< each [[props]] entry
   std::vector<EntryLocation> objectives;  ///< each [[objectives]] entry
   std::vector<EntryLocation> surfaces;    ///< each [[surfaces]] entry
+  std::vector<EntryLocation> criteria;    ///< each [[criteria]] entry
 };
 
 /// A complete scenario, ready to build a Simulation from `sim`.
@@ -62,6 +64,7 @@ struct Scenario {
   std::string source_text;             ///< the text it was parsed from (a recording keeps it)
   std::string base_dir;                ///< the folder its own files are looked for in
   SimulationDef sim;                   ///< world, vehicle, props, tools, objectives, seed
+  std::vector<CriterionDef> criteria;  ///< what the run is assessed on; empty: the defaults
   std::string vehicle_path;            ///< resolved path of the vehicle file
   EnvironmentSettings environment;     ///< fog and sun
   CameraSetup cameras;                 ///< operator station at start

@@ -1,0 +1,211 @@
+// The assessment on built situations whose answer is known: a camera held for 3 s, a band left
+// for exactly 2 s, a lane left at a known place, collisions merged or counted apart, an abort,
+// and the scores criteria give.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "rcvsim/scenario/scenario.h"
+#include "rcvsim/sim/assessment.h"
+#include "rcvsim/sim/simulation.h"
+
+namespace rcvsim {
+namespace {
+
+struct Trial {
+  Scenario scenario;
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<Assessor> assessor;
+};
+
+// a level field, the vehicle at the origin facing +x, and `rest`
+Trial runOf(const std::string& rest) {
+  const std::string text =
+      "name = \"assessment\"\ntime_limit_s = 120\n"
+      "[terrain.procedural]\ncolumns = 129\nrows = 129\namplitude = 0.0\n" +
+      rest;
+  Result<Scenario> scenario = parseScenario(text, "assessment.toml", RCVSIM_SOURCE_DIR "/scenarios",
+                                            RCVSIM_SOURCE_DIR "/assets");
+  EXPECT_TRUE(scenario.ok()) << scenario.describeErrors();
+  Trial run;
+  if (!scenario) return run;
+  run.scenario = std::move(scenario).value();
+  Result<std::unique_ptr<Simulation>> sim = Simulation::create(run.scenario.sim);
+  EXPECT_TRUE(sim.ok()) << sim.describeErrors();
+  if (!sim) return run;
+  run.sim = std::move(sim).value();
+  run.assessor = std::make_unique<Assessor>(run.sim->def(), run.scenario.criteria);
+  return run;
+}
+
+// steps for `seconds` with `control` and `view` on the main screen
+void drive(Trial& run, const ControlFrame& control, double seconds, int view = 2) {
+  const uint64_t steps = uint64_t(std::llround(seconds / run.sim->stepSeconds()));
+  for (uint64_t i = 0; i < steps; ++i) {
+    run.sim->step(control);
+    run.assessor->observe(*run.sim, control, view);
+  }
+}
+
+ControlFrame throttle(double t) {
+  ControlFrame c;
+  c.throttle = float(t);
+  return c;
+}
+
+const CriterionResult& criterion(const Assessment& a, Metric metric) {
+  for (const CriterionResult& r : a.criteria)
+    if (r.def.metric == metric) return r;
+  ADD_FAILURE() << "no criterion on " << metricName(metric);
+  return a.criteria.front();
+}
+
+TEST(Assessment, ACameraHeldForThreeSecondsIsThreeSecondsOnIt) {
+  Trial run = runOf(R"(
+[[criteria]]
+metric = "camera_time_s"
+view = "rear_left"
+success = 3
+acceptable = 1
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, ControlFrame{}, 1.0, 2);
+  drive(run, ControlFrame{}, 3.0, 0);  // rear left
+  drive(run, ControlFrame{}, 1.0, 2);
+  const Assessment a = run.assessor->assess(*run.sim);
+  const double step = run.sim->stepSeconds();
+  EXPECT_NEAR(a.metrics.camera_time_s[0], 3.0, step / 2);
+  EXPECT_NEAR(a.metrics.camera_time_s[2], 2.0, step / 2);
+  EXPECT_EQ(a.metrics.camera_switches, 2);
+  EXPECT_NEAR(criterion(a, Metric::CameraTimeS).actual, 3.0, step / 2);
+  EXPECT_NEAR(criterion(a, Metric::CameraTimeS).score, 100.0, 0.1);
+}
+
+TEST(Assessment, ABandLeftForTwoSecondsCountsTwoSecondsAndItsDeduction) {
+  Trial run = runOf(R"(
+[[criteria]]
+metric = "speed_mps"
+band = { min = 0.5, max = 5.0 }
+deduction = 10
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, ControlFrame{}, 2.0);  // standing: below the band the whole time
+  const Assessment a = run.assessor->assess(*run.sim);
+  const double step = run.sim->stepSeconds();
+  EXPECT_NEAR(a.criteria[0].actual, 2.0, step / 2);
+  EXPECT_NEAR(a.criteria[0].score, 80.0, 10 * step);
+}
+
+TEST(Assessment, ALaneLeftAtItsCornerIsMeasuredFromItsEdge) {
+  // the lane runs 6 m along x, then turns north; the vehicle goes straight on
+  Trial run = runOf(R"(
+[[objectives]]
+kind = "keep_in_lane"
+lane = { points = [[0, 0], [6, 0], [6, 20]], width = 2.0 }
+grace_s = 60
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, throttle(1.0), 8.0);
+  const double x = run.sim->snapshot().vehicle.chassis.position.x();
+  ASSERT_GT(x, 9.0);
+  const Assessment a = run.assessor->assess(*run.sim);
+  // farthest out at the end: beyond the turn by x - 6, less the half width
+  EXPECT_NEAR(a.metrics.lane_deviation_m, x - 6.0 - 1.0, 0.15);
+}
+
+constexpr const char* kWallAhead = R"(
+[[obstacles]]
+kind = "block"
+name = "wall"
+tags = ["hazard"]
+x = 4.0
+y = 0.0
+size = [0.5, 4.0, 1.5]
+)";
+
+TEST(Assessment, PushingOnAWallIsOneCollisionAndHittingItAgainLaterIsTwo) {
+  Trial run = runOf(std::string(kWallAhead) + R"(
+[[criteria]]
+metric = "hazard_contacts"
+tag = "hazard"
+success = 0
+acceptable = 2
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, throttle(1.0), 4.0);  // into the wall and on against it
+  Assessment a = run.assessor->assess(*run.sim);
+  ASSERT_EQ(a.metrics.collisions.size(), 1u) << "one collision however long it pushes";
+  EXPECT_EQ(a.metrics.collisions[0].target, "wall");
+  EXPECT_EQ(a.metrics.light + a.metrics.moderate + a.metrics.severe, 1);
+  // back off for longer than the merge window, then hit it again
+  drive(run, throttle(-1.0), 3.0);
+  drive(run, ControlFrame{}, 3.0);
+  drive(run, throttle(1.0), 5.0);
+  a = run.assessor->assess(*run.sim);
+  EXPECT_EQ(a.metrics.collisions.size(), 2u);
+  EXPECT_DOUBLE_EQ(criterion(a, Metric::HazardContacts).actual, 2.0);
+  EXPECT_DOUBLE_EQ(criterion(a, Metric::HazardContacts).score, 50.0);
+}
+
+TEST(Assessment, ACriterionsAbortValueEndsTheRun) {
+  Trial run = runOf(std::string(kWallAhead) + R"(
+[[criteria]]
+metric = "impacts"
+success = 0
+acceptable = 3
+abort = 1
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, throttle(1.0), 1.0);
+  EXPECT_EQ(run.assessor->aborted(), nullptr) << "not there yet";
+  drive(run, throttle(1.0), 3.0);
+  ASSERT_NE(run.assessor->aborted(), nullptr);
+  EXPECT_EQ(run.assessor->aborted()->metric, Metric::Impacts);
+  EXPECT_FALSE(run.assessor->assess(*run.sim).abort.empty());
+}
+
+TEST(Assessment, WithoutCriteriaTheDefaultsFitWhatTheScenarioAsks) {
+  Trial run = runOf(R"(
+[[objectives]]
+kind = "reach_zone"
+zone = { x = 10.0, y = 0.0, radius = 2.0 }
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, throttle(1.0), 8.0);
+  const Assessment a = run.assessor->assess(*run.sim);
+  EXPECT_EQ(run.sim->runState(), RunState::Success);
+  EXPECT_DOUBLE_EQ(criterion(a, Metric::ObjectivesMetPct).score, 100.0);
+  EXPECT_DOUBLE_EQ(criterion(a, Metric::Impacts).actual, 0.0);
+  // no camera switch at all: the camera sub-score shows it
+  ASSERT_TRUE(a.skills[size_t(Skill::Camera)]);
+  EXPECT_LT(*a.skills[size_t(Skill::Camera)], 50.0);
+  EXPECT_GT(a.total, 70.0);
+  EXPECT_EQ(a.lines.size(), a.criteria.size());
+}
+
+TEST(Assessment, ScoresRunFromSuccessThroughAcceptableToNothing) {
+  CriterionDef lower;
+  lower.metric = Metric::Impacts;
+  lower.success = 0;
+  lower.acceptable = 2;
+  EXPECT_DOUBLE_EQ(scoreOf(lower, 0), 100);
+  EXPECT_DOUBLE_EQ(scoreOf(lower, 1), 75);
+  EXPECT_DOUBLE_EQ(scoreOf(lower, 2), 50);
+  EXPECT_DOUBLE_EQ(scoreOf(lower, 4), 0);
+  EXPECT_DOUBLE_EQ(scoreOf(lower, 9), 0);
+  CriterionDef higher;
+  higher.metric = Metric::ObjectivesMetPct;
+  higher.success = 100;
+  higher.acceptable = 50;
+  EXPECT_DOUBLE_EQ(scoreOf(higher, 100), 100);
+  EXPECT_DOUBLE_EQ(scoreOf(higher, 75), 75);
+  EXPECT_DOUBLE_EQ(scoreOf(higher, 0), 0);
+  CriterionDef deduct = lower;
+  deduct.acceptable.reset();
+  deduct.deduction = 15;
+  EXPECT_DOUBLE_EQ(scoreOf(deduct, 2), 70);
+  EXPECT_DOUBLE_EQ(scoreOf(deduct, 7), 0);
+}
+
+}  // namespace
+}  // namespace rcvsim
