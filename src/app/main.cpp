@@ -7,6 +7,8 @@
 #include "check.h"
 #include "options.h"
 #include "rcvsim/core/log.h"
+#include "run_report.h"
+#include "score.h"
 #include "session.h"
 #include "summary.h"
 
@@ -23,34 +25,18 @@ void printLog(LogLevel level, const std::string& message) {
   if (level == LogLevel::Warning) std::fprintf(stderr, "rcvsim: warning: %s\n", message.c_str());
 }
 
-int exitCodeOf(RunState state) {
-  switch (state) {
-    case RunState::Success:
-      return kExitSuccess;
-    case RunState::Failure:
-      return kExitFailure;
-    case RunState::TimeOut:
-      return kExitTimeOut;
-    case RunState::Aborted:
-      return kExitAborted;
-    case RunState::Running:
-      break;
-  }
-  return kExitStopped;
-}
-
 int run(const AppOptions& options, const AppPaths& paths) {
   Result<std::unique_ptr<Session>> made = Session::create(options, paths);
   if (!made) return printErrors(made.errors());
   Session& session = *made.value();
   session.run();
   printSummary(session, options);
-  if (Status written = writeOutputs(session, options); !written) {
+  if (Status written = writeOutputs(session, options, paths); !written) {
     printErrors(written.errors());
     return kExitError;
   }
-  if (session.replay()) return replayMatches(session) ? kExitSuccess : kExitError;
-  return exitCodeOf(session.simulation().runState());
+  (void)replayMatches(session);  // says how a replay ended
+  return runExitCode(session);
 }
 
 }  // namespace
@@ -60,6 +46,8 @@ int main(int argc, char** argv) {
   using namespace rcvsim;
   setLogHandler(printLog);
   const std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args.front() == "score")
+    return scoreRecordings({args.begin() + 1, args.end()}, findAppPaths());
   Result<AppOptions> options = parseAppOptions(args);
   if (!options) {
     printErrors(options.errors());

@@ -24,6 +24,7 @@ const char* appUsage() {
          "[--quiet]\n"
          "       rcvsim --check FILE...     validate files and exit: scenarios, vehicle files,\n"
          "                                  bindings, autopilot scripts and recordings\n"
+         "       rcvsim score [--out PREFIX] [--jobs N] FILE.rec...   re-score recordings\n"
          "  Without --scenario the training yard (scenarios/training_yard.toml) is loaded.\n"
          "  A headless run ends when the scenario's objectives are met or failed, or at\n"
          "  --seconds (10 s when not given).\n"
@@ -35,7 +36,9 @@ const char* appUsage() {
          "  --step-hz and --seed override the scenario's own.\n"
          "  Every run prints distance, final pose and the state hash. --json writes the run's\n"
          "  figures, objectives and events; --junit writes its objectives as a JUnit XML test\n"
-         "  report (one test case per objective) for CI. --record writes the run's\n"
+         "  report (one test case per objective) for CI. --report writes the instructor's report\n"
+         "  (report.json, run.rec, report.html: the score, every criterion, the map, the plots);\n"
+         "  a window run writes one under runs/ unless told where. --record writes the run's\n"
          "  controls with its scenario and seed; --replay runs them again anywhere and checks\n"
          "  the hash (it takes no --scenario, --seed, --step-hz, --seconds, --vehicle or\n"
          "  --autopilot: the recording has its own).\n"
@@ -124,6 +127,8 @@ const Flag kFlags[] = {
      [](AppOptions& o, const std::string& v) { return o.json_path = v, std::string(); }},
     {"--junit", true,
      [](AppOptions& o, const std::string& v) { return o.junit_path = v, std::string(); }},
+    {"--report", true,
+     [](AppOptions& o, const std::string& v) { return o.report_dir = v, std::string(); }},
     {"--record", true,
      [](AppOptions& o, const std::string& v) { return o.record_path = v, std::string(); }},
     {"--replay", true,

@@ -23,6 +23,7 @@ struct AppOptions {
   std::optional<std::string> screenshot_path;  ///< PNG of the final HUD frame
   std::optional<std::string> json_path;        ///< write the summary as JSON here
   std::optional<std::string> junit_path;       ///< write the objectives as a JUnit XML report
+  std::optional<std::string> report_dir;       ///< write the instructor's report folder here
   std::optional<std::string> record_path;      ///< write the control stream here
   std::optional<std::string> replay_path;      ///< replay this recording instead of driving
   std::string vehicle_path;                    ///< vehicle file; empty: the scenario's

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "json_values.h"
 #include "options.h"
 #include "rcvsim/core/hash.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
@@ -15,31 +16,10 @@ namespace rcvsim {
 
 namespace {
 
-using Json = nlohmann::ordered_json;  // keys in the order written: a person reads it too
-
-// JSON has no NaN or infinity; a figure that is not a number is reported as unknown
-Json finite(double value) {
-  return std::isfinite(value) ? Json(value) : Json(nullptr);
-}
-
 double percentile(std::vector<double> values, double fraction) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
   return values[std::min(values.size() - 1, size_t(fraction * double(values.size())))];
-}
-
-const char* objectiveStateName(ObjectiveState state) {
-  switch (state) {
-    case ObjectiveState::Pending:
-      return "pending";
-    case ObjectiveState::Current:
-      return "current";
-    case ObjectiveState::Done:
-      return "done";
-    case ObjectiveState::Failed:
-      return "failed";
-  }
-  return "pending";
 }
 
 bool settled(const ObjectiveOutcome& o) {
@@ -61,20 +41,20 @@ Json objectivesJson(const RunReport& report) {
                    {"kind", o.limit ? "limit" : "goal"},
                    {"optional", o.optional},
                    {"state", objectiveStateName(o.state)},
-                   {"settled_s", settled(o) ? finite(o.settled_s) : Json(nullptr)}});
+                   {"settled_s", settled(o) ? finiteJson(o.settled_s) : Json(nullptr)}});
   return out;
 }
 
 Json frameJson(const std::vector<double>& frame_ms) {
   if (frame_ms.empty()) return {{"count", 0}, {"p50", nullptr}, {"p90", nullptr}, {"max", nullptr}};
   return {{"count", frame_ms.size()},
-          {"p50", finite(percentile(frame_ms, 0.5))},
-          {"p90", finite(percentile(frame_ms, 0.9))},
-          {"max", finite(*std::max_element(frame_ms.begin(), frame_ms.end()))}};
+          {"p50", finiteJson(percentile(frame_ms, 0.5))},
+          {"p90", finiteJson(percentile(frame_ms, 0.9))},
+          {"max", finiteJson(*std::max_element(frame_ms.begin(), frame_ms.end()))}};
 }
 
 Json positionJson(const Vec3& p) {
-  return Json::array({finite(p.x()), finite(p.y()), finite(p.z())});
+  return Json::array({finiteJson(p.x()), finiteJson(p.y()), finiteJson(p.z())});
 }
 
 // the fields of an event that its kind sets (see Event), named as the JSON reader wants them
@@ -87,11 +67,11 @@ void addEventFields(Json& out, const EventRecord& record) {
       out["part"] = vehiclePartName(e.part), out["hit"] = bodyRoleName(e.hit);
       if (e.obstacle.valid()) out["obstacle"] = e.obstacle.index;
       if (e.plant.valid()) out["plant"] = e.plant.index;
-      out["impulse_ns"] = finite(e.impulse), out["position"] = positionJson(e.position);
+      out["impulse_ns"] = finiteJson(e.impulse), out["position"] = positionJson(e.position);
       break;
     case EventKind::Break:
       out["material"] = materialName(e.material), out["part"] = vehiclePartName(e.part);
-      out["energy_j"] = finite(e.energy), out["position"] = positionJson(e.position);
+      out["energy_j"] = finiteJson(e.energy), out["position"] = positionJson(e.position);
       break;
     case EventKind::BodyRemoved:
       out["hit"] = bodyRoleName(e.hit);
@@ -112,7 +92,7 @@ void addEventFields(Json& out, const EventRecord& record) {
       out["engaged"] = e.engaged;
       break;
     case EventKind::StabilityReset:
-      out["safe_time_s"] = finite(e.safe_time), out["position"] = positionJson(e.position);
+      out["safe_time_s"] = finiteJson(e.safe_time), out["position"] = positionJson(e.position);
       break;
     case EventKind::VehicleReset:
       out["position"] = positionJson(e.position);
@@ -128,7 +108,7 @@ void addEventFields(Json& out, const EventRecord& record) {
 Json eventsJson(const RunReport& report) {
   Json out = Json::array();
   for (const EventRecord& record : report.events) {
-    Json e = {{"time_s", finite(record.event.time)},
+    Json e = {{"time_s", finiteJson(record.event.time)},
               {"kind", eventKindName(record.event.kind)},
               {"text", record.text}};
     addEventFields(e, record);
@@ -316,7 +296,7 @@ int runExitCode(const Session& session) {
   const Simulation& sim = session.simulation();
   if (session.replay())
     return sim.stateHash() == session.replay()->final_hash ? kExitSuccess : kExitError;
-  switch (sim.runState()) {
+  switch (session.result()) {
     case RunState::Success:
       return kExitSuccess;
     case RunState::Failure:
@@ -339,7 +319,7 @@ RunReport makeRunReport(const Session& session) {
   RunReport r;
   r.scenario_name = scenario.name, r.scenario_file = scenario.source_path;
   r.seed = scenario.sim.seed, r.step_hz = scenario.sim.step_hz;
-  r.time_limit_s = snapshot.time_limit, r.state = sim.runState();
+  r.time_limit_s = snapshot.time_limit, r.state = session.result();
   r.exit_code = runExitCode(session);
   r.seconds = sim.time(), r.steps = sim.stepCount(), r.distance_m = sim.distanceTravelled();
   r.state_hash = sim.stateHash();
@@ -364,21 +344,22 @@ std::string runReportJson(const RunReport& r) {
        {{"name", r.scenario_name},
         {"file", r.scenario_file},
         {"seed", r.seed},
-        {"step_hz", finite(r.step_hz)}}},
+        {"step_hz", finiteJson(r.step_hz)}}},
       {"result", runResultName(r.state)},
       {"exit_code", r.exit_code},
-      {"distance_m", finite(r.distance_m)},
+      {"distance_m", finiteJson(r.distance_m)},
       {"state_hash", hashToHex(r.state_hash)},
-      {"seconds", finite(r.seconds)},
+      {"seconds", finiteJson(r.seconds)},
       {"steps", r.steps},
       {"final_pose",
-       {{"x", finite(r.final_position.x())},
-        {"y", finite(r.final_position.y())},
-        {"z", finite(r.final_position.z())},
-        {"yaw_deg", finite(r.final_yaw_deg)}}},
+       {{"x", finiteJson(r.final_position.x())},
+        {"y", finiteJson(r.final_position.y())},
+        {"z", finiteJson(r.final_position.z())},
+        {"yaw_deg", finiteJson(r.final_yaw_deg)}}},
       {"stability_resets", r.stability_resets},
       {"operator_resets", r.operator_resets},
-      {"median_frame_ms", r.frame_ms.empty() ? Json(nullptr) : finite(percentile(r.frame_ms, 0.5))},
+      {"median_frame_ms",
+       r.frame_ms.empty() ? Json(nullptr) : finiteJson(percentile(r.frame_ms, 0.5))},
       {"frame_ms", frameJson(r.frame_ms)},
       {"objectives", objectivesJson(r)},
       {"events", eventsJson(r)},

@@ -8,6 +8,7 @@
 #include <future>
 #include <mutex>
 
+#include "expert.h"
 #include "rcvsim/core/files.h"
 #include "rcvsim/core/log.h"
 #include "rcvsim/input/controls_legend.h"
@@ -188,6 +189,8 @@ Status Session::prepare(const AppPaths& paths) {
     return errors;
   }
   sim_ = std::move(sim).value();
+  expert_time_s_ = expertTime(scenario_);
+  assessor_ = std::make_unique<Assessor>(def_, scenario_.criteria, expert_time_s_);
   const Vec3& op = RendererSettings{}.views.operator_position;
   operator_ground_ = sim_->terrain().heightAt(op.x(), op.y());
   if (Status views = openViews(paths); !views) return views.errors();
@@ -338,6 +341,7 @@ void Session::restart() {
   }
   sim_ = std::move(sim).value();
   driver_ = std::move(driver).value();
+  assessor_ = std::make_unique<Assessor>(def_, scenario_.criteria, expert_time_s_);
   recording_ = recording_header_;
   events_.clear();
   frame_events_.clear();
@@ -348,6 +352,17 @@ void Session::restart() {
   training_->reset();
   ++restarts_;
   enterPhase(SessionPhase::Driving);
+}
+
+RunState Session::result() const {
+  const RunState state = sim_->runState();
+  return state == RunState::Running && assessor_->aborted() ? RunState::Failure : state;
+}
+
+Assessment Session::assessment() const {
+  const std::optional<ExpertPath> expert =
+      expert_time_s_ > 0 ? replayExpert(scenario_) : std::nullopt;
+  return assessor_->assess(*sim_, expert ? &*expert : nullptr);
 }
 
 Recording Session::recording() const {

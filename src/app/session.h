@@ -19,6 +19,7 @@
 #include "rcvsim/render/renderer.h"
 #include "rcvsim/render/ui_layer.h"
 #include "rcvsim/scenario/scenario.h"
+#include "rcvsim/sim/assessment.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/recording.h"
 #include "rcvsim/sim/simulation.h"
@@ -70,6 +71,13 @@ class Session {
   const std::vector<Event>& events() const { return events_; }
   /// Restarts the trainee asked for.
   int restarts() const { return restarts_; }
+  /// How the run stands: the simulation's state, or a failure once a criterion's abort value
+  /// was reached.
+  RunState result() const;
+  /// The criterion that ended the run, if one did.
+  const CriterionDef* abortedBy() const { return assessor_->aborted(); }
+  /// The assessment of the current attempt, against the scenario's expert run when it has one.
+  Assessment assessment() const;
   /// The renderer, when the run draws.
   Renderer* renderer() { return renderer_.get(); }
   /// The WAV being written, when asked for.
@@ -108,6 +116,8 @@ class Session {
   bool windowed_ = false;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Autopilot> driver_;
+  std::unique_ptr<Assessor> assessor_;
+  double expert_time_s_ = 0.0;  ///< the expert run's length; 0: the scenario has none
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<UiLayer> ui_;
   std::unique_ptr<TrainingUi> training_;

@@ -125,10 +125,10 @@ void Session::driveByClock() {
       return;
     }
     stepOnce(control);
-    if (sim_->runState() != RunState::Running) break;
+    if (result() != RunState::Running) break;
   }
   const bool spent = sim_->stepCount() >= steps_;
-  if (sim_->runState() != RunState::Running || spent) {
+  if (result() != RunState::Running || spent) {
     enterPhase(SessionPhase::Ended);
     // a run bounded by --seconds is a scripted one: it ends with its last frame
     quit_ |= options_.seconds.has_value();
@@ -136,12 +136,13 @@ void Session::driveByClock() {
 }
 
 void Session::stepOnce(const ControlFrame& control) {
-  if (options_.record_path) recording_.append(control);
+  recording_.append(control);  // every run keeps its controls: its report carries them
   const int views = viewCount(int(def_.vehicle.cameras.size()));
   applyHudButtons(hud_, control.buttons, views);
   frame_buttons_ |= control.buttons;
   quit_ |= (control.buttons & kButtonQuit) != 0;
   sim_->step(control);
+  assessor_->observe(*sim_, control, hud_.active_view);
   for (const Event& e : sim_->events()) {
     events_.push_back(e);
     if (!options_.quiet)
@@ -156,7 +157,8 @@ void Session::stepOnce(const ControlFrame& control) {
 // one view update: the sound heard since the last one, then (when rendering) a frame with the
 // training layer over it; returns what the trainee chose on its screen
 UiChoice Session::present(bool draw) {
-  const SimSnapshot snapshot = sim_->snapshot();
+  SimSnapshot snapshot = sim_->snapshot();
+  snapshot.run_state = result();  // a criterion's abort ends the run too
   if (audio_) {
     const double dt = sim_->time() - audio_time_;
     audio_time_ = sim_->time();
@@ -210,13 +212,13 @@ void Session::apply(UiChoice choice) {
 // as fast as it goes; a headless run ends with the scenario's result, or at --seconds
 void Session::runHeadless() {
   const auto steps_per_frame = std::max<uint64_t>(1, std::llround(def_.step_hz / options_.fps));
-  while (sim_->stepCount() < steps_ && (replay_ || sim_->runState() == RunState::Running)) {
+  while (sim_->stepCount() < steps_ && (replay_ || result() == RunState::Running)) {
     stepOnce(driver_->next(sim_->time()));
     if (sim_->stepCount() % steps_per_frame == 0 || sim_->stepCount() == steps_ ||
-        sim_->runState() != RunState::Running)
+        result() != RunState::Running)
       present(renderer_ != nullptr);
   }
-  if (sim_->runState() == RunState::Running) return;
+  if (result() == RunState::Running) return;
   // the result on the end screen, as a window shows it; ImGui sizes a new window on the frame
   // after the one it first appears in, so the screen is drawn twice
   enterPhase(SessionPhase::Ended);

@@ -7,6 +7,7 @@
 #include "rcvsim/core/files.h"
 #include "rcvsim/core/hash.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
+#include "report.h"
 #include "run_report.h"
 
 namespace rcvsim {
@@ -60,7 +61,10 @@ void printSummary(const Session& session, const AppOptions& options) {
         t.frame_ms.size(), options.width, options.height, percentile(t.frame_ms, 0.5),
         percentile(t.frame_ms, 0.9), t.first_frame_s);
   std::printf("peak_rss_mb  %.0f\n", peakRssMb());
-  std::printf("result       %s\n", resultText(sim.runState()));
+  std::printf("result       %s\n", resultText(session.result()));
+  if (const CriterionDef* abort = session.abortedBy())
+    std::printf("  ended by the criterion %s reaching %g\n", metricName(abort->metric),
+                *abort->abort_at);
   for (const ObjectiveSnapshot& o : sim.snapshot().objectives)
     std::printf("  [%s] %s\n",
                 o.done()     ? "done"
@@ -69,7 +73,7 @@ void printSummary(const Session& session, const AppOptions& options) {
                 o.description.c_str());
 }
 
-Status writeOutputs(Session& session, const AppOptions& options) {
+Status writeOutputs(Session& session, const AppOptions& options, const AppPaths& paths) {
   if (WavRecorder* wav = session.wav()) {
     if (Status s = wav->finish(); !s) return s;
     std::printf("audio        %s\n", options.audio_wav_path->c_str());
@@ -85,6 +89,13 @@ Status writeOutputs(Session& session, const AppOptions& options) {
       if (Status s = writeFileAtomically(*options.json_path, runReportJson(report)); !s) return s;
     if (options.junit_path)
       if (Status s = writeFileAtomically(*options.junit_path, runReportJUnit(report)); !s) return s;
+  }
+  // a trainee's window run always leaves a report for the instructor
+  const bool window = !options.headless && !options.no_render && !session.replay();
+  if (options.report_dir || window) {
+    const std::string dir = options.report_dir.value_or(defaultReportFolder(session));
+    if (Status s = writeReportFolder(dir, session, paths); !s) return s;
+    std::printf("report       %s/report.html\n", dir.c_str());
   }
   if (options.record_path) {
     const Recording recording = session.recording();

@@ -173,6 +173,7 @@ struct Renderer::Impl {
   float belt_left = 0, belt_right = 0;
   std::optional<Clock::time_point> last_start;
   double frame_ms = 0.0;
+  std::optional<ViewPose> free_camera;  // the main view's camera while reviewing
 
   ~Impl() {
     destroyTarget(screen);
@@ -375,7 +376,9 @@ Status Renderer::Impl::setLight(const Scenery& scenery) {
 ViewCamera Renderer::Impl::cameraFor(int view, const SimSnapshot& snap, int w, int h,
                                      bool small) const {
   const ViewPose pose =
-      viewPose(view, snap.vehicle.chassis, vehicle.cameras, settings.views, operator_ground);
+      free_camera && !small
+          ? *free_camera
+          : viewPose(view, snap.vehicle.chassis, vehicle.cameras, settings.views, operator_ground);
   const float far_plane = small ? float(settings.small_view_far) : 400.0f;
   return ViewCamera::look(toVector(pose.eye), toVector(pose.forward), toVector(pose.up),
                           float(pose.fov_deg), float(w) / float(h), float(pose.near_plane),
@@ -782,6 +785,10 @@ FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in, UiL
 
 void Renderer::finish() {
   glFinish();
+}
+
+void Renderer::setFreeCamera(std::optional<ViewPose> pose) {
+  impl_->free_camera = std::move(pose);
 }
 
 Image Renderer::readFramebuffer() {

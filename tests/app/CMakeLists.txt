@@ -1,11 +1,13 @@
 # the app's own parts (option parsing) and the executable as its users run it
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp)
+add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp score_test.cpp report_page_test.cpp)
 target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
                                                nlohmann_json::nlohmann_json)
 target_include_directories(rcvsim_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
 target_compile_definitions(rcvsim_app_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                           RCVSIM_APP="$<TARGET_FILE:rcvsim>")
+                           RCVSIM_APP="$<TARGET_FILE:rcvsim>"
+                           RCVSIM_CHART_JS="/usr/share/javascript/chart.js/chart.min.js"
+                           RCVSIM_REPORT_TEMPLATE="${CMAKE_SOURCE_DIR}/assets/report/report_template.html")
 add_dependencies(rcvsim_app_tests rcvsim)
 gtest_discover_tests(rcvsim_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

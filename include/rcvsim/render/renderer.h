@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,9 @@ class Renderer {
   const std::vector<std::string>& viewNames() const;
   /// Where each view appears on screen.
   const HudLayout& layout() const;
+  /// Makes the main view look from `pose` instead of the active view's camera (a free camera,
+  /// for reviewing a run); none goes back to the active view.
+  void setFreeCamera(std::optional<ViewPose> pose);
 
  private:
   struct Impl;

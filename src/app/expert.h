@@ -1,0 +1,25 @@
+// A scenario's expert run: a good recording shipped beside it (experts/<file stem>.rec), which
+// reports compare a trainee's path and time with. tools/record-solutions writes them.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "rcvsim/scenario/scenario.h"
+#include "rcvsim/sim/assessment.h"
+
+namespace rcvsim {
+
+/// The scenario's file name ("breach.toml"), also for a scenario a recording carries (read as
+/// "run.rec#breach.toml").
+std::string scenarioFileName(const Scenario& scenario);
+/// Where the scenario's expert recording lies, whether or not it exists.
+std::string expertRecordingPath(const Scenario& scenario);
+/// The expert run's length from its recording's header (s); 0 when there is none or it is not
+/// a recording of this scenario as it is now (a warning says so).
+double expertTime(const Scenario& scenario);
+/// The expert's path: its recording replayed on the scenario, the chassis sampled as an
+/// Assessor samples; none when expertTime is 0.
+std::optional<ExpertPath> replayExpert(const Scenario& scenario);
+
+}  // namespace rcvsim
