@@ -41,7 +41,11 @@ const char* appUsage() {
          "  a window run writes one under runs/ unless told where. --record writes the run's\n"
          "  controls with its scenario and seed; --replay runs them again anywhere and checks\n"
          "  the hash (it takes no --scenario, --seed, --step-hz, --seconds, --vehicle or\n"
-         "  --autopilot: the recording has its own).\n"
+         "  --autopilot: the recording has its own). --review opens a recorded run in a window:\n"
+         "  play, pause, scrub the time bar, x0.25 to x16, step, jump between events ([ ]), any\n"
+         "  camera (C) or a free one (F, drag to orbit, wheel to zoom); with --headless\n"
+         "  --frames DIR it writes the run as PNG frames at --fps (and DIR/run.mp4 where ffmpeg\n"
+         "  is installed).\n"
          "  Exit status: 0 success (or a matching replay), 3 an objective failed, 4 time-out,\n"
          "  5 stopped before the end (quit, or --seconds ran out), 6 the vehicle could not be\n"
          "  kept stable, 2 bad input (a flag, scenario, vehicle, bindings, script or recording;\n"
@@ -133,6 +137,12 @@ const Flag kFlags[] = {
      [](AppOptions& o, const std::string& v) { return o.record_path = v, std::string(); }},
     {"--replay", true,
      [](AppOptions& o, const std::string& v) { return o.replay_path = v, std::string(); }},
+    {"--review", true,
+     [](AppOptions& o, const std::string& v) {
+       return o.review = true, o.replay_path = v, std::string();
+     }},
+    {"--frames", true,
+     [](AppOptions& o, const std::string& v) { return o.frames_dir = v, std::string(); }},
     {"--scenario", true,
      [](AppOptions& o, const std::string& v) { return o.scenario_path = v, std::string(); }},
     {"--audio-wav", true,
@@ -154,6 +164,10 @@ void checkCombinations(const AppOptions& options, std::vector<Error>& errors) {
     fail("--audio-wav", "is for headless runs (add --headless or --no-render)");
   if (options.record_path && options.replay_path)
     fail("--replay", "cannot be combined with --record");
+  if (options.frames_dir && !(options.review && options.headless))
+    fail("--frames", "writes a review's frames: it needs --review FILE.rec --headless");
+  if (options.review && options.no_render)
+    fail("--review", "shows the run: it cannot be combined with --no-render");
   // a replay runs what was recorded; a flag it would ignore is a mistake worth saying
   if (options.replay_path) {
     const std::pair<bool, const char*> ignored[] = {{!options.scenario_path.empty(), "--scenario"},

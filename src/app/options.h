@@ -26,6 +26,8 @@ struct AppOptions {
   std::optional<std::string> report_dir;       ///< write the instructor's report folder here
   std::optional<std::string> record_path;      ///< write the control stream here
   std::optional<std::string> replay_path;      ///< replay this recording instead of driving
+  bool review = false;                         ///< review the replayed run instead of running it
+  std::optional<std::string> frames_dir;       ///< a headless review writes its frames here
   std::string vehicle_path;                    ///< vehicle file; empty: the scenario's
   std::string scenario_path;                   ///< scenario file; empty: the training yard
   std::vector<std::string> check_paths;        ///< only validate these files

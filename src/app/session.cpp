@@ -205,6 +205,7 @@ Status Session::prepare(const AppPaths& paths) {
   const bool brief = windowed_ && !replay_ && !options_.skip_briefing;
   muted_before_pause_ = options_.mute;
   enterPhase(brief ? SessionPhase::Briefing : SessionPhase::Driving);
+  if (options_.review) buildReviewTrack();
   return Ok{};
 }
 
@@ -238,14 +239,17 @@ SessionInfo Session::sessionInfo() const {
   for (const PropDef& p : def_.props) info.prop_names.push_back(p.name);
   info.tip_roll_deg = def_.vehicle.tipOverRollDeg();
   info.tip_pitch_deg = def_.vehicle.tipOverPitchDeg();
-  info.device = replay_ ? "replay" : !autopilot_.empty() ? "autopilot" : "keyboard";
+  info.device = options_.review       ? "review"
+                : replay_             ? "replay"
+                : !autopilot_.empty() ? "autopilot"
+                                      : "keyboard";
   if (bindings_) {
     const bool pad = input_ && input_->connectedGamepads() > 0;
     const ControlDevice device = pad ? ControlDevice::Gamepad : ControlDevice::Keyboard;
     info.controls = legendRows(*bindings_, device);
     if (autopilot_.empty() && !replay_) info.device = input_->deviceName();
     info.start_control = pad ? "A" : "Enter";
-    info.pause_control = controlOf(*bindings_, device, Action::Pause);
+    if (!options_.review) info.pause_control = controlOf(*bindings_, device, Action::Pause);
     info.tow_control = controlOf(*bindings_, device, Action::Tow);
     info.carry_control = controlOf(*bindings_, device, Action::Carry);
   }

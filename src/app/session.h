@@ -14,6 +14,7 @@
 #include "rcvsim/audio/audio_engine.h"
 #include "rcvsim/audio/wav.h"
 #include "rcvsim/hud/hud.h"
+#include "rcvsim/hud/review_ui.h"
 #include "rcvsim/hud/training_ui.h"
 #include "rcvsim/input/control_input.h"
 #include "rcvsim/render/renderer.h"
@@ -38,6 +39,22 @@ struct RunTimings {
 Result<Scenario> replayScenario(const Recording& replay, const std::string& replay_path,
                                 const AppPaths& paths);
 
+/// A recorded run laid out for the after-action review: the snapshots every `dt` seconds, the
+/// camera the trainee had on each, the events, and where the reviewer stands in it.
+struct ReviewTrack {
+  double dt = 0.05;                 ///< time between snapshots (s)
+  std::vector<SimSnapshot> frames;  ///< the run, every dt
+  std::vector<int> views;           ///< the trainee's main view at each frame
+  std::vector<ReviewMark> marks;    ///< the run's events
+  Assessment assessment;            ///< the whole run's metrics, for the figures at the cursor
+  double cursor = 0.0;              ///< the reviewer's time (s)
+  bool playing = false;             ///< whether time runs
+  size_t speed = 2;                 ///< index into reviewSpeeds()
+  int view = -1;                    ///< the reviewer's camera; -1: the trainee's
+  bool free_camera = false;         ///< the orbiting camera on the main view
+  double orbit_yaw = 3.6, orbit_pitch = 0.5, orbit_distance = 14.0;  ///< the free camera
+};
+
 class Session {
  public:
   /// Loads the scenario (or the recording's), opens a window or a headless context, builds the
@@ -51,7 +68,7 @@ class Session {
   /// headless until the scenario ends or --seconds is spent.
   void run();
   /// One pass of the window loop: events, the steps the wall clock asks for, a frame, the
-  /// trainee's choice. False once the session is over.
+  /// trainee's choice (or, reviewing, the reviewer's). False once the session is over.
   bool frame();
 
   /// Where the session stands.
@@ -78,6 +95,8 @@ class Session {
   const CriterionDef* abortedBy() const { return assessor_->aborted(); }
   /// The assessment of the current attempt, against the scenario's expert run when it has one.
   Assessment assessment() const;
+  /// The review, when the session reviews a recording (--review).
+  const ReviewTrack* review() const { return review_.get(); }
   /// The renderer, when the run draws.
   Renderer* renderer() { return renderer_.get(); }
   /// The WAV being written, when asked for.
@@ -104,6 +123,12 @@ class Session {
   void apply(UiChoice choice);
   void enterPhase(SessionPhase phase);
   void runHeadless();
+  void buildReviewTrack();
+  bool reviewFrame();
+  void pollReviewEvents(double wall_dt);
+  void applyReview(const ReviewCommand& command);
+  void presentReview(bool with_controls);
+  void writeReviewFrames();
 
   AppOptions options_;
   Scenario scenario_;
@@ -117,6 +142,7 @@ class Session {
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Autopilot> driver_;
   std::unique_ptr<Assessor> assessor_;
+  std::unique_ptr<ReviewTrack> review_;
   double expert_time_s_ = 0.0;  ///< the expert run's length; 0: the scenario has none
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<UiLayer> ui_;

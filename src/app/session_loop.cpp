@@ -33,7 +33,9 @@ constexpr double kRumbleImpulse = 4000.0;
 
 void Session::run() {
   const Clock::time_point start = Clock::now();
-  if (windowed_) {
+  if (review_ && !windowed_) {
+    writeReviewFrames();
+  } else if (windowed_) {
     while (frame()) {
     }
   } else {
@@ -57,6 +59,7 @@ void Session::enterPhase(SessionPhase next) {
 }
 
 bool Session::frame() {
+  if (review_) return reviewFrame();
   pollEvents();
   if (quit_) return false;
   if (phase_ != SessionPhase::Driving && input_) {

@@ -96,6 +96,11 @@ std::string upper(std::string s) {
 
 }  // namespace
 
+int readoutPanelHeight(const HudLayout& layout) {
+  const int scale = std::max(1, int(std::lround(layout.screen.h / 360.0)));
+  return 17 * scale;  // 7 px letters, 4 px padding above and below, 2 px off the edge
+}
+
 std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& state,
                                      const std::vector<std::string>& names,
                                      const HudReadout& readout) {
@@ -123,7 +128,7 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
   }
 
   // readout panel, bottom centre: camera | speed | gear | brake | clock (+ frame time)
-  const float scale = std::max(1.0f, std::round(layout.screen.h / 360.0f));
+  const float scale = float(std::max(1, int(std::lround(layout.screen.h / 360.0))));
   char line[160];
   const int minutes = static_cast<int>(readout.time_s / 60.0);
   std::snprintf(line, sizeof line, "%s   %5.1f km/h   GEAR %s   %02d:%04.1f",
@@ -142,7 +147,7 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
   const float w = textWidth(text + brake, scale) + 2 * pad;
   const float h = 7 * scale + 2 * pad;
   const float x = 0.5f * (layout.screen.w - w);
-  const float y = layout.screen.h - h - 2 * scale;
+  const float y = float(layout.screen.h - readoutPanelHeight(layout));
   out.push_back({x, y, x + w, y + h, kPanel});
   appendText(out, text, x + pad, y + pad, scale, kText);
   if (!brake.empty())

@@ -86,7 +86,7 @@ void drawVehicleMark(ImDrawList* list, ImVec2 c, float size) {
 
 void drawMap(const SimSnapshot& snap, const HudLayout& layout) {
   const float m = margin(layout);
-  const float side = std::round(0.25f * float(layout.screen.h));
+  const float side = mapSide(layout);
   const ImVec2 corner(float(layout.screen.w) - side - m, float(layout.screen.h) - side - m);
   ImDrawList* list = ImGui::GetBackgroundDrawList();
   const ImVec2 far = add(corner, {side, side});
@@ -111,7 +111,7 @@ void drawMap(const SimSnapshot& snap, const HudLayout& layout) {
 void drawTiltGauge(const SimSnapshot& snap, const HudLayout& layout, const SessionInfo& info) {
   const Tilt tilt = tiltOf(snap.vehicle.chassis, info.tip_roll_deg, info.tip_pitch_deg);
   const float m = margin(layout);
-  const float side = std::round(0.25f * float(layout.screen.h));
+  const float side = mapSide(layout);
   // above the map, as wide as it or as its longest row, so it never reaches the status bar
   const float line = ImGui::GetTextLineHeightWithSpacing();
   const float width =

@@ -30,38 +30,44 @@ ReviewCommand timeBar(const ReviewState& s, float width) {
   return command;
 }
 
-// the row of buttons; each also has a key (the caller's), shown in its label
+// the row of buttons, and the keys that do the same
 ReviewCommand buttons(const ReviewState& s) {
   ReviewCommand command;
-  char speed[32];
-  std::snprintf(speed, sizeof speed, "x%g", s.speed);
   const struct {
     const char* label;
     Kind kind;
-  } row[] = {{"|< [", Kind::PreviousEvent}, {"< ,", Kind::StepBack},
-             {s.playing ? "Pause (Space)" : "Play (Space)", Kind::TogglePlay},
-             {". >", Kind::StepForward},      {"] >|", Kind::NextEvent},
-             {"- slower", Kind::Slower},      {"faster +", Kind::Faster},
-             {"camera (C)", Kind::NextView},  {"free camera (F)", Kind::FreeCamera},
-             {"quit (Esc)", Kind::Quit}};
+  } row[] = {{"|<", Kind::PreviousEvent},
+             {"<", Kind::StepBack},
+             {s.playing ? "Pause" : "Play", Kind::TogglePlay},
+             {">", Kind::StepForward},
+             {">|", Kind::NextEvent},
+             {"-", Kind::Slower},
+             {"+", Kind::Faster},
+             {"camera", Kind::NextView},
+             {"free", Kind::FreeCamera},
+             {"quit", Kind::Quit}};
   for (size_t i = 0; i < std::size(row); ++i) {
     if (i > 0) ImGui::SameLine();
     if (ImGui::Button(row[i].label)) command.kind = row[i].kind;
     if (row[i].kind == Kind::Faster) {
       ImGui::SameLine();
-      ImGui::TextColored(ImColor(ui::kWarning), "%s", speed);
+      ImGui::TextColored(ImColor(ui::kWarning), "x%g", s.speed);
     }
   }
+  ImGui::TextColored(
+      ImColor(ui::kDim),
+      "Space play   , . step   [ ] events   - + speed   C camera   F free   Esc quit");
   return command;
 }
 
 // the figures at the cursor and the nearest event before it
 void readout(const ReviewState& s) {
   const ReviewReadout& r = s.readout;
-  ImGui::Text("%s   speed %.2f m/s   throttle %+.2f   steering %+.2f   roll %+.1f\xc2\xb0   pitch "
-              "%+.1f\xc2\xb0   distance %.1f m   impacts %d",
-              s.view.c_str(), r.speed_mps, r.throttle, r.steering, r.roll_deg, r.pitch_deg,
-              r.distance_m, r.impacts);
+  ImGui::Text(
+      "%s   %.2f m/s   throttle %+.2f   steering %+.2f   roll %+.1f\xc2\xb0   pitch "
+      "%+.1f\xc2\xb0",
+      s.view.c_str(), r.speed_mps, r.throttle, r.steering, r.roll_deg, r.pitch_deg);
+  ImGui::Text("distance %.1f m   collisions %d", r.distance_m, r.impacts);
   const ReviewMark* last = nullptr;
   for (const ReviewMark& m : s.marks)
     if (m.time <= s.time + 1e-6) last = &m;
@@ -93,10 +99,17 @@ double neighbourMark(const std::vector<ReviewMark>& marks, double time, bool for
 }
 
 ReviewCommand drawReviewControls(const ReviewState& s, const HudLayout& layout) {
+  // between the small windows and the map along the bottom, above the readout panel, so the
+  // HUD stays as the trainee saw it
   const float m = ui::margin(layout);
-  const float width = float(layout.screen.w) - 2 * m;
-  ImGui::SetNextWindowPos(ImVec2(m, float(layout.screen.h) - m), ImGuiCond_Always, ImVec2(0, 1));
-  ImGui::SetNextWindowSize(ImVec2(width, 0));
+  float left = m;
+  for (const Rect& r : layout.slots)
+    if (!r.empty() && r.y > layout.screen.h / 2 && r.x < layout.screen.w / 2)
+      left = std::max(left, float(r.x + r.w) + m);
+  const float right = float(layout.screen.w) - ui::mapSide(layout) - 2 * m;
+  ImGui::SetNextWindowPos(ImVec2(left, float(layout.screen.h - readoutPanelHeight(layout)) - m),
+                          ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(std::max(right - left, 0.4f * float(layout.screen.w)), 0));
   ImGui::SetNextWindowBgAlpha(0.78f);
   ReviewCommand command;
   if (ImGui::Begin("##review", nullptr, ui::kScreenFlags)) {

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "rcvsim/hud/objective_colours.h"
 #include "rcvsim/hud/training_ui.h"
@@ -54,6 +55,11 @@ int cameraRowBottom(const HudLayout& layout);
 /// Margin between panels and the frame's edges at this frame size (px).
 inline float margin(const HudLayout& layout) {
   return std::max(4.0f, float(layout.screen.h) / 120.0f);
+}
+
+/// Side of the square map in the bottom right corner (px).
+inline float mapSide(const HudLayout& layout) {
+  return std::round(0.25f * float(layout.screen.h));
 }
 
 /// Draws the driving panels (see TrainingUi::draw).

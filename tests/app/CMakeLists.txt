@@ -17,6 +17,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(rcvsim_window_tests window_session_test.cpp)
 target_link_libraries(rcvsim_window_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings)
 target_include_directories(rcvsim_window_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
+target_compile_definitions(rcvsim_window_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME window_session_xvfb
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:rcvsim_window_tests>)
 set_tests_properties(window_session_xvfb PROPERTIES TIMEOUT 300)

@@ -14,6 +14,7 @@
 #include "options.h"
 #include "rcvsim/hud/objective_colours.h"
 #include "rcvsim/render/image.h"
+#include "rcvsim/sim/recording.h"
 #include "session.h"
 
 namespace rcvsim {
@@ -249,6 +250,89 @@ TEST(WindowSession, APausedRunEndsInTheSameStateAsAnUnpausedOne) {
   EXPECT_EQ(s.simulation().stepCount(), reference.value()->simulation().stepCount());
   EXPECT_EQ(s.simulation().stateHash(), reference.value()->simulation().stateHash());
   EXPECT_GT(paused_at, 0u);
+}
+
+}  // namespace
+}  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+// A recorded run opened for review: it seeks to an event with a key, plays, switches to the free
+// camera, and shows each on screen.
+TEST(WindowSession, AReviewJumpsToAnEventPlaysAndOrbits) {
+  // into a wall, back, and into it again: a run with collisions in it
+  const fs::path dir = fs::path(testing::TempDir()) / "rcvsim_review";
+  fs::create_directories(dir);
+  std::ofstream(dir / "wall.toml") << kGoalAhead << R"(
+[[obstacles]]
+kind = "block"
+x = 4.5
+y = 0.0
+size = [0.5, 4.0, 1.5]
+)";
+  std::ofstream(dir / "script.toml") << "[[command]]\nat = 0.0\nthrottle = 1.0\n"
+                                        "[[command]]\nat = 3.0\nthrottle = -1.0\n"
+                                        "[[command]]\nat = 5.0\nthrottle = 1.0\n";
+  AppOptions record;
+  record.scenario_path = (dir / "wall.toml").string();
+  record.autopilot = "script:" + (dir / "script.toml").string();
+  record.seconds = 8.0;
+  record.no_render = true;
+  record.quiet = true;
+  auto recorded = Session::create(record, findAppPaths());
+  ASSERT_TRUE(recorded.ok()) << recorded.describeErrors();
+  recorded.value()->run();
+  const fs::path file = fs::path(testing::TempDir()) / "rcvsim_review.rec";
+  ASSERT_TRUE(writeRecording(file.string(), recorded.value()->recording()).ok());
+
+  AppOptions options;
+  options.review = true;
+  options.replay_path = file.string();
+  options.width = kWidth;
+  options.height = kHeight;
+  options.mute = true;
+  options.quiet = true;
+  auto made = Session::create(options, findAppPaths());
+  ASSERT_TRUE(made.ok()) << made.describeErrors();
+  Session& s = *made.value();
+  ASSERT_NE(s.review(), nullptr);
+  const ReviewTrack& track = *s.review();
+  ASSERT_FALSE(track.marks.empty()) << "the run has events";
+  EXPECT_NEAR(track.frames.back().time, recorded.value()->simulation().time(), 1e-9);
+  frames(s, 3);
+  const Image start = shot(s, "rcvsim_review_start.png");
+  // the control strip along the bottom says REVIEW in amber
+  EXPECT_GT(countAmber(start, kWidth / 5, 6 * kHeight / 10, kWidth / 4, kHeight / 5), 20);
+
+  // ] jumps to the first event: the frame there is another one
+  tap(SDL_SCANCODE_RIGHTBRACKET);
+  frames(s, 2);
+  EXPECT_DOUBLE_EQ(track.cursor, track.marks.front().time);
+  const Image at_event = shot(s, "rcvsim_review_event.png");
+  EXPECT_NE(start.rgba, at_event.rgba);
+
+  // Space plays on from there, faster with +
+  tap(SDL_SCANCODE_EQUALS);
+  tap(SDL_SCANCODE_SPACE);
+  const double from = track.cursor;
+  const Clock::time_point begin = Clock::now();
+  while (std::chrono::duration<double>(Clock::now() - begin).count() < 0.5) ASSERT_TRUE(s.frame());
+  EXPECT_GT(track.cursor, from + 0.3) << "x2 for half a second";
+  EXPECT_TRUE(track.playing || track.cursor == track.frames.back().time);
+
+  // F: the free camera orbits the vehicle, a different view of the same moment
+  tap(SDL_SCANCODE_SPACE);
+  frames(s, 2);
+  const Image own = shot(s, "rcvsim_review_own.png");
+  tap(SDL_SCANCODE_F);
+  frames(s, 2);
+  EXPECT_TRUE(track.free_camera);
+  const Image orbit = shot(s, "rcvsim_review_free.png");
+  EXPECT_NE(own.rgba, orbit.rgba);
+
+  tap(SDL_SCANCODE_ESCAPE);
+  EXPECT_FALSE(s.frame());
 }
 
 }  // namespace

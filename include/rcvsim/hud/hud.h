@@ -59,6 +59,9 @@ struct HudLayout {
   std::vector<Rect> slots;  ///< small window per view index (empty for a view that has none)
 };
 
+/// Height of the readout panel along the bottom edge, its margin included (px).
+int readoutPanelHeight(const HudLayout& layout);
+
 /// Vehicle cameras in a row across the top, third person bottom left, operator bottom right.
 HudLayout layoutHud(int screen_w, int screen_h, int slot_w, int slot_h, int cameras);
 
