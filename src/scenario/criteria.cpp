@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "criteria_reading.h"
+#include "objectives.h"
 #include "rcvsim/core/suggest.h"
 #include "rcvsim/core/tilt.h"
 
@@ -159,6 +160,7 @@ void checkCriterion(Reader& t, const CriterionDef& c, const Scenario& s) {
     t.fail("metric", metric + " is a signal: give a `band = { min, max }` to stay inside");
   if (!isSignal(c.metric) && c.band)
     t.fail("band", "only the signals speed_mps, tilt_deg and rope_tension_n take a band");
+  if (c.zone && !c.band) t.fail("zone", "only a band can be limited to a zone");
   if (!c.band && !t.has("success")) t.require("success");
   if (!c.band && !c.acceptable && !c.deduction)
     t.fail("acceptable", "give `acceptable` (half marks there) or `deduction` (points per unit)");
@@ -213,6 +215,7 @@ void readCriterion(Reader& t, Scenario& s) {
     if (hi <= lo && !b.schema()) b.fail("max", "must be above min");
     c.band = std::pair{lo, hi};
   });
+  t.table("zone", [&](Reader& z) { c.zone = readZone(z); });
   t.string("tag", c.tag);
   t.string("view", c.view);
   t.number("limit", c.limit, 1.0, 1e7);

@@ -48,44 +48,6 @@ KindNeeds needsOf(ObjectiveKind kind) {
   return {};
 }
 
-// zone = {x, y, radius} | {x, y, length, width, yaw_deg} | {points = [[x, y], ...]}
-Region readZone(Reader& z) {
-  Region region;
-  if (z.has("points")) {
-    region.shape = Region::Shape::Polygon;
-    z.points("points", region.points, -kWorld, kWorld, 3);
-    for (const char* key : {"x", "y", "radius", "length", "width", "yaw_deg"})
-      if (z.has(key))
-        z.fail(key, "a zone with `points` is a polygon: it takes no " + std::string(key));
-    return region;
-  }
-  if (!z.schema()) {
-    z.require("x");
-    z.require("y");
-  }
-  z.number("x", region.centre.x(), -kWorld, kWorld);
-  z.number("y", region.centre.y(), -kWorld, kWorld);
-  const bool rectangle = z.has("length") || z.has("width");
-  z.number("radius", region.radius, 0.5, 500.0);
-  z.number("length", region.length, 0.5, 1000.0);
-  z.number("width", region.width, 0.5, 1000.0);
-  z.number("yaw_deg", region.yaw_deg, -360.0, 360.0);
-  if (z.schema()) {
-    z.points("points", region.points, -kWorld, kWorld, 3);
-    return region;
-  }
-  if (rectangle) {
-    region.shape = Region::Shape::Rectangle;
-    z.require("length");
-    z.require("width");
-    if (z.has("radius")) z.fail("radius", "a zone with `length` and `width` is a rectangle");
-  } else if (z.has("yaw_deg")) {
-    z.fail("yaw_deg", "only a rectangle (with `length` and `width`) is turned");
-  }
-  return region;
-}
-
-// lane = {points = [[x, y], ...], width = 3}
 Region readLane(Reader& l) {
   Region lane;
   lane.shape = Region::Shape::Lane;
@@ -188,6 +150,44 @@ void readObjective(Reader& t, Scenario& s, const Names& names) {
 
 }  // namespace
 
+// zone = {x, y, radius} | {x, y, length, width, yaw_deg} | {points = [[x, y], ...]}
+Region readZone(Reader& z) {
+  Region region;
+  if (z.has("points")) {
+    region.shape = Region::Shape::Polygon;
+    z.points("points", region.points, -kWorld, kWorld, 3);
+    for (const char* key : {"x", "y", "radius", "length", "width", "yaw_deg"})
+      if (z.has(key))
+        z.fail(key, "a zone with `points` is a polygon: it takes no " + std::string(key));
+    return region;
+  }
+  if (!z.schema()) {
+    z.require("x");
+    z.require("y");
+  }
+  z.number("x", region.centre.x(), -kWorld, kWorld);
+  z.number("y", region.centre.y(), -kWorld, kWorld);
+  const bool rectangle = z.has("length") || z.has("width");
+  z.number("radius", region.radius, 0.5, 500.0);
+  z.number("length", region.length, 0.5, 1000.0);
+  z.number("width", region.width, 0.5, 1000.0);
+  z.number("yaw_deg", region.yaw_deg, -360.0, 360.0);
+  if (z.schema()) {
+    z.points("points", region.points, -kWorld, kWorld, 3);
+    return region;
+  }
+  if (rectangle) {
+    region.shape = Region::Shape::Rectangle;
+    z.require("length");
+    z.require("width");
+    if (z.has("radius")) z.fail("radius", "a zone with `length` and `width` is a rectangle");
+  } else if (z.has("yaw_deg")) {
+    z.fail("yaw_deg", "only a rectangle (with `length` and `width`) is turned");
+  }
+  return region;
+}
+
+// lane = {points = [[x, y], ...], width = 3}
 void readObjectives(Reader& root, Scenario& s) {
   Names names;
   for (const PropDef& p : s.sim.props) names.props.push_back(p.name);

@@ -156,10 +156,10 @@ void Assessor::takeEvents(const Simulation& sim) {
     events_.push_back(e);
     switch (e.kind) {
       case EventKind::Impact: {
-        auto [target, tags] = targetOf(e, def_, sim);
+        std::pair<std::string, std::vector<std::string>> hit = targetOf(e, def_, sim);
         auto same =
             std::find_if(m_.collisions.rbegin(), m_.collisions.rend(), [&](const Collision& k) {
-              return k.target == target && e.time - k.last_time < kMergeSeconds &&
+              return k.target == hit.first && e.time - k.last_time < kMergeSeconds &&
                      (e.position - k.position).norm() < kMergeMetres;
             });
         if (same != m_.collisions.rend()) {
@@ -168,7 +168,7 @@ void Assessor::takeEvents(const Simulation& sim) {
           same->impulse = std::max(same->impulse, e.impulse);
         } else {
           m_.collisions.push_back(
-              {e.time, e.time, e.position, std::move(target), std::move(tags), e.impulse});
+              {e.time, e.time, e.position, std::move(hit.first), std::move(hit.second), e.impulse});
         }
         break;
       }
@@ -224,7 +224,7 @@ void Assessor::observe(const Simulation& sim, const ControlFrame& control, int v
   }
   for (size_t i = 0; i < criteria_.size(); ++i) {
     const CriterionDef& c = criteria_[i];
-    if (!c.band) continue;
+    if (!c.band || (c.zone && !c.zone->contains(at))) continue;
     const double value = c.metric == Metric::SpeedMps  ? speed
                          : c.metric == Metric::TiltDeg ? lean
                                                        : tension;

@@ -3,37 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <string_view>
 
-#include "rcvsim/core/files.h"
 #include "rcvsim/core/noise.h"
-
-namespace rcvsim::heightmap_decoding {
-
-// The largest block decoding a heightmap may take: twice the rows of 16-bit RGBA of the largest
-// size (stb's inflate buffer doubles from its estimate). A deflate stream that inflates past it
-// is refused, not followed.
-constexpr size_t kMaxBlockBytes =
-    2 * size_t(kMaxHeightmapSide) * (size_t(kMaxHeightmapSide) * 8 + 1);
-
-void* allocate(size_t bytes) {
-  return bytes <= kMaxBlockBytes ? std::malloc(bytes) : nullptr;
-}
-
-void* reallocate(void* block, size_t bytes) {
-  return bytes <= kMaxBlockBytes ? std::realloc(block, bytes) : nullptr;
-}
-
-}  // namespace rcvsim::heightmap_decoding
-
-// static linkage keeps stb_image private to this file, whatever else links stb; PNG only
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#define STBI_MALLOC(bytes) rcvsim::heightmap_decoding::allocate(bytes)
-#define STBI_REALLOC(block, bytes) rcvsim::heightmap_decoding::reallocate(block, bytes)
-#define STBI_FREE(block) std::free(block)
-#include <stb_image.h>
+#include "rcvsim/core/png.h"
 
 namespace rcvsim {
 
@@ -102,64 +74,19 @@ Heightfield makeSlopeTerrain(int columns, int rows, double spacing, double slope
   return field;
 }
 
-namespace {
-
-// stb copies an empty first IDAT chunk out of a null buffer (undefined behaviour), so such a file,
-// valid but odd, is refused before stb reads it
-bool firstImageDataIsEmpty(std::string_view png) {
-  // a chunk is its length and type (the header), its data and a CRC
-  constexpr size_t kSignature = 8, kChunkHeader = 8, kCrc = 4;
-  for (size_t at = kSignature; png.size() - at >= kChunkHeader;) {
-    uint32_t length = 0;
-    for (size_t i = 0; i < 4; ++i) length = length << 8 | uint8_t(png[at + i]);
-    if (png.substr(at + 4, 4) == "IDAT") return length == 0;
-    if (png.size() - at - kChunkHeader < size_t(length) + kCrc) return false;  // stb says so
-    at += kChunkHeader + length + kCrc;
-  }
-  return false;
-}
-
-// stb's reason for the last failure, where it gave one (for some corrupt data it gives none)
-Error decodeError(const std::string& path, const std::string& what) {
-  const char* reason = stbi_failure_reason();
-  return Error{path, 0, 0, "",
-               what + ": " + (reason ? reason : "the file is truncated or corrupt")};
-}
-
-}  // namespace
-
 Result<Heightfield> loadHeightmapImage(const std::string& path, double spacing, double min_height,
                                        double max_height) {
-  Result<std::string> file = readFileLimited(path, kMaxHeightmapFileBytes, "heightmap");
-  if (!file) return file.errors();
-  const auto* bytes = reinterpret_cast<const stbi_uc*>(file->data());
-  const int length = int(file->size());
-  // stb keeps the reason of an earlier failure, which must not be reported for this file
-  stbi__g_failure_reason = nullptr;
-  int width = 0, height = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes, length, &width, &height, &channels))
-    return decodeError(path, "not a PNG heightmap");
-  const std::string size = std::to_string(width) + " x " + std::to_string(height) + " pixels";
-  if (width < 2 || height < 2)
-    return Error{path, 0, 0, "", "heightmap is " + size + ", it must be at least 2 x 2"};
-  if (width > kMaxHeightmapSide || height > kMaxHeightmapSide) {
-    const std::string side = std::to_string(kMaxHeightmapSide);
-    return Error{path, 0, 0, "",
-                 "heightmap is " + size + ", more than the " + side + " x " + side + " allowed"};
-  }
-  if (firstImageDataIsEmpty(file.value()))
-    return Error{path, 0, 0, "", "the heightmap's first image data chunk (IDAT) is empty"};
-  // every PNG colour type converts: grey as it is, colour to its luminance
-  stbi_us* pixels = stbi_load_16_from_memory(bytes, length, &width, &height, &channels, 1);
-  if (!pixels) return decodeError(path, "cannot read heightmap");
+  Result<PngPixels> png = readPngPixels(
+      path, {"heightmap", 2, kMaxHeightmapSide, kMaxHeightmapFileBytes}, PngLayout::Grey16);
+  if (!png) return png.errors();
+  const int width = png->width, height = png->height;
   Heightfield field = makeGrid(width, height, spacing);
   // image rows run top to bottom (north to south); the grid's rows run south to north
   for (int r = 0; r < height; ++r)
     for (int c = 0; c < width; ++c)
       field.heights[size_t(r) * width + c] =
           min_height +
-          (max_height - min_height) * pixels[size_t(height - 1 - r) * width + c] / 65535.0;
-  stbi_image_free(pixels);
+          (max_height - min_height) * png->grey16[size_t(height - 1 - r) * width + c] / 65535.0;
   return field;
 }
 

@@ -96,6 +96,25 @@ deduction = 10
   EXPECT_NEAR(a.criteria[0].score, 80.0, 10 * step);
 }
 
+TEST(Assessment, ABandWithAZoneCountsOnlyInsideIt) {
+  Trial run = runOf(R"(
+[[criteria]]
+metric = "speed_mps"
+band = { min = 0.5, max = 5.0 }
+zone = { x = 0.0, y = 0.0, radius = 3.0 }
+
+[[criteria]]
+metric = "speed_mps"
+band = { min = 0.5, max = 5.0 }
+zone = { x = 20.0, y = 20.0, radius = 3.0 }
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, ControlFrame{}, 2.0);  // standing in the first zone, far from the second
+  const Assessment a = run.assessor->assess(*run.sim);
+  EXPECT_NEAR(a.criteria[0].actual, 2.0, run.sim->stepSeconds() / 2);
+  EXPECT_DOUBLE_EQ(a.criteria[1].actual, 0.0);
+}
+
 TEST(Assessment, ALaneLeftAtItsCornerIsMeasuredFromItsEdge) {
   // the lane runs 6 m along x, then turns north; the vehicle goes straight on
   Trial run = runOf(R"(
@@ -136,6 +155,15 @@ acceptable = 2
   Assessment a = run.assessor->assess(*run.sim);
   ASSERT_EQ(a.metrics.collisions.size(), 1u) << "one collision however long it pushes";
   EXPECT_EQ(a.metrics.collisions[0].target, "wall");
+  // the collision is as hard as its hardest impact, and banded by it
+  double hardest = 0;
+  int impacts = 0;
+  for (const Event& e : a.events)
+    if (e.kind == EventKind::Impact) hardest = std::max(hardest, e.impulse), ++impacts;
+  EXPECT_GT(impacts, 1) << "several impacts merged into the one collision";
+  EXPECT_DOUBLE_EQ(a.metrics.collisions[0].impulse, hardest);
+  EXPECT_EQ(a.metrics.severe, hardest >= 4000 ? 1 : 0);
+  EXPECT_EQ(a.metrics.moderate, hardest >= 1500 && hardest < 4000 ? 1 : 0);
   EXPECT_EQ(a.metrics.light + a.metrics.moderate + a.metrics.severe, 1);
   // back off for longer than the merge window, then hit it again
   drive(run, throttle(-1.0), 3.0);

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "rcvsim/world/region.h"
+
 namespace rcvsim {
 
 struct SimulationDef;
@@ -58,6 +60,7 @@ struct CriterionDef {
   /// a signal's band [lo, hi]: the criterion then measures the seconds outside it
   std::optional<std::pair<double, double>> band;
   std::optional<double> abort_at;  ///< the run ends when the value gets this bad
+  std::optional<Region> zone;      ///< a band counts only while the chassis is inside this
   std::string tag;                 ///< hazard_contacts: the tag of the hazards
   std::string view;                ///< camera_time_s: the camera's name ("front")
   double limit = 40000.0;          ///< rope_over_tension_s: the pull it counts above (N)
