@@ -1,6 +1,7 @@
 #include "expert.h"
 
 #include <filesystem>
+#include <map>
 
 #include "rcvsim/core/log.h"
 #include "rcvsim/sim/recording.h"
@@ -29,6 +30,8 @@ std::optional<Recording> expertRecording(const Scenario& scenario) {
   return std::move(recording).value();
 }
 
+std::optional<ExpertPath> replayExpertOnce(const Scenario& scenario);
+
 }  // namespace
 
 std::string scenarioFileName(const Scenario& scenario) {
@@ -50,6 +53,16 @@ double expertTime(const Scenario& scenario) {
 }
 
 std::optional<ExpertPath> replayExpert(const Scenario& scenario) {
+  // `rcvsim score` assesses many runs of one scenario in a process: replay its expert once
+  static std::map<std::string, std::optional<ExpertPath>> replayed;
+  const std::string key = expertRecordingPath(scenario) + '\n' + scenario.source_text;
+  if (const auto known = replayed.find(key); known != replayed.end()) return known->second;
+  return replayed[key] = replayExpertOnce(scenario);
+}
+
+namespace {
+
+std::optional<ExpertPath> replayExpertOnce(const Scenario& scenario) {
   const std::optional<Recording> recording = expertRecording(scenario);
   if (!recording) return std::nullopt;
   SimulationDef def = scenario.sim;
@@ -76,5 +89,7 @@ std::optional<ExpertPath> replayExpert(const Scenario& scenario) {
                "record it again (tools/record-solutions)");
   return path;
 }
+
+}  // namespace
 
 }  // namespace rcvsim
