@@ -306,6 +306,12 @@ Assessment Assessor::assess(const Simulation& sim, const ExpertPath* expert) con
     a.criteria.push_back(std::move(r));
   }
   a.total = weights > 0 ? total / weights : 0.0;
+  // a run that did not get the job done is worth the share of it that it did
+  if (sim.runState() != RunState::Success) {
+    a.total *= m.objectives_met_pct / 100.0;
+    a.lines.push_back("the run did not succeed: the total is scaled by the objectives met, " +
+                      format(m.objectives_met_pct) + " %");
+  }
   for (int s = 0; s < kSkillCount; ++s)
     a.skills.push_back(skill_weight[s] > 0 ? std::optional(skill_sum[s] / skill_weight[s])
                                            : std::nullopt);

@@ -123,3 +123,28 @@ TEST(AppOptions, HelpIsAskedForAndTheUsageNamesEveryFlag) {
 
 }  // namespace
 }  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+TEST(AppOptions, AReviewReplaysItsRecordingAndItsFramesNeedAHeadlessReview) {
+  const Result<AppOptions> review =
+      parseAppOptions({"--review", "run.rec", "--headless", "--frames", "out", "--fps", "5"});
+  ASSERT_TRUE(review.ok()) << review.describeErrors();
+  EXPECT_TRUE(review->review);
+  EXPECT_EQ(review->replay_path, "run.rec");
+  EXPECT_EQ(review->frames_dir, "out");
+  const Result<AppOptions> frames = parseAppOptions({"--frames", "out"});
+  EXPECT_NE(errorFor(frames, "--frames").find("--review"), std::string::npos);
+  const Result<AppOptions> silent = parseAppOptions({"--review", "run.rec", "--no-render"});
+  EXPECT_NE(errorFor(silent, "--review").find("--no-render"), std::string::npos);
+  // what a replay cannot honour, a review cannot either
+  const Result<AppOptions> other = parseAppOptions({"--review", "run.rec", "--seed", "3"});
+  EXPECT_FALSE(errorFor(other, "--seed").empty());
+  const Result<AppOptions> report = parseAppOptions({"--report", "dir"});
+  ASSERT_TRUE(report.ok());
+  EXPECT_EQ(report->report_dir, "dir");
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -211,6 +211,22 @@ zone = { x = 10.0, y = 0.0, radius = 2.0 }
   EXPECT_EQ(a.lines.size(), a.criteria.size());
 }
 
+TEST(Assessment, ARunThatDidNotSucceedIsWorthTheShareOfTheJobItDid) {
+  Trial run = runOf(R"(
+[[objectives]]
+kind = "reach_zone"
+zone = { x = 10.0, y = 0.0, radius = 2.0 }
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, ControlFrame{}, 3.0);  // safe, and useless
+  const Assessment a = run.assessor->assess(*run.sim);
+  EXPECT_EQ(run.sim->runState(), RunState::Running);
+  ASSERT_TRUE(a.skills[size_t(Skill::Safety)]);
+  EXPECT_DOUBLE_EQ(*a.skills[size_t(Skill::Safety)], 100.0);
+  EXPECT_DOUBLE_EQ(a.total, 0.0);
+  EXPECT_NE(a.lines.back().find("did not succeed"), std::string::npos);
+}
+
 TEST(Assessment, ScoresRunFromSuccessThroughAcceptableToNothing) {
   CriterionDef lower;
   lower.metric = Metric::Impacts;
