@@ -154,7 +154,7 @@ Result<std::unique_ptr<Session>> Session::create(const AppOptions& options, cons
   Recording& header = s.recording_header_;
   header.seed = s.def_.seed;
   header.step_hz = s.def_.step_hz;
-  header.scenario_name = std::filesystem::path(s.scenario_.source_path).filename().string();
+  header.scenario_name = scenarioFileName(s.scenario_);
   header.scenario_folder = s.scenario_.base_dir;
   header.scenario_text = s.scenario_.source_text;
   header.vehicle_text = vehicle_text;

@@ -146,6 +146,7 @@ Assessor::Assessor(const SimulationDef& def, std::vector<CriterionDef> criteria,
     : def_(def),
       criteria_(criteria.empty() ? defaultCriteria(def, expert_time_s) : std::move(criteria)),
       view_names_(viewNames(def)),
+      rope_limit_(ropeLimit(criteria_)),
       band_seconds_(criteria_.size(), 0.0),
       lane_entered_(def.objectives.size(), false) {
   m_.camera_time_s.assign(view_names_.size(), 0.0);
@@ -204,7 +205,7 @@ void Assessor::observe(const Simulation& sim, const ControlFrame& control, int v
   m_.max_tilt_deg = std::max(m_.max_tilt_deg, lean);
   if (tilt.risk >= kTiltWarning) m_.tilt_warning_s += dt;
   if (speed < kIdleSpeed && std::abs(control.throttle) < kIdleThrottle) m_.idle_s += dt;
-  if (tension > ropeLimit(criteria_)) m_.rope_over_tension_s += dt;
+  if (tension > rope_limit_) m_.rope_over_tension_s += dt;
   // a reversal: the steering held to one side, then to the other
   const int side = control.steering > kSteeringSide    ? 1
                    : control.steering < -kSteeringSide ? -1

@@ -8,6 +8,7 @@
 #include "rcvsim/scenario/scenario.h"
 #include "rcvsim/sim/assessment.h"
 #include "rcvsim/sim/simulation.h"
+#include "simulation_fixture.h"
 
 namespace rcvsim {
 namespace {
@@ -20,21 +21,12 @@ struct Trial {
 
 // a level field, the vehicle at the origin facing +x, and `rest`
 Trial runOf(const std::string& rest) {
-  const std::string text =
-      "name = \"assessment\"\ntime_limit_s = 120\n"
-      "[terrain.procedural]\ncolumns = 129\nrows = 129\namplitude = 0.0\n" +
-      rest;
-  Result<Scenario> scenario = parseScenario(text, "assessment.toml", RCVSIM_SOURCE_DIR "/scenarios",
-                                            RCVSIM_SOURCE_DIR "/assets");
-  EXPECT_TRUE(scenario.ok()) << scenario.describeErrors();
   Trial run;
+  std::optional<Scenario> scenario = test::levelFieldScenario(rest, "time_limit_s = 120\n");
   if (!scenario) return run;
-  run.scenario = std::move(scenario).value();
-  Result<std::unique_ptr<Simulation>> sim = Simulation::create(run.scenario.sim);
-  EXPECT_TRUE(sim.ok()) << sim.describeErrors();
-  if (!sim) return run;
-  run.sim = std::move(sim).value();
-  run.assessor = std::make_unique<Assessor>(run.sim->def(), run.scenario.criteria);
+  run.scenario = std::move(*scenario);
+  run.sim = test::buildSimulation(run.scenario);
+  if (run.sim) run.assessor = std::make_unique<Assessor>(run.sim->def(), run.scenario.criteria);
   return run;
 }
 
@@ -45,12 +37,6 @@ void drive(Trial& run, const ControlFrame& control, double seconds, int view = 2
     run.sim->step(control);
     run.assessor->observe(*run.sim, control, view);
   }
-}
-
-ControlFrame throttle(double t) {
-  ControlFrame c;
-  c.throttle = float(t);
-  return c;
 }
 
 const CriterionResult& criterion(const Assessment& a, Metric metric) {
@@ -124,7 +110,7 @@ lane = { points = [[0, 0], [6, 0], [6, 20]], width = 2.0 }
 grace_s = 60
 )");
   ASSERT_TRUE(run.sim);
-  drive(run, throttle(1.0), 8.0);
+  drive(run, test::throttleFrame(1.0), 8.0);
   const double x = run.sim->snapshot().vehicle.chassis.position.x();
   ASSERT_GT(x, 9.0);
   const Assessment a = run.assessor->assess(*run.sim);
@@ -151,7 +137,7 @@ success = 0
 acceptable = 2
 )");
   ASSERT_TRUE(run.sim);
-  drive(run, throttle(1.0), 4.0);  // into the wall and on against it
+  drive(run, test::throttleFrame(1.0), 4.0);  // into the wall and on against it
   Assessment a = run.assessor->assess(*run.sim);
   ASSERT_EQ(a.metrics.collisions.size(), 1u) << "one collision however long it pushes";
   EXPECT_EQ(a.metrics.collisions[0].target, "wall");
@@ -166,9 +152,9 @@ acceptable = 2
   EXPECT_EQ(a.metrics.moderate, hardest >= 1500 && hardest < 4000 ? 1 : 0);
   EXPECT_EQ(a.metrics.light + a.metrics.moderate + a.metrics.severe, 1);
   // back off for longer than the merge window, then hit it again
-  drive(run, throttle(-1.0), 3.0);
+  drive(run, test::throttleFrame(-1.0), 3.0);
   drive(run, ControlFrame{}, 3.0);
-  drive(run, throttle(1.0), 5.0);
+  drive(run, test::throttleFrame(1.0), 5.0);
   a = run.assessor->assess(*run.sim);
   EXPECT_EQ(a.metrics.collisions.size(), 2u);
   EXPECT_DOUBLE_EQ(criterion(a, Metric::HazardContacts).actual, 2.0);
@@ -184,9 +170,9 @@ acceptable = 3
 abort = 1
 )");
   ASSERT_TRUE(run.sim);
-  drive(run, throttle(1.0), 1.0);
+  drive(run, test::throttleFrame(1.0), 1.0);
   EXPECT_EQ(run.assessor->aborted(), nullptr) << "not there yet";
-  drive(run, throttle(1.0), 3.0);
+  drive(run, test::throttleFrame(1.0), 3.0);
   ASSERT_NE(run.assessor->aborted(), nullptr);
   EXPECT_EQ(run.assessor->aborted()->metric, Metric::Impacts);
   EXPECT_FALSE(run.assessor->assess(*run.sim).abort.empty());
@@ -199,7 +185,7 @@ kind = "reach_zone"
 zone = { x = 10.0, y = 0.0, radius = 2.0 }
 )");
   ASSERT_TRUE(run.sim);
-  drive(run, throttle(1.0), 8.0);
+  drive(run, test::throttleFrame(1.0), 8.0);
   const Assessment a = run.assessor->assess(*run.sim);
   EXPECT_EQ(run.sim->runState(), RunState::Success);
   EXPECT_DOUBLE_EQ(criterion(a, Metric::ObjectivesMetPct).score, 100.0);

@@ -6,28 +6,21 @@
 
 #include "rcvsim/scenario/scenario.h"
 #include "rcvsim/sim/simulation.h"
+#include "simulation_fixture.h"
 
 namespace rcvsim {
 namespace {
 
 // a level field, the vehicle at the origin facing +x, and `rest` (props, objectives)
 std::unique_ptr<Simulation> simulationOf(const std::string& rest, double step_hz = 0) {
-  std::string text = "name = \"objectives\"\ntime_limit_s = 60\n";
-  if (step_hz > 0) text += "step_hz = " + std::to_string(step_hz) + "\n";
-  text += "[terrain.procedural]\ncolumns = 129\nrows = 129\namplitude = 0.0\n" + rest;
-  Result<Scenario> scenario = parseScenario(text, "objectives.toml", RCVSIM_SOURCE_DIR "/scenarios",
-                                            RCVSIM_SOURCE_DIR "/assets");
-  EXPECT_TRUE(scenario.ok()) << scenario.describeErrors();
-  if (!scenario) return nullptr;
-  Result<std::unique_ptr<Simulation>> sim = Simulation::create(scenario->sim);
-  EXPECT_TRUE(sim.ok()) << sim.describeErrors();
-  return sim ? std::move(sim).value() : nullptr;
+  std::string head = "time_limit_s = 60\n";
+  if (step_hz > 0) head += "step_hz = " + std::to_string(step_hz) + "\n";
+  const std::optional<Scenario> scenario = test::levelFieldScenario(rest, head);
+  return scenario ? test::buildSimulation(*scenario) : nullptr;
 }
 
 ControlFrame forward(double throttle = 1.0) {
-  ControlFrame c;
-  c.throttle = float(throttle);
-  return c;
+  return test::throttleFrame(throttle);
 }
 
 // steps with `control` for `seconds` or until the run ends

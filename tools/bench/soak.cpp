@@ -70,8 +70,7 @@ Image plotRss(const std::vector<Sample>& samples, double warmup_s) {
   auto py = [&](double mb) { return float(bottom - mb / rss_max * (bottom - top)); };
   canvas.line(left, top, left, bottom, 0xff000000u, 2);
   canvas.line(left, bottom, right, bottom, 0xff000000u, 2);
-  canvas.text("RSS (MB) by simulated minute; grey: warm-up, blue: drawing", left,
-              10, 0xff000000u);
+  canvas.text("RSS (MB) by simulated minute; grey: warm-up, blue: drawing", left, 10, 0xff000000u);
   for (double mb = 0; mb <= rss_max; mb += std::max(10.0, std::round(rss_max / 50) * 10)) {
     canvas.line(left - 5, py(mb), left, py(mb), 0xff000000u, 1);
     canvas.text(std::to_string(int(mb)), 10, py(mb) - 6, 0xff000000u);

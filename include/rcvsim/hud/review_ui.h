@@ -27,21 +27,33 @@ struct ReviewReadout {
 
 /// Where the review stands, for its controls.
 struct ReviewState {
-  double time = 0.0;                ///< the cursor (s)
-  double duration = 0.0;            ///< the run's length (s)
-  double speed = 1.0;               ///< playback speed (x real time)
-  bool playing = false;             ///< whether time runs
-  std::string view;                 ///< the camera on the main view, or "free camera"
-  std::vector<ReviewMark> marks;    ///< the run's events, in time order
-  ReviewReadout readout;            ///< the figures at the cursor
-  std::string title;                ///< the scenario's name and the recording's file
+  double time = 0.0;              ///< the cursor (s)
+  double duration = 0.0;          ///< the run's length (s)
+  double speed = 1.0;             ///< playback speed (x real time)
+  bool playing = false;           ///< whether time runs
+  std::string view;               ///< the camera on the main view, or "free camera"
+  std::vector<ReviewMark> marks;  ///< the run's events, in time order
+  ReviewReadout readout;          ///< the figures at the cursor
+  std::string title;              ///< the scenario's name and the recording's file
 };
 
 /// What the reviewer asked for this frame.
 struct ReviewCommand {
   /// what to do
-  enum class Kind { None, Seek, TogglePlay, Slower, Faster, StepBack, StepForward, PreviousEvent,
-                    NextEvent, NextView, FreeCamera, Quit };
+  enum class Kind {
+    None,
+    Seek,
+    TogglePlay,
+    Slower,
+    Faster,
+    StepBack,
+    StepForward,
+    PreviousEvent,
+    NextEvent,
+    NextView,
+    FreeCamera,
+    Quit
+  };
   Kind kind = Kind::None;  ///< the command
   double time = 0.0;       ///< Seek: where to (s)
 };

@@ -109,6 +109,7 @@ class Assessor {
   const SimulationDef& def_;
   std::vector<CriterionDef> criteria_;
   std::vector<std::string> view_names_;
+  double rope_limit_;  ///< the pull rope_over_tension_s counts above (N)
   RunMetrics m_;
   RunSeries series_;
   std::vector<Event> events_;
