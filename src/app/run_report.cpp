@@ -100,6 +100,14 @@ void addEventFields(Json& out, const EventRecord& record) {
     case EventKind::RunFinished:
       out["result"] = runStateName(e.result);
       break;
+    case EventKind::LinkLost:
+    case EventKind::LinkRestored:
+      out["margin_db"] = finiteJson(e.margin_db);
+      break;
+    case EventKind::LinkFaultStarted:
+      out["fault"] = linkFaultKindName(e.fault.kind);
+      out["duration_s"] = finiteJson(e.fault.duration_s);
+      break;
     default:
       break;
   }

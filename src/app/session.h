@@ -14,6 +14,7 @@
 #include "rcvsim/audio/audio_engine.h"
 #include "rcvsim/audio/wav.h"
 #include "rcvsim/hud/hud.h"
+#include "rcvsim/hud/instructor_ui.h"
 #include "rcvsim/hud/review_ui.h"
 #include "rcvsim/hud/training_ui.h"
 #include "rcvsim/input/control_input.h"
@@ -156,9 +157,11 @@ class Session {
 
   SessionPhase phase_ = SessionPhase::Loading;
   HudState hud_;
-  UiInput ui_input_;                          ///< pointer and menu edges of this frame
-  uint32_t pending_buttons_ = 0;              ///< chosen in a menu, applied with the next step
-  std::optional<ControlFrame> held_control_;  ///< the frame a pause press came with
+  UiInput ui_input_;                              ///< pointer and menu edges of this frame
+  uint32_t pending_buttons_ = 0;                  ///< chosen in a menu, applied with the next step
+  std::optional<ControlFrame> held_control_;      ///< the frame a pause press came with
+  InstructorPanel instructor_;                    ///< the instructor's radio-link panel (F2)
+  std::vector<LinkCommand> instructor_commands_;  ///< given in the panel, for the next step
   std::vector<Event> events_;
   std::vector<Event> frame_events_;  ///< events of the steps since the last view update
   uint32_t frame_buttons_ = 0;       ///< buttons pressed since the last view update

@@ -83,6 +83,9 @@ void Session::pollEvents() {
       continue;
     }
     quit_ |= event.type == SDL_QUIT;
+    // the instructor's panel: live runs only, a replay does what was recorded
+    if (event.type == SDL_KEYDOWN && event.key.keysym.scancode == SDL_SCANCODE_F2 && !replay_)
+      instructor_.toggle();
     // the pointer in HUD pixels: the frame is stretched over the window's drawable
     int w = options_.width, h = options_.height;
     if (context_) context_->drawableSize(w, h);
@@ -139,6 +142,15 @@ void Session::driveByClock() {
 }
 
 void Session::stepOnce(const ControlFrame& control) {
+  // the instructor's link commands, live or replayed, take effect with this step and are kept
+  std::vector<LinkCommand> commands = std::exchange(instructor_commands_, {});
+  if (auto* replaying = dynamic_cast<ReplayAutopilot*>(driver_.get()))
+    commands.insert(commands.end(), replaying->linkCommands().begin(),
+                    replaying->linkCommands().end());
+  for (const LinkCommand& command : commands) {
+    sim_->command(command);
+    recording_.link_commands.push_back({recording_.frame_count, command});
+  }
   recording_.append(control);  // every run keeps its controls: its report carries them
   const int views = viewCount(int(def_.vehicle.cameras.size()));
   applyHudButtons(hud_, control.buttons, views);
@@ -181,6 +193,10 @@ UiChoice Session::present(bool draw) {
         timings_.frame_ms.empty() ? 1.0 / 60 : secondsBetween(last_frame_clock_, start);
     ui_->beginFrame(options_.width, options_.height, dt, ui_input_);
     choice = training_->draw(phase_, snapshot, renderer_->layout(), ui_input_);
+    std::vector<std::string> cameras;
+    for (const CameraMount& mount : def_.vehicle.cameras) cameras.push_back(mount.name);
+    if (auto command = instructor_.draw(snapshot.link, cameras, renderer_->layout()))
+      instructor_commands_.push_back(*command);
   }
   last_frame_clock_ = start;
   renderer_->render(snapshot, hud_, ui_.get());

@@ -19,11 +19,12 @@ const char* nameOf(const std::array<const char*, N>& names, Enum value) {
 }  // namespace
 
 const char* eventKindName(EventKind kind) {
-  static constexpr std::array<const char*, 15> kNames = {
-      "stability_reset", "body_removed",      "gear_changed", "handbrake_changed", "impact",
-      "break",           "fragments_expired", "attach",       "release",           "rope_taut",
-      "objective_done",  "objective_failed",  "run_finished", "action_refused",    "vehicle_reset"};
-  static_assert(kNames.size() == size_t(EventKind::VehicleReset) + 1);
+  static constexpr std::array<const char*, 19> kNames = {
+      "stability_reset", "body_removed",      "gear_changed",  "handbrake_changed", "impact",
+      "break",           "fragments_expired", "attach",        "release",           "rope_taut",
+      "objective_done",  "objective_failed",  "run_finished",  "action_refused",    "vehicle_reset",
+      "link_lost",       "link_restored",     "failsafe_stop", "link_fault"};
+  static_assert(kNames.size() == size_t(EventKind::LinkFaultStarted) + 1);
   return nameOf(kNames, kind);
 }
 

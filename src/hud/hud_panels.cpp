@@ -212,8 +212,47 @@ void drawPromptsAndMessages(const SimSnapshot& snap, const HudLayout& layout,
   ImGui::End();
 }
 
-void drawStatus(SessionPhase phase, const HudLayout& layout, const SessionInfo& info) {
-  if (phase != SessionPhase::Paused && info.device.empty() && info.pause_control.empty()) return;
+// the link's quality as bars and figures; LINK LOST and the failsafe blink, as they must be seen
+void drawLinkStatus(const SimSnapshot& snap) {
+  const LinkSnapshot& link = snap.link;
+  const bool blink = std::fmod(snap.time, 0.5) < 0.3;
+  ImGui::PushFont(font(UiFont::Heading));
+  if (!link.connected) {
+    ImGui::TextColored(ImColor(withAlpha(kDanger, blink ? 1.0f : 0.35f)), "LINK LOST");
+  } else {
+    const ImU32 tone = link.quality > 0.6 ? kGood : link.quality > 0.25 ? kWarning : kDanger;
+    ImGui::TextColored(ImColor(tone), "LINK %3.0f %%", 100 * link.quality);
+  }
+  ImGui::PopFont();
+  ImGui::SameLine();
+  // five bars, as a radio shows its signal
+  ImDrawList* list = ImGui::GetWindowDrawList();
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  const float h = ImGui::GetTextLineHeight() * 1.2f;
+  for (int i = 0; i < 5; ++i) {
+    const bool lit = link.connected && link.quality > 0.2 * i;
+    const float bar = h * float(i + 1) / 5.0f, x = at.x + float(i) * 6.0f;
+    list->AddRectFilled(ImVec2(x, at.y + h - bar), ImVec2(x + 4.0f, at.y + h),
+                        lit ? kText : withAlpha(kDim, 0.35f));
+  }
+  ImGui::Dummy(ImVec2(32.0f, h));
+  ImGui::TextColored(ImColor(kDim), "%s  %.0f ms  %.0f kbit/s  loss %.0f %%",
+                     linkKindName(link.settings.kind), link.settings.latency_ms,
+                     link.bandwidth_bps / 1000, 100 * link.loss);
+  if (link.control_stopped) {
+    ImGui::PushFont(font(UiFont::Heading));
+    ImGui::TextColored(ImColor(withAlpha(kDanger, blink ? 1.0f : 0.35f)), "FAILSAFE STOP");
+    ImGui::PopFont();
+    ImGui::TextColored(ImColor(kText),
+                       link.connected ? "Release the controls to drive" : "Waiting for the link");
+  }
+}
+
+void drawStatus(SessionPhase phase, const SimSnapshot& snap, const HudLayout& layout,
+                const SessionInfo& info) {
+  const bool link = snap.link.settings.kind != LinkKind::Off;
+  if (phase != SessionPhase::Paused && info.device.empty() && info.pause_control.empty() && !link)
+    return;
   const float m = margin(layout);
   ImGui::SetNextWindowPos(ImVec2(float(layout.screen.w) - m, float(cameraRowBottom(layout)) + m),
                           ImGuiCond_Always, ImVec2(1.0f, 0.0f));
@@ -230,6 +269,7 @@ void drawStatus(SessionPhase phase, const HudLayout& layout, const SessionInfo& 
       ImGui::SameLine();
       ImGui::TextColored(ImColor(kDim), "  %s: menu", info.pause_control.c_str());
     }
+    if (link) drawLinkStatus(snap);
   }
   ImGui::End();
 }

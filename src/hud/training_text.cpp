@@ -86,6 +86,12 @@ std::string eventMessage(const Event& e, const SessionInfo& info,
                                      : propName(info, e.prop) + " set down";
     case EventKind::VehicleReset:
       return "Vehicle put back where it last stood safely";
+    case EventKind::LinkLost:
+      return "Radio link lost: the vehicle stops if commands stay silent";
+    case EventKind::LinkRestored:
+      return "Radio link back";
+    case EventKind::FailsafeStop:
+      return "Failsafe stop: release the controls to drive again once the link is back";
     case EventKind::StabilityReset:
       return "The vehicle left the ground and was put back where it last stood safely";
     case EventKind::ObjectiveDone:

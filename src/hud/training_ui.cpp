@@ -223,7 +223,7 @@ void TrainingUi::drawDrivingPanels(SessionPhase phase, const SimSnapshot& snap,
   ui::drawMap(snap, layout);
   ui::drawTiltGauge(snap, layout, info_);
   ui::drawPromptsAndMessages(snap, layout, info_, messages_);
-  ui::drawStatus(phase, layout, info_);
+  ui::drawStatus(phase, snap, layout, info_);
 }
 
 UiChoice TrainingUi::draw(SessionPhase phase, const SimSnapshot& snap, const HudLayout& layout,

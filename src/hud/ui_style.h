@@ -70,6 +70,7 @@ void drawTiltGauge(const SimSnapshot& snap, const HudLayout& layout, const Sessi
 void drawPromptsAndMessages(const SimSnapshot& snap, const HudLayout& layout,
                             const SessionInfo& info,
                             const std::vector<TrainingUi::Message>& messages);
-void drawStatus(SessionPhase phase, const HudLayout& layout, const SessionInfo& info);
+void drawStatus(SessionPhase phase, const SimSnapshot& snap, const HudLayout& layout,
+                const SessionInfo& info);
 
 }  // namespace rcvsim::ui

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "criteria_reading.h"
+#include "link_reading.h"
 #include "objectives.h"
 #include "placement.h"
 #include "rcvsim/core/files.h"
@@ -419,6 +420,7 @@ void readScenario(Reader& root, Scenario& s, const Context& ctx) {
   // the vehicle first: the camera set-up is checked against its cameras
   const bool vehicle_ok = readVehicle(root, s, ctx);
   readStation(root, s, vehicle_ok);
+  readLink(root, s);
   readTerrain(root, s, ctx);
   readSurfaces(root, s);
   readObstacles(root, s);
@@ -444,10 +446,12 @@ void locateInScenario(std::vector<Error>& errors, const Scenario& s) {
     EntryLocation where;
     if (e.field == "spawn") where = at.spawn;
     if (e.field == "terrain") where = at.terrain;
+    if (e.field.starts_with("link")) where = at.link;
     for (const auto& [list, key] : {std::pair{&at.props, "props"},
                                     {&at.obstacles, "obstacles"},
                                     {&at.objectives, "objectives"},
                                     {&at.criteria, "criteria"},
+                                    {&at.faults, "faults"},
                                     {&at.surfaces, "surfaces"}}) {
       const EntryLocation found = entry(*list, e.field, key);
       if (found.line > 0) where = found;

@@ -35,6 +35,30 @@ std::string formatted(const char* format, double value) {
   return text;
 }
 
+std::string linkFaultText(const LinkFault& f, const SimulationDef& def) {
+  std::string text;
+  switch (f.kind) {
+    case LinkFaultKind::CameraFail: {
+      const auto& cameras = def.vehicle.cameras;
+      const bool known = f.camera >= 0 && f.camera < int(cameras.size());
+      text = "camera " + (known ? cameras[size_t(f.camera)].name : std::to_string(f.camera));
+      text += " fails";
+      break;
+    }
+    case LinkFaultKind::Dropout:
+      text = "radio link drops";
+      break;
+    case LinkFaultKind::Bandwidth:
+      text = formatted("video bandwidth falls to %.0f kbit/s", f.bandwidth_bps / 1000);
+      break;
+    case LinkFaultKind::DustStorm:
+      text = formatted("dust storm (thickness %.2f)", f.level);
+      break;
+  }
+  text += f.duration_s > 0 ? formatted(" for %.1f s", f.duration_s) : " for the rest of the run";
+  return text;
+}
+
 }  // namespace
 
 std::string describeEvent(const Event& e, const SimulationDef& def) {
@@ -74,6 +98,14 @@ std::string describeEvent(const Event& e, const SimulationDef& def) {
                                                     : ": nothing in reach");
     case EventKind::VehicleReset:
       return formatted("vehicle put back to its safe pose of t=%.3f s", e.safe_time);
+    case EventKind::LinkLost:
+      return formatted("radio link lost (signal margin %.1f dB)", e.margin_db);
+    case EventKind::LinkRestored:
+      return formatted("radio link back (signal margin %.1f dB)", e.margin_db);
+    case EventKind::FailsafeStop:
+      return "no command for the control timeout: the failsafe stopped the vehicle";
+    case EventKind::LinkFaultStarted:
+      return linkFaultText(e.fault, def);
   }
   return eventKindName(e.kind);
 }

@@ -31,6 +31,27 @@ std::string formatChange(const ControlChange& c) {
   return line;
 }
 
+// settings and faults as numbers only, %.17g so they read back to the same bits
+std::string formatLinkCommand(const RecordedLinkCommand& c) {
+  char line[512];
+  const auto step = static_cast<unsigned long long>(c.step);
+  std::string out;
+  if (const auto& s = c.command.settings) {
+    std::snprintf(line, sizeof line,
+                  "link %llu %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %.17g %.17g\n", step,
+                  int(s->kind), s->latency_ms, s->jitter_ms, s->frame_rate, s->bandwidth_bps,
+                  s->loss, s->range_m, s->control_timeout_s, int(s->single_feed),
+                  s->key_frame_interval_s, s->no_signal_timeout_s);
+    out.append(line);
+  }
+  if (const auto& f = c.command.fault) {
+    std::snprintf(line, sizeof line, "fault %llu %d %.17g %d %.17g %.17g\n", step, int(f->kind),
+                  f->duration_s, f->camera, f->bandwidth_bps, f->level);
+    out.append(line);
+  }
+  return out;
+}
+
 void appendBlock(std::string& out, const char* key, const std::string& bytes) {
   out += std::string(key) + " " + std::to_string(bytes.size()) + "\n" + bytes + "\n";
 }
@@ -137,6 +158,54 @@ Status parseChange(Cursor& in, std::string_view line, Recording& r) {
   return Ok{};
 }
 
+// the step of a link line: in order, and within the frames
+Status linkCommandStep(Cursor& in, const char* field, unsigned long long step, const Recording& r) {
+  const uint64_t first = r.link_commands.empty() ? 0 : r.link_commands.back().step;
+  if (step < first || step >= r.frame_count)
+    return in.fail(field, "step " + std::to_string(step) + " is out of order or beyond frames");
+  return Ok{};
+}
+
+Status parseLinkSettings(Cursor& in, const std::string& text, Recording& r) {
+  unsigned long long step = 0;
+  int kind = 0, single = 0;
+  LinkSettings s;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "link %llu %d %lf %lf %lf %lf %lf %lf %lf %d %lf %lf %c", &step,
+                  &kind, &s.latency_ms, &s.jitter_ms, &s.frame_rate, &s.bandwidth_bps, &s.loss,
+                  &s.range_m, &s.control_timeout_s, &single, &s.key_frame_interval_s,
+                  &s.no_signal_timeout_s, &extra) != 12)
+    return in.fail("link",
+                   "expected \"link step kind latency jitter fps bandwidth loss range "
+                   "timeout single key_frame no_signal\"");
+  if (kind < 0 || kind > int(LinkKind::Analogue) || (single != 0 && single != 1))
+    return in.fail("link", "value out of range");
+  s.kind = LinkKind(kind);
+  s.single_feed = single != 0;
+  if (const std::string problem = linkSettingsProblem(s); !problem.empty())
+    return in.fail("link", problem);
+  if (Status ordered = linkCommandStep(in, "link", step, r); !ordered) return ordered;
+  r.link_commands.push_back({step, LinkCommand{s, std::nullopt}});
+  return Ok{};
+}
+
+Status parseLinkFault(Cursor& in, const std::string& text, Recording& r) {
+  unsigned long long step = 0;
+  int kind = 0;
+  LinkFault f;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "fault %llu %d %lf %d %lf %lf %c", &step, &kind, &f.duration_s,
+                  &f.camera, &f.bandwidth_bps, &f.level, &extra) != 6)
+    return in.fail("fault", "expected \"fault step kind duration camera bandwidth level\"");
+  if (kind < 0 || kind > int(LinkFaultKind::DustStorm)) return in.fail("fault", "unknown kind");
+  f.kind = LinkFaultKind(kind);
+  if (const std::string problem = linkFaultProblem(f); !problem.empty())
+    return in.fail("fault", problem);
+  if (Status ordered = linkCommandStep(in, "fault", step, r); !ordered) return ordered;
+  r.link_commands.push_back({step, LinkCommand{std::nullopt, f}});
+  return Ok{};
+}
+
 }  // namespace
 
 void Recording::append(const ControlFrame& frame) {
@@ -160,6 +229,9 @@ std::string formatRecording(const Recording& r) {
   appendBlock(body, "vehicle_bytes", r.vehicle_text);
   body += "# step throttle steering gear handbrake buttons (a line only where the frame changes)\n";
   for (const ControlChange& c : r.changes) body += formatChange(c);
+  if (!r.link_commands.empty())
+    body += "# link step ... / fault step ...: the instructor's changes to the radio link\n";
+  for (const RecordedLinkCommand& c : r.link_commands) body += formatLinkCommand(c);
   body += "end " + hashToHex(r.final_hash) + " " + hashToHex(checksum(body)) + "\n";
   return body;
 }
@@ -198,7 +270,13 @@ Result<Recording> parseRecording(const std::string& text, const std::string& nam
   while (!in.atEnd()) {
     const std::string_view line = in.line();
     if (line.empty() || line.front() == '#') continue;
-    if (Status change = parseChange(in, line, r); !change) return change.errors();
+    const std::string text(line);
+    const Status parsed = line.starts_with("link ")    ? parseLinkSettings(in, text, r)
+                          : line.starts_with("fault ") ? parseLinkFault(in, text, r)
+                          : !r.link_commands.empty()
+                              ? in.fail("frame", "a control frame after the link commands")
+                              : parseChange(in, line, r);
+    if (!parsed) return parsed.errors();
   }
   return r;
 }
@@ -210,6 +288,10 @@ Result<Recording> readRecording(const std::string& path, const RecordingLimits& 
 }
 
 ControlFrame ReplayAutopilot::next(double) {
+  commands_.clear();
+  const std::vector<RecordedLinkCommand>& commands = recording_.link_commands;
+  for (; next_command_ < commands.size() && commands[next_command_].step <= step_; ++next_command_)
+    if (commands[next_command_].step == step_) commands_.push_back(commands[next_command_].command);
   ControlFrame frame = held_;
   const std::vector<ControlChange>& changes = recording_.changes;
   if (next_change_ < changes.size() && changes[next_change_].step == step_) {

@@ -8,6 +8,7 @@
 #include "dust_emitter.h"
 #include "interactions.h"
 #include "objective_tracker.h"
+#include "radio_link.h"
 #include "rcvsim/sim/build_cost.h"
 #include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
@@ -26,6 +27,8 @@ struct Simulation::Impl {
   std::unique_ptr<Interactions> interactions;
   std::unique_ptr<ObjectiveTracker> objectives;
   std::unique_ptr<DustEmitter> dust;
+  std::unique_ptr<RadioLink> link;
+  std::vector<LinkCommand> link_commands;  ///< the instructor's, for the next step
 };
 
 namespace {
@@ -79,6 +82,17 @@ std::vector<Error> validateSimulationDef(const SimulationDef& def) {
   check(def.spawn.position.allFinite() && def.spawn.orientation.coeffs().allFinite(), "spawn",
         "must be finite");
   check(def.wind.allFinite(), "environment.wind_speed", "must be finite");
+  if (const std::string problem = linkSettingsProblem(def.link); !problem.empty())
+    errors.push_back(Error{"", 0, 0, "link", problem});
+  for (size_t i = 0; i < def.faults.size(); ++i) {
+    std::string problem = linkFaultProblem(def.faults[i]);
+    const int camera = def.faults[i].camera;
+    if (problem.empty() && def.faults[i].kind == LinkFaultKind::CameraFail &&
+        camera >= int(def.vehicle.cameras.size()))
+      problem = "camera must name one of the vehicle's cameras";
+    if (!problem.empty())
+      errors.push_back(Error{"", 0, 0, "faults[" + std::to_string(i) + "]", problem});
+  }
   check(def.dust.density >= 0 && std::isfinite(def.dust.density), "dust.density",
         "must be finite and not negative");
   const StabilityLimits& s = def.stability;
@@ -146,6 +160,11 @@ Status Simulation::build(const BuildProgress& progress, const BuildCost& cost) {
       WorldBodyIds{impl_->world.terrain, impl_->world.obstacles, std::move(plant_bodies)},
       def_.seed);
   impl_->objectives = std::make_unique<ObjectiveTracker>(def_);
+  const Vec3& station = def_.link.station;
+  const double station_ground = terrain_.contains(station.x(), station.y())
+                                    ? terrain_.heightAt(station.x(), station.y())
+                                    : 0.0;
+  impl_->link = std::make_unique<RadioLink>(def_.link, def_.faults, def_.seed, station_ground);
   impl_->safe_pose = spawn;
   // every shape a body will ever use is registered now: fragments were cut at load
   model_.shapes = physics.shapes();
@@ -171,7 +190,7 @@ void Simulation::disturb(BodyId body, const Vec3& velocity) {
   impl_->physics.setLinearVelocity(body, velocity);
 }
 
-void Simulation::step(const ControlFrame& control) {
+void Simulation::step(const ControlFrame& operator_control) {
   RCVSIM_ASSERT(impl_->physics.shapes().size() == model_.shapes.size(),
                 "a shape was registered after the simulation was built");
   events_.clear();
@@ -182,6 +201,7 @@ void Simulation::step(const ControlFrame& control) {
   const double dt = stepSeconds();
   const double now = time();
   const Pose before = vehicle_->chassisPose();
+  const ControlFrame control = acrossTheLink(operator_control, now);
   if (control.gear != impl_->previous_control.gear) {
     Event e{EventKind::GearChanged, now, before.position};
     e.gear = control.gear;
@@ -214,6 +234,30 @@ void Simulation::step(const ControlFrame& control) {
     impl_->safe_pose = after;
     impl_->last_safe_time = time();
   }
+}
+
+// what the vehicle gets of the operator's frame: the same on a perfect link; else delayed, lost
+// or held by the failsafe. A reset is the simulator's, not a command to the vehicle.
+ControlFrame Simulation::acrossTheLink(const ControlFrame& sent, double now) {
+  RadioLink& link = *impl_->link;
+  for (const LinkCommand& c : std::exchange(impl_->link_commands, {}))
+    link.command(c, now, events_);
+  if (!link.active()) return sent;
+  // the signal changes slowly: 20 updates a second cost little and follow a driving vehicle
+  const uint64_t every = std::max<uint64_t>(1, uint64_t(std::lround(def_.step_hz / 20.0)));
+  if (step_count_ % every == 0) {
+    const Pose chassis = vehicle_->chassisPose();
+    const Vec3 antenna = chassis.position + chassis.orientation * Vec3(0, 0, kVehicleAntennaHeight);
+    link.updateSignal(antenna, linkObstructionDb(link.station(), antenna, terrain_, impl_->physics),
+                      now, events_);
+  }
+  ControlFrame received = link.transmit(sent, step_count_, now, events_);
+  received.buttons |= sent.buttons & kButtonResetVehicle;
+  return received;
+}
+
+void Simulation::command(const LinkCommand& command) {
+  impl_->link_commands.push_back(command);
 }
 
 // a non-finite or absurd body must not poison the rest of the run: other bodies are taken out,
@@ -354,6 +398,7 @@ SimSnapshot Simulation::snapshot() const {
   snap.time_limit = def_.time_limit_s;
   snap.tally = {distance_m_, impacts_, stability_resets_, operator_resets_};
   impl_->dust->fillSnapshot(snap);
+  snap.link = impl_->link->snapshot();
   return snap;
 }
 

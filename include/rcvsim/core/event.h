@@ -6,6 +6,7 @@
 
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/ids.h"
+#include "rcvsim/core/link.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/shape.h"
 
@@ -28,6 +29,10 @@ enum class EventKind : uint8_t {
   RunFinished,       ///< the run ended (result)
   ActionRefused,     ///< tow or carry pressed with nothing to do it on (hold, refusal)
   VehicleReset,      ///< the operator put the vehicle back to its last safe pose
+  LinkLost,          ///< the radio link went down: out of range, shadowed or dropped (margin)
+  LinkRestored,      ///< the radio link came back (margin)
+  FailsafeStop,      ///< commands were silent for the control timeout: the vehicle was stopped
+  LinkFaultStarted,  ///< a fault on the link began, planned or triggered (fault)
 };
 
 /// Why a tow or carry press did nothing.
@@ -79,6 +84,8 @@ struct Event {
   double impulse = 0.0;                  ///< impact: normal impulse of the contact (N s)
   double energy = 0.0;                   ///< break: energy the impulses took out (J)
   double safe_time = 0.0;                ///< stability reset: when the restored pose was taken (s)
+  double margin_db = 0.0;                ///< link lost, restored: the signal margin then (dB)
+  LinkFault fault;                       ///< link fault started: the fault
 };
 
 /// Short lower-case name of an event kind, for logs and JSON ("impact").

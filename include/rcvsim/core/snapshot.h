@@ -10,6 +10,7 @@
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/event.h"
 #include "rcvsim/core/ids.h"
+#include "rcvsim/core/link.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/shape.h"
 
@@ -116,6 +117,7 @@ struct SimSnapshot {
   double time_limit = 0.0;                    ///< the run ends in a time-out then (s); 0: none
   HoldSnapshot hold;                          ///< the tow and carry prompts
   RunTally tally;                             ///< totals so far
+  LinkSnapshot link;                          ///< the radio link (perfect when off)
 };
 
 }  // namespace rcvsim

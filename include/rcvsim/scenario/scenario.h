@@ -54,6 +54,8 @@ struct ScenarioLocations {
   std::vector<EntryLocation> objectives;  ///< each [[objectives]] entry
   std::vector<EntryLocation> surfaces;    ///< each [[surfaces]] entry
   std::vector<EntryLocation> criteria;    ///< each [[criteria]] entry
+  EntryLocation link;                     ///< the [link] table
+  std::vector<EntryLocation> faults;      ///< each [[faults]] entry
 };
 
 /// A complete scenario, ready to build a Simulation from `sim`.

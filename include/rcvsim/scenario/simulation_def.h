@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rcvsim/core/event.h"
+#include "rcvsim/core/link.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 #include "rcvsim/world/region.h"
@@ -108,6 +109,8 @@ struct SimulationDef {
   DustSettings dust;                   ///< track dust
   Vec3 wind = {0.4, 0.15, 0.0};        ///< wind (m/s, the way it blows): dust drifts, plants sway
   double time_limit_s = 0.0;           ///< the run ends in a time-out after this (s); 0: none
+  LinkSettings link;                   ///< the radio link (off: a perfect one)
+  std::vector<LinkFault> faults;       ///< planned faults on the link, by start time
 };
 
 }  // namespace rcvsim

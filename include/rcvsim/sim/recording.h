@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
+#include "rcvsim/core/link.h"
 #include "rcvsim/core/result.h"
 #include "rcvsim/sim/autopilot.h"
 
@@ -20,6 +21,12 @@ struct ControlChange {
   bool operator==(const ControlChange&) const = default;
 };
 
+/// An instructor's change to the radio link and the step it applies from.
+struct RecordedLinkCommand {
+  uint64_t step = 0;    ///< the step it applies from
+  LinkCommand command;  ///< new settings or a fault
+};
+
 /// Everything needed to replay a run, plus the hash it ended with.
 struct Recording {
   uint64_t seed = 1;          ///< the run's seed
@@ -28,10 +35,11 @@ struct Recording {
   std::string scenario_name;  ///< the scenario's file name when recorded (for messages)
   /// the scenario's folder when recorded: its own models and heightmap are looked for there
   std::string scenario_folder;
-  std::string scenario_text;           ///< the scenario file, as it was
-  std::string vehicle_text;            ///< the vehicle file the run used, as it was
-  std::vector<ControlChange> changes;  ///< the control stream, one entry per change
-  uint64_t final_hash = 0;             ///< state hash after the last step
+  std::string scenario_text;                       ///< the scenario file, as it was
+  std::string vehicle_text;                        ///< the vehicle file the run used, as it was
+  std::vector<ControlChange> changes;              ///< the control stream, one entry per change
+  std::vector<RecordedLinkCommand> link_commands;  ///< the instructor's link changes, in order
+  uint64_t final_hash = 0;                         ///< state hash after the last step
 
   /// Adds the next step's frame (stored only where it differs from the last or has buttons).
   void append(const ControlFrame& frame);
@@ -62,11 +70,15 @@ class ReplayAutopilot : public Autopilot {
   /// Plays `recording`, which must outlive it.
   explicit ReplayAutopilot(const Recording& recording) : recording_(recording) {}
   ControlFrame next(double time) override;
+  /// The instructor's link commands recorded for the step `next` last returned.
+  const std::vector<LinkCommand>& linkCommands() const { return commands_; }
 
  private:
   const Recording& recording_;
   uint64_t step_ = 0;
   size_t next_change_ = 0;
+  size_t next_command_ = 0;
+  std::vector<LinkCommand> commands_;
   ControlFrame held_;
 };
 

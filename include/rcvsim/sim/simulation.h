@@ -61,8 +61,11 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// Advances one fixed step with this control frame.
+  /// Advances one fixed step with the operator's control frame (which crosses the radio link,
+  /// when the scenario has one, before the vehicle gets it).
   void step(const ControlFrame& control);
+  /// An instructor's change to the link or a fault, applied at the start of the next step.
+  void command(const LinkCommand& command);
   /// The events of the last step, valid until the next step.
   std::span<const Event> events() const { return events_; }
   /// Seconds per step.
@@ -110,6 +113,7 @@ class Simulation {
   struct Impl;
   Simulation(const SimulationDef& def, Heightfield terrain);
   Status build(const BuildProgress& progress, const BuildCost& cost);
+  ControlFrame acrossTheLink(const ControlFrame& sent, double now);
   bool guardStability(const Pose& before);
   bool onTheGround(const Pose& chassis) const;
   std::optional<Pose> clearPoseNear(const Pose& pose) const;

@@ -1,0 +1,91 @@
+#include "rcvsim/core/link.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rcvsim {
+
+const char* linkKindName(LinkKind kind) {
+  switch (kind) {
+    case LinkKind::Off:
+      return "off";
+    case LinkKind::Digital:
+      return "digital";
+    case LinkKind::Analogue:
+      return "analogue";
+  }
+  return "off";
+}
+
+const char* linkFaultKindName(LinkFaultKind kind) {
+  switch (kind) {
+    case LinkFaultKind::CameraFail:
+      return "camera_fail";
+    case LinkFaultKind::Dropout:
+      return "dropout";
+    case LinkFaultKind::Bandwidth:
+      return "bandwidth";
+    case LinkFaultKind::DustStorm:
+      return "dust_storm";
+  }
+  return "dropout";
+}
+
+namespace {
+
+// "name must lie in [lo, hi]" when `value` does not (NaN included)
+std::string outside(const char* name, double value, double lo, double hi) {
+  if (value >= lo && value <= hi) return "";
+  char text[128];
+  std::snprintf(text, sizeof text, "%s must lie in [%g, %g]", name, lo, hi);
+  return text;
+}
+
+}  // namespace
+
+std::string linkSettingsProblem(const LinkSettings& s) {
+  for (const std::string& problem :
+       {outside("latency_ms", s.latency_ms, 0, 5000), outside("jitter_ms", s.jitter_ms, 0, 2000),
+        outside("frame_rate", s.frame_rate, 1, 60),
+        outside("bandwidth_kbps", s.bandwidth_bps / 1000, 16, 100000),
+        outside("loss", s.loss, 0, 0.9), outside("range_m", s.range_m, 10, 50000),
+        outside("control_timeout_s", s.control_timeout_s, 0.05, 10),
+        outside("key_frame_interval_s", s.key_frame_interval_s, 0.1, 10),
+        outside("no_signal_timeout_s", s.no_signal_timeout_s, 0.1, 10)})
+    if (!problem.empty()) return problem;
+  if (!s.station.allFinite()) return "station must be finite";
+  if (s.kind != LinkKind::Off && s.control_timeout_s <= (s.latency_ms + s.jitter_ms) / 1000)
+    return "control_timeout_s must be longer than latency_ms + jitter_ms";
+  return "";
+}
+
+std::string linkFaultProblem(const LinkFault& f) {
+  for (const std::string& problem :
+       {outside("at_s", f.time_s, 0, 86400), outside("duration_s", f.duration_s, 0, 86400),
+        outside("level", f.level, 0, 1)})
+    if (!problem.empty()) return problem;
+  if (f.kind == LinkFaultKind::Bandwidth)
+    return outside("bandwidth_kbps", f.bandwidth_bps / 1000, 1, 100000);
+  if (f.kind == LinkFaultKind::CameraFail && (f.camera < 0 || f.camera >= 32))
+    return "camera must name one of the vehicle's cameras";
+  return "";
+}
+
+double linkMarginDb(const LinkSettings& settings, double distance_m, double obstruction_db) {
+  // within a metre the antennas are in each other's near field: no further gain
+  const double d = std::max(distance_m, 1.0);
+  return 20.0 * std::log10(settings.range_m / d) - obstruction_db;
+}
+
+double linkQuality(double margin_db) {
+  return std::clamp(margin_db / 20.0, 0.0, 1.0);
+}
+
+double linkLoss(const LinkSettings& settings, double quality) {
+  // the last 10 dB above the threshold lose packets fast, as a receiver's error rate climbs
+  const double fading = std::pow(1.0 - std::clamp(quality, 0.0, 1.0), 3.0);
+  return std::clamp(settings.loss + (1.0 - settings.loss) * fading, 0.0, 1.0);
+}
+
+}  // namespace rcvsim

@@ -1,0 +1,98 @@
+#include "link_reading.h"
+
+#include <algorithm>
+
+#include "rcvsim/core/suggest.h"
+
+namespace rcvsim::scenario_reading {
+
+namespace {
+
+constexpr std::initializer_list<std::pair<const char*, LinkKind>> kLinkKinds = {
+    {"off", LinkKind::Off}, {"digital", LinkKind::Digital}, {"analogue", LinkKind::Analogue}};
+constexpr std::initializer_list<std::pair<const char*, LinkFaultKind>> kFaultKinds = {
+    {"camera_fail", LinkFaultKind::CameraFail},
+    {"dropout", LinkFaultKind::Dropout},
+    {"bandwidth", LinkFaultKind::Bandwidth},
+    {"dust_storm", LinkFaultKind::DustStorm}};
+
+void readLinkTable(Reader& t, LinkSettings& link) {
+  t.choice("kind", link.kind, kLinkKinds);
+  t.number("latency_ms", link.latency_ms, 0.0, 5000.0);
+  t.number("jitter_ms", link.jitter_ms, 0.0, 2000.0);
+  t.number("frame_rate", link.frame_rate, 1.0, 60.0);
+  double kbps = link.bandwidth_bps / 1000.0;
+  t.number("bandwidth_kbps", kbps, 16.0, 100000.0);
+  link.bandwidth_bps = kbps * 1000.0;
+  t.number("loss", link.loss, 0.0, 0.9);
+  // x and y on the ground, z the mast's height above it
+  t.vec3("station", link.station, -kWorld, kWorld);
+  t.number("range_m", link.range_m, 10.0, 50000.0);
+  t.number("control_timeout_s", link.control_timeout_s, 0.05, 10.0);
+  t.boolean("single_feed", link.single_feed);
+  t.number("key_frame_interval_s", link.key_frame_interval_s, 0.1, 10.0);
+  t.number("no_signal_timeout_s", link.no_signal_timeout_s, 0.1, 10.0);
+  if (t.schema()) return;
+  // the failsafe must not fire on a link that only delays commands
+  const double slowest_s = (link.latency_ms + link.jitter_ms) / 1000.0;
+  if (link.kind != LinkKind::Off && link.control_timeout_s <= slowest_s)
+    t.fail("control_timeout_s",
+           "must be longer than latency_ms + jitter_ms, or the failsafe stops a healthy link");
+  if (link.station.z() < 0 || link.station.z() > 100)
+    t.fail("station", "the third value is the mast's height above the ground: 0 to 100 m");
+}
+
+void readFault(Reader& t, Scenario& s) {
+  LinkFault f;
+  t.require("at_s");
+  t.require("kind");
+  t.number("at_s", f.time_s, 0.0, 86400.0);
+  t.choice("kind", f.kind, kFaultKinds);
+  t.number("duration_s", f.duration_s, 0.0, 86400.0);
+  std::string camera;
+  t.string("camera", camera);
+  double kbps = 0;
+  t.number("bandwidth_kbps", kbps, 1.0, 100000.0);
+  f.bandwidth_bps = kbps * 1000.0;
+  t.number("level", f.level, 0.0, 1.0);
+  if (t.schema()) return;
+  const std::vector<CameraMount>& mounts = s.sim.vehicle.cameras;
+  if (f.kind == LinkFaultKind::CameraFail) {
+    std::vector<std::string> names;
+    for (const CameraMount& m : mounts) names.push_back(m.name);
+    const auto found = std::find(names.begin(), names.end(), camera);
+    if (!t.has("camera"))
+      t.require("camera");
+    else if (found == names.end())
+      t.fail("camera", "the vehicle has no camera \"" + camera + "\"" + didYouMean(camera, names));
+    else
+      f.camera = int(found - names.begin());
+  } else if (t.has("camera")) {
+    t.fail("camera", "only a camera_fail fault names a camera");
+  }
+  if (f.kind == LinkFaultKind::Bandwidth && !t.has("bandwidth_kbps")) t.require("bandwidth_kbps");
+  if (f.kind != LinkFaultKind::Bandwidth && t.has("bandwidth_kbps"))
+    t.fail("bandwidth_kbps", "only a bandwidth fault sets the bandwidth");
+  if (f.kind != LinkFaultKind::DustStorm && t.has("level"))
+    t.fail("level", "only a dust_storm fault has a level");
+  s.sim.faults.push_back(f);
+}
+
+}  // namespace
+
+void readLink(Reader& root, Scenario& s) {
+  root.table("link", [&](Reader& t) {
+    s.locations.link = t.where();
+    readLinkTable(t, s.sim.link);
+  });
+  root.tables("faults", [&](Reader& t, size_t) {
+    s.locations.faults.push_back(t.where());
+    readFault(t, s);
+  });
+  std::stable_sort(s.sim.faults.begin(), s.sim.faults.end(),
+                   [](const LinkFault& a, const LinkFault& b) { return a.time_s < b.time_s; });
+  if (root.schema() || s.sim.faults.empty() || s.sim.link.kind != LinkKind::Off) return;
+  root.fail("faults", "faults act on the radio link: set [link] kind to digital or analogue");
+}
+
+}  // namespace rcvsim::scenario_reading
