@@ -155,4 +155,54 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
   return out;
 }
 
+namespace {
+
+// the badge's words: "NO SIGNAL", "KEY FRAME", "3.2 S OLD"
+std::string badgeText(const FeedBadge& badge) {
+  char text[32];
+  switch (badge.kind) {
+    case FeedBadge::Kind::Live:
+      return "";
+    case FeedBadge::Kind::Stale:
+      std::snprintf(text, sizeof text, "%.1f S OLD", badge.age_s);
+      return text;
+    case FeedBadge::Kind::NotSent:
+      return "NOT SENT";
+    case FeedBadge::Kind::Waiting:
+      return "KEY FRAME";
+    case FeedBadge::Kind::NoSignal:
+      return "NO SIGNAL";
+  }
+  return "";
+}
+
+void appendBadge(std::vector<HudQuad>& out, const std::string& text, float cx, float cy,
+                 float scale, uint32_t colour) {
+  const float pad = 3 * scale, w = textWidth(text, scale) + 2 * pad, h = 7 * scale + 2 * pad;
+  out.push_back({cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2, 0xc0000000u});
+  appendText(out, text, cx - w / 2 + pad, cy - h / 2 + pad, scale, colour);
+}
+
+}  // namespace
+
+void appendFeedBadges(std::vector<HudQuad>& out, const HudLayout& layout, const HudState& state,
+                      const std::vector<FeedBadge>& badges) {
+  for (size_t v = 0; v < badges.size() && v < layout.slots.size(); ++v) {
+    const std::string text = badgeText(badges[v]);
+    if (text.empty()) continue;
+    const uint32_t colour = badges[v].kind == FeedBadge::Kind::NoSignal ? kWarning : kText;
+    if (int(v) == state.active_view) {
+      // the main view: large, in the middle, as a monitor shows a lost feed
+      const float scale = float(std::max(2, int(std::lround(layout.screen.h / 180.0))));
+      appendBadge(out, text, 0.5f * float(layout.screen.w), 0.5f * float(layout.screen.h), scale,
+                  colour);
+      continue;
+    }
+    const Rect& r = layout.slots[v];
+    if (r.empty() || !(state.slot_mask & (1u << v))) continue;
+    appendBadge(out, text, float(r.x) + 0.5f * float(r.w), float(r.y) + 0.45f * float(r.h),
+                r.h >= 100 ? 2.0f : 1.0f, colour);
+  }
+}
+
 }  // namespace rcvsim

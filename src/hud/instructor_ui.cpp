@@ -40,78 +40,90 @@ std::optional<LinkCommand> InstructorPanel::draw(const LinkSnapshot& link,
   if (ImGui::Begin("Instructor: radio link (F2)", &open_, flags)) {
     drawState(link);
     ImGui::Separator();
-    // settings: edited here, applied together
-    int kind = int(settings_.kind);
-    bool changed = ImGui::Combo("kind", &kind, "off\0digital\0analogue\0");
-    settings_.kind = LinkKind(kind);
-    changed |= slider("latency ms", settings_.latency_ms, 0, 1000, "%.0f");
-    changed |= slider("jitter ms", settings_.jitter_ms, 0, 300, "%.0f");
-    changed |= slider("frame rate", settings_.frame_rate, 1, 60, "%.0f");
-    double kbps = settings_.bandwidth_bps / 1000;
-    changed |= slider("bandwidth kbit/s", kbps, 16, 20000, "%.0f");
-    settings_.bandwidth_bps = kbps * 1000;
-    changed |= slider("loss", settings_.loss, 0, 0.9f, "%.2f");
-    changed |= slider("range m", settings_.range_m, 10, 5000, "%.0f");
-    changed |= slider("control timeout s", settings_.control_timeout_s, 0.05f, 3, "%.2f");
-    changed |= ImGui::Checkbox("single feed", &settings_.single_feed);
-    if (changed) {
-      editing_ = true;
-      problem_ = linkSettingsProblem(settings_);
-    }
-    if (editing_) {
-      if (!problem_.empty()) ImGui::TextColored(ImColor(ui::kWarning), "%s", problem_.c_str());
-      ImGui::BeginDisabled(!problem_.empty());
-      if (ImGui::Button("Apply")) {
-        command = LinkCommand{settings_, std::nullopt};
-        editing_ = false;
-      }
-      ImGui::EndDisabled();
-      ImGui::SameLine();
-      if (ImGui::Button("Discard")) editing_ = false;
-    }
+    command = drawSettings();
     ImGui::Separator();
-    // faults start now and last the chosen time
-    ImGui::SliderFloat("fault seconds", &fault_seconds_, 1, 60, "%.0f");
-    LinkFault fault;
-    fault.duration_s = fault_seconds_;
-    if (ImGui::Button("Drop the link")) {
-      fault.kind = LinkFaultKind::Dropout;
-      command = LinkCommand{std::nullopt, fault};
-    }
-    if (!cameras.empty()) {
-      camera_ = std::clamp(camera_, 0, int(cameras.size()) - 1);
-      ImGui::SetNextItemWidth(120);
-      if (ImGui::BeginCombo("##camera", cameras[size_t(camera_)].c_str())) {
-        for (int i = 0; i < int(cameras.size()); ++i)
-          if (ImGui::Selectable(cameras[size_t(i)].c_str(), i == camera_)) camera_ = i;
-        ImGui::EndCombo();
-      }
-      ImGui::SameLine();
-      if (ImGui::Button("Fail camera")) {
-        fault.kind = LinkFaultKind::CameraFail;
-        fault.camera = camera_;
-        command = LinkCommand{std::nullopt, fault};
-      }
-    }
-    ImGui::SetNextItemWidth(120);
-    ImGui::SliderFloat("##kbps", &fault_kbps_, 16, 2000, "%.0f kbit/s");
-    ImGui::SameLine();
-    if (ImGui::Button("Cut bandwidth")) {
-      fault.kind = LinkFaultKind::Bandwidth;
-      fault.bandwidth_bps = double(fault_kbps_) * 1000;
-      command = LinkCommand{std::nullopt, fault};
-    }
-    ImGui::SetNextItemWidth(120);
-    ImGui::SliderFloat("##storm", &storm_level_, 0.1f, 1, "thickness %.1f");
-    ImGui::SameLine();
-    if (ImGui::Button("Dust storm")) {
-      fault.kind = LinkFaultKind::DustStorm;
-      fault.level = storm_level_;
-      command = LinkCommand{std::nullopt, fault};
-    }
+    if (std::optional<LinkCommand> fault = drawFaults(cameras)) command = fault;
   }
   ImGui::End();
   return command;
+}
+
+// settings: edited here, applied together
+std::optional<LinkCommand> InstructorPanel::drawSettings() {
+  int kind = int(settings_.kind);
+  bool changed = ImGui::Combo("kind", &kind, "off\0digital\0analogue\0");
+  settings_.kind = LinkKind(kind);
+  changed |= slider("latency ms", settings_.latency_ms, 0, 1000, "%.0f");
+  changed |= slider("jitter ms", settings_.jitter_ms, 0, 300, "%.0f");
+  changed |= slider("frame rate", settings_.frame_rate, 1, 60, "%.0f");
+  double kbps = settings_.bandwidth_bps / 1000;
+  changed |= slider("bandwidth kbit/s", kbps, 16, 20000, "%.0f");
+  settings_.bandwidth_bps = kbps * 1000;
+  changed |= slider("loss", settings_.loss, 0, 0.9f, "%.2f");
+  changed |= slider("range m", settings_.range_m, 10, 5000, "%.0f");
+  changed |= slider("control timeout s", settings_.control_timeout_s, 0.05f, 3, "%.2f");
+  changed |= ImGui::Checkbox("single feed", &settings_.single_feed);
+  if (changed) {
+    editing_ = true;
+    problem_ = linkSettingsProblem(settings_);
+  }
+  if (!editing_) return std::nullopt;
+  std::optional<LinkCommand> command;
+  if (!problem_.empty()) ImGui::TextColored(ImColor(ui::kWarning), "%s", problem_.c_str());
+  ImGui::BeginDisabled(!problem_.empty());
+  if (ImGui::Button("Apply")) {
+    command = LinkCommand{settings_, std::nullopt};
+    editing_ = false;
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) editing_ = false;
+  return command;
+}
+
+// faults start now and last the chosen time
+std::optional<LinkCommand> InstructorPanel::drawFaults(const std::vector<std::string>& cameras) {
+  ImGui::SliderFloat("fault seconds", &fault_seconds_, 1, 60, "%.0f");
+  LinkFault fault;
+  fault.duration_s = fault_seconds_;
+  bool given = false;
+  if (ImGui::Button("Drop the link")) {
+    fault.kind = LinkFaultKind::Dropout;
+    given = true;
+  }
+  if (!cameras.empty()) {
+    camera_ = std::clamp(camera_, 0, int(cameras.size()) - 1);
+    ImGui::SetNextItemWidth(120);
+    if (ImGui::BeginCombo("##camera", cameras[size_t(camera_)].c_str())) {
+      for (int i = 0; i < int(cameras.size()); ++i)
+        if (ImGui::Selectable(cameras[size_t(i)].c_str(), i == camera_)) camera_ = i;
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Fail camera")) {
+      fault.kind = LinkFaultKind::CameraFail;
+      fault.camera = camera_;
+      given = true;
+    }
+  }
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("##kbps", &fault_kbps_, 16, 2000, "%.0f kbit/s");
+  ImGui::SameLine();
+  if (ImGui::Button("Cut bandwidth")) {
+    fault.kind = LinkFaultKind::Bandwidth;
+    fault.bandwidth_bps = double(fault_kbps_) * 1000;
+    given = true;
+  }
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("##storm", &storm_level_, 0.1f, 1, "thickness %.1f");
+  ImGui::SameLine();
+  if (ImGui::Button("Dust storm")) {
+    fault.kind = LinkFaultKind::DustStorm;
+    fault.level = storm_level_;
+    given = true;
+  }
+  if (!given) return std::nullopt;
+  return LinkCommand{std::nullopt, fault};
 }
 
 }  // namespace rcvsim

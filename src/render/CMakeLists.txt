@@ -3,12 +3,19 @@
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 find_package(nlohmann_json 3 REQUIRED)
 
+# the camera feeds' radio link (JPEG, delay, loss, analogue noise): CPU only, so the tests and
+# the benchmarks use it without a GL context
+add_library(rcvsim_video_link STATIC video_link.cpp)
+target_link_libraries(rcvsim_video_link PUBLIC rcvsim_core
+                      PRIVATE rcvsim_warnings PkgConfig::TURBOJPEG)
+
 add_library(rcvsim_render STATIC
-  dust_renderer.cpp gl_context.cpp gl_util.cpp image.cpp marker_renderer.cpp model.cpp renderer.cpp scene_batch.cpp
+  dust_renderer.cpp feed_screen.cpp gl_context.cpp gl_util.cpp image.cpp marker_renderer.cpp model.cpp renderer.cpp scene_batch.cpp
   terrain_mesh.cpp ui_layer.cpp vegetation_renderer.cpp view.cpp view_pose.cpp)
 target_link_libraries(rcvsim_render
-  PUBLIC rcvsim_core rcvsim_hud rcvsim_world rcvsim_vehicle_settings
+  PUBLIC rcvsim_core rcvsim_hud rcvsim_world rcvsim_vehicle_settings rcvsim_video_link
   PRIVATE rcvsim_warnings rcvsim_stb PkgConfig::EGL PkgConfig::OPENGL PkgConfig::ASSIMP
           PkgConfig::SDL2 PkgConfig::IMGUI nlohmann_json::nlohmann_json)

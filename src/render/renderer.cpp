@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "dust_renderer.h"
+#include "feed_screen.h"
 #include "gl_util.h"
 #include "marker_renderer.h"
 #include "rcvsim/core/log.h"
@@ -158,7 +159,7 @@ struct Renderer::Impl {
   Eigen::Vector3f operator_feet = Eigen::Vector3f::Zero();
   double operator_ground = 0.0;
 
-  GLuint lit = 0, plant = 0, sky = 0, quad = 0, image = 0;
+  GLuint lit = 0, plant = 0, sky = 0, quad = 0, image = 0, feed = 0;
   GLuint quad_vao = 0, quad_vbo = 0, empty_vao = 0;
   Target screen;
   // Every small view renders into its own region of one atlas per frame parity: llvmpipe
@@ -175,10 +176,24 @@ struct Renderer::Impl {
   double frame_ms = 0.0;
   std::optional<ViewPose> free_camera;  // the main view's camera while reviewing
 
+  // the radio link's video side, made on the first frame a snapshot has a link
+  std::unique_ptr<render::FeedScreen> feeds;
+  bool feeds_failed = false;
+  Target main_capture;  // the active camera at the link's capture size
+  struct Capture {
+    int feed = -1;      // the camera; -1: nothing captured
+    double time = 0.0;  // simulation time of the picture
+  };
+  Capture main_pending;  // drawn last frame into main_capture, read this frame
+  std::vector<double>
+      slot_pending;  // by camera: capture time of last frame's atlas image; < 0 none
+
   ~Impl() {
     destroyTarget(screen);
     for (Target& t : atlas) destroyTarget(t);
-    for (GLuint p : {lit, plant, sky, quad, image}) glDeleteProgram(p);
+    feeds.reset();
+    if (main_capture.fbo) destroyTarget(main_capture);
+    for (GLuint p : {lit, plant, sky, quad, image, feed}) glDeleteProgram(p);
     glDeleteVertexArrays(1, &quad_vao);
     glDeleteVertexArrays(1, &empty_vao);
     glDeleteBuffers(1, &quad_vbo);
@@ -209,7 +224,13 @@ struct Renderer::Impl {
     const int v = hud.active_view;
     return v < int(layout.slots.size()) && !layout.slots[v].empty() && (hud.slot_mask & (1u << v));
   }
-  std::vector<int> composeSlots(const HudState& hud, render::DrawCounters& counters);
+  std::vector<int> composeSlots(const HudState& hud, bool linked, render::DrawCounters& counters);
+  bool startLink();
+  void sendCaptures(const SimSnapshot& snap, int active_feed);
+  void drawFeedSlots(const HudState& hud);
+  void miniatureOfMainView(const HudState& hud);
+  void advanceClocks(const SimSnapshot& snap, Clock::time_point start);
+  bool captureDue(int feed, const SimSnapshot& snap, int active_feed);
   void drawView(const ViewCamera& camera, bool small, const Rect& viewport,
                 const std::vector<int>& keep, render::DrawCounters& counters);
   void drawOverlay(const HudState& hud, const SimSnapshot& snap, render::DrawCounters& counters);
@@ -237,6 +258,8 @@ std::vector<Error> validate(const RendererSettings& s) {
         "must be positive and finite");
   check(s.terrain_pixel_error > 0 && std::isfinite(s.terrain_pixel_error),
         "renderer.terrain_pixel_error", "must be positive and finite");
+  check(s.feed_width >= 16 && s.feed_width <= 4096, "renderer.feed_width",
+        "must lie in [16, 4096] px");
   check(s.small_view_far > 1 && std::isfinite(s.small_view_far), "renderer.small_view_far",
         "must be finite and over 1 m");
   check(s.dust_overdraw >= 0 && std::isfinite(s.dust_overdraw), "renderer.dust_overdraw",
@@ -301,6 +324,7 @@ Status Renderer::Impl::buildPrograms() {
   sky = program("sky", s::kSkyVertex, s::kSkyFragment);
   quad = program("hud", s::kQuadVertex, s::kQuadFragment);
   image = program("hud_image", s::kQuadVertex, s::kImageFragment);
+  feed = program("feed", s::kFeedVertex, s::kFeedFragment);
   if (!errors.empty()) return errors;
   return Ok{};
 }
@@ -651,7 +675,8 @@ void pushQuad(std::vector<QuadVertex>& out, const HudQuad& q) {
 // The scenario's objectives, top left below the camera row, and the outcome once the run ends.
 }  // namespace
 
-std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, render::DrawCounters& counters) {
+std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, bool linked,
+                                              render::DrawCounters& counters) {
   const int shown = int((frame + 1) % 2);  // the atlas the previous frame drew
   std::vector<int> views;
   std::vector<int> sources;  // the atlas each slot's image comes from
@@ -663,7 +688,9 @@ std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, render::DrawC
     pushQuad(vertices, {float(r.x), float(r.y), float(r.x + r.w), float(r.y + r.h), 0});
   };
   for (int v = 0; v < int(layout.slots.size()); ++v) {
-    // a view that was active last frame has no fresh image yet: its slot shows the main view
+    // a view that was active last frame has no fresh image yet: its slot shows the main view;
+    // on a radio link the cameras' slots show what the link delivered instead
+    if (linked && v < cameras) continue;
     if (hasSlot(hud, v) && rendered_frame[shown][v] == frame - 1) add(v, shown);
   }
   if (views.empty()) return views;
@@ -688,12 +715,101 @@ std::vector<int> Renderer::Impl::composeSlots(const HudState& hud, render::DrawC
   return views;
 }
 
+bool Renderer::Impl::startLink() {
+  if (feeds) return true;
+  if (feeds_failed) return false;
+  Result<std::unique_ptr<render::FeedScreen>> made = render::FeedScreen::create(cameras, feed);
+  if (!made) {
+    logWarning("the video link cannot start, so the feeds are shown as rendered: " +
+               made.describeErrors());
+    feeds_failed = true;
+    return false;
+  }
+  feeds = std::move(made).value();
+  const int w = std::max(16, settings.feed_width);
+  main_capture = makeTarget(w, std::max(9, w * settings.height / settings.width));
+  slot_pending.assign(size_t(cameras), -1.0);
+  return true;
+}
+
+// last frame's camera images are rasterised by now: they go on the link, and what has arrived
+// by this frame's time is shown
+void Renderer::Impl::sendCaptures(const SimSnapshot& snap, int active_feed) {
+  VideoLink& link = feeds->link();
+  if (main_pending.feed >= 0)
+    link.send(main_pending.feed,
+              readTexture(main_capture.color, main_capture.width, main_capture.height),
+              main_pending.time, snap.link, active_feed);
+  main_pending = {};
+  const Target& last = atlas[size_t((frame + 1) % 2)];
+  if (std::any_of(slot_pending.begin(), slot_pending.end(), [](double t) { return t >= 0; })) {
+    const Image all = readTexture(last.color, last.width, last.height);
+    for (int v = 0; v < cameras; ++v) {
+      if (slot_pending[size_t(v)] < 0) continue;
+      const Rect r = atlasRegion(v);
+      link.send(v, all.crop(r.x, last.height - r.y - r.h, r.w, r.h), slot_pending[size_t(v)],
+                snap.link, active_feed);
+      slot_pending[size_t(v)] = -1.0;
+    }
+  }
+  feeds->update(snap.time, snap.link, active_feed);
+}
+
+// the frame time, and the track belts moved on by the simulated time since the last frame
+void Renderer::Impl::advanceClocks(const SimSnapshot& snap, Clock::time_point start) {
+  if (last_start) frame_ms = std::chrono::duration<double, std::milli>(start - *last_start).count();
+  last_start = start;
+  const double dt = std::isnan(last_time) ? 0.0 : std::clamp(snap.time - last_time, 0.0, 0.25);
+  last_time = snap.time;
+  belt_left += float(snap.vehicle.left_track_speed * dt);
+  belt_right += float(snap.vehicle.right_track_speed * dt);
+}
+
+// the active feed's slot shows this frame's main view in miniature (the overlay dims it and says
+// so), from a blit of the part below the camera row instead of another pass
+void Renderer::Impl::miniatureOfMainView(const HudState& hud) {
+  const Rect slot = glRect(layout.slots[hud.active_view]);
+  const int top = cameras > 0 ? layout.slots[0].h : 0;
+  const int height = settings.height - top;
+  const int width = std::min(settings.width, height * slot.w / std::max(1, slot.h));
+  const int x0 = (settings.width - width) / 2;
+  glBlitNamedFramebuffer(screen.fbo, screen.fbo, x0, 0, x0 + width, height, slot.x, slot.y,
+                         slot.x + slot.w, slot.y + slot.h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+// whether camera `feed` sends a picture taken now (the active one from the main capture, the
+// others from the atlas); a due one is read back and sent next frame
+bool Renderer::Impl::captureDue(int feed, const SimSnapshot& snap, int active_feed) {
+  if (!feeds->link().due(feed, snap.time, snap.link, active_feed)) return false;
+  if (feed == active_feed)
+    main_pending = {feed, snap.time};
+  else
+    slot_pending[size_t(feed)] = snap.time;
+  return true;
+}
+
+// the cameras' small windows from the link; black until a first picture arrives
+void Renderer::Impl::drawFeedSlots(const HudState& hud) {
+  glEnable(GL_SCISSOR_TEST);
+  for (int v = 0; v < cameras; ++v) {
+    if (!hasSlot(hud, v)) continue;
+    const Rect r = glRect(layout.slots[v]);
+    if (feeds->draw(v, r)) continue;
+    glScissor(r.x, r.y, r.w, r.h);
+    const float black[4] = {0, 0, 0, 1};
+    glClearBufferfv(GL_COLOR, 0, black);
+  }
+  glDisable(GL_SCISSOR_TEST);
+}
+
 void Renderer::Impl::drawOverlay(const HudState& hud, const SimSnapshot& snap,
                                  render::DrawCounters& counters) {
   const HudReadout readout{snap.time, snap.vehicle.ground_speed, snap.vehicle.gear,
                            snap.vehicle.handbrake, frame_ms};
   std::vector<QuadVertex> vertices;
   std::vector<HudQuad> quads = buildHudOverlay(layout, hud, names, readout);
+  if (feeds && snap.link.settings.kind != LinkKind::Off)
+    appendFeedBadges(quads, layout, hud, feeds->badges());
   for (const HudQuad& q : quads) pushQuad(vertices, q);
   // respecifying orphans the slot quads' storage, which their queued draws keep using
   glNamedBufferData(quad_vbo, GLsizeiptr(vertices.size() * sizeof(QuadVertex)), vertices.data(),
@@ -713,13 +829,7 @@ void Renderer::Impl::drawOverlay(const HudState& hud, const SimSnapshot& snap,
 FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in, UiLayer* ui) {
   Impl& m = *impl_;
   const Clock::time_point start = Clock::now();
-  if (m.last_start)
-    m.frame_ms = std::chrono::duration<double, std::milli>(start - *m.last_start).count();
-  m.last_start = start;
-  const double dt = std::isnan(m.last_time) ? 0.0 : std::clamp(snap.time - m.last_time, 0.0, 0.25);
-  m.last_time = snap.time;
-  m.belt_left += float(snap.vehicle.left_track_speed * dt);
-  m.belt_right += float(snap.vehicle.right_track_speed * dt);
+  m.advanceClocks(snap, start);
 
   HudState hud = hud_in;
   hud.active_view = cycleView(hud.active_view, 0, viewCount(m.cameras));
@@ -738,32 +848,44 @@ FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in, UiL
     stats.draw_calls += c.draw_calls;
     stats.triangles += c.triangles;
   };
+  // on a radio link the operator sees the cameras only as the link delivers them (a review's
+  // free camera looks at the world itself)
+  const bool linked =
+      m.cameras > 0 && snap.link.settings.kind != LinkKind::Off && !m.free_camera && m.startLink();
+  const int active_feed = hud.active_view < m.cameras ? hud.active_view : -1;
+  if (linked) m.sendCaptures(snap, active_feed);
+
   // Screen first: the previous frame's camera images, then the main view around them, then
   // the overlay. Its rasterisation then overlaps the binning of the small views.
   glBindFramebuffer(GL_FRAMEBUFFER, m.screen.fbo);
-  const std::vector<int> shown = m.composeSlots(hud, hud_counters);
-  pass(hud.active_view, true, {0, 0, m.settings.width, m.settings.height}, shown);
-  // the active feed's slot shows this frame's main view in miniature (the overlay dims it and
-  // says so), from a blit of the part below the camera row instead of another pass
-  if (m.activeSlotShown(hud)) {
-    const Rect slot = m.glRect(m.layout.slots[hud.active_view]);
-    const int top = m.cameras > 0 ? m.layout.slots[0].h : 0;
-    const int height = m.settings.height - top;
-    const int width = std::min(m.settings.width, height * slot.w / std::max(1, slot.h));
-    const int x0 = (m.settings.width - width) / 2;
-    glBlitNamedFramebuffer(m.screen.fbo, m.screen.fbo, x0, 0, x0 + width, height, slot.x, slot.y,
-                           slot.x + slot.w, slot.y + slot.h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  const Rect full{0, 0, m.settings.width, m.settings.height};
+  if (linked && active_feed >= 0) {
+    const float black[4] = {0, 0, 0, 1};
+    glClearBufferfv(GL_COLOR, 0, black);
+    m.feeds->draw(active_feed, full);
+    m.composeSlots(hud, linked, hud_counters);
+  } else {
+    const std::vector<int> shown = m.composeSlots(hud, linked, hud_counters);
+    pass(hud.active_view, true, full, shown);
   }
+  if (linked) m.drawFeedSlots(hud);
+  if (m.activeSlotShown(hud)) m.miniatureOfMainView(hud);
   const int current = int(m.frame % 2);
   m.drawOverlay(hud, snap, hud_counters);
   stats.draw_calls += hud_counters.draw_calls;
   stats.triangles += hud_counters.triangles;
 
+  // the small views for the next frame; on a link only the cameras whose next frame is due
   glBindFramebuffer(GL_FRAMEBUFFER, m.atlas[current].fbo);
   for (int v = 0; v < int(m.layout.slots.size()); ++v) {
-    if (!m.hasSlot(hud, v)) continue;
+    if (!m.hasSlot(hud, v) || (linked && v < m.cameras && !m.captureDue(v, snap, active_feed)))
+      continue;
     pass(v, false, m.atlasRegion(v), {});
     m.rendered_frame[current][v] = m.frame;
+  }
+  if (linked && active_feed >= 0 && m.captureDue(active_feed, snap, active_feed)) {
+    glBindFramebuffer(GL_FRAMEBUFFER, m.main_capture.fbo);
+    pass(active_feed, true, {0, 0, m.main_capture.width, m.main_capture.height}, {});
   }
   // the training layer last, over everything, so screenshots show what the trainee saw
   if (ui && ui->frameOpen()) {
@@ -801,6 +923,10 @@ Image Renderer::readSlotImage(int view) {
   const Rect r = m.atlasRegion(cycleView(view, 0, viewCount(m.cameras)));
   return readTexture(atlas.color, atlas.width, atlas.height)
       .crop(r.x, atlas.height - r.y - r.h, r.w, r.h);
+}
+
+const VideoLink* Renderer::videoLink() const {
+  return impl_->feeds ? &impl_->feeds->link() : nullptr;
 }
 
 const std::vector<std::string>& Renderer::viewNames() const {

@@ -157,6 +157,24 @@ out vec4 o_color;
 void main() { o_color = texelFetch(u_image, ivec2(gl_FragCoord.xy) + u_offset, 0); }
 )";
 
+// A camera feed's picture stretched over the viewport: one triangle covering it, the picture's
+// top row at the viewport's top (pictures are stored top row first).
+inline constexpr const char* kFeedVertex = R"(#version 450 core
+out vec2 v_uv;
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  v_uv = vec2(corner.x, 1.0 - corner.y);
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+inline constexpr const char* kFeedFragment = R"(#version 450 core
+uniform sampler2D u_image;
+in vec2 v_uv;
+out vec4 o_color;
+void main() { o_color = vec4(texture(u_image, v_uv).rgb, 1.0); }
+)";
+
 // Dust: one camera-facing octagon per sprite instance (a triangle strip of 8 corners from
 // gl_VertexID), which covers its disc with 17 % fewer fragments than a square.
 // The disc's opacity falls off as 1 - r^2; a thinned cloud (see dust.h) draws each kept sprite

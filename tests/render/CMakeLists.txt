@@ -17,3 +17,9 @@ if(XVFB_RUN)
 else()
   gtest_discover_tests(rcvsim_render_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# the video link needs no GL context; the renderer's library brings psnr
+add_executable(rcvsim_video_link_tests video_link_test.cpp)
+target_link_libraries(rcvsim_video_link_tests PRIVATE rcvsim_video_link rcvsim_render
+                                                      rcvsim_warnings GTest::gtest_main)
+gtest_discover_tests(rcvsim_video_link_tests DISCOVERY_TIMEOUT 60)

@@ -89,6 +89,25 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
                                      const std::vector<std::string>& names,
                                      const HudReadout& readout);
 
+/// How a camera feed stands on the operator's side of the radio link, for its badge.
+struct FeedBadge {
+  /// What the badge says.
+  enum class Kind : uint8_t {
+    Live,      ///< no badge
+    Stale,     ///< single-feed mode: not carried; the badge gives the picture's age
+    NotSent,   ///< single-feed mode: not carried, and no picture of it came yet
+    Waiting,   ///< switched on, waiting for its key frame
+    NoSignal,  ///< nothing arrives
+  };
+  Kind kind = Kind::Live;  ///< what it says
+  double age_s = 0.0;      ///< age of the picture shown (s)
+};
+
+/// Appends the badges of the vehicle cameras' feeds (index = camera mount): on each slot, and a
+/// large one on the main view for the active camera.
+void appendFeedBadges(std::vector<HudQuad>& out, const HudLayout& layout, const HudState& state,
+                      const std::vector<FeedBadge>& badges);
+
 /// Appends `text` as quads with its top-left at (x, y); `scale` 1 gives 7-px-tall glyphs.
 void appendText(std::vector<HudQuad>& out, const std::string& text, float x, float y, float scale,
                 uint32_t rgba);

@@ -24,6 +24,9 @@ class InstructorPanel {
                                   const HudLayout& layout);
 
  private:
+  std::optional<LinkCommand> drawSettings();
+  std::optional<LinkCommand> drawFaults(const std::vector<std::string>& cameras);
+
   bool open_ = false;
   bool editing_ = false;  // the settings below differ from the link's
   LinkSettings settings_;

@@ -17,6 +17,7 @@
 #include "rcvsim/render/gl_context.h"
 #include "rcvsim/render/image.h"
 #include "rcvsim/render/ui_layer.h"
+#include "rcvsim/render/video_link.h"
 #include "rcvsim/render/view_pose.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 #include "rcvsim/world/surface.h"
@@ -43,6 +44,9 @@ struct RendererSettings {
   /// no dust.
   double dust_overdraw = 3.0;
   ViewRig views;  ///< where the third-person view and the operator stand
+  /// Width (px) the active camera is captured at for a radio link (the HUD's aspect); the link
+  /// may send it smaller still when its budget is short.
+  int feed_width = 640;
 };
 
 /// What stands still for a whole run: the shapes and models bodies are drawn with, how the
@@ -102,6 +106,8 @@ class Renderer {
   /// Makes the main view look from `pose` instead of the active view's camera (a free camera,
   /// for reviewing a run); none goes back to the active view.
   void setFreeCamera(std::optional<ViewPose> pose);
+  /// The video link the cameras' feeds cross; null until a snapshot with a link was drawn.
+  const VideoLink* videoLink() const;
 
  private:
   struct Impl;
