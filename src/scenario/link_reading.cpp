@@ -55,7 +55,8 @@ void readFault(Reader& t, Scenario& s) {
   t.number("bandwidth_kbps", kbps, 1.0, 100000.0);
   f.bandwidth_bps = kbps * 1000.0;
   t.number("level", f.level, 0.0, 1.0);
-  if (t.schema()) return;
+  // the keys that go with a kind are checked once the kind is known
+  if (t.schema() || !t.has("kind")) return;
   const std::vector<CameraMount>& mounts = s.sim.vehicle.cameras;
   if (f.kind == LinkFaultKind::CameraFail) {
     std::vector<std::string> names;

@@ -98,10 +98,12 @@ TEST_P(ScenarioIdle, IdleRunDoesNotSucceed) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioSolution,
                          ::testing::Values("training_yard", "rubble_field", "breach",
-                                           "tow_and_recover", "casualty_evacuation"));
+                                           "tow_and_recover", "casualty_evacuation",
+                                           "long_approach", "breach_single_feed"));
 INSTANTIATE_TEST_SUITE_P(Shipped, ScenarioIdle,
                          ::testing::Values("training_yard", "rubble_field", "breach",
-                                           "tow_and_recover", "casualty_evacuation"));
+                                           "tow_and_recover", "casualty_evacuation",
+                                           "long_approach", "breach_single_feed"));
 
 }  // namespace
 }  // namespace rcvsim

@@ -38,8 +38,39 @@ struct Config {
   std::string setup;
   Renderer* renderer = nullptr;
   int passes = 0;
-  std::vector<std::vector<double>> ms;  // [repetition][frame]
+  std::vector<std::vector<double>> ms;       // [repetition][frame]
+  std::string link = "off";                  // the radio link the feeds cross
+  std::vector<double> encode_ms, decode_ms;  // per frame put on and taken off the link
 };
+
+// the radio link of a --link mode, as a snapshot carries it: a clear signal, so what is
+// measured is the codec's work, not the pictures lost
+LinkSnapshot linkFor(const std::string& mode) {
+  LinkSnapshot link;
+  link.settings.kind = mode == "off"        ? LinkKind::Off
+                       : mode == "analogue" ? LinkKind::Analogue
+                                            : LinkKind::Digital;
+  link.settings.single_feed = mode == "single";
+  link.bandwidth_bps = link.settings.bandwidth_bps;
+  // an analogue picture is degraded only below full signal: a fading one does that work
+  link.quality = mode == "analogue" ? 0.5 : 1.0;
+  link.margin_db = 20.0 * link.quality;
+  return link;
+}
+
+// the codec times of the frames each feed sent and showed in the last render
+void sampleCodec(Config& c, std::vector<FeedStats>& last) {
+  const VideoLink* link = c.renderer->videoLink();
+  if (!link) return;
+  last.resize(size_t(link->feeds()));
+  for (int feed = 0; feed < link->feeds(); ++feed) {
+    const FeedStats& now = link->stats(feed);
+    FeedStats& before = last[size_t(feed)];
+    if (now.frames_sent > before.frames_sent) c.encode_ms.push_back(now.encode_ms);
+    if (now.frames_shown > before.frames_shown) c.decode_ms.push_back(now.decode_ms);
+    before = now;
+  }
+}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
@@ -88,7 +119,7 @@ Image plot(const std::vector<Config>& configs, const std::vector<Size>& mains,
       bool first = true;
       for (size_t i = 0; i < configs.size(); ++i) {
         const Config& c = configs[i];
-        if (c.main.w != mains[p].w || c.setup != kSetups[s]) continue;
+        if (c.main.w != mains[p].w || c.setup != kSetups[s] || c.link != "off") continue;
         const float x = px(c.camera.w * c.camera.h), y = py(medians[i]);
         if (!first) canvas.line(lx, ly, x, y, colors[s], 3);
         canvas.fill(x - 4, y - 4, x + 4, y + 4, colors[s]);
@@ -106,6 +137,7 @@ void usage() {
       "usage: rcvsim-bench cameras [--frames N] [--warmup S] [--reps R] [--block B]\n"
       "                            [--out DIR] [--json FILE] [--quick] [--assets DIR]\n"
       "                            [--dust none|off|on|dense] [--vegetation on|off]\n"
+      "                            [--link off|digital|analogue|single|all]\n"
       "  --frames N   timed frames per configuration and repetition (default 40; paper 1000)\n"
       "  --warmup S   simulated seconds driven before recording (default 5, as the paper)\n"
       "  --reps R     repetitions (default 3; paper 5)\n"
@@ -120,7 +152,11 @@ void usage() {
       "               simulation's snapshots already carry; none drops all dust (as before\n"
       "               the renderer drew any)\n"
       "  --vegetation on (default: the training yard's ground, grassland with grass, bushes,\n"
-      "               trees and rocks around a gravel yard) or off (bare ground, one colour)\n");
+      "               trees and rocks around a gravel yard) or off (bare ground, one colour)\n"
+      "  --link MODE  adds rows at 1280x720 with 256x144 cameras whose feeds cross a radio\n"
+      "               link: digital (motion JPEG, 4 Mbit/s), analogue (a half-strength\n"
+      "               signal's noise), single (digital, one feed) or all three; the rows\n"
+      "               give the encode and decode time per frame and camera\n");
 }
 
 // ---- synthetic dust: the simulation may not emit any yet ----
@@ -173,7 +209,7 @@ int runCamerasBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
   if (flags.has("help")) return usage(), 0;
   if (!flags.check({"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "dust",
-                    "vegetation", "help"}))
+                    "vegetation", "link", "help"}))
     return usage(), 2;
   const bool quick = flags.has("quick");
   const int frames = std::max(1, int(flags.number("frames", quick ? 30 : 40)));
@@ -191,6 +227,14 @@ int runCamerasBench(int argc, char** argv) {
   const std::vector<Size> mains =
       quick ? std::vector<Size>{{1280, 720}} : std::vector<Size>{{1280, 720}, {1920, 1080}};
   const std::vector<Size> cameras = {{128, 72}, {256, 144}, {384, 216}, {512, 288}};
+  const std::string link_mode = flags.text("link", "off");
+  std::vector<std::string> links;
+  if (link_mode == "all")
+    links = {"digital", "analogue", "single"};
+  else if (link_mode == "digital" || link_mode == "analogue" || link_mode == "single")
+    links = {link_mode};
+  else if (link_mode != "off")
+    return usage(), 2;
 
   const auto t_start = std::chrono::steady_clock::now();
   auto context = createHeadlessContext();
@@ -242,6 +286,20 @@ int runCamerasBench(int argc, char** argv) {
       for (const char* setup : kSetups)
         configs.push_back({m, c, setup, renderers.back().get(), 0, {}});
     }
+  // the linked rows: one renderer per link and setup, as each keeps its link's state
+  for (const std::string& mode : links)
+    for (const char* setup : kSetups) {
+      RendererSettings rs;
+      rs.width = 1280, rs.height = 720, rs.camera_width = 256, rs.camera_height = 144;
+      rs.assets_dir = assets;
+      auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
+                                {s.model(), def.surfaces, s.plants(), def.wind});
+      if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
+      renderers.push_back(std::move(r.value()));
+      Config c{{1280, 720}, {256, 144}, setup, renderers.back().get(), 0, {}};
+      c.link = mode;
+      configs.push_back(std::move(c));
+    }
 
   FlipFlopAutopilot driver;
   std::vector<PathPoint> path;  // the chassis track for the synthetic dust
@@ -272,8 +330,18 @@ int runCamerasBench(int argc, char** argv) {
     hud.slot_mask = setupSlotMask(c.setup, int(def.vehicle.cameras.size()));
     return hud;
   };
+  // the snapshots as a config's renderer gets them: with its link, and each repetition later
+  // than the last, so a link's clock only runs forwards
+  const double span_s = snapshots.back().time - snapshots.front().time + 1.0;
+  auto shown = [&](const Config& c, size_t frame, int repetition) {
+    SimSnapshot snap = snapshots[frame];
+    snap.link = linkFor(c.link);
+    snap.time += repetition * span_s;
+    return snap;
+  };
+  std::vector<std::vector<FeedStats>> codec(configs.size());
   for (Config& c : configs) {  // untimed: llvmpipe compiles its shader variants lazily
-    for (int i = 0; i < 3; ++i) c.passes = c.renderer->render(snapshots[0], hudFor(c)).passes;
+    for (int i = 0; i < 3; ++i) c.passes = c.renderer->render(shown(c, 0, 0), hudFor(c)).passes;
     c.ms.resize(reps);
   }
   for (int r = 0; r < reps; ++r) {
@@ -282,12 +350,14 @@ int runCamerasBench(int argc, char** argv) {
         Config& c = configs[(k + size_t(r) * 7) % configs.size()];  // rotate the order per rep
         const HudState hud = hudFor(c);
         for (int f = first; f < std::min(frames, first + block); ++f) {
+          const SimSnapshot snap = shown(c, size_t(f), r);
           const auto t0 = std::chrono::steady_clock::now();
-          c.renderer->render(snapshots[f], hud);
+          c.renderer->render(snap, hud);
           c.renderer->finish();
           c.ms[r].push_back(
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                   .count());
+          sampleCodec(c, codec[size_t(&c - configs.data())]);
         }
       }
     }
@@ -297,13 +367,14 @@ int runCamerasBench(int argc, char** argv) {
 
   std::filesystem::create_directories(out_dir);
   std::ofstream csv(out_dir + "/cameras.csv");
-  csv << "main,setup,camera,repetition,median_ms,p90_ms,passes\n";
+  csv << "main,setup,camera,link,repetition,median_ms,p90_ms,passes,encode_ms,decode_ms\n";
   std::vector<double> medians, p90s;
   for (const Config& c : configs) {
     std::vector<double> all;
     for (int r = 0; r < reps; ++r) {
-      csv << c.main.text() << ',' << c.setup << ',' << c.camera.text() << ',' << r << ','
-          << median(c.ms[r]) << ',' << percentile(c.ms[r], 0.9) << ',' << c.passes << '\n';
+      csv << c.main.text() << ',' << c.setup << ',' << c.camera.text() << ',' << c.link << ',' << r
+          << ',' << median(c.ms[r]) << ',' << percentile(c.ms[r], 0.9) << ',' << c.passes << ','
+          << median(c.encode_ms) << ',' << median(c.decode_ms) << '\n';
       all.insert(all.end(), c.ms[r].begin(), c.ms[r].end());
     }
     medians.push_back(median(all));
@@ -325,19 +396,26 @@ int runCamerasBench(int argc, char** argv) {
     const double slope = (4 * sxy - sx * sy) / std::max(1e-9, 4 * sxx - sx * sx);
     const double steps[3] = {(medians[i + 1] - m1) / 2, (medians[i + 2] - medians[i + 1]) / 2,
                              medians[i + 3] - medians[i + 2]};
-    std::printf("%-10s %-8s %10.2f", configs[i].main.text().c_str(),
-                configs[i].camera.text().c_str(), m1);
+    std::printf(
+        "%-10s %-8s %10.2f",
+        (configs[i].main.text() + (configs[i].link == "off" ? "" : " " + configs[i].link)).c_str(),
+        configs[i].camera.text().c_str(), m1);
     for (double d : steps) std::printf(" %4.2f(%3.0f%%)", d, 100 * d / m1);
     std::printf(" %4.2f(%3.0f%%)\n", slope, 100 * slope / m1);
-    if (configs[i].main.w == 1280 && configs[i].camera.w == 256) marginal_fraction = slope / m1;
+    if (configs[i].main.w == 1280 && configs[i].camera.w == 256 && configs[i].link == "off")
+      marginal_fraction = slope / m1;
   }
 
-  std::printf("\n%-10s %-8s %-8s %8s %10s %8s\n", "main", "setup", "camera", "passes", "median_ms",
-              "p90_ms");
-  for (size_t i = 0; i < configs.size(); ++i)
-    std::printf("%-10s %-8s %-8s %8d %10.2f %8.2f\n", configs[i].main.text().c_str(),
-                configs[i].setup.c_str(), configs[i].camera.text().c_str(), configs[i].passes,
-                medians[i], p90s[i]);
+  std::printf("\n%-10s %-8s %-8s %-9s %8s %10s %8s %10s %10s\n", "main", "setup", "camera", "link",
+              "passes", "median_ms", "p90_ms", "encode_ms", "decode_ms");
+  for (size_t i = 0; i < configs.size(); ++i) {
+    const Config& c = configs[i];
+    const bool linked = c.link != "off";
+    std::printf("%-10s %-8s %-8s %-9s %8d %10.2f %8.2f", c.main.text().c_str(), c.setup.c_str(),
+                c.camera.text().c_str(), c.link.c_str(), c.passes, medians[i], p90s[i]);
+    if (linked) std::printf(" %10.3f %10.3f", median(c.encode_ms), median(c.decode_ms));
+    std::printf("\n");
+  }
   std::printf("\nstart to first frame: %.0f ms; %d frames x %d reps per configuration\n",
               startup_ms, frames, reps);
 
@@ -355,8 +433,10 @@ int runCamerasBench(int argc, char** argv) {
     for (size_t i = 0; i < configs.size(); ++i)
       json << "    {\"main\": \"" << configs[i].main.text() << "\", \"setup\": \""
            << configs[i].setup << "\", \"camera\": \"" << configs[i].camera.text()
-           << "\", \"median_ms\": " << medians[i] << ", \"p90_ms\": " << p90s[i]
-           << ", \"passes\": " << configs[i].passes << "}"
+           << "\", \"link\": \"" << configs[i].link << "\", \"median_ms\": " << medians[i]
+           << ", \"p90_ms\": " << p90s[i] << ", \"passes\": " << configs[i].passes
+           << ", \"encode_ms\": " << median(configs[i].encode_ms)
+           << ", \"decode_ms\": " << median(configs[i].decode_ms) << "}"
            << (i + 1 < configs.size() ? ",\n" : "\n");
     json << "  ]\n}\n";
     if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;
