@@ -85,10 +85,6 @@ int luma(const uint8_t* pixel) {
   return (77 * pixel[0] + 150 * pixel[1] + 29 * pixel[2]) >> 8;
 }
 
-uint8_t toByte(double value) {
-  return uint8_t(std::clamp(std::lround(value), 0l, 255l));
-}
-
 // a feed that is not carried: its last frame desaturated and darkened to 60 %
 void greyOut(Image& image) {
   for (size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
@@ -167,16 +163,27 @@ void fillSnow(SplitMix64& random, Image& out) {
   }
 }
 
+// the fade in integers, for the per-pixel loop: saturation in 1/256, noise in grey levels, the
+// snow threshold against 16 random bits
+struct PixelFade {
+  int saturation;
+  int noise;
+  uint32_t snow;
+};
+
 // one pixel through the faded signal; `bits` are its random draws
-void fadePixel(const uint8_t* pixel, const AnalogueFade& fade, uint64_t bits, uint8_t* out) {
+inline void fadePixel(const uint8_t* pixel, const PixelFade& fade, uint64_t bits, uint8_t* out) {
   out[3] = pixel[3];
-  if (double(bits & 0xFFFF) * 0x1.0p-16 < fade.snow) {
+  if ((bits & 0xFFFF) < fade.snow) {
     out[0] = out[1] = out[2] = uint8_t(192 + (bits >> 16 & 63));
     return;
   }
-  const double grey = luma(pixel);
-  const double noise = (double(bits >> 32 & 0xFFFF) * 0x1.0p-15 - 1.0) * fade.noise;
-  for (int c = 0; c < 3; ++c) out[c] = toByte(grey + (pixel[c] - grey) * fade.saturation + noise);
+  const int grey = luma(pixel);
+  // noise uniform in [-noise, noise]
+  const int noise = int(((bits >> 32 & 0xFFFF) * uint64_t(2 * fade.noise + 1)) >> 16) - fade.noise;
+  for (int c = 0; c < 3; ++c)
+    out[c] =
+        uint8_t(std::clamp(grey + (((pixel[c] - grey) * fade.saturation) >> 8) + noise, 0, 255));
 }
 
 // The picture an analogue receiver shows at `quality` (0..1): noise, snow, colour lost and at
@@ -199,13 +206,19 @@ void degradeAnalogue(const Image& image, double time, double quality, SplitMix64
   const double turns = time * fade.tear * 0.5;
   const int roll = int((turns - std::floor(turns)) * image.height) % image.height;
   const double phase = random.uniform(0.0, 2.0 * std::numbers::pi);
+  const PixelFade pixel_fade{int(std::lround(256 * fade.saturation)), int(std::lround(fade.noise)),
+                             uint32_t(std::lround(65536 * fade.snow))};
   for (int y = 0; y < image.height; ++y) {
     const int source_y = (y + roll) % image.height;
     const double wave = std::sin(0.07 * y + 9.0 * time + phase);
     const int shift = int(std::lround(fade.tear * 0.1 * image.width * wave));
-    for (int x = 0; x < image.width; ++x) {
-      const int source_x = ((x + shift) % image.width + image.width) % image.width;
-      fadePixel(image.at(source_x, source_y), fade, random.next(), out.at(x, y));
+    // a torn row wraps around: the source column runs on from `start` without a modulo
+    int source_x = ((shift % image.width) + image.width) % image.width;
+    const uint8_t* row = image.at(0, source_y);
+    uint8_t* to = out.at(0, y);
+    for (int x = 0; x < image.width; ++x, to += 4) {
+      fadePixel(row + size_t(source_x) * 4, pixel_fade, random.next(), to);
+      if (++source_x == image.width) source_x = 0;
     }
   }
 }

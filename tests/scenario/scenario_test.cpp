@@ -555,3 +555,58 @@ TEST(Criteria, MistakesAreReportedAtTheirKey) {
 
 }  // namespace
 }  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+// the first error on `field`, or an empty one
+Error errorOn(const Result<Scenario>& r, const std::string& field) {
+  for (const Error& e : r.errors())
+    if (e.field == field) return e;
+  return {};
+}
+
+TEST(LinkKeys, AreReadIntoTheSimulationsLinkAndFaults) {
+  Result<Scenario> s = parse(
+      "[link]\nkind = \"analogue\"\nlatency_ms = 40\njitter_ms = 5\nbandwidth_kbps = 800\n"
+      "station = [-200.0, 10.0, 5.0]\nsingle_feed = true\n"
+      "[[faults]]\nat_s = 20.0\nkind = \"camera_fail\"\ncamera = \"rear_left\"\nduration_s = 3\n"
+      "[[faults]]\nat_s = 5.0\nkind = \"dust_storm\"\nlevel = 0.4\n");
+  ASSERT_TRUE(s.ok()) << s.describeErrors();
+  const LinkSettings& link = s->sim.link;
+  EXPECT_EQ(link.kind, LinkKind::Analogue);
+  EXPECT_DOUBLE_EQ(link.bandwidth_bps, 800000.0);
+  EXPECT_EQ(link.station, Vec3(-200.0, 10.0, 5.0));
+  EXPECT_TRUE(link.single_feed);
+  ASSERT_EQ(s->sim.faults.size(), 2u);
+  // in the order they start
+  EXPECT_EQ(s->sim.faults[0].kind, LinkFaultKind::DustStorm);
+  EXPECT_EQ(s->sim.faults[1].camera, 0);
+  EXPECT_DOUBLE_EQ(s->sim.faults[1].duration_s, 3.0);
+}
+
+TEST(LinkKeys, MistakesAreErrorsAtTheirLineAndColumn) {
+  Result<Scenario> s = parse(
+      "[link]\nkind = \"digitl\"\n"                                          // line 3
+      "[[faults]]\nat_s = 2.0\nkind = \"camera_fail\"\ncamera = \"frnt\"\n"  // line 7
+      "[[faults]]\nat_s = 4.0\nkind = \"dropout\"\nlevel = 0.5\n");          // line 11
+  ASSERT_FALSE(s.ok());
+  const Error kind = errorOn(s, "link.kind");
+  EXPECT_EQ(kind.line, 3);
+  EXPECT_NE(kind.message.find("digital"), std::string::npos) << kind.message;
+  const Error camera = errorOn(s, "faults[0].camera");
+  EXPECT_EQ(camera.line, 7);
+  EXPECT_NE(camera.message.find("front"), std::string::npos) << camera.message;
+  EXPECT_EQ(errorOn(s, "faults[1].level").line, 11);
+
+  // a failsafe that would fire on a healthy link, and faults on no link at all
+  Result<Scenario> slow = parse("[link]\nkind = \"digital\"\nlatency_ms = 600\n");
+  EXPECT_NE(errorOn(slow, "link.control_timeout_s").message.find("latency_ms"), std::string::npos)
+      << slow.describeErrors();
+  Result<Scenario> none = parse("[[faults]]\nat_s = 1.0\nkind = \"dropout\"\n");
+  EXPECT_NE(errorOn(none, "faults").message.find("[link]"), std::string::npos)
+      << none.describeErrors();
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -9,6 +9,7 @@
 #include "rcvsim/core/random.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,9 +39,10 @@ struct Config {
   std::string setup;
   Renderer* renderer = nullptr;
   int passes = 0;
-  std::vector<std::vector<double>> ms;       // [repetition][frame]
-  std::string link = "off";                  // the radio link the feeds cross
-  std::vector<double> encode_ms, decode_ms;  // per frame put on and taken off the link
+  std::vector<std::vector<double>> ms;  // [repetition][frame]
+  std::string link = "off";             // the radio link the feeds cross
+  // per frame put on and taken off the link: [0] the main view's camera, [1] the small ones
+  std::array<std::vector<double>, 2> encode_ms, decode_ms;
 };
 
 // the radio link of a --link mode, as a snapshot carries it: a clear signal, so what is
@@ -59,15 +61,16 @@ LinkSnapshot linkFor(const std::string& mode) {
 }
 
 // the codec times of the frames each feed sent and showed in the last render
-void sampleCodec(Config& c, std::vector<FeedStats>& last) {
+void sampleCodec(Config& c, int active_view, std::vector<FeedStats>& last) {
   const VideoLink* link = c.renderer->videoLink();
   if (!link) return;
   last.resize(size_t(link->feeds()));
   for (int feed = 0; feed < link->feeds(); ++feed) {
     const FeedStats& now = link->stats(feed);
     FeedStats& before = last[size_t(feed)];
-    if (now.frames_sent > before.frames_sent) c.encode_ms.push_back(now.encode_ms);
-    if (now.frames_shown > before.frames_shown) c.decode_ms.push_back(now.decode_ms);
+    const size_t kind = feed == active_view ? 0 : 1;
+    if (now.frames_sent > before.frames_sent) c.encode_ms[kind].push_back(now.encode_ms);
+    if (now.frames_shown > before.frames_shown) c.decode_ms[kind].push_back(now.decode_ms);
     before = now;
   }
 }
@@ -352,12 +355,13 @@ int runCamerasBench(int argc, char** argv) {
         for (int f = first; f < std::min(frames, first + block); ++f) {
           const SimSnapshot snap = shown(c, size_t(f), r);
           const auto t0 = std::chrono::steady_clock::now();
-          c.renderer->render(snap, hud);
+          // a link renders only the cameras that are due: the most passes of a frame
+          c.passes = std::max(c.passes, c.renderer->render(snap, hud).passes);
           c.renderer->finish();
           c.ms[r].push_back(
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                   .count());
-          sampleCodec(c, codec[size_t(&c - configs.data())]);
+          sampleCodec(c, hud.active_view, codec[size_t(&c - configs.data())]);
         }
       }
     }
@@ -367,14 +371,16 @@ int runCamerasBench(int argc, char** argv) {
 
   std::filesystem::create_directories(out_dir);
   std::ofstream csv(out_dir + "/cameras.csv");
-  csv << "main,setup,camera,link,repetition,median_ms,p90_ms,passes,encode_ms,decode_ms\n";
+  csv << "main,setup,camera,link,repetition,median_ms,p90_ms,passes,main_encode_ms,"
+         "main_decode_ms,camera_encode_ms,camera_decode_ms\n";
   std::vector<double> medians, p90s;
   for (const Config& c : configs) {
     std::vector<double> all;
     for (int r = 0; r < reps; ++r) {
       csv << c.main.text() << ',' << c.setup << ',' << c.camera.text() << ',' << c.link << ',' << r
           << ',' << median(c.ms[r]) << ',' << percentile(c.ms[r], 0.9) << ',' << c.passes << ','
-          << median(c.encode_ms) << ',' << median(c.decode_ms) << '\n';
+          << ',' << median(c.encode_ms[0]) << ',' << median(c.decode_ms[0]) << ','
+          << median(c.encode_ms[1]) << ',' << median(c.decode_ms[1]) << '\n';
       all.insert(all.end(), c.ms[r].begin(), c.ms[r].end());
     }
     medians.push_back(median(all));
@@ -406,14 +412,17 @@ int runCamerasBench(int argc, char** argv) {
       marginal_fraction = slope / m1;
   }
 
-  std::printf("\n%-10s %-8s %-8s %-9s %8s %10s %8s %10s %10s\n", "main", "setup", "camera", "link",
-              "passes", "median_ms", "p90_ms", "encode_ms", "decode_ms");
+  std::printf("\n%-10s %-8s %-8s %-9s %8s %10s %8s %8s %8s %8s %8s\n", "main", "setup", "camera",
+              "link", "passes", "median_ms", "p90_ms", "main_enc", "main_dec", "cam_enc",
+              "cam_dec");
   for (size_t i = 0; i < configs.size(); ++i) {
     const Config& c = configs[i];
     const bool linked = c.link != "off";
     std::printf("%-10s %-8s %-8s %-9s %8d %10.2f %8.2f", c.main.text().c_str(), c.setup.c_str(),
                 c.camera.text().c_str(), c.link.c_str(), c.passes, medians[i], p90s[i]);
-    if (linked) std::printf(" %10.3f %10.3f", median(c.encode_ms), median(c.decode_ms));
+    if (linked)
+      std::printf(" %8.3f %8.3f %8.3f %8.3f", median(c.encode_ms[0]), median(c.decode_ms[0]),
+                  median(c.encode_ms[1]), median(c.decode_ms[1]));
     std::printf("\n");
   }
   std::printf("\nstart to first frame: %.0f ms; %d frames x %d reps per configuration\n",
@@ -435,8 +444,10 @@ int runCamerasBench(int argc, char** argv) {
            << configs[i].setup << "\", \"camera\": \"" << configs[i].camera.text()
            << "\", \"link\": \"" << configs[i].link << "\", \"median_ms\": " << medians[i]
            << ", \"p90_ms\": " << p90s[i] << ", \"passes\": " << configs[i].passes
-           << ", \"encode_ms\": " << median(configs[i].encode_ms)
-           << ", \"decode_ms\": " << median(configs[i].decode_ms) << "}"
+           << ", \"main_encode_ms\": " << median(configs[i].encode_ms[0])
+           << ", \"main_decode_ms\": " << median(configs[i].decode_ms[0])
+           << ", \"camera_encode_ms\": " << median(configs[i].encode_ms[1])
+           << ", \"camera_decode_ms\": " << median(configs[i].decode_ms[1]) << "}"
            << (i + 1 < configs.size() ? ",\n" : "\n");
     json << "  ]\n}\n";
     if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;
