@@ -98,6 +98,9 @@ class Session {
   Assessment assessment() const;
   /// The review, when the session reviews a recording (--review).
   const ReviewTrack* review() const { return review_.get(); }
+  /// What the instructor's panel gives: a change to the link or a fault, applied with the next
+  /// step and kept in the recording.
+  void giveLinkCommand(const LinkCommand& command) { instructor_commands_.push_back(command); }
   /// The renderer, when the run draws.
   Renderer* renderer() { return renderer_.get(); }
   /// The WAV being written, when asked for.

@@ -196,7 +196,7 @@ UiChoice Session::present(bool draw) {
     std::vector<std::string> cameras;
     for (const CameraMount& mount : def_.vehicle.cameras) cameras.push_back(mount.name);
     if (auto command = instructor_.draw(snapshot.link, cameras, renderer_->layout()))
-      instructor_commands_.push_back(*command);
+      giveLinkCommand(*command);
   }
   last_frame_clock_ = start;
   renderer_->render(snapshot, hud_, ui_.get());

@@ -16,8 +16,11 @@ bool slider(const char* label, double& value, float lo, float hi, const char* fo
 
 void drawState(const LinkSnapshot& link) {
   ImGui::Text("%s link, station %.0f m away", linkKindName(link.settings.kind), link.distance_m);
-  ImGui::Text("margin %.1f dB (shadowing %.1f dB), quality %.0f %%", link.margin_db,
-              link.obstruction_db, 100 * link.quality);
+  if (!link.connected && link.margin_db > 0)
+    ImGui::Text("dropped by a fault (the signal itself has %.1f dB of margin)", link.margin_db);
+  else
+    ImGui::Text("margin %.1f dB (shadowing %.1f dB), quality %.0f %%", link.margin_db,
+                link.obstruction_db, 100 * link.quality);
   ImGui::Text("video %.0f kbit/s, loss %.1f %%, last command %.2f s ago", link.bandwidth_bps / 1000,
               100 * link.loss, link.command_age_s);
   if (!link.connected) ImGui::TextColored(ImColor(ui::kDanger), "LINK LOST");
@@ -33,10 +36,13 @@ std::optional<LinkCommand> InstructorPanel::draw(const LinkSnapshot& link,
   if (!editing_) settings_ = link.settings;
   std::optional<LinkCommand> command;
   const float m = ui::margin(layout);
-  ImGui::SetNextWindowPos(ImVec2(m, float(ui::cameraRowBottom(layout)) + m), ImGuiCond_Always);
+  // first in the middle of the left edge, clear of the objectives above it; the instructor may
+  // move it or fold it to its title bar
+  ImGui::SetNextWindowPos(ImVec2(m, 0.6f * float(layout.screen.h)), ImGuiCond_FirstUseEver,
+                          ImVec2(0.0f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.85f);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse;
+  const ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
   if (ImGui::Begin("Instructor: radio link (F2)", &open_, flags)) {
     drawState(link);
     ImGui::Separator();

@@ -337,3 +337,73 @@ size = [0.5, 4.0, 1.5]
 
 }  // namespace
 }  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+// the goal-ahead yard over a digital link from a station 20 m behind the spawn
+fs::path writeLinkedScenario() {
+  const fs::path file = fs::path(testing::TempDir()) / "rcvsim_window_session" / "linked.toml";
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << kGoalAhead
+                      << "\n[link]\nkind = \"digital\"\nlatency_ms = 100\nstation = [-20.0, 0.0, "
+                         "3.0]\n";
+  return file;
+}
+
+TEST(WindowSession, TheInstructorsPanelOpensAndItsDropoutStopsTheVehicleAndReplays) {
+  auto made = Session::create(windowOptions(writeLinkedScenario()), findAppPaths());
+  ASSERT_TRUE(made.ok()) << made.describeErrors();
+  Session& s = *made.value();
+  tap(SDL_SCANCODE_RETURN);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.phase() == SessionPhase::Driving; }, 5));
+  frames(s, 3);
+  const Image before = shot(s, "rcvsim_window_link.png");
+  // F2: the panel, the one window with a title bar (ImGui's active title colour)
+  tap(SDL_SCANCODE_F2);
+  frames(s, 3);
+  const Image panel = shot(s, "rcvsim_window_instructor.png");
+  constexpr uint32_t kTitle = 0xff7a4a29u;  // (41, 74, 122)
+  EXPECT_LT(countColour(before, 0, 0, kWidth, kHeight, kTitle, 6), 50);
+  EXPECT_GT(countColour(panel, 0, 0, kWidth, kHeight, kTitle, 6), 1000);
+
+  // W drives; a one-second dropout from the panel stops the vehicle by the failsafe
+  key(SDL_SCANCODE_W, true);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.simulation().time() > 1.5; }, 20));
+  LinkFault dropout;
+  dropout.kind = LinkFaultKind::Dropout;
+  dropout.duration_s = 1.0;
+  s.giveLinkCommand({std::nullopt, dropout});
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.simulation().snapshot().link.control_stopped; }, 20));
+  const Image lost = shot(s, "rcvsim_window_link_lost.png");
+  // LINK LOST and FAILSAFE STOP blink in red in the status panel, top right
+  EXPECT_GT(countColour(lost, kWidth / 2, 0, kWidth / 2, kHeight / 2, kObjectiveFailedRgba, 40),
+            30);
+  key(SDL_SCANCODE_W, false);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.simulation().time() > 4.0; }, 30));
+
+  // the panel's command is in the recording, and the recording replays to the same state
+  const Recording live = s.recording();
+  ASSERT_EQ(live.link_commands.size(), 1u);
+  const fs::path rec = fs::path(testing::TempDir()) / "rcvsim_window_session" / "linked.rec";
+  ASSERT_TRUE(writeRecording(rec.string(), live).ok());
+  AppOptions replay;
+  replay.replay_path = rec.string();
+  replay.no_render = true;
+  replay.quiet = true;
+  auto replayed = Session::create(replay, findAppPaths());
+  ASSERT_TRUE(replayed.ok()) << replayed.describeErrors();
+  replayed.value()->run();
+  EXPECT_EQ(replayed.value()->simulation().stepCount(), live.frame_count);
+  EXPECT_EQ(replayed.value()->simulation().stateHash(), live.final_hash);
+  bool failsafe = false;
+  for (const Event& e : replayed.value()->events()) failsafe |= e.kind == EventKind::FailsafeStop;
+  EXPECT_TRUE(failsafe) << "the replay has the dropout too";
+}
+
+}  // namespace
+}  // namespace rcvsim
