@@ -36,6 +36,8 @@ constexpr double kTorqueRampShare = 0.25;
 // the tanh width of the rolling resistance: smooth through zero, so it neither chatters nor
 // pushes a vehicle at rest (m/s)
 constexpr double kRollingSmoothing = 0.05;
+// slip (m/s) at which a guard's pull reaches the track's full friction: a smooth Coulomb law
+constexpr double kGuardSlipSpeed = 0.05;
 // guard and spike slides are thin hulls: a small margin keeps their faces where they are drawn
 constexpr double kThinHullMargin = 0.005;
 
@@ -103,8 +105,7 @@ ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
     compound.children.push_back({physics_.addShape(std::move(child)), pose});
     return int(compound.children.size() - 1);
   };
-  add(boxShape(s.hull_size / 2),
-      Vec3(0, 0, s.hull_bottom + s.hull_size.z() / 2) - com);
+  add(boxShape(s.hull_size / 2), Vec3(0, 0, s.hull_bottom + s.hull_size.z() / 2) - com);
 
   if (s.guard) {
     // one convex guard per track: flat just above the contact line between the road wheels,
@@ -119,7 +120,9 @@ ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
       for (const auto& p : profile)
         for (double dy : {-half_width, half_width})
           guard.hull_points.push_back(Vec3(p[0], side * s.track_gauge + dy, p[1]) - com);
-      guard_children_ |= 1u << add(std::move(guard), Vec3::Zero());
+      const int child = add(std::move(guard), Vec3::Zero());
+      guard_children_ |= 1u << child;
+      guard_child_[side > 0 ? 0 : 1] = child;
     }
   }
   const double hull_top = s.hull_bottom + s.hull_size.z();
@@ -135,8 +138,8 @@ ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
   }
   if (tools.shield) {
     // an armour plate standing across the deck in front of the carried load
-    shield_child_ = add(boxShape(Vec3(0.03, s.hull_size.y() / 2, 0.30)),
-                        Vec3(-0.25, 0, hull_top + 0.30) - com);
+    shield_child_ =
+        add(boxShape(Vec3(0.03, s.hull_size.y() / 2, 0.30)), Vec3(-0.25, 0, hull_top + 0.30) - com);
   }
   return compound;
 }
@@ -182,6 +185,7 @@ void TrackedVehicle::addWheel(Side side, const Vec3& offset, double radius, cons
 
 void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
   driveWheels(control, dt);
+  driveGuards(dt);
   applyRollingResistance();
   last_control_ = control;
 }
@@ -197,6 +201,8 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt) {
   const double per_wheel_force =
       (control.handbrake ? s.brake_force : s.gear_max_force[gear]) / (2.0 * s.road_wheels_per_side);
   const Vec3 axle = physics_.toWorldDirection(chassis(), Vec3::UnitY());
+  for (int side = 0; side < 2; ++side)
+    track_target_[side] = control.handbrake ? 0.0 : command[side] * s.gear_max_speed[gear];
   for (const Wheel& wheel : wheels_) {
     const double target_speed =
         control.handbrake ? 0.0 : command[int(wheel.side)] * s.gear_max_speed[gear];
@@ -225,6 +231,33 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt) {
       physics_.applyTorque(wheel.body, axle * torque);
       physics_.applyTorque(chassis(), -axle * torque);
     }
+  }
+}
+
+// The guards stand for the tracks' lower run between the road wheels. Where one carries the
+// vehicle (over a crest, on a bar) the real track would pull there too: it pulls towards its
+// track's commanded speed, up to the track's friction on the normal force it took in the last
+// step. The solver keeps it frictionless, so a bar cannot jam it, and without this pull a
+// vehicle balanced on a crest between a ramp and a plateau stood there with its wheels in the
+// air (rcvsim-bench proving-ground: 15 degrees climbed instead of 30).
+void TrackedVehicle::driveGuards(double dt) {
+  if (!settings_.guard || dt <= 0) return;
+  const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
+  const Vec3 centre = physics_.pose(chassis()).position;
+  const double weight = settings_.mass_kg * physics_.settings().gravity.norm();
+  for (const ContactPoint& c : physics_.contactPoints(chassis())) {
+    const int side = c.child == guard_child_[0] ? 0 : c.child == guard_child_[1] ? 1 : -1;
+    // only on fixed ground: the pull has no reaction on what it pulls on, which a loose piece of
+    // rubble would need; and never on more than the vehicle's weight, as a wedged piece can give
+    const BodyRole ground = physics_.role(c.other);
+    if (side < 0 || c.impulse <= 0 || (ground != BodyRole::Terrain && ground != BodyRole::Obstacle))
+      continue;
+    const Vec3 arm = c.point - centre;
+    const double slip = physics_.velocityAt(chassis(), arm).dot(forward) - track_target_[side];
+    const double normal = std::min(c.impulse / dt, weight);
+    const double pull =
+        -settings_.track_friction * normal * std::clamp(slip / kGuardSlipSpeed, -1.0, 1.0);
+    physics_.applyForce(chassis(), forward * pull, arm);
   }
 }
 

@@ -189,6 +189,18 @@ void readNumbers(TomlTable& root, Settings& s) {
   });
 }
 
+void readCapabilities(TomlTable& root, Settings& s) {
+  root.table("capabilities", [&](TomlTable& t) {
+    t.number("tolerance", s.capabilities.tolerance, 0.01, 1.0);
+    for (const std::string& key : capabilityKeys()) {
+      if (!t.has(key.c_str())) continue;
+      double value = 0;
+      t.number(key.c_str(), value, 0.0, 1e4);
+      s.capabilities.claimed.push_back({key, value});
+    }
+  });
+}
+
 void readCameras(TomlTable& root, Settings& s) {
   bool cameras_given = false;
   std::vector<CameraMount> cameras;
@@ -208,6 +220,25 @@ void readCameras(TomlTable& root, Settings& s) {
 
 }  // namespace
 
+const std::vector<std::string>& capabilityKeys() {
+  static const std::vector<std::string> keys = {"top_speed_low_mps",
+                                                "top_speed_normal_mps",
+                                                "time_to_90_normal_s",
+                                                "braking_normal_m",
+                                                "pivot_rate_deg_s",
+                                                "turn_radius_25_m",
+                                                "turn_radius_50_m",
+                                                "turn_radius_100_m",
+                                                "incline_climbed_deg",
+                                                "incline_held_handbrake_deg",
+                                                "incline_held_free_deg",
+                                                "step_m",
+                                                "bars_m",
+                                                "gap_m",
+                                                "side_slope_deg"};
+  return keys;
+}
+
 Result<TrackedVehicleSettings> parseVehicleSettings(const std::string& text,
                                                     const std::string& source_name) {
   Result<toml::table> parsed = parseToml(text, source_name);
@@ -218,6 +249,7 @@ Result<TrackedVehicleSettings> parseVehicleSettings(const std::string& text,
   root.string("name", s.name);
   readNumbers(root, s);
   readCameras(root, s);
+  readCapabilities(root, s);
   root.finish();
   // the reader checked each value's range where it stands; what is left is how they fit
   if (errors.empty()) {

@@ -46,10 +46,17 @@ TEST(Rig, CrossesBarPatternWithGuardAndJamsWithout) {
   EXPECT_FALSE(crossBars(unguarded, 0.10, 0.04, pitch, 8).crossed);
 }
 
-TEST(Rig, GuardWithFrictionGetsStuckOnBars) {
-  TrackedVehicleSettings rubbing;
-  rubbing.guard->friction = rubbing.track_friction;
-  EXPECT_FALSE(crossBars(rubbing, 0.10, 0.04, rubbing.road_wheel_pitch, 8).crossed);
+// the proving ground's crest case: a ramp that ends on a plateau. Balanced on the crest, the
+// vehicle rests on its guards; they pull as the tracks' lower run does, so it goes over (before
+// they did, it stood there from 20 degrees on)
+TEST(Rig, GoesOverTheCrestOfAnInclineOntoItsPlateau) {
+  const TrackedVehicleSettings mv3;
+  for (double slope : {20.0, 30.0}) {
+    const InclineResult r = climbIncline(mv3, slope, 0.8);
+    EXPECT_TRUE(r.climbed) << slope << " deg: " << r.progress_m << " m in " << r.seconds << " s";
+  }
+  // beyond the data sheet: 45 degrees is past the traction limit (atan 0.8 = 38.7 degrees)
+  EXPECT_FALSE(climbIncline(mv3, 45.0, 0.8).climbed);
 }
 
 TEST(Rig, GuardContactsHaveTheGuardsFriction) {

@@ -87,3 +87,25 @@ TEST(VehicleFile, ForcesTheMassCannotCarryAreRefused) {
 
 }  // namespace
 }  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+TEST(VehicleFile, CapabilitiesAreClaimedFiguresWithATolerance) {
+  Result<TrackedVehicleSettings> v = parseVehicleSettings(
+      "[capabilities]\ntolerance = 0.2\nstep_m = 0.3\nincline_climbed_deg = 37\n", "v.toml");
+  ASSERT_TRUE(v.ok()) << v.describeErrors();
+  EXPECT_DOUBLE_EQ(v->capabilities.tolerance, 0.2);
+  ASSERT_EQ(v->capabilities.claimed.size(), 2u);
+  // in the data sheet's order, whatever the file's
+  EXPECT_EQ(v->capabilities.claimed[0].key, "incline_climbed_deg");
+  EXPECT_EQ(v->capabilities.claimed[1].key, "step_m");
+  Result<TrackedVehicleSettings> typo =
+      parseVehicleSettings("[capabilities]\nstepp_m = 0.3\n", "v.toml");
+  ASSERT_FALSE(typo.ok());
+  EXPECT_EQ(typo.errors().front().line, 2) << typo.describeErrors();
+  EXPECT_NE(typo.describeErrors().find("stepp_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rcvsim

@@ -1,6 +1,7 @@
-add_executable(rcvsim-bench main.cpp rig.cpp tracks.cpp physics.cpp cameras.cpp soak.cpp
+add_executable(rcvsim-bench main.cpp rig.cpp tracks.cpp physics.cpp cameras.cpp soak.cpp proving_ground.cpp
                             record_solution.cpp)
 target_link_libraries(rcvsim-bench PRIVATE rcvsim_experiments rcvsim_sim rcvsim_render rcvsim_hud rcvsim_toml
                                            rcvsim_warnings)
 target_compile_definitions(rcvsim-bench PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(rcvsim-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+

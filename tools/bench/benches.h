@@ -11,6 +11,8 @@ int runTracksBench(int argc, char** argv);
 int runPhysicsBench(int argc, char** argv);
 /// `soak`: a scenario driven in laps for a long while, sampling resident memory.
 int runSoak(int argc, char** argv);
+/// `proving-ground`: the vehicle's data sheet measured on standard lanes.
+int runProvingGround(int argc, char** argv);
 /// `record-solution`: a scenario driven along a plan, written as an autopilot script.
 int runRecordSolution(int argc, char** argv);
 

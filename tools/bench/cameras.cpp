@@ -42,7 +42,7 @@ struct Config {
   std::vector<std::vector<double>> ms;  // [repetition][frame]
   std::string link = "off";             // the radio link the feeds cross
   // per frame put on and taken off the link: [0] the main view's camera, [1] the small ones
-  std::array<std::vector<double>, 2> encode_ms, decode_ms;
+  std::array<std::vector<double>, 2> encode_ms{}, decode_ms{};
 };
 
 // the radio link of a --link mode, as a snapshot carries it: a clear signal, so what is

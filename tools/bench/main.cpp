@@ -14,6 +14,7 @@ void usage() {
       "  tracks  [--out DIR] [--json FILE]   track-collision experiment (paper Fig. 3)\n"
       "  physics [--json FILE] [--seconds S] [--repeats N]   microseconds per 1/240 s step\n"
       "  cameras [--quick] [--out DIR] [--json FILE]   frame time vs cameras (paper Fig. 4)\n"
+      "  proving-ground [--vehicle FILE] [--json FILE]   the vehicle's data sheet, measured\n"
       "  soak    --scenario FILE [--minutes M] [--render-minutes R]   memory over a long run\n"
       "  record-solution --scenario FILE --plan FILE --out SCRIPT   a plan driven, as a script\n");
 }
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   if (!std::strcmp(command, "physics")) return rcvsim::bench::runPhysicsBench(argc, argv);
   if (!std::strcmp(command, "cameras")) return rcvsim::bench::runCamerasBench(argc, argv);
   if (!std::strcmp(command, "soak")) return rcvsim::bench::runSoak(argc, argv);
+  if (!std::strcmp(command, "proving-ground")) return rcvsim::bench::runProvingGround(argc, argv);
   if (!std::strcmp(command, "record-solution")) return rcvsim::bench::runRecordSolution(argc, argv);
   std::fprintf(stderr, "rcvsim-bench: unknown command '%s'\n", command);
   usage();

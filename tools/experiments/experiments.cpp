@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 
+#include "rcvsim/core/tilt.h"
 #include "rcvsim/physics/raycast_vehicle.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/sim/world_bodies.h"
@@ -230,6 +231,111 @@ SlopeHoldResult holdOnSlope(const TrackedVehicleSettings& vehicle, double slope_
   SlopeHoldResult result;
   result.slide_m = (sim.vehicle().chassisPose().position - settled).norm();
   result.seconds = seconds;
+  return result;
+}
+
+InclineResult climbIncline(const TrackedVehicleSettings& vehicle, double slope_deg, double friction,
+                           Gear gear, double rise, double timeout) {
+  const double run = rise / std::tan(slope_deg * M_PI / 180);
+  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  // the ramp's foot at x = 0, its top at x = run, the plateau 12 m on from there
+  SimulationDef def = flatGround(vehicle, -1.0 - front);
+  ObstacleDef ramp = box(ObstacleKind::Ramp, run / 2, {run, 6.0, rise});
+  ObstacleDef plateau = box(ObstacleKind::Step, run + 6.0, {12.0, 6.0, rise});
+  ramp.friction = plateau.friction = friction;
+  def.world.obstacles = {ramp, plateau};
+  def.world.terrain.friction = friction;
+  const std::unique_ptr<Simulation> made = build(def, makeFlatTerrain(161, 41, 0.5));
+  Simulation& sim = *made;
+  InclineResult result;
+  ControlFrame control;
+  control.throttle = 1;
+  control.gear = gear;
+  const double start = sim.vehicle().chassisPose().position.x();
+  result.seconds = runUntil(sim, control, timeout, [&] {
+    const Pose p = sim.vehicle().chassisPose();
+    result.progress_m = p.position.x() - start;
+    result.top_pitch_deg = std::max(result.top_pitch_deg, tiltOf(p, 90, 90).pitch_deg);
+    result.reached_crest |= p.position.x() + front > run + 0.3;
+    return rearmostX(vehicle, p) > run + 0.3 && p.position.z() > rise - 0.1;
+  });
+  result.climbed = result.seconds < timeout;
+  return result;
+}
+
+GapResult crossGap(const TrackedVehicleSettings& vehicle, double width, double timeout) {
+  // a trench 1.5 m deep across the ground from x = 0 to x = width, on a 0.1 m grid
+  Heightfield ground = makeFlatTerrain(401, 81, 0.1);
+  const double depth = 1.5;
+  for (int row = 0; row < ground.rows; ++row)
+    for (int column = 0; column < ground.columns; ++column) {
+      const double x = ground.minX() + column * ground.spacing;
+      if (x > 1e-6 && x < width - 1e-6)
+        ground.heights[size_t(row * ground.columns + column)] = -depth;
+    }
+  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  const std::unique_ptr<Simulation> made = build(flatGround(vehicle, -0.5 - front), ground);
+  Simulation& sim = *made;
+  GapResult result;
+  ControlFrame control;
+  control.throttle = 1;
+  result.seconds = runUntil(sim, control, timeout, [&] {
+    const Pose p = sim.vehicle().chassisPose();
+    result.fell_in |= p.position.z() < -0.4;
+    return result.fell_in || (rearmostX(vehicle, p) > width + 0.2 && p.position.z() > -0.1);
+  });
+  result.crossed = !result.fell_in && result.seconds < timeout;
+  return result;
+}
+
+SideSlopeResult standOnSideSlope(const TrackedVehicleSettings& vehicle, double slope_deg,
+                                 double seconds) {
+  // the slope rises along +x; the vehicle faces +y, so its left side is uphill
+  SimulationDef def = flatGround(vehicle, 0);
+  const double slope = slope_deg * M_PI / 180;
+  def.spawn.orientation =
+      Quat(Eigen::AngleAxisd(-slope, Vec3::UnitY()) * Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
+  const std::unique_ptr<Simulation> made = build(def, makeSlopeTerrain(121, 121, 0.5, slope_deg));
+  Simulation& sim = *made;
+  ControlFrame control;
+  control.handbrake = true;
+  runUntil(sim, control, 0.5, [] { return false; });
+  const Vec3 settled = sim.vehicle().chassisPose().position;
+  SideSlopeResult result;
+  runUntil(sim, control, 0.5 + seconds, [&] {
+    const double roll = tiltOf(sim.vehicle().chassisPose(), 90, 90).roll_deg;
+    result.roll_deg = std::max(result.roll_deg, std::abs(roll));
+    return result.roll_deg > 60;
+  });
+  result.tipped = result.roll_deg > 60;
+  result.slide_m = (sim.vehicle().chassisPose().position - settled).head<2>().norm();
+  return result;
+}
+
+SpeedResult accelerateAndStop(const TrackedVehicleSettings& vehicle, Gear gear) {
+  const std::unique_ptr<Simulation> made = build(flatGround(vehicle, -25), flatField());
+  Simulation& sim = *made;
+  ControlFrame control;
+  control.throttle = 1;
+  control.gear = gear;
+  std::vector<std::pair<double, double>> speeds;  // (time, forward speed)
+  runUntil(sim, control, 8.0, [&] {
+    speeds.emplace_back(sim.time(), sim.vehicle().forwardSpeed());
+    return false;
+  });
+  SpeedResult result;
+  result.top_speed = speeds.back().second;
+  for (const auto& [t, v] : speeds)
+    if (v >= 0.9 * result.top_speed) {
+      result.time_to_90_s = t;
+      break;
+    }
+  const double release_x = sim.vehicle().chassisPose().position.x();
+  control.throttle = 0;
+  const double end =
+      runUntil(sim, control, 20.0, [&] { return std::abs(sim.vehicle().forwardSpeed()) < 0.01; });
+  result.braking_s = end - 8.0;
+  result.braking_m = sim.vehicle().chassisPose().position.x() - release_x;
   return result;
 }
 

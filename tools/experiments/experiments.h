@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rcvsim/core/control_frame.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 
 namespace rcvsim {
@@ -61,6 +62,48 @@ struct SlopeHoldResult {
 /// Parks on a `slope_deg` incline (nose uphill) with the handbrake for `seconds`.
 SlopeHoldResult holdOnSlope(const TrackedVehicleSettings& vehicle, double slope_deg, bool handbrake,
                             double seconds = 10);
+
+/// Climbing an incline from the flat onto a level plateau at its top (ASTM E2803's lane).
+struct InclineResult {
+  bool climbed = false;        ///< the whole vehicle reached the plateau
+  bool reached_crest = false;  ///< the front idler got past the top of the ramp
+  double progress_m = 0;       ///< forward distance covered
+  double seconds = 0;          ///< time taken (timeout when it did not)
+  double top_pitch_deg = 0;    ///< steepest nose-up pitch on the way
+};
+/// Drives in `gear` at full throttle up a `slope_deg` ramp of `friction` rising `rise` metres,
+/// from 1 m before its foot, onto the plateau beyond.
+InclineResult climbIncline(const TrackedVehicleSettings& vehicle, double slope_deg, double friction,
+                           Gear gear = Gear::Low, double rise = 1.2, double timeout = 40);
+
+/// Crossing a gap between two raised platforms (ASTM E2801).
+struct GapResult {
+  bool crossed = false;  ///< the whole vehicle reached the far platform
+  bool fell_in = false;  ///< the chassis dropped into the gap
+  double seconds = 0;    ///< time taken
+};
+/// Drives across a `width` trench 1.5 m deep, from a standstill 0.5 m before it.
+GapResult crossGap(const TrackedVehicleSettings& vehicle, double width, double timeout = 20);
+
+/// Standing across a side slope.
+struct SideSlopeResult {
+  bool tipped = false;  ///< rolled past 60 degrees
+  double roll_deg = 0;  ///< largest roll seen
+  double slide_m = 0;   ///< how far it slid down the slope
+};
+/// Parks across a `slope_deg` slope (its left side uphill) for `seconds`.
+SideSlopeResult standOnSideSlope(const TrackedVehicleSettings& vehicle, double slope_deg,
+                                 double seconds = 6);
+
+/// Accelerating from rest and braking from top speed on the flat.
+struct SpeedResult {
+  double top_speed = 0;     ///< steady forward speed at full throttle (m/s)
+  double time_to_90_s = 0;  ///< from rest to 90 % of it (s)
+  double braking_m = 0;     ///< coasting to a stop with the throttle released (m)
+  double braking_s = 0;     ///< how long that took (s)
+};
+/// Full throttle in `gear` for 8 s, then the throttle released until the vehicle stops.
+SpeedResult accelerateAndStop(const TrackedVehicleSettings& vehicle, Gear gear);
 
 /// A front wheel's trace over a step (the paper's Fig. 3).
 struct WheelTrace {

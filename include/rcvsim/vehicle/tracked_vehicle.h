@@ -87,15 +87,18 @@ class TrackedVehicle {
   void addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn);
   void driveWheels(const ControlFrame& control, double dt);
   void applyRollingResistance();
+  void driveGuards(double dt);
 
   PhysicsWorld& physics_;
   TrackedVehicleSettings settings_;
   std::vector<BodyId> bodies_;
   std::vector<Wheel> wheels_;
   double chassis_mass_ = 0;
-  uint32_t guard_children_ = 0;  ///< a bit per guard child index of the chassis compound
-  int spike_child_ = -1;         ///< compound child of the spike, -1 when none is fitted
-  int shield_child_ = -1;        ///< compound child of the shield, -1 when none is fitted
+  uint32_t guard_children_ = 0;      ///< a bit per guard child index of the chassis compound
+  int guard_child_[2] = {-1, -1};    ///< the left and right guard's child index
+  double track_target_[2] = {0, 0};  ///< each track's commanded speed this step (m/s)
+  int spike_child_ = -1;             ///< compound child of the spike, -1 when none is fitted
+  int shield_child_ = -1;            ///< compound child of the shield, -1 when none is fitted
   ControlFrame last_control_;
 };
 

@@ -42,9 +42,26 @@ struct TrackGuard {
   double friction = 0.0;
 };
 
+/// One figure of a data sheet as the manufacturer states it.
+struct ClaimedFigure {
+  std::string key;   ///< the figure, as rcvsim-bench proving-ground names it ("step_m")
+  double value = 0;  ///< the value claimed, in the figure's unit
+};
+
+/// What a vehicle is said to do: a vehicle file's `[capabilities]`. The proving-ground bench
+/// measures the same figures and fails where they differ by more than the tolerance.
+struct Capabilities {
+  std::vector<ClaimedFigure> claimed;  ///< the figures claimed, in data-sheet order
+  double tolerance = 0.15;             ///< largest relative difference accepted (0.15: 15 %)
+};
+
+/// The keys of the data sheet's figures, in its order (also `[capabilities]`' keys).
+const std::vector<std::string>& capabilityKeys();
+
 /// Geometry, mass, drive and friction of the rig. Everything has a sensible default.
 struct TrackedVehicleSettings {
   std::string name = "MV-3 class";  ///< display name
+  Capabilities capabilities;        ///< what the vehicle is said to do (none by default)
 
   // body
   double mass_kg = 5600.0;           ///< total mass including the wheels (kg)
