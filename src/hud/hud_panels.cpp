@@ -236,9 +236,14 @@ void drawLinkStatus(const SimSnapshot& snap) {
                         lit ? kText : withAlpha(kDim, 0.35f));
   }
   ImGui::Dummy(ImVec2(32.0f, h));
-  ImGui::TextColored(ImColor(kDim), "%s  %.0f ms  %.0f kbit/s  loss %.0f %%",
-                     linkKindName(link.settings.kind), link.settings.latency_ms,
-                     link.bandwidth_bps / 1000, 100 * link.loss);
+  // an analogue picture has no delay and no bit rate: the figures are its command link's
+  if (link.settings.kind == LinkKind::Analogue)
+    ImGui::TextColored(ImColor(kDim), "analogue video  commands %.0f ms  loss %.0f %%",
+                       link.settings.latency_ms, 100 * link.loss);
+  else
+    ImGui::TextColored(ImColor(kDim), "%s  %.0f ms  %.0f kbit/s  loss %.0f %%",
+                       linkKindName(link.settings.kind), link.settings.latency_ms,
+                       link.bandwidth_bps / 1000, 100 * link.loss);
   if (link.control_stopped) {
     ImGui::PushFont(font(UiFont::Heading));
     ImGui::TextColored(ImColor(withAlpha(kDanger, blink ? 1.0f : 0.35f)), "FAILSAFE STOP");
