@@ -24,24 +24,24 @@ enum class FeedState : uint8_t {
 
 /// What the operator's side shows for one feed.
 struct FeedView {
-  Image image;                  ///< the decoded (or degraded) picture; empty before the first
+  Image image;  ///< the decoded (or degraded) picture; empty before the first
   FeedState state = FeedState::NoSignal;  ///< how it stands
-  double age_s = 0.0;           ///< since the shown frame was captured (s)
-  uint64_t revision = 0;        ///< grows each time `image` changes (for texture uploads)
+  double age_s = 0.0;                     ///< since the shown frame was captured (s)
+  uint64_t revision = 0;                  ///< grows each time `image` changes (for texture uploads)
 };
 
 /// What crossed the link for one feed so far.
 struct FeedStats {
-  uint64_t frames_sent = 0;       ///< frames encoded and put on the link
-  uint64_t frames_shown = 0;      ///< frames that arrived and were decoded
-  uint64_t frames_lost = 0;       ///< frames lost whole (their first packet lost)
-  uint64_t packets_lost = 0;      ///< packets lost inside frames that arrived
-  uint64_t bytes_sent = 0;        ///< encoded bytes put on the link
-  size_t last_frame_bytes = 0;    ///< size of the last encoded frame
-  int quality = 0;                ///< JPEG quality the rate control chose last (1..100)
-  int scale_divisor = 1;          ///< the last frame was sent at 1/N of the camera's size
-  double encode_ms = 0.0;         ///< wall time of the last encode
-  double decode_ms = 0.0;         ///< wall time of the last decode
+  uint64_t frames_sent = 0;     ///< frames encoded and put on the link
+  uint64_t frames_shown = 0;    ///< frames that arrived and were decoded
+  uint64_t frames_lost = 0;     ///< frames lost whole (their first packet lost)
+  uint64_t packets_lost = 0;    ///< packets lost inside frames that arrived
+  uint64_t bytes_sent = 0;      ///< encoded bytes put on the link
+  size_t last_frame_bytes = 0;  ///< size of the last encoded frame
+  int quality = 0;              ///< JPEG quality the rate control chose last (1..100)
+  int scale_divisor = 1;        ///< the last frame was sent at 1/N of the camera's size
+  double encode_ms = 0.0;       ///< wall time of the last encode
+  double decode_ms = 0.0;       ///< wall time of the last decode
 };
 
 /// One link for a vehicle's cameras; feeds are the camera mounts' indices.
