@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <span>
 
 #include "rcvsim/core/log.h"
 #include "rcvsim/input/controls_legend.h"
@@ -193,8 +194,8 @@ UiChoice Session::present(bool draw) {
         timings_.frame_ms.empty() ? 1.0 / 60 : secondsBetween(last_frame_clock_, start);
     ui_->beginFrame(options_.width, options_.height, dt, ui_input_);
     choice = training_->draw(phase_, snapshot, renderer_->layout(), ui_input_);
-    std::vector<std::string> cameras;
-    for (const CameraMount& mount : def_.vehicle.cameras) cameras.push_back(mount.name);
+    // the vehicle's cameras lead the renderer's view names (hud.h)
+    const auto cameras = std::span(renderer_->viewNames()).first(def_.vehicle.cameras.size());
     if (auto command = instructor_.draw(snapshot.link, cameras, renderer_->layout()))
       giveLinkCommand(*command);
   }

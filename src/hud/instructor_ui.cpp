@@ -30,7 +30,7 @@ void drawState(const LinkSnapshot& link) {
 }  // namespace
 
 std::optional<LinkCommand> InstructorPanel::draw(const LinkSnapshot& link,
-                                                 const std::vector<std::string>& cameras,
+                                                 std::span<const std::string> cameras,
                                                  const HudLayout& layout) {
   if (!open_) return std::nullopt;
   if (!editing_) settings_ = link.settings;
@@ -88,7 +88,7 @@ std::optional<LinkCommand> InstructorPanel::drawSettings() {
 }
 
 // faults start now and last the chosen time
-std::optional<LinkCommand> InstructorPanel::drawFaults(const std::vector<std::string>& cameras) {
+std::optional<LinkCommand> InstructorPanel::drawFaults(std::span<const std::string> cameras) {
   ImGui::SliderFloat("fault seconds", &fault_seconds_, 1, 60, "%.0f");
   LinkFault fault;
   fault.duration_s = fault_seconds_;

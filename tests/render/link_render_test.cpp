@@ -11,15 +11,6 @@ namespace {
 
 constexpr int kWidth = 640, kHeight = 360;
 
-GlContext& context() {
-  static std::unique_ptr<GlContext> ctx = [] {
-    auto c = createHeadlessContext();
-    if (!c) ADD_FAILURE() << c.describeErrors();
-    return c ? std::move(c.value()) : nullptr;
-  }();
-  return *ctx;
-}
-
 std::unique_ptr<Renderer> makeRenderer(const test::TestScene& scene) {
   RendererSettings settings;
   settings.width = kWidth;
@@ -27,7 +18,7 @@ std::unique_ptr<Renderer> makeRenderer(const test::TestScene& scene) {
   settings.feed_width = 320;
   Scenery scenery;
   scenery.model = scene.model;
-  auto r = Renderer::create(context(), settings, test::testTerrain(), {}, scenery);
+  auto r = Renderer::create(test::headlessContext(), settings, test::testTerrain(), {}, scenery);
   EXPECT_TRUE(r.ok()) << r.describeErrors();
   return r ? std::move(r.value()) : nullptr;
 }

@@ -19,24 +19,13 @@ namespace {
 
 constexpr int kWidth = 640, kHeight = 360;
 
-// One headless context for these tests. The renderer only asks its context whether it has a
-// window: every renderer here is made and used while this one is current.
-GlContext& context() {
-  static std::unique_ptr<GlContext> ctx = [] {
-    auto c = createHeadlessContext();
-    if (!c) ADD_FAILURE() << c.describeErrors();
-    return c ? std::move(c.value()) : nullptr;
-  }();
-  return *ctx;
-}
-
 std::unique_ptr<Renderer> makeRenderer(const Heightfield& terrain, const SceneModel& model = {}) {
   RendererSettings settings;
   settings.width = kWidth;
   settings.height = kHeight;
   Scenery scenery;
   scenery.model = model;
-  auto r = Renderer::create(context(), settings, terrain, {}, scenery);
+  auto r = Renderer::create(test::headlessContext(), settings, terrain, {}, scenery);
   EXPECT_TRUE(r.ok()) << r.describeErrors();
   return r ? std::move(r.value()) : nullptr;
 }

@@ -19,16 +19,6 @@ namespace {
 
 constexpr int kWidth = 640, kHeight = 360;
 
-// One headless context for the whole binary: creating EGL displays repeatedly is slow.
-GlContext& context() {
-  static std::unique_ptr<GlContext> ctx = [] {
-    auto c = createHeadlessContext();
-    if (!c) ADD_FAILURE() << c.describeErrors();
-    return c ? std::move(c.value()) : nullptr;
-  }();
-  return *ctx;
-}
-
 std::unique_ptr<Renderer> makeRenderer(const Heightfield& terrain,
                                        const TrackedVehicleSettings& vehicle = {},
                                        RendererSettings settings = {},
@@ -37,7 +27,7 @@ std::unique_ptr<Renderer> makeRenderer(const Heightfield& terrain,
   settings.height = settings.height == 720 ? kHeight : settings.height;
   Scenery scenery;
   scenery.model = model;
-  auto r = Renderer::create(context(), settings, terrain, vehicle, scenery);
+  auto r = Renderer::create(test::headlessContext(), settings, terrain, vehicle, scenery);
   EXPECT_TRUE(r.ok()) << r.describeErrors();
   return r ? std::move(r.value()) : nullptr;
 }
@@ -101,9 +91,9 @@ TEST(Hud, LayoutPutsCamerasOnTopAndThirdPersonBottomLeft) {
 }
 
 TEST(Headless, ContextIsGl45CoreOnAnyDriver) {
-  const std::string name = context().rendererName();
+  const std::string name = test::headlessContext().rendererName();
   EXPECT_FALSE(name.empty());
-  EXPECT_FALSE(context().hasWindow());
+  EXPECT_FALSE(test::headlessContext().hasWindow());
 }
 
 TEST(HudFrame, SlotsShowTheirCamerasAndTheActivePassIsSkipped) {
@@ -249,7 +239,7 @@ TEST(Assets, MissingModelIsAnErrorNamingTheFile) {
   RendererSettings settings;
   settings.assets_dir = path.parent_path().string();
   const Heightfield terrain = test::testTerrain();
-  auto renderer = Renderer::create(context(), settings, terrain, {});
+  auto renderer = Renderer::create(test::headlessContext(), settings, terrain, {});
   ASSERT_FALSE(renderer.ok());
   EXPECT_NE(renderer.describeErrors().find("vehicle.gltf"), std::string::npos);
 }
@@ -298,7 +288,7 @@ Image renderGolden(const TrackedVehicleSettings& vehicle, const RendererSettings
                    const test::TestScene& scene, Scenery scenery = {}) {
   const Heightfield terrain = test::testTerrain();
   scenery.model = scene.model;
-  auto r = Renderer::create(context(), settings, terrain, vehicle, scenery);
+  auto r = Renderer::create(test::headlessContext(), settings, terrain, vehicle, scenery);
   EXPECT_TRUE(r.ok()) << r.describeErrors();
   if (!r) return {};
   for (int i = 0; i < 2; ++i) r.value()->render(scene.snapshot, HudState{});  // slots lag a frame

@@ -2,6 +2,8 @@
 // shape placed unevenly around the vehicle so that every camera sees something different.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <memory>
 #include <string>
@@ -10,8 +12,20 @@
 #include "rcvsim/core/heightfield.h"
 #include "rcvsim/core/shape.h"
 #include "rcvsim/core/snapshot.h"
+#include "rcvsim/render/gl_context.h"
 
 namespace rcvsim::test {
+
+/// One headless context for the whole test binary: creating EGL displays repeatedly is slow.
+/// Every renderer of the tests is made and used while it is current.
+inline GlContext& headlessContext() {
+  static std::unique_ptr<GlContext> ctx = [] {
+    auto c = createHeadlessContext();
+    if (!c) ADD_FAILURE() << c.describeErrors();
+    return c ? std::move(c.value()) : nullptr;
+  }();
+  return *ctx;
+}
 
 inline Heightfield testTerrain() {
   Heightfield hf;

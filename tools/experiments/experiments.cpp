@@ -97,8 +97,13 @@ void fillAccelerations(WheelTrace& trace, double dt) {
   }
 }
 
+// from the chassis origin to the front (or rear) of its idlers, along the track (m)
+double idlerReach(const TrackedVehicleSettings& v) {
+  return 0.5 * v.contactLength() + v.idler_offset + v.idler_radius;
+}
+
 double rearmostX(const TrackedVehicleSettings& v, const Pose& chassis) {
-  return chassis.position.x() - 0.5 * v.contactLength() - v.idler_offset - v.idler_radius;
+  return chassis.position.x() - idlerReach(v);
 }
 
 }  // namespace
@@ -173,7 +178,7 @@ TurnResult steadyTurn(const TrackedVehicleSettings& vehicle, double steering) {
 
 CrossingResult climbStep(const TrackedVehicleSettings& vehicle, double height, double timeout) {
   // the step's edge is at x = 0; the vehicle's front idler starts 1 m before it
-  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  const double front = idlerReach(vehicle);
   SimulationDef def = flatGround(vehicle, -1.0 - front);
   def.world.obstacles.push_back(box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));
   const std::unique_ptr<Simulation> made = build(def, flatField());
@@ -194,7 +199,7 @@ CrossingResult climbStep(const TrackedVehicleSettings& vehicle, double height, d
 
 CrossingResult crossBars(const TrackedVehicleSettings& vehicle, double height, double thickness,
                          double spacing, int count, double timeout) {
-  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  const double front = idlerReach(vehicle);
   SimulationDef def = flatGround(vehicle, -front - 0.05);
   for (int i = 0; i < count; ++i)
     def.world.obstacles.push_back(
@@ -237,7 +242,7 @@ SlopeHoldResult holdOnSlope(const TrackedVehicleSettings& vehicle, double slope_
 InclineResult climbIncline(const TrackedVehicleSettings& vehicle, double slope_deg, double friction,
                            Gear gear, double rise, double timeout) {
   const double run = rise / std::tan(slope_deg * M_PI / 180);
-  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  const double front = idlerReach(vehicle);
   // the ramp's foot at x = 0, its top at x = run, the plateau 12 m on from there
   SimulationDef def = flatGround(vehicle, -1.0 - front);
   ObstacleDef ramp = box(ObstacleKind::Ramp, run / 2, {run, 6.0, rise});
@@ -273,7 +278,7 @@ GapResult crossGap(const TrackedVehicleSettings& vehicle, double width, double t
       if (x > 1e-6 && x < width - 1e-6)
         ground.heights[size_t(row * ground.columns + column)] = -depth;
     }
-  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  const double front = idlerReach(vehicle);
   const std::unique_ptr<Simulation> made = build(flatGround(vehicle, -0.5 - front), ground);
   Simulation& sim = *made;
   GapResult result;
@@ -341,7 +346,7 @@ SpeedResult accelerateAndStop(const TrackedVehicleSettings& vehicle, Gear gear) 
 
 WheelTrace traceSphereRigOverStep(const TrackedVehicleSettings& vehicle, double speed,
                                   double height, double step_hz) {
-  const double front = 0.5 * vehicle.contactLength() + vehicle.idler_offset + vehicle.idler_radius;
+  const double front = idlerReach(vehicle);
   SimulationDef def = flatGround(vehicle, -3.0 - front);
   def.step_hz = step_hz;
   def.world.obstacles.push_back(box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));

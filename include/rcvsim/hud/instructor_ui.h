@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,12 @@ class InstructorPanel {
   /// True while the panel is shown.
   bool open() const { return open_; }
   /// Draws the panel over the HUD; returns the command given this frame, if any.
-  std::optional<LinkCommand> draw(const LinkSnapshot& link, const std::vector<std::string>& cameras,
+  std::optional<LinkCommand> draw(const LinkSnapshot& link, std::span<const std::string> cameras,
                                   const HudLayout& layout);
 
  private:
   std::optional<LinkCommand> drawSettings();
-  std::optional<LinkCommand> drawFaults(const std::vector<std::string>& cameras);
+  std::optional<LinkCommand> drawFaults(std::span<const std::string> cameras);
 
   bool open_ = false;
   bool editing_ = false;  // the settings below differ from the link's
