@@ -443,18 +443,26 @@ std::vector<ContactImpulse> PhysicsWorld::contactImpulses(double min_impulse) co
   return out;
 }
 
-std::vector<bool> PhysicsWorld::inContact(std::span<const BodyId> bodies) const {
-  std::vector<bool> contact(bodies.size(), false);
+std::vector<Vec3> PhysicsWorld::normalImpulses(std::span<const BodyId> bodies) const {
+  std::vector<Vec3> impulse(bodies.size(), Vec3::Zero());
   std::vector<const btRigidBody*> live(bodies.size());
   for (size_t i = 0; i < bodies.size(); ++i) live[i] = impl_->live(bodies[i]);
   const int manifolds = impl_->dispatcher.getNumManifolds();
   for (int m = 0; m < manifolds; ++m) {
     const btPersistentManifold* manifold = impl_->dispatcher.getManifoldByIndexInternal(m);
-    if (manifold->getNumContacts() == 0) continue;
-    for (size_t i = 0; i < live.size(); ++i)
-      if (manifold->getBody0() == live[i] || manifold->getBody1() == live[i]) contact[i] = true;
+    // Bullet's normal points from body 1 to body 0: it pushes body 0 along it
+    btVector3 total(0, 0, 0);
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      total += point.m_normalWorldOnB * point.getAppliedImpulse();
+    }
+    if (total.isZero()) continue;
+    for (size_t i = 0; i < live.size(); ++i) {
+      if (manifold->getBody0() == live[i]) impulse[i] += fromBt(total);
+      if (manifold->getBody1() == live[i]) impulse[i] -= fromBt(total);
+    }
   }
-  return contact;
+  return impulse;
 }
 
 std::vector<ContactPoint> PhysicsWorld::contactPoints(BodyId id) const {

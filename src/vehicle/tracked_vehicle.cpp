@@ -38,6 +38,15 @@ constexpr double kTorqueRampShare = 0.25;
 constexpr double kRollingSmoothing = 0.05;
 // slip (m/s) at which a guard's pull reaches the track's full friction: a smooth Coulomb law
 constexpr double kGuardSlipSpeed = 0.05;
+// The share of a track's drive force its wheels split evenly; the rest goes to each wheel by the
+// load it carried in the last step (its contacts' push along the chassis' up). A track's belt
+// carries the sprocket's pull to where the vehicle's weight presses it onto the ground, so the
+// wheels on a crest that carry the whole vehicle push with most of the track's force; the even
+// part keeps the unloaded wheels turning with the belt.
+constexpr double kEvenDriveShare = 0.25;
+// and no wheel more than three even shares: a piece of rubble wedged under one wheel can take
+// more than the vehicle's weight, and the whole track's force on a 40 kg wheel throws it about
+constexpr double kMostDriveShares = 3.0;
 // guard and spike slides are thin hulls: a small margin keeps their faces where they are drawn
 constexpr double kThinHullMargin = 0.005;
 
@@ -184,13 +193,21 @@ void TrackedVehicle::addWheel(Side side, const Vec3& offset, double radius, cons
 }
 
 void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
-  driveWheels(control, dt);
+  std::vector<BodyId> wheel_bodies;
+  for (const Wheel& wheel : wheels_) wheel_bodies.push_back(wheel.body);
+  // a wheel's load: the part of its contacts' push that holds the vehicle up off the ground
+  const Vec3 up = physics_.toWorldDirection(chassis(), Vec3::UnitZ());
+  std::vector<double> loads;
+  for (const Vec3& push : physics_.normalImpulses(wheel_bodies))
+    loads.push_back(push.isZero() ? 0.0 : std::max(push.dot(up), 1e-9));
+  driveWheels(control, dt, loads);
   driveGuards(dt);
-  applyRollingResistance();
+  applyRollingResistance(loads);
   last_control_ = control;
 }
 
-void TrackedVehicle::driveWheels(const ControlFrame& control, double dt) {
+void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
+                                 const std::vector<double>& loads) {
   const TrackedVehicleSettings& s = settings_;
   const int gear = control.gear == Gear::Low ? 1 : 0;
   const double throttle = std::clamp<double>(control.throttle, -1, 1);
@@ -198,16 +215,25 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt) {
   // steering right speeds the left track up and slows the right one; at zero throttle it pivots
   const double command[2] = {std::clamp(throttle + s.steering_gain * steering, -1.0, 1.0),
                              std::clamp(throttle - s.steering_gain * steering, -1.0, 1.0)};
-  const double per_wheel_force =
-      (control.handbrake ? s.brake_force : s.gear_max_force[gear]) / (2.0 * s.road_wheels_per_side);
+  const double track_force = 0.5 * (control.handbrake ? s.brake_force : s.gear_max_force[gear]);
+  double side_load[2] = {0, 0};
+  for (size_t w = 0; w < wheels_.size(); ++w) side_load[int(wheels_[w].side)] += loads[w];
+  const double wheels_per_side = 0.5 * double(wheels_.size());
   const Vec3 axle = physics_.toWorldDirection(chassis(), Vec3::UnitY());
   for (int side = 0; side < 2; ++side)
     track_target_[side] = control.handbrake ? 0.0 : command[side] * s.gear_max_speed[gear];
-  for (const Wheel& wheel : wheels_) {
+  for (size_t w = 0; w < wheels_.size(); ++w) {
+    const Wheel& wheel = wheels_[w];
     const double target_speed =
         control.handbrake ? 0.0 : command[int(wheel.side)] * s.gear_max_speed[gear];
     const double target_omega = target_speed / wheel.radius;
-    const double max_torque = per_wheel_force * wheel.radius;
+    const double load = side_load[int(wheel.side)];
+    const double share =
+        load > 0
+            ? std::min(kEvenDriveShare / wheels_per_side + (1 - kEvenDriveShare) * loads[w] / load,
+                       kMostDriveShares / wheels_per_side)
+            : 1 / wheels_per_side;
+    const double max_torque = share * track_force * wheel.radius;
     // The handbrake locks each hinge at its current angle. A motor held at zero speed lets a
     // 40 kg wheel under a 5 t body creep (the solver does not converge on that mass ratio:
     // 2.5 cm/s on a 15 degree slope); a limit also corrects the position back, so it holds.
@@ -262,13 +288,10 @@ void TrackedVehicle::driveGuards(double dt) {
 }
 
 // a force on each track against its ground speed while it touches ground
-void TrackedVehicle::applyRollingResistance() {
+void TrackedVehicle::applyRollingResistance(const std::vector<double>& loads) {
   const TrackedVehicleSettings& s = settings_;
-  std::vector<BodyId> wheel_bodies;
-  for (const Wheel& wheel : wheels_) wheel_bodies.push_back(wheel.body);
-  const std::vector<bool> contact = physics_.inContact(wheel_bodies);
   bool side_grounded[2] = {false, false};
-  for (size_t w = 0; w < wheels_.size(); ++w) side_grounded[int(wheels_[w].side)] |= contact[w];
+  for (size_t w = 0; w < wheels_.size(); ++w) side_grounded[int(wheels_[w].side)] |= loads[w] > 0;
   const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
   const double weight = s.mass_kg * physics_.settings().gravity.norm();
   for (Side side : {Side::Left, Side::Right}) {

@@ -175,16 +175,18 @@ TEST(PhysicsWorld, AChildWithItsOwnFrictionSlidesWhereTheRestWouldGrip) {
   }
 }
 
-TEST(PhysicsWorld, InContactTellsWhichBodiesTouchSomething) {
+TEST(PhysicsWorld, NormalImpulsesGiveTheLoadEachBodyRestsWith) {
   PhysicsWorld physics;
   physics.createHeightfield(test::flatGround(41, 41, 0.5), 0.8);
   const BodyId resting = physics.createSphere(dynamicAt({0, 0, 0.2}), 0.2);
   const BodyId flying = physics.createSphere(dynamicAt({3, 0, 5}), 0.2);
-  run(physics, 0.2);
+  run(physics, 0.5);
   const std::vector<BodyId> bodies = {resting, flying};
-  const std::vector<bool> touching = physics.inContact(bodies);
-  EXPECT_TRUE(touching[0]);
-  EXPECT_FALSE(touching[1]);
+  const std::vector<Vec3> impulses = physics.normalImpulses(bodies);
+  // at rest, the ground pushes the sphere up with its weight each step
+  EXPECT_NEAR(impulses[0].z(), 10 * 9.81 * kDt, 0.05 * 10 * 9.81 * kDt);
+  EXPECT_NEAR(impulses[0].head<2>().norm(), 0.0, 1e-6);
+  EXPECT_TRUE(impulses[1].isZero());
 }
 
 TEST(PhysicsWorld, ForcesAndVelocitiesAtAPointFollowTheBodysFrame) {

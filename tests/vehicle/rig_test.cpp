@@ -42,8 +42,8 @@ TEST(Rig, CrossesBarPatternWithGuardAndJamsWithout) {
   TrackedVehicleSettings unguarded;
   unguarded.guard.reset();
   const double pitch = guarded.road_wheel_pitch;
-  EXPECT_TRUE(crossBars(guarded, 0.10, 0.04, pitch, 8).crossed);
-  EXPECT_FALSE(crossBars(unguarded, 0.10, 0.04, pitch, 8).crossed);
+  EXPECT_TRUE(crossBars(guarded, 0.14, 0.04, pitch, 8).crossed);
+  EXPECT_FALSE(crossBars(unguarded, 0.14, 0.04, pitch, 8).crossed);
 }
 
 // the proving ground's crest case: a ramp that ends on a plateau. Balanced on the crest, the
@@ -57,6 +57,20 @@ TEST(Rig, GoesOverTheCrestOfAnInclineOntoItsPlateau) {
   }
   // beyond the data sheet: 45 degrees is past the traction limit (atan 0.8 = 38.7 degrees)
   EXPECT_FALSE(climbIncline(mv3, 45.0, 0.8).climbed);
+}
+
+// The climb limit is the traction limit: Bullet multiplies the two frictions, so tracks of 0.8
+// on a ramp of 0.8 hold at most atan(0.64) = 32.6 degrees. Two degrees short of it the rig goes
+// up and over the crest; two degrees past it, it slides back (each wheel takes its track's
+// force by the load it carries, so the wheels on the crest are not starved).
+TEST(Rig, ClimbsToTheTractionLimitAndNoFurther) {
+  const TrackedVehicleSettings mv3;
+  const double limit_deg = std::atan(mv3.track_friction * 0.8) * 180 / M_PI;
+  const InclineResult below = climbIncline(mv3, limit_deg - 2, 0.8);
+  EXPECT_TRUE(below.climbed) << limit_deg - 2 << " deg: " << below.progress_m << " m in "
+                             << below.seconds << " s";
+  const InclineResult above = climbIncline(mv3, limit_deg + 2, 0.8);
+  EXPECT_FALSE(above.climbed) << limit_deg + 2 << " deg: " << above.progress_m << " m";
 }
 
 TEST(Rig, GuardContactsHaveTheGuardsFriction) {

@@ -190,8 +190,9 @@ class PhysicsWorld {
 
   /// Every contact of the last step with a total normal impulse of at least `min_impulse`.
   std::vector<ContactImpulse> contactImpulses(double min_impulse) const;
-  /// For each body, whether it touches any other body now (one pass over the contacts).
-  std::vector<bool> inContact(std::span<const BodyId> bodies) const;
+  /// For each body, the sum of the normal impulses its contacts pushed it with in the last step
+  /// (world, N s; zero where it touches nothing), in one pass over the contacts.
+  std::vector<Vec3> normalImpulses(std::span<const BodyId> bodies) const;
   /// Every contact point of a body now.
   std::vector<ContactPoint> contactPoints(BodyId id) const;
   /// Live bodies whose shape overlaps a box at `pose` with the given half sizes.

@@ -85,8 +85,9 @@ class TrackedVehicle {
   void buildChassis(const Pose& spawn, const FittedTools& tools);
   ShapeInfo chassisShape(const FittedTools& tools);
   void addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn);
-  void driveWheels(const ControlFrame& control, double dt);
-  void applyRollingResistance();
+  /// `loads`: each wheel's normal impulse in the last step, in wheels_ order
+  void driveWheels(const ControlFrame& control, double dt, const std::vector<double>& loads);
+  void applyRollingResistance(const std::vector<double>& loads);
   void driveGuards(double dt);
 
   PhysicsWorld& physics_;
