@@ -107,18 +107,28 @@ Json metricsJson(const RunMetrics& m, const std::vector<std::string>& views) {
       {"resets", m.resets},
       {"camera_switches", m.camera_switches},
       {"camera_time_s", camera_time},
-      {"objectives_met_pct", finiteJson(m.objectives_met_pct)}};
+      {"objectives_met_pct", finiteJson(m.objectives_met_pct)},
+      {"repetitions", m.repetitions},
+      {"repetition_faults", m.repetition_faults},
+      {"repetition_time_s", finiteJson(m.repetition_time_s)}};
 }
 
 Json objectivesJson(const SimulationDef& def, const std::vector<ObjectiveSnapshot>& objectives) {
   Json out = Json::array();
   for (size_t i = 0; i < objectives.size() && i < def.objectives.size(); ++i) {
     const ObjectiveSnapshot& o = objectives[i];
-    out.push_back({{"description", o.description},
-                   {"kind", objectiveKindName(def.objectives[i].kind)},
-                   {"state", objectiveStateName(o.state)},
-                   {"settled_s", o.settled_time >= 0 ? finiteJson(o.settled_time) : Json(nullptr)},
-                   {"optional", o.optional}});
+    Json entry = {{"description", o.description},
+                  {"kind", objectiveKindName(def.objectives[i].kind)},
+                  {"state", objectiveStateName(o.state)},
+                  {"settled_s", o.settled_time >= 0 ? finiteJson(o.settled_time) : Json(nullptr)},
+                  {"optional", o.optional}};
+    if (def.objectives[i].kind == ObjectiveKind::RepeatLane) {
+      entry["repetitions"] = o.repetitions;
+      entry["repetitions_asked"] = def.objectives[i].repetitions;
+      entry["faults"] = o.repetition_faults;
+      entry["mean_repetition_s"] = finiteJson(o.repetition_time_s);
+    }
+    out.push_back(std::move(entry));
   }
   return out;
 }

@@ -33,6 +33,9 @@ const std::initializer_list<std::pair<const char*, Metric>> kMetrics = {
     {"camera_switches", Metric::CameraSwitches},
     {"camera_time_s", Metric::CameraTimeS},
     {"objectives_met_pct", Metric::ObjectivesMetPct},
+    {"repetitions", Metric::Repetitions},
+    {"repetition_faults", Metric::RepetitionFaults},
+    {"repetition_time_s", Metric::RepetitionTimeS},
     {"speed_mps", Metric::SpeedMps},
     {"tilt_deg", Metric::TiltDeg},
     {"rope_tension_n", Metric::RopeTensionN}};
@@ -49,11 +52,13 @@ Skill defaultSkill(Metric m) {
     case Metric::TimeS:
     case Metric::IdleS:
     case Metric::MeanSpeedMps:
+    case Metric::RepetitionTimeS:
       return Skill::Time;
     case Metric::CameraSwitches:
     case Metric::CameraTimeS:
       return Skill::Camera;
     case Metric::ObjectivesMetPct:
+    case Metric::Repetitions:
     case Metric::LaneDeviationM:
     case Metric::ExpertDeviationM:
     case Metric::DistanceM:
@@ -85,7 +90,7 @@ bool asks(const SimulationDef& def, ObjectiveKind kind) {
 
 bool higherIsBetter(Metric metric) {
   return metric == Metric::ObjectivesMetPct || metric == Metric::CameraSwitches ||
-         metric == Metric::CameraTimeS;
+         metric == Metric::CameraTimeS || metric == Metric::Repetitions;
 }
 
 bool isSignal(Metric metric) {
@@ -133,6 +138,15 @@ std::vector<CriterionDef> defaultCriteria(const SimulationDef& def, double exper
     out.push_back(criterion(Metric::RopeOverTensionS, 0, 2));
   if (asks(def, ObjectiveKind::KeepInLane))
     out.push_back(criterion(Metric::LaneDeviationM, 0, 2, 2));
+  // a test lane is scored as the test methods score it: repetitions, and the faults that voided
+  // some
+  int asked = 0;
+  for (const Objective& o : def.objectives)
+    if (o.kind == ObjectiveKind::RepeatLane && !o.optional) asked += o.repetitions;
+  if (asked > 0) {
+    out.push_back(criterion(Metric::Repetitions, asked, 0.5 * asked, 2));
+    out.push_back(criterion(Metric::RepetitionFaults, 0, 2, 2));
+  }
   const bool breakables = std::any_of(def.props.begin(), def.props.end(),
                                       [](const PropDef& p) { return p.breakable.has_value(); });
   if (breakables) out.push_back(criterion(Metric::BrokenNotTarget, 0, 1));

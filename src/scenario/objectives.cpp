@@ -17,6 +17,7 @@ const std::initializer_list<std::pair<const char*, ObjectiveKind>> kObjectiveKin
     {"break_through", ObjectiveKind::BreakThrough},
     {"stop_in_zone", ObjectiveKind::StopInZone},
     {"keep_in_lane", ObjectiveKind::KeepInLane},
+    {"repeat_lane", ObjectiveKind::RepeatLane},
     {"max_speed", ObjectiveKind::MaxSpeed},
     {"avoid_hit", ObjectiveKind::AvoidHit},
     {"avoid_zone", ObjectiveKind::AvoidZone}};
@@ -39,6 +40,7 @@ KindNeeds needsOf(ObjectiveKind kind) {
     case ObjectiveKind::StopInZone:
       return {true, false, false, true, false};
     case ObjectiveKind::KeepInLane:
+    case ObjectiveKind::RepeatLane:
       return {false, false, false, false, true};
     case ObjectiveKind::MaxSpeed:
       return {false, false, true, false, false};
@@ -100,7 +102,10 @@ void checkKeys(Reader& t, const Objective& o, const KindNeeds& needs) {
   only(needs.speed, false, "speed");
   only(needs.hold, false, "hold_s");
   only(needs.lane, false, "lane");
-  only(false, o.kind == ObjectiveKind::KeepInLane, "grace_s");
+  const bool lane = o.kind == ObjectiveKind::KeepInLane || o.kind == ObjectiveKind::RepeatLane;
+  only(false, lane, "grace_s");
+  only(false, o.kind == ObjectiveKind::RepeatLane, "repetitions");
+  only(false, o.kind == ObjectiveKind::RepeatLane, "out_and_back");
   only(false, o.kind == ObjectiveKind::MaxSpeed, "applies");
   only(false, o.kind == ObjectiveKind::AvoidHit, "avoid");
   only(false, o.kind == ObjectiveKind::AvoidHit, "avoid_tag");
@@ -133,6 +138,8 @@ void readObjective(Reader& t, Scenario& s, const Names& names) {
             {"towing", SpeedApplies::Towing}});
   t.number("hold_s", o.hold_s, 0.5, 600.0);
   t.number("grace_s", o.grace_s, 0.0, 60.0);
+  t.integer("repetitions", o.repetitions, 1, 100);
+  t.boolean("out_and_back", o.out_and_back);
   t.string("after", o.after);
   t.boolean("optional", o.optional);
   if (!t.schema() && has_kind) {
@@ -230,6 +237,8 @@ std::string describeObjective(const Objective& o) {
       return "stop in the zone for " + std::to_string(int(o.hold_s)) + " s";
     case ObjectiveKind::KeepInLane:
       return "keep to the lane";
+    case ObjectiveKind::RepeatLane:
+      return o.out_and_back ? "drive the lane to its end and back" : "drive the lane to its end";
     case ObjectiveKind::MaxSpeed:
       return "stay below " + std::to_string(o.speed_mps).substr(0, 3) + " m/s";
     case ObjectiveKind::AvoidHit:

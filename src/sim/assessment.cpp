@@ -122,6 +122,12 @@ double metricValue(const RunMetrics& m, const CriterionDef& c, double band_secon
       return 0.0;
     case Metric::ObjectivesMetPct:
       return m.objectives_met_pct;
+    case Metric::Repetitions:
+      return m.repetitions;
+    case Metric::RepetitionFaults:
+      return m.repetition_faults;
+    case Metric::RepetitionTimeS:
+      return m.repetition_time_s;
     case Metric::SpeedMps:
     case Metric::TiltDeg:
     case Metric::RopeTensionN:
@@ -268,12 +274,17 @@ Assessment Assessor::assess(const Simulation& sim, const ExpertPath* expert) con
      : k.impulse >= kModerateImpulse ? m.moderate
                                      : m.light)++;
   int counted = 0, met = 0;
+  double repetition_time_sum = 0;
   for (const ObjectiveSnapshot& o : sim.snapshot().objectives) {
+    m.repetitions += o.repetitions;
+    m.repetition_faults += o.repetition_faults;
+    repetition_time_sum += o.repetitions * o.repetition_time_s;
     if (o.optional) continue;
     ++counted;
     met += o.state == ObjectiveState::Done;
   }
   m.objectives_met_pct = counted ? 100.0 * met / counted : 100.0;
+  m.repetition_time_s = m.repetitions > 0 ? repetition_time_sum / m.repetitions : m.time_s;
   if (expert && !series_.x.empty()) {
     double sum = 0;
     for (size_t i = 0; i < series_.x.size(); ++i)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "rcvsim/core/tilt.h"
 #include "rcvsim/scenario/scenario.h"
 
 namespace rcvsim {
@@ -105,9 +106,64 @@ bool ObjectiveTracker::goalMet(size_t i, const ObjectiveInputs& in) {
       }
       return (at - o.zone->points.back()).norm() <= 0.5 * o.zone->width;
     }
+    case ObjectiveKind::RepeatLane:
+      return repeatLane(open, o, in);
     default:
       return false;
   }
+}
+
+// A repetition starts when the chassis leaves the start (within half the lane's width of its first
+// point), reaches the end and, out and back, comes back to the start. As in the standard test
+// lanes, a fault voids the repetition under way and the next one starts from the start again: a
+// reset, a tip-over, or longer than `grace_s` outside the lane. Turning back before the end is
+// no fault; the repetition just starts again.
+bool ObjectiveTracker::repeatLane(Open& open, const Objective& o, const ObjectiveInputs& in) const {
+  using Leg = Open::Leg;
+  const Region& lane = *o.zone;
+  const GroundPoint at = in.chassis.position.head<2>();
+  const double reach = 0.5 * lane.width;
+  const bool at_start = (at - lane.points.front()).norm() <= reach;
+  const bool at_end = (at - lane.points.back()).norm() <= reach;
+  const bool under_way = open.leg == Leg::Out || open.leg == Leg::Back;
+  open.outside_s = !under_way || lane.contains(at) ? 0.0 : open.outside_s + in.dt;
+  const bool reset = in.resets != open.resets_seen;
+  open.resets_seen = in.resets;
+  const double tip_risk =
+      tiltOf(in.chassis, def_.vehicle.tipOverRollDeg(), def_.vehicle.tipOverPitchDeg()).risk;
+  if (under_way && (reset || tip_risk >= 1.0 || open.outside_s > o.grace_s)) {
+    ++open.faults;
+    open.leg = Leg::ToStart;
+    return false;
+  }
+  auto finish = [&] {
+    ++open.repetitions;
+    open.repetition_time_sum += in.time - open.leg_start;
+    open.leg = Leg::ToStart;
+  };
+  switch (open.leg) {
+    case Leg::ToStart:
+      if (at_start) open.leg = Leg::AtStart;
+      break;
+    case Leg::AtStart:
+      if (!at_start) {
+        open.leg = Leg::Out;
+        open.leg_start = in.time;
+      }
+      break;
+    case Leg::Out:
+      if (at_end && o.out_and_back)
+        open.leg = Leg::Back;
+      else if (at_end)
+        finish();
+      else if (at_start)
+        open.leg = Leg::AtStart;
+      break;
+    case Leg::Back:
+      if (at_start) finish();
+      break;
+  }
+  return open.repetitions >= o.repetitions;
 }
 
 int ObjectiveTracker::currentGoal() const {
@@ -185,6 +241,23 @@ std::vector<ObjectiveSnapshot> ObjectiveTracker::snapshots(const ObjectiveInputs
     snap.settled_time = open_[i].settled_time;
     if (o.kind == ObjectiveKind::StopInZone)
       snap.progress = std::min(1.0, open_[i].held_s / o.hold_s);
+    if (o.kind == ObjectiveKind::RepeatLane) {
+      const Open& open = open_[i];
+      snap.repetitions = open.repetitions;
+      snap.repetition_faults = open.faults;
+      if (open.repetitions > 0)
+        snap.repetition_time_s = open.repetition_time_sum / open.repetitions;
+      snap.progress = std::min(1.0, double(open.repetitions) / o.repetitions);
+      // "2 of 5, 1 fault": what the HUD's objective line shows as the lane is driven
+      std::string& text = snap.description;
+      text += ": ";
+      text += std::to_string(open.repetitions);
+      text += " of ";
+      text += std::to_string(o.repetitions);
+      text += ", ";
+      text += std::to_string(open.faults);
+      text += open.faults == 1 ? " fault" : " faults";
+    }
     if (o.zone) {
       ZoneSnapshot zone;
       zone.outline = o.zone->outline();

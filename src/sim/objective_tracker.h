@@ -1,6 +1,7 @@
 // Internal to src/sim: the scenario's objectives scored step by step, and the run's result.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "rcvsim/core/event.h"
@@ -20,6 +21,7 @@ struct ObjectiveInputs {
   const std::vector<Vec3>* prop_positions = nullptr;    ///< where each whole prop is now
   const std::vector<bool>* obstacle_touched = nullptr;  ///< by ObstacleId, since the start
   bool carrying = false, towing = false;                ///< what the vehicle holds
+  int resets = 0;  ///< vehicle resets so far, by the guard or the operator
 };
 
 class ObjectiveTracker {
@@ -38,11 +40,18 @@ class ObjectiveTracker {
     double settled_time = -1.0;
     double held_s = 0.0;     ///< stop_in_zone: standing still in the zone so far
     bool entered = false;    ///< keep_in_lane: the lane was entered
-    double outside_s = 0.0;  ///< keep_in_lane: outside it since
+    double outside_s = 0.0;  ///< keep_in_lane, repeat_lane: outside it since
+    // repeat_lane: where the repetition under way stands, and the tallies
+    enum class Leg : uint8_t { ToStart, AtStart, Out, Back } leg = Leg::ToStart;
+    double leg_start = 0.0;  ///< when the repetition under way left the start
+    int repetitions = 0, faults = 0;
+    double repetition_time_sum = 0.0;
+    int resets_seen = 0;
   };
   bool turnHasCome(size_t i) const;
   bool limitBroken(size_t i, const ObjectiveInputs& in) const;
   bool goalMet(size_t i, const ObjectiveInputs& in);
+  bool repeatLane(Open& open, const Objective& o, const ObjectiveInputs& in) const;
   bool avoidedWasHit(const Objective& o, const ObjectiveInputs& in) const;
   void settle(double time, const Vec3& where, std::vector<Event>& events);
   int currentGoal() const;

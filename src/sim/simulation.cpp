@@ -354,6 +354,7 @@ ObjectiveInputs Simulation::objectiveInputs(double dt, const std::vector<Vec3>& 
   in.obstacle_touched = &impl_->interactions->obstaclesTouched();
   in.carrying = impl_->interactions->carrying();
   in.towing = impl_->interactions->towing();
+  in.resets = stability_resets_ + operator_resets_;
   return in;
 }
 

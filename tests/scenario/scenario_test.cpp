@@ -566,6 +566,31 @@ Error errorOn(const Result<Scenario>& r, const std::string& field) {
   return {};
 }
 
+TEST(RepeatLane, ItsKeysAreReadAndOnlyItTakesThem) {
+  Result<Scenario> s = parse(
+      "[[objectives]]\nkind = \"repeat_lane\"\nrepetitions = 7\nout_and_back = false\n"
+      "lane = { points = [[0, 0], [10, 0]], width = 4.0 }\n");
+  ASSERT_TRUE(s.ok()) << s.describeErrors();
+  const Objective& o = s->sim.objectives.at(0);
+  EXPECT_EQ(o.kind, ObjectiveKind::RepeatLane);
+  EXPECT_EQ(o.repetitions, 7);
+  EXPECT_FALSE(o.out_and_back);
+  ASSERT_TRUE(o.zone);
+  EXPECT_EQ(o.zone->points.size(), 2u);
+
+  Result<Scenario> bad = parse(
+      "[[objectives]]\nkind = \"reach_zone\"\nzone = { x = 5, y = 0 }\nrepetitions = 3\n"
+      "[[objectives]]\nkind = \"repeat_lane\"\nrepetitions = 0\n"
+      "lane = { points = [[0, 0], [10, 0]] }\n"
+      "[[objectives]]\nkind = \"repeat_lane\"\n");
+  EXPECT_EQ(errorOn(bad, "objectives[0].repetitions").line, 5);
+  EXPECT_NE(errorOn(bad, "objectives[0].repetitions").message.find("not used by reach_zone"),
+            std::string::npos)
+      << bad.describeErrors();
+  EXPECT_EQ(errorOn(bad, "objectives[1].repetitions").line, 8);
+  EXPECT_EQ(errorOn(bad, "objectives[2].lane").line, 10) << bad.describeErrors();
+}
+
 TEST(LinkKeys, AreReadIntoTheSimulationsLinkAndFaults) {
   Result<Scenario> s = parse(
       "[link]\nkind = \"analogue\"\nlatency_ms = 40\njitter_ms = 5\nbandwidth_kbps = 800\n"

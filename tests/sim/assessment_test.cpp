@@ -118,6 +118,24 @@ grace_s = 60
   EXPECT_NEAR(a.metrics.lane_deviation_m, x - 6.0 - 1.0, 0.15);
 }
 
+TEST(Assessment, ATestLaneIsScoredOnItsRepetitionsAndFaults) {
+  Trial run = runOf(R"(
+[[objectives]]
+kind = "repeat_lane"
+repetitions = 4
+lane = { points = [[0, 0], [8, 0]], width = 4.0 }
+)");
+  ASSERT_TRUE(run.sim);
+  drive(run, test::throttleFrame(1.0), 6.0);  // out to the end, not back
+  const Assessment a = run.assessor->assess(*run.sim);
+  EXPECT_EQ(criterion(a, Metric::Repetitions).def.success, 4);
+  EXPECT_EQ(criterion(a, Metric::Repetitions).actual, 0);
+  EXPECT_EQ(criterion(a, Metric::Repetitions).score, 0) << "none of the four: no marks";
+  EXPECT_EQ(criterion(a, Metric::RepetitionFaults).actual, 0);
+  // with no clean repetition its mean time is the whole run's
+  EXPECT_DOUBLE_EQ(a.metrics.repetition_time_s, run.sim->time());
+}
+
 constexpr const char* kWallAhead = R"(
 [[obstacles]]
 kind = "block"

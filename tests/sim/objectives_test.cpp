@@ -6,6 +6,7 @@
 
 #include "rcvsim/scenario/scenario.h"
 #include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
 #include "simulation_fixture.h"
 
 namespace rcvsim {
@@ -178,6 +179,96 @@ zone = { x = 3.0, y = 0.0, radius = 1.5 }
   drive(*sim, stop, 2.0);
   EXPECT_EQ(stateOf(*sim, 0), ObjectiveState::Done);
   EXPECT_EQ(sim->runState(), RunState::Running);
+}
+
+// a straight test lane 8 m east from the spawn: its start and end are within 2 m of its ends
+constexpr const char* kTestLane = R"(
+[[objectives]]
+kind = "repeat_lane"
+repetitions = 2
+grace_s = 0.5
+lane = { points = [[0, 0], [8, 0]], width = 4.0 }
+)";
+
+// drives forward (or in reverse) until the chassis is past `x` (or before it)
+void driveTo(Simulation& sim, double x, double throttle) {
+  const double until = sim.time() + 30;
+  auto there = [&] {
+    const double at = sim.vehicle().chassisPose().position.x();
+    return throttle > 0 ? at > x : at < x;
+  };
+  while (!there() && sim.time() < until && sim.runState() == RunState::Running)
+    sim.step(forward(throttle));
+  drive(sim, ControlFrame{}, 1.0);  // and stop
+}
+
+TEST(Objectives, ARepeatedLaneCountsEachRunOutAndBackWithItsTime) {
+  auto sim = simulationOf(kTestLane);
+  ASSERT_TRUE(sim);
+  driveTo(*sim, 6.5, 1.0);  // at the end: within 2 m of (8, 0)
+  EXPECT_EQ(sim->snapshot().objectives[0].repetitions, 0) << "out, not back yet";
+  driveTo(*sim, 1.5, -1.0);  // back at the start
+  const ObjectiveSnapshot one = sim->snapshot().objectives[0];
+  EXPECT_EQ(one.repetitions, 1);
+  EXPECT_EQ(one.repetition_faults, 0);
+  // from leaving the start (x > 2) to coming back into it, the stops at either end included
+  EXPECT_GT(one.repetition_time_s, 2 * 4.5 / 1.6);
+  EXPECT_LT(one.repetition_time_s, sim->time());
+  EXPECT_NE(one.description.find("1 of 2, 0 faults"), std::string::npos) << one.description;
+  EXPECT_EQ(sim->runState(), RunState::Running);
+  driveTo(*sim, 6.5, 1.0);
+  driveTo(*sim, 1.5, -1.0);
+  EXPECT_EQ(sim->snapshot().objectives[0].repetitions, 2);
+  EXPECT_EQ(stateOf(*sim, 0), ObjectiveState::Done);
+  EXPECT_EQ(sim->runState(), RunState::Success);
+}
+
+TEST(Objectives, AResetVoidsTheRepetitionAndTheNextStartsFromTheStart) {
+  auto sim = simulationOf(kTestLane);
+  ASSERT_TRUE(sim);
+  driveTo(*sim, 4.0, 1.0);
+  ControlFrame reset;
+  reset.buttons = kButtonResetVehicle;
+  sim->step(reset);
+  drive(*sim, ControlFrame{}, 0.5);
+  EXPECT_EQ(sim->snapshot().objectives[0].repetition_faults, 1);
+  // on from where it was put back, to the end and back: the start was not left afresh
+  driveTo(*sim, 6.5, 1.0);
+  driveTo(*sim, 1.5, -1.0);
+  EXPECT_EQ(sim->snapshot().objectives[0].repetitions, 0);
+  // from the start, a clean one
+  driveTo(*sim, 6.5, 1.0);
+  driveTo(*sim, 1.5, -1.0);
+  const ObjectiveSnapshot after = sim->snapshot().objectives[0];
+  EXPECT_EQ(after.repetitions, 1);
+  EXPECT_EQ(after.repetition_faults, 1);
+}
+
+TEST(Objectives, OutsideTheLaneLongerThanItsGraceIsAFault) {
+  auto sim = simulationOf(kTestLane);
+  ASSERT_TRUE(sim);
+  driveTo(*sim, 3.0, 1.0);
+  ControlFrame turn = forward(1.0);
+  turn.steering = -1.0f;  // hard left, out of the 4 m lane (clear of its end)
+  drive(*sim, turn, 6.0);
+  EXPECT_GT(sim->snapshot().vehicle.chassis.position.y(), 2.0);
+  const ObjectiveSnapshot s = sim->snapshot().objectives[0];
+  EXPECT_EQ(s.repetition_faults, 1);
+  EXPECT_EQ(s.repetitions, 0);
+}
+
+TEST(Objectives, AOneWayLaneCountsOnReachingItsEnd) {
+  auto sim = simulationOf(R"(
+[[objectives]]
+kind = "repeat_lane"
+repetitions = 1
+out_and_back = false
+lane = { points = [[0, 0], [8, 0]], width = 4.0 }
+)");
+  ASSERT_TRUE(sim);
+  driveTo(*sim, 6.5, 1.0);
+  EXPECT_EQ(sim->snapshot().objectives[0].repetitions, 1);
+  EXPECT_EQ(sim->runState(), RunState::Success);
 }
 
 }  // namespace

@@ -80,7 +80,10 @@ struct ObjectiveSnapshot {
   PropId target;                        ///< the prop it is about (tow, carry, break), if any
   Vec3 target_position = Vec3::Zero();  ///< where that prop is now
   double settled_time = -1.0;           ///< when it was met or failed (s); -1 while open
-  double progress = 0.0;                ///< 0..1 for goals held over time (stopping in a zone)
+  double progress = 0.0;           ///< 0..1 for goals held over time or repeated (stopping, lanes)
+  int repetitions = 0;             ///< repeat_lane: clean repetitions so far
+  int repetition_faults = 0;       ///< repeat_lane: repetitions a fault voided
+  double repetition_time_s = 0.0;  ///< repeat_lane: mean time of a clean repetition (s)
   bool done() const { return state == ObjectiveState::Done; }      ///< met
   bool failed() const { return state == ObjectiveState::Failed; }  ///< failed
 };

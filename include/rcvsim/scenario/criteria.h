@@ -37,6 +37,9 @@ enum class Metric : uint8_t {
   CameraSwitches,     ///< changes of the camera on the main view
   CameraTimeS,        ///< time on the camera named `view` (s)
   ObjectivesMetPct,   ///< share of the objectives that count which were met (%)
+  Repetitions,        ///< clean repetitions of repeat_lane lanes
+  RepetitionFaults,   ///< repetitions of repeat_lane lanes a fault voided
+  RepetitionTimeS,    ///< mean time of a clean repetition (s); the run's time when none
   SpeedMps,           ///< ground speed: a signal, assessed as time outside a band
   TiltDeg,            ///< the larger of |roll| and |pitch|: a signal
   RopeTensionN,       ///< the tow rope's pull: a signal

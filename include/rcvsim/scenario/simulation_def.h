@@ -53,6 +53,7 @@ enum class ObjectiveKind {
   BreakThrough,   ///< the target is broken
   StopInZone,     ///< the vehicle stands still in the zone for `hold_s`
   KeepInLane,     ///< from entering the lane to reaching its end, the chassis keeps inside it
+  RepeatLane,     ///< `repetitions` clean runs down the lane (and back): a test lane's score
   MaxSpeed,       ///< limit: the ground speed never passes `speed_mps` (where `applies`)
   AvoidHit,       ///< limit: the vehicle touches none of the named props and obstacles
   AvoidZone,      ///< limit: the chassis never enters the zone (a no-go zone)
@@ -79,9 +80,11 @@ struct Objective {
   double speed_mps = 0.0;          ///< max_speed: the speed not to exceed (m/s)
   SpeedApplies applies = SpeedApplies::Always;  ///< max_speed: where or when it applies
   double hold_s = 0.0;                          ///< stop_in_zone: how long to stand still there (s)
-  double grace_s = 1.0;   ///< keep_in_lane: how long the chassis may be outside (s)
-  std::string after;      ///< counts only once the objective of this name is met
-  bool optional = false;  ///< met or not, it does not decide the run's result
+  double grace_s = 1.0;      ///< keep_in_lane, repeat_lane: how long the chassis may be outside (s)
+  int repetitions = 5;       ///< repeat_lane: clean repetitions asked for
+  bool out_and_back = true;  ///< repeat_lane: a repetition returns to the lane's start
+  std::string after;         ///< counts only once the objective of this name is met
+  bool optional = false;     ///< met or not, it does not decide the run's result
 };
 
 /// Limits past which a body counts as unstable and is reset or removed.

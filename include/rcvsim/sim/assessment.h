@@ -45,9 +45,11 @@ struct RunMetrics {
   double max_tilt_deg = 0, tilt_warning_s = 0, lane_deviation_m = 0, expert_deviation_m = 0;
   double idle_s = 0, rope_over_tension_s = 0;  ///< see Metric (s)
   int steering_reversals = 0, gear_changes = 0, handbrake_uses = 0, broken_not_target = 0;
-  int resets = 0, camera_switches = 0;  ///< see Metric
-  std::vector<double> camera_time_s;    ///< by view index (s)
-  double objectives_met_pct = 0;        ///< see Metric (%)
+  int resets = 0, camera_switches = 0;         ///< see Metric
+  std::vector<double> camera_time_s;           ///< by view index (s)
+  double objectives_met_pct = 0;               ///< see Metric (%)
+  int repetitions = 0, repetition_faults = 0;  ///< see Metric
+  double repetition_time_s = 0;                ///< see Metric (s)
 };
 
 /// How one criterion scored.
