@@ -1,4 +1,5 @@
 add_subdirectory(experiments)
 add_subdirectory(assetgen)
+add_subdirectory(lanegen)
 add_subdirectory(bench)
 add_subdirectory(soundgen)

@@ -28,6 +28,7 @@ ControlFrame WaypointDriver::drive(const Pose& chassis) {
   if (to.head<2>().norm() < settings_.reach_m) {
     ++passed_;
     next_ = settings_.loop ? (next_ + 1) % waypoints_.size() : next_ + 1;
+    aligning_ = settings_.align_deg > 0;
     if (finished()) return frame;
     to = waypoints_[next_] - chassis.position;
   }
@@ -35,8 +36,12 @@ ControlFrame WaypointDriver::drive(const Pose& chassis) {
   const double error = wrapAngle(std::atan2(to.y(), to.x()) - chassis.yaw());
   // steering + turns right, so a waypoint on the left asks for negative steering
   frame.steering = float(std::clamp(-settings_.steering_gain * error, -1.0, 1.0));
-  frame.throttle =
-      std::abs(error) > settings_.pivot_error_deg * M_PI / 180 ? 0.0f : settings_.throttle;
+  aligning_ = aligning_ && std::abs(error) > settings_.align_deg * M_PI / 180;
+  const bool pivot = aligning_ || std::abs(error) > settings_.pivot_error_deg * M_PI / 180;
+  frame.throttle = pivot ? 0.0f : settings_.throttle;
+  // on the spot, at least half steering: the last degrees of an alignment come at a pivot's pace
+  if (aligning_)
+    frame.steering = error > 0 ? std::min(frame.steering, -0.5f) : std::max(frame.steering, 0.5f);
   return frame;
 }
 

@@ -12,9 +12,11 @@ void usage() {
       "usage: rcvsim-bench COMMAND [flags]\n"
       "  rig                      the rig's design choices, side by side\n"
       "  tracks  [--out DIR] [--json FILE]   track-collision experiment (paper Fig. 3)\n"
-      "  physics [--json FILE] [--seconds S] [--repeats N]   microseconds per 1/240 s step\n"
+      "  physics [--json FILE] [--seconds S] [--repeats N] [--case alone|loose|heaped|walls]\n"
+      "                                                   microseconds per 1/240 s step\n"
       "  cameras [--quick] [--out DIR] [--json FILE]   frame time vs cameras (paper Fig. 4)\n"
-      "  proving-ground [--vehicle FILE] [--json FILE]   the vehicle's data sheet, measured\n"
+      "  proving-ground [--vehicle FILE] [--json FILE] [--lanes DIR [--out DIR] [--lanes-only]]\n"
+      "                           the vehicle's data sheet, measured, and the test lanes driven\n"
       "  soak    --scenario FILE [--minutes M] [--render-minutes R]   memory over a long run\n"
       "  record-solution --scenario FILE --plan FILE --out SCRIPT   a plan driven, as a script\n");
 }

@@ -9,9 +9,13 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+
 #include "bench_util.h"
 #include "benches.h"
+#include "canvas.h"
 #include "experiments.h"
+#include "rcvsim/scenario/scenario.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 
 namespace rcvsim::bench {
@@ -20,9 +24,126 @@ namespace {
 
 void usage() {
   std::printf(
-      "usage: rcvsim-bench proving-ground [--vehicle FILE] [--json FILE]\n"
+      "usage: rcvsim-bench proving-ground [--vehicle FILE] [--json FILE] [--lanes DIR] [--out "
+      "DIR]\n"
       "  --vehicle FILE  the vehicle file to measure (default assets/vehicles/mv3.toml)\n"
-      "  --json FILE     the data sheet as JSON\n");
+      "  --json FILE     the data sheet as JSON\n"
+      "  --lanes DIR     also drive the test lanes there (scenarios/proving_ground) and score "
+      "them\n"
+      "  --out DIR       with --lanes: a PNG of each lane's traces there\n"
+      "  --lanes-only    with --lanes: skip the data sheet's manoeuvres\n");
+}
+
+// one lane driven and scored as the test methods score it
+struct LaneScore {
+  std::string lane;
+  int asked = 0;
+  LaneRun run;
+};
+
+// a panel of traces against a shared x: its frame, the range of each axis written at its ends
+void plotPanel(Canvas& c, float x0, float y0, float w, float h, const std::string& title,
+               const std::string& x_unit, const std::vector<double>& xs,
+               const std::vector<std::pair<const std::vector<double>*, uint32_t>>& traces,
+               const std::string& y_unit) {
+  double lo_x = 1e300, hi_x = -1e300, lo = 1e300, hi = -1e300;
+  for (double v : xs) lo_x = std::min(lo_x, v), hi_x = std::max(hi_x, v);
+  for (const auto& [ys, colour] : traces)
+    for (double v : *ys) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (xs.empty()) return;
+  if (hi - lo < 1e-3) lo -= 0.5, hi += 0.5;
+  if (hi_x - lo_x < 1e-3) hi_x = lo_x + 1;
+  const uint32_t grey = 0xff808080, black = 0xff202020;
+  c.line(x0, y0 + h, x0 + w, y0 + h, grey, 1);
+  c.line(x0, y0, x0, y0 + h, grey, 1);
+  if (lo < 0 && hi > 0) {
+    const float zero = y0 + h - float((0 - lo) / (hi - lo)) * h;
+    c.line(x0, zero, x0 + w, zero, grey, 1, 4);
+  }
+  c.text(title, x0, y0 - 22, black);
+  char label[64];
+  std::snprintf(label, sizeof label, "%.2f %s", hi, y_unit.c_str());
+  c.text(label, x0 + 6, y0 + 4, grey, 1.5f);
+  std::snprintf(label, sizeof label, "%.2f %s", lo, y_unit.c_str());
+  c.text(label, x0 + 6, y0 + h - 16, grey, 1.5f);
+  std::snprintf(label, sizeof label, "%.1f %s", lo_x, x_unit.c_str());
+  c.text(label, x0, y0 + h + 6, grey, 1.5f);
+  std::snprintf(label, sizeof label, "%.1f %s", hi_x, x_unit.c_str());
+  c.text(label, x0 + w - 90, y0 + h + 6, grey, 1.5f);
+  for (const auto& [ys, colour] : traces)
+    for (size_t i = 1; i < xs.size() && i < ys->size(); ++i)
+      c.line(x0 + float((xs[i - 1] - lo_x) / (hi_x - lo_x)) * w,
+             y0 + h - float(((*ys)[i - 1] - lo) / (hi - lo)) * h,
+             x0 + float((xs[i] - lo_x) / (hi_x - lo_x)) * w,
+             y0 + h - float(((*ys)[i] - lo) / (hi - lo)) * h, colour, 2);
+}
+
+// the lane's traces: the path seen from above and from the side, the pitch and roll, the speed
+Status plotLane(const LaneScore& s, const std::string& path) {
+  Canvas c(1000, 860);
+  const LaneRun& r = s.run;
+  char title[160];
+  std::snprintf(title, sizeof title, "%s: %d of %d repetitions, %d faults%s", s.lane.c_str(),
+                r.repetitions, s.asked, r.faults, r.stalled ? ", stalled" : "");
+  c.text(title, 30, 16, 0xff202020, 2.5f);
+  const uint32_t blue = 0xffc06020, red = 0xff2020d0, green = 0xff20a020;
+  plotPanel(c, 60, 90, 900, 150, "path from above: y against x", "m", r.x, {{&r.y, blue}}, "m");
+  plotPanel(c, 60, 290, 900, 150, "chassis height against x", "m", r.x, {{&r.z, blue}}, "m");
+  plotPanel(c, 60, 490, 900, 130, "pitch (blue) and roll (red) against time", "s", r.time,
+            {{&r.pitch_deg, blue}, {&r.roll_deg, red}}, "deg");
+  plotPanel(c, 60, 670, 900, 130, "forward speed against time", "s", r.time, {{&r.speed, green}},
+            "m/s");
+  return writePng(path, c.image);
+}
+
+// every lane file in `dir` with a repeat_lane, driven in the low gear (the sustained-speed loop
+// in the normal one) for at most 3 repetitions
+std::vector<LaneScore> driveLanes(const std::string& dir, const TrackedVehicleSettings& vehicle,
+                                  const std::string& out) {
+  std::vector<std::string> files;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error))
+    if (entry.path().extension() == ".toml") files.push_back(entry.path().string());
+  if (error) {
+    std::fprintf(stderr, "cannot read the lanes in %s: %s\n", dir.c_str(), error.message().c_str());
+    return {};
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<LaneScore> scores;
+  std::printf("\nthe test lanes in %s (a committed waypoint driver, 3 repetitions at most):\n",
+              dir.c_str());
+  std::printf("  %-20s %12s %7s %12s %9s  %s\n", "lane", "repetitions", "faults", "mean_rep_s",
+              "driven_s", "end");
+  for (const std::string& file : files) {
+    Result<Scenario> scenario = loadScenario(file, std::string(RCVSIM_SOURCE_DIR) + "/assets");
+    if (!scenario) {
+      std::fprintf(stderr, "%s", scenario.describeErrors().c_str());
+      continue;
+    }
+    SimulationDef def = scenario->sim;
+    const auto lane = std::find_if(def.objectives.begin(), def.objectives.end(),
+                                   [](auto& o) { return o.kind == ObjectiveKind::RepeatLane; });
+    if (lane == def.objectives.end()) continue;
+    def.vehicle = vehicle;
+    LaneScore score;
+    score.lane = std::filesystem::path(file).stem().string();
+    score.asked = std::min(3, lane->repetitions);
+    score.run = driveLane(def, score.asked, 400);
+    const LaneRun& r = score.run;
+    std::printf("  %-20s %8d of %d %7d %12.1f %9.1f  %s\n", score.lane.c_str(), r.repetitions,
+                score.asked, r.faults, r.mean_repetition_s, r.seconds,
+                r.stalled                       ? "stalled"
+                : r.repetitions >= score.asked  ? "done"
+                : r.result == RunState::Running ? "time"
+                                                : runStateName(r.result));
+    std::fflush(stdout);
+    if (!out.empty()) {
+      const Status plotted = plotLane(score, out + "/lane_" + score.lane + ".png");
+      if (!plotted) std::fprintf(stderr, "%s", plotted.describeErrors().c_str());
+    }
+    scores.push_back(std::move(score));
+  }
+  return scores;
 }
 
 // one line of the sheet: what, the measured value, its unit
@@ -147,17 +268,34 @@ std::vector<Figure> measure(const TrackedVehicleSettings& v) {
 int runProvingGround(int argc, char** argv) {
   Flags flags(argc, argv, 2);
   if (flags.has("help")) return usage(), 0;
-  if (!flags.check({"vehicle", "json", "help"})) return usage(), 2;
+  if (!flags.check({"vehicle", "json", "help", "lanes", "out", "lanes-only"})) return usage(), 2;
+  if (flags.has("out") && !flags.has("lanes"))
+    return std::fprintf(stderr, "--out draws the lanes' traces: give --lanes DIR too\n"), 2;
   const std::string path =
       flags.text("vehicle", std::string(RCVSIM_SOURCE_DIR) + "/assets/vehicles/mv3.toml");
   Result<TrackedVehicleSettings> vehicle = loadVehicleSettings(path);
   if (!vehicle) return std::fprintf(stderr, "%s", vehicle.describeErrors().c_str()), 2;
   std::printf("data sheet of %s, measured\n", path.c_str());
-  const std::vector<Figure> sheet = measure(vehicle.value());
+  if (flags.has("lanes-only") && !flags.has("lanes"))
+    return std::fprintf(stderr, "--lanes-only needs --lanes DIR\n"), 2;
+  const std::vector<Figure> sheet =
+      flags.has("lanes-only") ? std::vector<Figure>{} : measure(vehicle.value());
+  std::vector<LaneScore> lanes;
+  if (flags.has("lanes")) {
+    const std::string out = flags.text("out");
+    std::error_code made;
+    if (!out.empty()) std::filesystem::create_directories(out, made);
+    if (made)
+      return std::fprintf(stderr, "cannot make %s: %s\n", out.c_str(), made.message().c_str()), 2;
+    const std::string dir = flags.text("lanes");
+    if (!std::filesystem::is_directory(dir))
+      return std::fprintf(stderr, "--lanes %s: no such folder\n", dir.c_str()), 2;
+    lanes = driveLanes(dir, vehicle.value(), out);
+  }
   // measured against claimed: each claim must hold within the file's tolerance
   const Capabilities& claims = vehicle->capabilities;
   int off = 0;
-  if (!claims.claimed.empty())
+  if (!claims.claimed.empty() && !sheet.empty())
     std::printf("\nagainst [capabilities] (tolerance %.0f %%):\n", 100 * claims.tolerance);
   std::string json_claims;
   for (const ClaimedFigure& claim : claims.claimed) {
@@ -184,12 +322,19 @@ int runProvingGround(int argc, char** argv) {
       json << "    \"" << sheet[i].key << "\": " << sheet[i].value
            << (i + 1 < sheet.size() ? ",\n" : "\n");
     json << "  },\n  \"tolerance\": " << claims.tolerance << ",\n  \"claims\": {\n"
-         << json_claims << (json_claims.empty() ? "" : "\n") << "  }\n}\n";
+         << json_claims << (json_claims.empty() ? "" : "\n") << "  },\n  \"lanes\": {";
+    for (size_t i = 0; i < lanes.size(); ++i) {
+      const LaneRun& r = lanes[i].run;
+      json << (i ? ",\n" : "\n") << "    \"" << lanes[i].lane
+           << "\": {\"repetitions\": " << r.repetitions << ", \"asked\": " << lanes[i].asked
+           << ", \"faults\": " << r.faults << ", \"mean_repetition_s\": " << r.mean_repetition_s
+           << ", \"stalled\": " << (r.stalled ? "true" : "false") << "}";
+    }
+    json << (lanes.empty() ? "" : "\n  ") << "}\n}\n";
     if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;
   }
   if (off) std::printf("%d figure(s) off the claimed data sheet\n", off);
   return off ? 1 : 0;
-  return 0;
 }
 
 }  // namespace rcvsim::bench

@@ -1,10 +1,12 @@
 #include "experiments.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
 #include "rcvsim/core/tilt.h"
 #include "rcvsim/physics/raycast_vehicle.h"
+#include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
@@ -404,6 +406,69 @@ WheelTrace traceRaycastOverStep(const TrackedVehicleSettings& vehicle, double sp
   }
   fillAccelerations(trace, dt);
   return trace;
+}
+
+LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds) {
+  const auto lane_objective =
+      std::find_if(def.objectives.begin(), def.objectives.end(),
+                   [](const Objective& o) { return o.kind == ObjectiveKind::RepeatLane; });
+  RCVSIM_ASSERT(lane_objective != def.objectives.end(), "driveLane needs a repeat_lane");
+  const Objective& lane = *lane_objective;
+  const size_t index = size_t(lane_objective - def.objectives.begin());
+  // out along the points and back along them; a loop goes round
+  std::vector<Vec3> waypoints;
+  for (size_t i = 1; i < lane.zone->points.size(); ++i)
+    waypoints.push_back(Vec3(lane.zone->points[i].x(), lane.zone->points[i].y(), 0));
+  if (lane.out_and_back)
+    for (size_t i = lane.zone->points.size() - 1; i-- > 0;)
+      waypoints.push_back(Vec3(lane.zone->points[i].x(), lane.zone->points[i].y(), 0));
+  const Gear gear = lane.out_and_back ? Gear::Low : Gear::Normal;
+  WaypointSettings drive;
+  // close to each point before turning for the next, so the turns stay inside walled lanes
+  drive.reach_m = 1.0;
+  // square to the next point before it drives on: a walled lane leaves 45 cm a side
+  drive.pivot_error_deg = 30;
+  drive.align_deg = 5;
+  WaypointDriver driver(waypoints, drive);
+  auto sim = Simulation::create(def);
+  RCVSIM_ASSERT(sim.ok(), "a lane's simulation could not be built");
+  Simulation& s = *sim.value();
+  const int asked = std::min(repetitions, lane.repetitions);
+  LaneRun run;
+  std::vector<std::pair<double, Pose>> recent;
+  const int sample_every = std::max(1, int(std::lround(0.1 * def.step_hz)));
+  while (s.time() < seconds && s.runState() == RunState::Running) {
+    ControlFrame control = driver.drive(s.vehicle().chassisPose());
+    control.gear = gear;
+    s.step(control);
+    if (s.stepCount() % uint64_t(sample_every) != 0) continue;
+    const Pose pose = s.vehicle().chassisPose();
+    const Tilt tilt = tiltOf(pose, 90, 90);
+    run.time.push_back(s.time());
+    run.x.push_back(pose.position.x());
+    run.y.push_back(pose.position.y());
+    run.z.push_back(pose.position.z());
+    run.pitch_deg.push_back(tilt.pitch_deg);
+    run.roll_deg.push_back(tilt.roll_deg);
+    run.speed.push_back(s.vehicle().forwardSpeed());
+    if (s.snapshot().objectives[index].repetitions >= asked) break;
+    // stalled: nowhere in 15 s, neither moved nor turned
+    recent.push_back({s.time(), pose});
+    while (recent.front().first < s.time() - 15) recent.erase(recent.begin());
+    const Pose& then = recent.front().second;
+    if (s.time() > 15 && (then.position - pose.position).norm() < 0.3 &&
+        std::abs(wrapAngle(then.yaw() - pose.yaw())) < 10 * M_PI / 180) {
+      run.stalled = true;
+      break;
+    }
+  }
+  const ObjectiveSnapshot snap = s.snapshot().objectives[index];
+  run.repetitions = snap.repetitions;
+  run.faults = snap.repetition_faults;
+  run.mean_repetition_s = snap.repetition_time_s;
+  run.seconds = s.time();
+  run.result = s.runState();
+  return run;
 }
 
 }  // namespace rcvsim

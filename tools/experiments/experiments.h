@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
+#include "rcvsim/core/event.h"
+#include "rcvsim/scenario/simulation_def.h"
 #include "rcvsim/vehicle/vehicle_settings.h"
 
 namespace rcvsim {
@@ -104,6 +106,23 @@ struct SpeedResult {
 };
 /// Full throttle in `gear` for 8 s, then the throttle released until the vehicle stops.
 SpeedResult accelerateAndStop(const TrackedVehicleSettings& vehicle, Gear gear);
+
+/// A proving-ground lane driven by the committed lane driver.
+struct LaneRun {
+  int repetitions = 0;                  ///< clean repetitions (repeat_lane)
+  int faults = 0;                       ///< repetitions a fault voided
+  double mean_repetition_s = 0;         ///< mean time of a clean repetition (s); 0 when none
+  double seconds = 0;                   ///< how long it was driven (s)
+  bool stalled = false;                 ///< stopped because the vehicle no longer got anywhere
+  RunState result = RunState::Running;  ///< how the scenario stood at the end
+  std::vector<double> time, x, y, z, pitch_deg, roll_deg, speed;  ///< the chassis, every 0.1 s
+};
+/// Drives `def`'s first repeat_lane objective with a waypoint driver, in the low gear (a loop, at
+/// speed, in the normal one): along the lane's points to its end and, out and back, back again,
+/// turning on the spot at the ends; until the
+/// repetitions asked for are done (or `repetitions` of them, when that is less), the run ends,
+/// `seconds` pass, or the vehicle has neither moved 0.3 m nor turned 10 degrees in 15 s.
+LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds);
 
 /// A front wheel's trace over a step (the paper's Fig. 3).
 struct WheelTrace {

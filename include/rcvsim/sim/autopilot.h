@@ -75,8 +75,10 @@ struct WaypointSettings {
   double reach_m = 2.0;         ///< a waypoint is passed within this distance (m)
   double steering_gain = 1.2;   ///< steering per radian of heading error
   double pivot_error_deg = 50;  ///< past this heading error it turns on the spot
-  float throttle = 1.0f;        ///< throttle on the way
-  bool loop = true;             ///< start again at the first waypoint after the last
+  /// after passing a waypoint it turns on the spot until within this of the next (deg; 0: no)
+  double align_deg = 0;
+  float throttle = 1.0f;  ///< throttle on the way
+  bool loop = true;       ///< start again at the first waypoint after the last
 };
 
 /// A closed-loop driver: steers the chassis towards each ground point in turn (the soak's laps,
@@ -97,6 +99,7 @@ class WaypointDriver {
   WaypointSettings settings_;
   size_t next_ = 0;
   uint64_t passed_ = 0;
+  bool aligning_ = false;  ///< turning on the spot towards the waypoint just made next
 };
 
 }  // namespace rcvsim

@@ -1,0 +1,88 @@
+// The proving ground's lanes (scenarios/proving_ground): each is what rcvsim-lanegen writes and
+// loads, and the rig passes the lanes its data sheet says it passes and fails those just beyond,
+// driven by the bench's committed lane driver.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "experiments.h"
+#include "rcvsim/scenario/scenario.h"
+
+namespace rcvsim {
+namespace {
+
+const std::string kLanes = std::string(RCVSIM_SOURCE_DIR) + "/scenarios/proving_ground";
+
+std::string contents(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Lanes, AreWhatTheGeneratorWritesAndEveryOneLoads) {
+  const std::filesystem::path out = std::filesystem::path(testing::TempDir()) / "lanes";
+  std::filesystem::remove_all(out);
+  const std::string command = std::string(RCVSIM_LANEGEN) + " " + out.string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  int lanes = 0;
+  for (const auto& written : std::filesystem::directory_iterator(out)) {
+    const std::filesystem::path committed = kLanes + "/" + written.path().filename().string();
+    ASSERT_TRUE(std::filesystem::exists(committed)) << committed << " is not committed";
+    EXPECT_EQ(contents(written.path()), contents(committed))
+        << committed << " differs from what tools/lanegen writes: regenerate it";
+    if (written.path().extension() != ".toml") continue;
+    ++lanes;
+    Result<Scenario> scenario =
+        loadScenario(committed.string(), std::string(RCVSIM_SOURCE_DIR) + "/assets");
+    EXPECT_TRUE(scenario.ok()) << scenario.describeErrors();
+  }
+  EXPECT_GE(lanes, 25);
+  for (const auto& committed : std::filesystem::directory_iterator(kLanes))
+    EXPECT_TRUE(std::filesystem::exists(out / committed.path().filename()))
+        << committed.path() << " is no longer written by tools/lanegen";
+}
+
+struct LaneCase {
+  const char* lane;
+  bool passes;  ///< one clean repetition; else none before it stalls
+};
+
+void PrintTo(const LaneCase& c, std::ostream* out) {
+  *out << c.lane << (c.passes ? " passes" : " fails");
+}
+
+class Lane : public testing::TestWithParam<LaneCase> {};
+
+TEST_P(Lane, TheRigPassesWhatItsDataSheetSaysAndFailsJustBeyond) {
+  Result<Scenario> scenario = loadScenario(kLanes + "/" + GetParam().lane + ".toml",
+                                           std::string(RCVSIM_SOURCE_DIR) + "/assets");
+  ASSERT_TRUE(scenario.ok()) << scenario.describeErrors();
+  const LaneRun run = driveLane(scenario->sim, 1, 300);
+  if (GetParam().passes) {
+    EXPECT_EQ(run.repetitions, 1) << (run.stalled ? "stalled" : "") << " after " << run.seconds
+                                  << " s";
+    EXPECT_EQ(run.faults, 0);
+  } else {
+    EXPECT_EQ(run.repetitions, 0) << "a repetition in " << run.mean_repetition_s << " s";
+    EXPECT_TRUE(run.stalled);
+  }
+}
+
+// the data sheet: inclines to 30 degrees (the traction limit is 32.6), steps to 0.30 m, gaps
+// to 2.0 m; the side slope fails from 20 degrees (it slides sideways: see the README)
+INSTANTIATE_TEST_SUITE_P(
+    ProvingGround, Lane,
+    testing::Values(LaneCase{"incline_30", true}, LaneCase{"incline_35", false},
+                    LaneCase{"hurdle_30", true}, LaneCase{"hurdle_40", false},
+                    LaneCase{"gap_200", true}, LaneCase{"gap_250", false},
+                    LaneCase{"side_slope_10", true}, LaneCase{"side_slope_20", false},
+                    LaneCase{"stepfield", true}, LaneCase{"pitch_roll", true},
+                    LaneCase{"sustained_speed", true}, LaneCase{"confined_turn", true}),
+    [](const testing::TestParamInfo<LaneCase>& info) { return std::string(info.param.lane); });
+
+}  // namespace
+}  // namespace rcvsim
