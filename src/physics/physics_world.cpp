@@ -445,22 +445,30 @@ std::vector<ContactImpulse> PhysicsWorld::contactImpulses(double min_impulse) co
 
 std::vector<Vec3> PhysicsWorld::normalImpulses(std::span<const BodyId> bodies) const {
   std::vector<Vec3> impulse(bodies.size(), Vec3::Zero());
-  std::vector<const btRigidBody*> live(bodies.size());
-  for (size_t i = 0; i < bodies.size(); ++i) live[i] = impl_->live(bodies[i]);
+  // each asked body's place in `bodies` by its slot, so a pass over the manifolds (thousands
+  // among rubble) looks each of its two bodies up once
+  std::vector<int> asked(impl_->slots.size(), -1);
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    impl_->live(bodies[i]);
+    asked[bodies[i].index] = int(i);
+  }
+  auto place = [&](const btCollisionObject* body) {
+    const auto slot = static_cast<size_t>(body->getUserIndex());
+    return slot < asked.size() ? asked[slot] : -1;
+  };
   const int manifolds = impl_->dispatcher.getNumManifolds();
   for (int m = 0; m < manifolds; ++m) {
     const btPersistentManifold* manifold = impl_->dispatcher.getManifoldByIndexInternal(m);
+    const int first = place(manifold->getBody0()), second = place(manifold->getBody1());
+    if (first < 0 && second < 0) continue;
     // Bullet's normal points from body 1 to body 0: it pushes body 0 along it
     btVector3 total(0, 0, 0);
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold->getContactPoint(p);
       total += point.m_normalWorldOnB * point.getAppliedImpulse();
     }
-    if (total.isZero()) continue;
-    for (size_t i = 0; i < live.size(); ++i) {
-      if (manifold->getBody0() == live[i]) impulse[i] += fromBt(total);
-      if (manifold->getBody1() == live[i]) impulse[i] -= fromBt(total);
-    }
+    if (first >= 0) impulse[size_t(first)] += fromBt(total);
+    if (second >= 0) impulse[size_t(second)] -= fromBt(total);
   }
   return impulse;
 }

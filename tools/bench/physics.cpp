@@ -111,7 +111,14 @@ BreakTiming timeWalls() {
 
 int runPhysicsBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
-  if (!flags.check({"json", "seconds", "repeats", "debris"})) return 2;
+  if (!flags.check({"json", "seconds", "repeats", "debris", "case"})) return 2;
+  // one case alone, for a profiler: alone, loose, heaped or walls
+  const std::string only = flags.text("case");
+  if (!only.empty() && only != "alone" && only != "loose" && only != "heaped" && only != "walls")
+    return std::fprintf(stderr, "--case takes alone, loose, heaped or walls, not '%s'\n",
+                        only.c_str()),
+           2;
+  auto wanted = [&](const char* name) { return only.empty() || only == name; };
   const double seconds = flags.number("seconds", 8);
   const int repeats = int(flags.number("repeats", 5));
   const int debris = int(flags.number("debris", 300));
@@ -145,11 +152,10 @@ int runPhysicsBench(int argc, char** argv) {
   // interleaved so every case sees the same machine load
   for (int r = 0; r < repeats; ++r) {
     FlipFlopAutopilot flipflop;
-    const StepTiming a = timeRun(alone, flipflop, 1.0, seconds);
-    ScriptedAutopilot through = straight();
-    const StepTiming p = timeRun(piled, through, settle, seconds);
-    ScriptedAutopilot into = straight();
-    const StepTiming h = timeRun(heaped, into, settle, seconds);
+    ScriptedAutopilot through = straight(), into = straight();
+    const StepTiming a = wanted("alone") ? timeRun(alone, flipflop, 1.0, seconds) : StepTiming{};
+    const StepTiming p = wanted("loose") ? timeRun(piled, through, settle, seconds) : StepTiming{};
+    const StepTiming h = wanted("heaped") ? timeRun(heaped, into, settle, seconds) : StepTiming{};
     alone_us.push_back(a.median_us);
     piled_us.push_back(p.median_us);
     heaped_us.push_back(h.median_us);
@@ -162,7 +168,7 @@ int runPhysicsBench(int argc, char** argv) {
   }
   // the walls: a run each repeat, the shatter step's worst and the phases' medians
   std::vector<double> shatter, breaking, lying, after;
-  for (int r = 0; r < repeats; ++r) {
+  for (int r = 0; r < repeats && wanted("walls"); ++r) {
     const BreakTiming t = timeWalls();
     shatter.push_back(t.shatter_us);
     breaking.push_back(t.breaking_us);
