@@ -35,6 +35,11 @@ std::string number(double v) {
 
 /// One lane file being written.
 struct Lane {
+  Lane(std::string file_name, std::string title, std::string test_method, std::string briefing)
+      : file(std::move(file_name)),
+        name(std::move(title)),
+        method(std::move(test_method)),
+        description(std::move(briefing)) {}
   std::string file;         ///< file name without .toml
   std::string name;         ///< the scenario's name
   std::string method;       ///< the test method it follows
@@ -109,13 +114,11 @@ void spawn(Lane& lane, double x, double y, double yaw_deg = 0) {
 
 // ASTM E2803: a ramp of the angle rising 1.2 m onto a level plateau to turn on, and back down
 Lane incline(int degrees) {
-  Lane lane;
-  lane.file = "incline_" + std::to_string(degrees);
-  lane.name = "Incline " + std::to_string(degrees) + " degrees";
-  lane.method = "ASTM E2803, inclined planes";
-  lane.description = "Climb the " + std::to_string(degrees) +
-                     " degree incline onto the plateau, turn there and come back down to the "
-                     "start. Three clean repetitions.";
+  Lane lane("incline_" + std::to_string(degrees), "Incline " + std::to_string(degrees) + " degrees",
+            "ASTM E2803, inclined planes",
+            "Climb the " + std::to_string(degrees) +
+                " degree incline onto the plateau, turn there and come back down to the "
+                "start. Three clean repetitions.");
   const double rise = 1.2, run = rise / std::tan(degrees * kDeg), plateau = 8.0;
   spawn(lane, -5, 0);
   lane.obstacle("ramp", run / 2, 0, 0, run, 6, rise);
@@ -126,13 +129,11 @@ Lane incline(int degrees) {
 
 // ASTM E2802: a hurdle 1.2 m deep to climb onto and down from, and back over it
 Lane hurdle(int centimetres) {
-  Lane lane;
-  lane.file = "hurdle_" + std::to_string(centimetres);
-  lane.name = "Hurdle " + std::to_string(centimetres) + " cm";
-  lane.method = "ASTM E2802, hurdles";
-  lane.description = "Cross the " + std::to_string(centimetres) +
-                     " cm hurdle, turn beyond it and cross back to the start. Three clean "
-                     "repetitions.";
+  Lane lane("hurdle_" + std::to_string(centimetres),
+            "Hurdle " + std::to_string(centimetres) + " cm", "ASTM E2802, hurdles",
+            "Cross the " + std::to_string(centimetres) +
+                " cm hurdle, turn beyond it and cross back to the start. Three clean "
+                "repetitions.");
   spawn(lane, -5, 0);
   lane.obstacle("step", 0.6, 0, 0, 1.2, 6, centimetres / 100.0);
   lane.repeatLane({{-5, 0}, {7, 0}});
@@ -141,15 +142,12 @@ Lane hurdle(int centimetres) {
 
 // ASTM E2801: a gap between two platforms 0.6 m high, reached up a 15 degree ramp
 Lane gap(int centimetres) {
-  Lane lane;
   const double width = centimetres / 100.0, height = 0.6, ramp = height / std::tan(15 * kDeg);
   const double near = 6.0, far = 8.0, far_start = ramp + near + width;
-  lane.file = "gap_" + std::to_string(centimetres);
-  lane.name = "Gap " + number(width) + " m";
-  lane.method = "ASTM E2801, gaps";
-  lane.description = "Drive up onto the platform, cross the " + number(width) +
-                     " m gap to the far platform, turn there and cross back. Three clean "
-                     "repetitions.";
+  Lane lane("gap_" + std::to_string(centimetres), "Gap " + number(width) + " m", "ASTM E2801, gaps",
+            "Drive up onto the platform, cross the " + number(width) +
+                " m gap to the far platform, turn there and cross back. Three clean "
+                "repetitions.");
   spawn(lane, -5, 0);
   lane.obstacle("ramp", ramp / 2, 0, 0, ramp, 6, height);
   lane.obstacle("step", ramp + near / 2, 0, 0, near, 6, height);
@@ -161,7 +159,12 @@ Lane gap(int centimetres) {
 // a side slope of the angle along the whole lane (the vehicle's left side uphill going out),
 // turned on at its end: a heightmap, since the vehicle must start on the slope
 std::pair<Lane, Heightmap> sideSlope(int degrees) {
-  Lane lane;
+  Lane lane("side_slope_" + std::to_string(degrees),
+            "Side slope " + std::to_string(degrees) + " degrees",
+            "ASTM E54.09's side-slope traverse",
+            "Drive along the " + std::to_string(degrees) +
+                " degree side slope to the end of the lane, turn there and come back. "
+                "Three clean repetitions; watch the roll gauge.");
   Heightmap map;
   map.file = "side_slope_" + std::to_string(degrees) + ".png";
   // 17 intervals across, so each row's height is a whole number (15) of grey levels: a true plane
@@ -171,12 +174,6 @@ std::pair<Lane, Heightmap> sideSlope(int degrees) {
   const double across = map.spacing * (map.rows - 1);
   map.max_height = across * std::tan(degrees * kDeg);
   map.height = [=](double, double y) { return (y + across / 2) * std::tan(degrees * kDeg); };
-  lane.file = "side_slope_" + std::to_string(degrees);
-  lane.name = "Side slope " + std::to_string(degrees) + " degrees";
-  lane.method = "ASTM E54.09's side-slope traverse";
-  lane.description = "Drive along the " + std::to_string(degrees) +
-                     " degree side slope to the end of the lane, turn there and come back. "
-                     "Three clean repetitions; watch the roll gauge.";
   lane.body << map.terrainTable();
   spawn(lane, -16, 0);
   lane.repeatLane({{-16, 0}, {-8, 0}, {0, 0}, {8, 0}, {16, 0}});
@@ -186,7 +183,9 @@ std::pair<Lane, Heightmap> sideSlope(int degrees) {
 // ASTM E2826: continuous pitch and roll ramps, here an egg-crate of 15 cm crests 2.4 m apart
 // (slopes up to 21 degrees) between level ends
 std::pair<Lane, Heightmap> pitchRoll() {
-  Lane lane;
+  Lane lane("pitch_roll", "Pitch and roll ramps", "ASTM E2826, continuous pitch/roll ramps",
+            "Cross the field of pitch and roll ramps to the level end, turn there and cross "
+            "back. Three clean repetitions.");
   Heightmap map;
   map.file = "pitch_roll.png";
   map.columns = 81;
@@ -199,12 +198,6 @@ std::pair<Lane, Heightmap> pitchRoll() {
     const double k = 2 * M_PI / 2.4;
     return 0.15 * (1 + fade * std::sin(k * x) * std::sin(k * y));
   };
-  lane.file = "pitch_roll";
-  lane.name = "Pitch and roll ramps";
-  lane.method = "ASTM E2826, continuous pitch/roll ramps";
-  lane.description =
-      "Cross the field of pitch and roll ramps to the level end, turn there and cross back. "
-      "Three clean repetitions.";
   lane.body << map.terrainTable();
   spawn(lane, -14, 0);
   lane.repeatLane({{-14, 0}, {14, 0}});
@@ -214,13 +207,9 @@ std::pair<Lane, Heightmap> pitchRoll() {
 // ASTM E2828: a symmetric stepfield, here 0.6 m square posts 10, 20 and 30 cm high in
 // diagonal rows
 Lane stepfield() {
-  Lane lane;
-  lane.file = "stepfield";
-  lane.name = "Stepfield";
-  lane.method = "ASTM E2828, symmetric stepfields";
-  lane.description =
-      "Cross the stepfield of 10, 20 and 30 cm posts, turn beyond it and cross back. Three "
-      "clean repetitions.";
+  Lane lane("stepfield", "Stepfield", "ASTM E2828, symmetric stepfields",
+            "Cross the stepfield of 10, 20 and 30 cm posts, turn beyond it and cross back. Three "
+            "clean repetitions.");
   spawn(lane, -5, 0);
   const double cell = 0.6;
   for (int i = 0; i < 10; ++i)
@@ -234,13 +223,9 @@ Lane stepfield() {
 
 // ASTM E2829: laps of a 30 m by 12 m oval at speed
 Lane sustainedSpeed() {
-  Lane lane;
-  lane.file = "sustained_speed";
-  lane.name = "Sustained speed";
-  lane.method = "ASTM E2829, sustained speed";
-  lane.description =
-      "Drive three laps of the oval, anticlockwise, in the normal gear and as fast as you "
-      "can keep to the lane.";
+  Lane lane("sustained_speed", "Sustained speed", "ASTM E2829, sustained speed",
+            "Drive three laps of the oval, anticlockwise, in the normal gear and as fast as you "
+            "can keep to the lane.");
   lane.time_limit_s = 900;
   spawn(lane, -3, -6);
   std::vector<std::pair<double, double>> points = {{-3, -6}, {9, -6}};
@@ -260,13 +245,10 @@ Lane sustainedSpeed() {
 
 // ASTM E2830: towing a loaded sled 20 m into a zone
 Lane sledTow() {
-  Lane lane;
-  lane.file = "sled_tow";
-  lane.name = "Sled tow";
-  lane.method = "ASTM E2830, towing a sled";
-  lane.description =
+  Lane lane(
+      "sled_tow", "Sled tow", "ASTM E2830, towing a sled",
       "Reverse up to the sled, tie the tow rope to its eye (T) and pull it 20 m east into the "
-      "zone.";
+      "zone.");
   spawn(lane, 2.5, 0, 180);
   lane.body << "\n[[props]]\nname = \"sled\"\nkind = \"crate\"\nx = -3.0\ny = 0.0\n"
                "size = [2.0, 1.2, 0.4]\nmass = 1500\ntowable = { anchor = [1.0, 0.0, 0.2] }\n";
@@ -278,13 +260,10 @@ Lane sledTow() {
 // a lane walled 45 cm wider than the vehicle on each side, with a right-angle turn at a square
 // just big enough to pivot in, to a bay to turn in and come back
 Lane confinedTurn(const TrackedVehicleSettings& vehicle) {
-  Lane lane;
-  lane.file = "confined_turn";
-  lane.name = "Confined lane with a turn";
-  lane.method = "ASTM E54.09's confined-space lanes";
-  lane.description =
+  Lane lane(
+      "confined_turn", "Confined lane with a turn", "ASTM E54.09's confined-space lanes",
       "Drive down the walled lane, turn left at the square, on to the bay, turn there and come "
-      "back the same way without touching the walls. Three clean repetitions.";
+      "back the same way without touching the walls. Three clean repetitions.");
   const double inner = vehicle.track_gauge + vehicle.track_width + 0.9, half = inner / 2;
   const double leg = 12.0, square = 5.6, second = 10.0, t = 0.3, h = 1.0;
   const std::string wall = "tags = [\"wall\"]\n";
