@@ -73,6 +73,19 @@ TEST(Rig, ClimbsToTheTractionLimitAndNoFurther) {
   EXPECT_FALSE(above.climbed) << limit_deg + 2 << " deg: " << above.progress_m << " m";
 }
 
+// ASTM E2830's sled: the rope's pull is the sled's friction, up to what the tracks can hold
+// (0.64 of the vehicle's weight on the yard's ground); a sled that needs more stops it
+TEST(Rig, PullsASledUpToItsTractionAndNoHeavier) {
+  const TrackedVehicleSettings mv3;
+  const double traction_n = mv3.track_friction * 0.8 * mv3.mass_kg * 9.81;
+  const SledResult light = towSled(mv3, 4000);
+  EXPECT_TRUE(light.pulled) << light.moved_m << " m";
+  EXPECT_GT(light.pull_n, 0.3 * 4000 * 9.81) << "a crate on the ground is not a trolley";
+  EXPECT_LT(light.pull_n, traction_n);
+  const SledResult heavy = towSled(mv3, 6500);
+  EXPECT_FALSE(heavy.pulled) << heavy.moved_m << " m at " << heavy.pull_n << " N";
+}
+
 TEST(Rig, GuardContactsHaveTheGuardsFriction) {
   // park the rig across bars so the guards carry it, then read the live contact manifolds
   for (double friction : {0.0, 0.8}) {

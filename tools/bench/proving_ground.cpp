@@ -251,6 +251,16 @@ std::vector<Figure> measure(const TrackedVehicleSettings& v) {
                        return trial("gap", w, r.crossed, detail);
                      }),
       "m");
+  add("sled_pull_1500_n", "rope pull on a 1500 kg sled, low gear", towSled(v, 1500).pull_n, "N");
+  add("sled_heaviest_kg", "heaviest sled kept moving, low gear",
+      largestPassing(range(1000, 12000, 1000),
+                     [&](double kg) {
+                       const SledResult r = towSled(v, kg);
+                       std::snprintf(detail, sizeof detail, "moved %.1f m, pull %.0f N", r.moved_m,
+                                     r.pull_n);
+                       return trial("sled", kg, r.pulled, detail);
+                     }),
+      "kg");
   add("side_slope_deg", "steepest side slope stood on",
       largestPassing(range(10, 60, 5),
                      [&](double s) {

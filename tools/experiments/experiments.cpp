@@ -471,4 +471,41 @@ LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds) {
   return run;
 }
 
+SledResult towSled(const TrackedVehicleSettings& vehicle, double mass_kg) {
+  SimulationDef def = flatGround(vehicle, 0);
+  PropDef sled;
+  sled.name = "sled";
+  sled.kind = PropKind::Crate;
+  sled.pose.position = Vec3(-4.0, 0, 0);
+  sled.size = {2.0, 1.2, 0.4};
+  sled.mass_kg = mass_kg;
+  sled.towable = Towable{Vec3(1.0, 0, 0.0)};  // its front edge, towards the tow eye
+  def.props.push_back(sled);
+  std::unique_ptr<Simulation> sim = build(def, flatField());
+  Simulation& s = *sim;
+  ScriptedAutopilot script({ScriptCommand{0.5, {}, {}, {}, {}, kButtonTow},
+                            ScriptCommand{1.0, 1.0f, 0.0f, Gear::Low, {}, 0}});
+  const double start = s.physics().pose(s.prop("sled")->body).position.x();
+  double pull_sum = 0, at_16 = start;
+  int pull_samples = 0;
+  while (s.time() < 21) {
+    s.step(script.next(s.time()));
+    if (s.time() < 16) {
+      if (const PropState* p = s.prop("sled"); p && !p->broken && !p->lost)
+        at_16 = s.physics().pose(p->body).position.x();
+      continue;
+    }
+    pull_sum += s.rope().tension;
+    ++pull_samples;
+  }
+  SledResult r;
+  const PropState* towed = s.prop("sled");
+  if (!towed || towed->broken || towed->lost) return r;
+  r.moved_m = s.physics().pose(towed->body).position.x() - start;
+  const double last_5s = s.physics().pose(towed->body).position.x() - at_16;
+  r.pulled = towed->towed && last_5s >= 0.5 * vehicle.gear_max_speed[1] * 5;
+  r.pull_n = pull_samples ? pull_sum / pull_samples : 0;
+  return r;
+}
+
 }  // namespace rcvsim

@@ -107,6 +107,16 @@ struct SpeedResult {
 /// Full throttle in `gear` for 8 s, then the throttle released until the vehicle stops.
 SpeedResult accelerateAndStop(const TrackedVehicleSettings& vehicle, Gear gear);
 
+/// Towing a sled (ASTM E2830) on the flat.
+struct SledResult {
+  bool pulled = false;  ///< over the last 5 s the sled kept at least half the low gear's speed
+  double moved_m = 0;   ///< how far the sled went
+  double pull_n = 0;    ///< mean rope pull over the last 5 s (N)
+};
+/// Ties the rope to a `mass_kg` sled (a 2 m by 1.2 m crate) behind the vehicle and pulls at full
+/// throttle in the low gear for 20 s.
+SledResult towSled(const TrackedVehicleSettings& vehicle, double mass_kg);
+
 /// A proving-ground lane driven by the committed lane driver.
 struct LaneRun {
   int repetitions = 0;                  ///< clean repetitions (repeat_lane)
