@@ -197,7 +197,7 @@ Json eventsJson(const std::vector<Event>& events, const SimulationDef& def) {
 
 Json reportJson(const Session& session, const Assessment& a) {
   const Simulation& sim = session.simulation();
-  const std::vector<ObjectiveSnapshot> objectives = sim.snapshot().objectives;
+  const std::vector<ObjectiveSnapshot> objectives = sim.objectives();
   const std::vector<std::string> views = viewNames(sim.def());
   return {{"schema", "rcvsim-report"},
           {"version", 1},

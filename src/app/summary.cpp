@@ -65,7 +65,7 @@ void printSummary(const Session& session, const AppOptions& options) {
   if (const CriterionDef* abort = session.abortedBy())
     std::printf("  ended by the criterion %s reaching %g\n", metricName(abort->metric),
                 *abort->abort_at);
-  for (const ObjectiveSnapshot& o : sim.snapshot().objectives)
+  for (const ObjectiveSnapshot& o : sim.objectives())
     std::printf("  [%s] %s\n",
                 o.done()     ? "done"
                 : o.failed() ? "FAILED"

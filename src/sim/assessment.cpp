@@ -275,7 +275,7 @@ Assessment Assessor::assess(const Simulation& sim, const ExpertPath* expert) con
                                      : m.light)++;
   int counted = 0, met = 0;
   double repetition_time_sum = 0;
-  for (const ObjectiveSnapshot& o : sim.snapshot().objectives) {
+  for (const ObjectiveSnapshot& o : sim.objectives()) {
     m.repetitions += o.repetitions;
     m.repetition_faults += o.repetition_faults;
     repetition_time_sum += o.repetitions * o.repetition_time_s;

@@ -385,6 +385,11 @@ uint64_t Simulation::stateHash() const {
   return impl_->physics.stateHash();
 }
 
+std::vector<ObjectiveSnapshot> Simulation::objectives() const {
+  const std::vector<Vec3> prop_positions = impl_->interactions->propPositions();
+  return impl_->objectives->snapshots(objectiveInputs(stepSeconds(), prop_positions));
+}
+
 SimSnapshot Simulation::snapshot() const {
   SimSnapshot snap;
   snap.time = time();
@@ -393,8 +398,7 @@ SimSnapshot Simulation::snapshot() const {
   impl_->physics.appendSnapshots(snap.bodies,
                                  {BodyRole::Obstacle, BodyRole::Debris, BodyRole::Fragment});
   impl_->interactions->fillSnapshot(snap);
-  const std::vector<Vec3> prop_positions = impl_->interactions->propPositions();
-  snap.objectives = impl_->objectives->snapshots(objectiveInputs(stepSeconds(), prop_positions));
+  snap.objectives = objectives();
   snap.run_state = runState();
   snap.time_limit = def_.time_limit_s;
   snap.tally = {distance_m_, impacts_, stability_resets_, operator_resets_};

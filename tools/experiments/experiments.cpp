@@ -451,7 +451,7 @@ LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds) {
     run.pitch_deg.push_back(tilt.pitch_deg);
     run.roll_deg.push_back(tilt.roll_deg);
     run.speed.push_back(s.vehicle().forwardSpeed());
-    if (s.snapshot().objectives[index].repetitions >= asked) break;
+    if (s.objectives()[index].repetitions >= asked) break;
     // stalled: nowhere in 15 s, neither moved nor turned
     recent.push_back({s.time(), pose});
     while (recent.front().first < s.time() - 15) recent.erase(recent.begin());
@@ -462,7 +462,7 @@ LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds) {
       break;
     }
   }
-  const ObjectiveSnapshot snap = s.snapshot().objectives[index];
+  const ObjectiveSnapshot snap = s.objectives()[index];
   run.repetitions = snap.repetitions;
   run.faults = snap.repetition_faults;
   run.mean_repetition_s = snap.repetition_time_s;

@@ -96,6 +96,8 @@ class Simulation {
   double distanceTravelled() const { return distance_m_; }
   /// How the scenario's objectives stand.
   RunState runState() const;
+  /// Every objective as the snapshot shows it, without the rest of a snapshot (bodies, dust).
+  std::vector<ObjectiveSnapshot> objectives() const;
   /// A prop's state by name (null when there is none).
   const PropState* prop(const std::string& name) const;
   /// Dust sprites the tracks have thrown up so far.
