@@ -95,6 +95,10 @@ bool finiteSettings(const PhysicsSettings& s) {
 PhysicsWorld::Impl::Impl(const PhysicsSettings& s) : settings(s) {
   RCVSIM_ASSERT(finiteSettings(s), "physics settings must be finite, with 1..1000 iterations");
   gContactAddedCallback = onContactAdded;
+  dispatcher.registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, TERRAIN_SHAPE_PROXYTYPE,
+                                         &sphere_heightfield);
+  dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE,
+                                         &heightfield_sphere);
   world.setGravity(toBt(s.gravity));
   btContactSolverInfo& solver_info = world.getSolverInfo();
   solver_info.m_numIterations = s.solver_iterations;

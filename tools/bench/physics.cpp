@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "bench_util.h"
 #include "benches.h"
@@ -150,7 +152,8 @@ int runPhysicsBench(int argc, char** argv) {
         {ScriptCommand{0.0, 0.0f, 0.0f, {}, {}, 0}, ScriptCommand{settle, 1.0f, 0.0f, {}, {}, 0}});
   };
   // interleaved so every case sees the same machine load
-  for (int r = 0; r < repeats; ++r) {
+  const bool driving = wanted("alone") || wanted("loose") || wanted("heaped");
+  for (int r = 0; r < repeats && driving; ++r) {
     FlipFlopAutopilot flipflop;
     ScriptedAutopilot through = straight(), into = straight();
     const StepTiming a = wanted("alone") ? timeRun(alone, flipflop, 1.0, seconds) : StepTiming{};
@@ -159,11 +162,14 @@ int runPhysicsBench(int argc, char** argv) {
     alone_us.push_back(a.median_us);
     piled_us.push_back(p.median_us);
     heaped_us.push_back(h.median_us);
-    std::printf(
-        "repeat %d: rig alone %.1f us (p90 %.1f); %d debris loose %.1f us (p90 %.1f, %d of "
-        "%d bodies awake at the end); heaped %.1f us (p90 %.1f, %d awake)\n",
-        r + 1, a.median_us, a.p90_us, debris, p.median_us, p.p90_us, p.awake_at_end, p.bodies,
-        h.median_us, h.p90_us, h.awake_at_end);
+    std::printf("repeat %d:", r + 1);
+    if (wanted("alone")) std::printf(" rig alone %.1f us (p90 %.1f);", a.median_us, a.p90_us);
+    if (wanted("loose"))
+      std::printf(" %d debris loose %.1f us (p90 %.1f, %d of %d bodies awake at the end);", debris,
+                  p.median_us, p.p90_us, p.awake_at_end, p.bodies);
+    if (wanted("heaped"))
+      std::printf(" heaped %.1f us (p90 %.1f, %d awake)", h.median_us, h.p90_us, h.awake_at_end);
+    std::printf("\n");
     std::fflush(stdout);
   }
   // the walls: a run each repeat, the shatter step's worst and the phases' medians
@@ -179,36 +185,40 @@ int runPhysicsBench(int argc, char** argv) {
         "%.1f us, after their lifetimes %.1f us\n",
         r + 1, t.breaks, t.shatter_us, t.breaking_us, t.fragments_us, t.after_us);
   }
-  const double alone_median = median(alone_us), piled_median = median(piled_us),
-               heaped_median = median(heaped_us);
+  // a row per case that ran, against issue 14's targets (0: none set)
+  struct Row {
+    std::string name, key;
+    double median_us, target_us;
+  };
+  std::vector<Row> rows;
+  const std::string loose = std::to_string(debris) + " debris";
+  if (wanted("alone")) rows.push_back({"rig alone", "rig_alone_us", median(alone_us), 30});
+  if (wanted("loose"))
+    rows.push_back(
+        {"rig + " + loose, "rig_debris" + std::to_string(debris) + "_us", median(piled_us), 0});
+  if (wanted("heaped"))
+    rows.push_back({"  same, heaped 4 deep", "rig_debris" + std::to_string(debris) + "_heaped_us",
+                    median(heaped_us), 1500});
+  if (wanted("walls")) {
+    rows.push_back({"3 walls: shatter step", "walls_shatter_step_us", median(shatter), 500});
+    rows.push_back({"3 walls: while breaking", "walls_breaking_us", median(breaking), 0});
+    rows.push_back({"among the fragments", "walls_fragments_us", median(lying), 0});
+    rows.push_back({"after their lifetimes", "walls_after_lifetimes_us", median(after), 0});
+  }
   if (flags.has("json")) {
     std::ofstream json(flags.text("json"));
-    json << "{\n  \"rig_alone_us\": " << alone_median << ",\n  \"rig_debris" << debris
-         << "_us\": " << piled_median << ",\n  \"rig_debris" << debris
-         << "_heaped_us\": " << heaped_median << ",\n  \"repeats\": " << repeats
-         << ",\n  \"walls_shatter_step_us\": " << median(shatter)
-         << ",\n  \"walls_breaking_us\": " << median(breaking)
-         << ",\n  \"walls_fragments_us\": " << median(lying)
-         << ",\n  \"walls_after_lifetimes_us\": " << median(after)
-         << ",\n  \"seconds_per_repeat\": " << seconds << "\n}\n";
+    json << "{\n";
+    for (const Row& row : rows) json << "  \"" << row.key << "\": " << row.median_us << ",\n";
+    json << "  \"repeats\": " << repeats << ",\n  \"seconds_per_repeat\": " << seconds << "\n}\n";
     if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;
   }
   std::printf("\nmicroseconds per 1/240 s step, median of %d runs of %.0f s:\n", repeats, seconds);
   std::printf("%-24s %10s %10s %14s\n", "case", "median_us", "target_us", "x real time");
-  std::printf("%-24s %10.1f %10d %14.1f\n", "rig alone", alone_median, 50,
-              1e6 / 240 / alone_median);
-  std::printf("%-24s %10.1f %10d %14.1f\n", ("rig + " + std::to_string(debris) + " debris").c_str(),
-              piled_median, 1000, 1e6 / 240 / piled_median);
-  std::printf("%-24s %10.1f %10s %14.1f\n", "  same, heaped 4 deep", heaped_median, "-",
-              1e6 / 240 / heaped_median);
-  std::printf("%-24s %10.1f %10s %14.1f\n", "3 walls: shatter step", median(shatter), "-",
-              1e6 / 240 / median(shatter));
-  std::printf("%-24s %10.1f %10s %14.1f\n", "3 walls: while breaking", median(breaking), "-",
-              1e6 / 240 / median(breaking));
-  std::printf("%-24s %10.1f %10s %14.1f\n", "among the fragments", median(lying), "-",
-              1e6 / 240 / median(lying));
-  std::printf("%-24s %10.1f %10s %14.1f\n", "after their lifetimes", median(after), "-",
-              1e6 / 240 / median(after));
+  for (const Row& row : rows) {
+    const std::string target = row.target_us > 0 ? std::to_string(int(row.target_us)) : "-";
+    std::printf("%-24s %10.1f %10s %14.1f\n", row.name.c_str(), row.median_us, target.c_str(),
+                1e6 / 240 / row.median_us);
+  }
   return 0;
 }
 
