@@ -1,4 +1,5 @@
 add_executable(rcvsim_scenario_tests scenario_test.cpp solution_test.cpp placement_test.cpp)
 target_link_libraries(rcvsim_scenario_tests PRIVATE rcvsim_scenario rcvsim_sim GTest::gtest_main)
 target_compile_definitions(rcvsim_scenario_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(rcvsim_scenario_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 gtest_discover_tests(rcvsim_scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

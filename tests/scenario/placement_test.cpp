@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "errors.h"
 #include "rcvsim/scenario/scenario.h"
 
 namespace rcvsim {
 namespace {
 
 namespace fs = std::filesystem;
+using test::errorOn;
 
 const std::string kSource = RCVSIM_SOURCE_DIR;
 const std::string kAssets = kSource + "/assets";
@@ -19,20 +21,13 @@ Result<Scenario> parse(const std::string& text) {
   return parseScenario("name = \"placement\"\n" + text, "place.toml", kSource, kAssets);
 }
 
-const Error* errorOn(const Result<Scenario>& r, const std::string& field) {
-  for (const Error& e : r.errors())
-    if (e.field == field) return &e;
-  return nullptr;
-}
-
 TEST(Placement, ASpawnInsideAWallIsAnErrorAtTheSpawn) {
   const Result<Scenario> r =
       parse("[spawn]\nx = 0.0\n\n[[props]]\nname = \"wall\"\nkind = \"wall\"\nx = 0.5\ny = 0.0\n");
   ASSERT_FALSE(r.ok());
-  const Error* e = errorOn(r, "spawn");
-  ASSERT_NE(e, nullptr) << r.describeErrors();
-  EXPECT_EQ(e->line, 2);  // the [spawn] table
-  EXPECT_NE(e->message.find("stands inside prop \"wall\""), std::string::npos) << e->message;
+  const Error& e = errorOn(r, "spawn");
+  EXPECT_EQ(e.line, 2);  // the [spawn] table
+  EXPECT_NE(e.message.find("stands inside prop \"wall\""), std::string::npos) << e.message;
 }
 
 TEST(Placement, APropInsideAnObstacleOrAnotherPropIsAnErrorAtTheProp) {
@@ -55,15 +50,12 @@ TEST(Placement, AZoneOrAPropOffTheTerrainOrUnderItIsAnError) {
       "[[props]]\nname = \"buried\"\nkind = \"crate\"\nx = 10.0\ny = 10.0\nz = -3.0\n\n"
       "[[objectives]]\nkind = \"reach_zone\"\nzone = { x = 4000, y = 4000, radius = 3 }\n");
   ASSERT_FALSE(r.ok());
-  const Error* far = errorOn(r, "props[0]");
-  ASSERT_NE(far, nullptr) << r.describeErrors();
-  EXPECT_NE(far->message.find("off the 128 x 128 m terrain"), std::string::npos);
-  const Error* buried = errorOn(r, "props[1]");
-  ASSERT_NE(buried, nullptr);
-  EXPECT_NE(buried->message.find("under the ground"), std::string::npos);
-  const Error* zone = errorOn(r, "objectives[0].zone");
-  ASSERT_NE(zone, nullptr);
-  EXPECT_EQ(zone->line, 15);
+  const Error& far = errorOn(r, "props[0]");
+  EXPECT_NE(far.message.find("off the 128 x 128 m terrain"), std::string::npos);
+  const Error& buried = errorOn(r, "props[1]");
+  EXPECT_NE(buried.message.find("under the ground"), std::string::npos);
+  const Error& zone = errorOn(r, "objectives[0].zone");
+  EXPECT_EQ(zone.line, 15);
 }
 
 TEST(Placement, AHeightmapTerrainHasItsSizeFromTheImage) {
@@ -82,9 +74,8 @@ TEST(Placement, AHeightmapTerrainHasItsSizeFromTheImage) {
       parseScenario("name = \"hm\"\n[terrain]\nheightmap = \"tiny.png\"\n[spawn]\nx = 4000.0\n",
                     (dir / "hm.toml").string(), dir.string(), kAssets);
   ASSERT_FALSE(r.ok());
-  const Error* spawn = errorOn(r, "spawn");
-  ASSERT_NE(spawn, nullptr) << r.describeErrors();
-  EXPECT_NE(spawn->message.find("1 x 1 m terrain"), std::string::npos) << spawn->message;
+  const Error& spawn = errorOn(r, "spawn");
+  EXPECT_NE(spawn.message.find("1 x 1 m terrain"), std::string::npos) << spawn.message;
 }
 
 TEST(Placement, EveryShippedScenarioPlacesItsThingsWell) {
@@ -104,9 +95,8 @@ TEST(AssetPaths, ALinkThatLeadsOutOfTheFoldersIsRefused) {
       "name = \"evil\"\n[[props]]\nname = \"p\"\nkind = \"crate\"\nmesh = \"evil.gltf\"\n",
       (dir / "evil.toml").string(), dir.string(), kAssets);
   ASSERT_FALSE(r.ok());
-  const Error* e = errorOn(r, "props[0].mesh");
-  ASSERT_NE(e, nullptr) << r.describeErrors();
-  EXPECT_NE(e->message.find("is a link to `/etc/passwd`"), std::string::npos) << e->message;
+  const Error& e = errorOn(r, "props[0].mesh");
+  EXPECT_NE(e.message.find("is a link to `/etc/passwd`"), std::string::npos) << e.message;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "rcvsim/scenario/scenario.h"
+#include "errors.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@ namespace rcvsim {
 namespace {
 
 namespace fs = std::filesystem;
+using test::errorOn;
 
 const std::string kSource = RCVSIM_SOURCE_DIR;
 const std::string kAssets = kSource + "/assets";
@@ -514,6 +516,8 @@ TEST(Reference, EveryDocumentedExampleIsAccepted) {
 namespace rcvsim {
 namespace {
 
+using test::errorOn;
+
 TEST(Criteria, AreReadWithTheirBandsScalesAndParameters) {
   Result<Scenario> s = parse(
       "[[criteria]]\nmetric = \"impacts\"\nsuccess = 0\nacceptable = 2\nweight = 2\nabort = 6\n"
@@ -558,13 +562,6 @@ TEST(Criteria, MistakesAreReportedAtTheirKey) {
 
 namespace rcvsim {
 namespace {
-
-// the first error on `field`, or an empty one
-Error errorOn(const Result<Scenario>& r, const std::string& field) {
-  for (const Error& e : r.errors())
-    if (e.field == field) return e;
-  return {};
-}
 
 TEST(RepeatLane, ItsKeysAreReadAndOnlyItTakesThem) {
   Result<Scenario> s = parse(
