@@ -1,4 +1,4 @@
-#include "objective_tracker.h"
+#include "rcvsim/sim/objective_tracker.h"
 
 #include <algorithm>
 
@@ -104,7 +104,7 @@ bool ObjectiveTracker::goalMet(size_t i, const ObjectiveInputs& in) {
         open.state = ObjectiveState::Failed;
         return false;
       }
-      return (at - o.zone->points.back()).norm() <= 0.5 * o.zone->width;
+      return o.zone->atLaneEnd(at);
     }
     case ObjectiveKind::RepeatLane:
       return repeatLane(open, o, in);
@@ -122,9 +122,7 @@ bool ObjectiveTracker::repeatLane(Open& open, const Objective& o, const Objectiv
   using Leg = Open::Leg;
   const Region& lane = *o.zone;
   const GroundPoint at = in.chassis.position.head<2>();
-  const double reach = 0.5 * lane.width;
-  const bool at_start = (at - lane.points.front()).norm() <= reach;
-  const bool at_end = (at - lane.points.back()).norm() <= reach;
+  const bool at_start = lane.atLaneStart(at), at_end = lane.atLaneEnd(at);
   const bool under_way = open.leg == Leg::Out || open.leg == Leg::Back;
   open.outside_s = !under_way || lane.contains(at) ? 0.0 : open.outside_s + in.dt;
   const bool reset = in.resets != open.resets_seen;

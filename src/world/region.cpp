@@ -88,6 +88,14 @@ double Region::offPath(const GroundPoint& p) const {
   return distanceTo(p);
 }
 
+bool Region::atLaneStart(const GroundPoint& p) const {
+  return !points.empty() && (p - points.front()).norm() <= 0.5 * width;
+}
+
+bool Region::atLaneEnd(const GroundPoint& p) const {
+  return !points.empty() && (p - points.back()).norm() <= 0.5 * width;
+}
+
 GroundPoint Region::anchor() const {
   if (shape == Shape::Lane && !points.empty()) return points.back();
   if (shape == Shape::Polygon && !points.empty()) {

@@ -29,6 +29,9 @@ struct Region {
   double distanceTo(const GroundPoint& p) const;
   /// For a lane, how far the point is from the path (m); for the others, distanceTo.
   double offPath(const GroundPoint& p) const;
+  /// For a lane, whether the point is within half its width of the path's first (last) point.
+  bool atLaneStart(const GroundPoint& p) const;
+  bool atLaneEnd(const GroundPoint& p) const;
   /// The point a view aims at: the centre, a polygon's average corner, or a lane's end.
   GroundPoint anchor() const;
   /// The outline as a closed ring of points (circles with `segments` of them); a lane's outline
