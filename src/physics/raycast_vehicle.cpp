@@ -13,9 +13,21 @@ struct RaycastVehicle::Impl {
   std::unique_ptr<btRaycastVehicle> vehicle;
 };
 
+namespace {
+
+// the chassis' box where the def places it in the body frame
+BodyId createChassis(PhysicsWorld& physics, const RaycastVehicleDef& def) {
+  ShapeInfo compound = compoundShape(def.chassis_half_extents + def.chassis_box_centre.cwiseAbs());
+  Pose at;
+  at.position = def.chassis_box_centre;
+  compound.children.push_back({physics.addShape(boxShape(def.chassis_half_extents)), at});
+  return physics.createBody(def.chassis, physics.addShape(std::move(compound)));
+}
+
+}  // namespace
+
 RaycastVehicle::RaycastVehicle(PhysicsWorld& physics, const RaycastVehicleDef& def)
-    : impl_(new Impl{physics, physics.createBox(def.chassis, def.chassis_half_extents), nullptr,
-                     nullptr}) {
+    : impl_(new Impl{physics, createChassis(physics, def), nullptr, nullptr}) {
   PhysicsWorld::Impl& world = bulletWorld(physics);
   btRaycastVehicle::btVehicleTuning tuning;
   tuning.m_suspensionStiffness = def.stiffness;
@@ -43,8 +55,12 @@ RaycastVehicle::~RaycastVehicle() {
 }
 
 void RaycastVehicle::setEngineForce(double per_wheel) {
-  for (int i = 0; i < impl_->vehicle->getNumWheels(); ++i)
-    impl_->vehicle->applyEngineForce(per_wheel, i);
+  for (int i = 0; i < impl_->vehicle->getNumWheels(); ++i) setWheelForce(i, per_wheel);
+}
+
+void RaycastVehicle::setWheelForce(int wheel, double force) {
+  RCVSIM_ASSERT(wheel >= 0 && wheel < wheelCount(), "no such wheel");
+  impl_->vehicle->applyEngineForce(force, wheel);
 }
 
 double RaycastVehicle::forwardSpeed() const {

@@ -7,9 +7,9 @@
 
 #include "dust_emitter.h"
 #include "interactions.h"
-#include "objective_tracker.h"
 #include "radio_link.h"
 #include "rcvsim/sim/build_cost.h"
+#include "rcvsim/sim/objective_tracker.h"
 #include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
 

@@ -67,6 +67,16 @@ PhysicsSettings rigPhysicsSettings(const TrackedVehicleSettings& settings) {
   return physics;
 }
 
+std::array<double, 2> trackSpeedTargets(const TrackedVehicleSettings& settings,
+                                        const ControlFrame& control) {
+  if (control.handbrake) return {0.0, 0.0};
+  const double top = settings.gear_max_speed[control.gear == Gear::Low ? 1 : 0];
+  const double throttle = std::clamp<double>(control.throttle, -1, 1);
+  const double steering = settings.steering_gain * std::clamp<double>(control.steering, -1, 1);
+  return {top * std::clamp(throttle + steering, -1.0, 1.0),
+          top * std::clamp(throttle - steering, -1.0, 1.0)};
+}
+
 Result<std::unique_ptr<TrackedVehicle>> TrackedVehicle::create(
     PhysicsWorld& physics, const TrackedVehicleSettings& settings, const Pose& spawn,
     const FittedTools& tools) {
@@ -210,23 +220,15 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
                                  const std::vector<double>& loads) {
   const TrackedVehicleSettings& s = settings_;
   const int gear = control.gear == Gear::Low ? 1 : 0;
-  const double throttle = std::clamp<double>(control.throttle, -1, 1);
-  const double steering = std::clamp<double>(control.steering, -1, 1);
-  // steering right speeds the left track up and slows the right one; at zero throttle it pivots
-  const double command[2] = {std::clamp(throttle + s.steering_gain * steering, -1.0, 1.0),
-                             std::clamp(throttle - s.steering_gain * steering, -1.0, 1.0)};
   const double track_force = 0.5 * (control.handbrake ? s.brake_force : s.gear_max_force[gear]);
   double side_load[2] = {0, 0};
   for (size_t w = 0; w < wheels_.size(); ++w) side_load[int(wheels_[w].side)] += loads[w];
   const double wheels_per_side = 0.5 * double(wheels_.size());
   const Vec3 axle = physics_.toWorldDirection(chassis(), Vec3::UnitY());
-  for (int side = 0; side < 2; ++side)
-    track_target_[side] = control.handbrake ? 0.0 : command[side] * s.gear_max_speed[gear];
+  track_target_ = trackSpeedTargets(s, control);
   for (size_t w = 0; w < wheels_.size(); ++w) {
     const Wheel& wheel = wheels_[w];
-    const double target_speed =
-        control.handbrake ? 0.0 : command[int(wheel.side)] * s.gear_max_speed[gear];
-    const double target_omega = target_speed / wheel.radius;
+    const double target_omega = track_target_[int(wheel.side)] / wheel.radius;
     const double load = side_load[int(wheel.side)];
     const double share =
         load > 0

@@ -1,5 +1,6 @@
 // The proving ground's lanes (scenarios/proving_ground): each is what rcvsim-lanegen writes and
-// loads, and the rig passes the lanes its data sheet says it passes and fails those just beyond,
+// loads; the rig passes the lanes its data sheet says it passes and fails those just beyond, and
+// the five-wheel variant and the ray-cast reference do as the README's comparison says, all
 // driven by the bench's committed lane driver.
 #include <gtest/gtest.h>
 
@@ -46,22 +47,34 @@ TEST(Lanes, AreWhatTheGeneratorWritesAndEveryOneLoads) {
         << committed.path() << " is no longer written by tools/lanegen";
 }
 
+// the vehicles the lanes compare (rcvsim-bench proving-ground --compare)
+enum class Entrant { Rig, FiveWheel, Raycast };
+
 struct LaneCase {
   const char* lane;
   bool passes;  ///< one clean repetition; else none before it stalls
+  Entrant entrant = Entrant::Rig;
 };
 
+std::string entrantName(Entrant e) {
+  return e == Entrant::Rig ? "" : e == Entrant::FiveWheel ? "_five_wheel" : "_raycast";
+}
+
 void PrintTo(const LaneCase& c, std::ostream* out) {
-  *out << c.lane << (c.passes ? " passes" : " fails");
+  *out << c.lane << entrantName(c.entrant) << (c.passes ? " passes" : " fails");
 }
 
 class Lane : public testing::TestWithParam<LaneCase> {};
 
-TEST_P(Lane, TheRigPassesWhatItsDataSheetSaysAndFailsJustBeyond) {
+TEST_P(Lane, PassesWhatTheDataSheetSaysAndFailsJustBeyond) {
   Result<Scenario> scenario = loadScenario(kLanes + "/" + GetParam().lane + ".toml",
                                            std::string(RCVSIM_SOURCE_DIR) + "/assets");
   ASSERT_TRUE(scenario.ok()) << scenario.describeErrors();
-  const LaneRun run = driveLane(scenario->sim, 1, 300);
+  SimulationDef def = scenario->sim;
+  if (GetParam().entrant == Entrant::FiveWheel) def.vehicle = fiveWheelVariant(def.vehicle);
+  const LaneRun run =
+      driveLane(def, 1, 300,
+                GetParam().entrant == Entrant::Raycast ? LaneRig::Raycast : LaneRig::SphereWheels);
   if (GetParam().passes) {
     EXPECT_EQ(run.repetitions, 1) << (run.stalled ? "stalled" : "") << " after " << run.seconds
                                   << " s";
@@ -70,6 +83,10 @@ TEST_P(Lane, TheRigPassesWhatItsDataSheetSaysAndFailsJustBeyond) {
     EXPECT_EQ(run.repetitions, 0) << "a repetition in " << run.mean_repetition_s << " s";
     EXPECT_TRUE(run.stalled);
   }
+}
+
+std::string caseName(const testing::TestParamInfo<LaneCase>& info) {
+  return std::string(info.param.lane) + entrantName(info.param.entrant);
 }
 
 // the data sheet: inclines to 30 degrees (the traction limit is 32.6), steps to 0.30 m, gaps
@@ -82,7 +99,23 @@ INSTANTIATE_TEST_SUITE_P(
                     LaneCase{"side_slope_10", true}, LaneCase{"side_slope_20", false},
                     LaneCase{"stepfield", true}, LaneCase{"pitch_roll", true},
                     LaneCase{"sustained_speed", true}, LaneCase{"confined_turn", true}),
-    [](const testing::TestParamInfo<LaneCase>& info) { return std::string(info.param.lane); });
+    caseName);
+
+// the README's comparison: five road wheels a side leave wider spaces between them, so hurdles
+// and gap edges catch them a size earlier; the ray-cast reference spans a 1.5 m gap but
+// high-centres on a 20 cm hurdle and at a 20 degree crest, and climbs 40 degrees, past its
+// friction's traction limit (atan 0.64 = 32.6 degrees)
+INSTANTIATE_TEST_SUITE_P(Compared, Lane,
+                         testing::Values(LaneCase{"hurdle_20", true, Entrant::FiveWheel},
+                                         LaneCase{"hurdle_30", false, Entrant::FiveWheel},
+                                         LaneCase{"gap_150", true, Entrant::FiveWheel},
+                                         LaneCase{"gap_200", false, Entrant::FiveWheel},
+                                         LaneCase{"gap_150", true, Entrant::Raycast},
+                                         LaneCase{"hurdle_20", false, Entrant::Raycast},
+                                         LaneCase{"incline_20", false, Entrant::Raycast},
+                                         LaneCase{"incline_40", true, Entrant::Raycast},
+                                         LaneCase{"sustained_speed", true, Entrant::Raycast}),
+                         caseName);
 
 }  // namespace
 }  // namespace rcvsim

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,15 +32,39 @@ void usage() {
       "  --lanes DIR     also drive the test lanes there (scenarios/proving_ground) and score "
       "them\n"
       "  --out DIR       with --lanes: a PNG of each lane's traces there\n"
-      "  --lanes-only    with --lanes: skip the data sheet's manoeuvres\n");
+      "  --lanes-only    with --lanes: skip the data sheet's manoeuvres\n"
+      "  --compare       with --lanes: drive them with the five-wheel variant and the ray-cast\n"
+      "                  reference too, and print the three side by side\n");
 }
+
+// a vehicle the lanes are driven with
+struct Entrant {
+  std::string name;  ///< as the tables and the JSON name it
+  TrackedVehicleSettings vehicle;
+  LaneRig rig = LaneRig::SphereWheels;
+};
 
 // one lane driven and scored as the test methods score it
 struct LaneScore {
-  std::string lane;
+  std::string lane, entrant;
   int asked = 0;
   LaneRun run;
 };
+
+// how a lane's run ended
+std::string ending(const LaneScore& s) {
+  const LaneRun& r = s.run;
+  return r.stalled                       ? "stalled"
+         : r.repetitions >= s.asked      ? "done"
+         : r.result == RunState::Running ? "time"
+                                         : runStateName(r.result);
+}
+
+// "3 of 3", with how it ended when short of that
+std::string outcome(const LaneScore& s) {
+  const std::string done = std::to_string(s.run.repetitions) + " of " + std::to_string(s.asked);
+  return s.run.repetitions >= s.asked ? done : done + ", " + ending(s);
+}
 
 // a panel of traces against a shared x: its frame, the range of each axis written at its ends
 void plotPanel(Canvas& c, float x0, float y0, float w, float h, const std::string& title,
@@ -83,8 +108,8 @@ Status plotLane(const LaneScore& s, const std::string& path) {
   Canvas c(1000, 860);
   const LaneRun& r = s.run;
   char title[160];
-  std::snprintf(title, sizeof title, "%s: %d of %d repetitions, %d faults%s", s.lane.c_str(),
-                r.repetitions, s.asked, r.faults, r.stalled ? ", stalled" : "");
+  std::snprintf(title, sizeof title, "%s (%s): %d of %d repetitions, %d faults%s", s.lane.c_str(),
+                s.entrant.c_str(), r.repetitions, s.asked, r.faults, r.stalled ? ", stalled" : "");
   c.text(title, 30, 16, 0xff202020, 2.5f);
   const uint32_t blue = 0xffc06020, red = 0xff2020d0, green = 0xff20a020;
   plotPanel(c, 60, 90, 900, 150, "path from above: y against x", "m", r.x, {{&r.y, blue}}, "m");
@@ -96,9 +121,9 @@ Status plotLane(const LaneScore& s, const std::string& path) {
   return writePng(path, c.image);
 }
 
-// every lane file in `dir` with a repeat_lane, driven in the low gear (the sustained-speed loop
-// in the normal one) for at most 3 repetitions
-std::vector<LaneScore> driveLanes(const std::string& dir, const TrackedVehicleSettings& vehicle,
+// every lane file in `dir` with a repeat_lane, driven by each entrant in the low gear (the
+// sustained-speed loop in the normal one) for at most 3 repetitions
+std::vector<LaneScore> driveLanes(const std::string& dir, const std::vector<Entrant>& entrants,
                                   const std::string& out) {
   std::vector<std::string> files;
   std::error_code error;
@@ -112,8 +137,8 @@ std::vector<LaneScore> driveLanes(const std::string& dir, const TrackedVehicleSe
   std::vector<LaneScore> scores;
   std::printf("\nthe test lanes in %s (a committed waypoint driver, 3 repetitions at most):\n",
               dir.c_str());
-  std::printf("  %-20s %12s %7s %12s %9s  %s\n", "lane", "repetitions", "faults", "mean_rep_s",
-              "driven_s", "end");
+  std::printf("  %-20s %-10s %12s %7s %12s %9s  %s\n", "lane", "vehicle", "repetitions", "faults",
+              "mean_rep_s", "driven_s", "end");
   for (const std::string& file : files) {
     Result<Scenario> scenario = loadScenario(file, std::string(RCVSIM_SOURCE_DIR) + "/assets");
     if (!scenario) {
@@ -124,25 +149,35 @@ std::vector<LaneScore> driveLanes(const std::string& dir, const TrackedVehicleSe
     const auto lane = std::find_if(def.objectives.begin(), def.objectives.end(),
                                    [](auto& o) { return o.kind == ObjectiveKind::RepeatLane; });
     if (lane == def.objectives.end()) continue;
-    def.vehicle = vehicle;
-    LaneScore score;
-    score.lane = std::filesystem::path(file).stem().string();
-    score.asked = std::min(3, lane->repetitions);
-    score.run = driveLane(def, score.asked, 400);
-    const LaneRun& r = score.run;
-    std::printf("  %-20s %8d of %d %7d %12.1f %9.1f  %s\n", score.lane.c_str(), r.repetitions,
-                score.asked, r.faults, r.mean_repetition_s, r.seconds,
-                r.stalled                       ? "stalled"
-                : r.repetitions >= score.asked  ? "done"
-                : r.result == RunState::Running ? "time"
-                                                : runStateName(r.result));
-    std::fflush(stdout);
-    if (!out.empty()) {
-      const Status plotted = plotLane(score, out + "/lane_" + score.lane + ".png");
-      if (!plotted) std::fprintf(stderr, "%s", plotted.describeErrors().c_str());
+    for (const Entrant& entrant : entrants) {
+      def.vehicle = entrant.vehicle;
+      LaneScore score;
+      score.lane = std::filesystem::path(file).stem().string();
+      score.entrant = entrant.name;
+      score.asked = std::min(3, lane->repetitions);
+      score.run = driveLane(def, score.asked, 400, entrant.rig);
+      const LaneRun& r = score.run;
+      std::printf("  %-20s %-10s %8d of %d %7d %12.1f %9.1f  %s\n", score.lane.c_str(),
+                  entrant.name.c_str(), r.repetitions, score.asked, r.faults, r.mean_repetition_s,
+                  r.seconds, ending(score).c_str());
+      std::fflush(stdout);
+      if (!out.empty()) {
+        const std::string suffix = &entrant == &entrants.front() ? "" : "_" + entrant.name;
+        const Status plotted = plotLane(score, out + "/lane_" + score.lane + suffix + ".png");
+        if (!plotted) std::fprintf(stderr, "%s", plotted.describeErrors().c_str());
+      }
+      scores.push_back(std::move(score));
     }
-    scores.push_back(std::move(score));
   }
+  if (entrants.size() < 2) return scores;
+  // side by side: a row per lane, a column per entrant
+  std::printf("\nclean repetitions per lane, side by side:\n  %-20s", "lane");
+  for (const Entrant& entrant : entrants) std::printf(" %-20s", entrant.name.c_str());
+  for (size_t i = 0; i < scores.size(); ++i) {
+    if (i % entrants.size() == 0) std::printf("\n  %-20s", scores[i].lane.c_str());
+    std::printf(" %-20s", outcome(scores[i]).c_str());
+  }
+  std::printf("\n");
   return scores;
 }
 
@@ -164,6 +199,19 @@ double largestPassing(const std::vector<double>& sweep, Passes passes) {
     best = v;
   }
   return best;
+}
+
+// one trial of a sweep: whether it passed, and what it measured, for people
+struct Trial {
+  bool passed = false;
+  std::string detail;
+};
+
+template <typename... Args>
+std::string format(const char* pattern, Args... args) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, args...);
+  return text;
 }
 
 std::vector<double> range(double from, double to, double step) {
@@ -192,84 +240,61 @@ std::vector<Figure> measure(const TrackedVehicleSettings& v) {
         std::tuple{0.5, "turn_radius_50_m", "turning radius, steering 0.5"},
         std::tuple{1.0, "turn_radius_100_m", "turning radius, full steering"}})
     add(key, what, steadyTurn(v, steering).radius_m, "m");
-  // the lanes: each trial printed, the sweep stops at the first that fails
-  const auto trial = [](const char* lane, double value, bool passed, const std::string& detail) {
-    std::printf("    %-14s %6.2f  %-6s %s\n", lane, value, passed ? "pass" : "FAIL",
-                detail.c_str());
-    std::fflush(stdout);
-    return passed;
+  // the lanes: a sweep up each apparatus, every trial printed, stopping at the first that fails
+  const auto sweep = [&](const char* key, const char* what, const char* unit, const char* lane,
+                         const std::vector<double>& values,
+                         const std::function<Trial(double)>& run) {
+    add(key, what,
+        largestPassing(values,
+                       [&](double value) {
+                         const Trial t = run(value);
+                         std::printf("    %-14s %6.2f  %-6s %s\n", lane, value,
+                                     t.passed ? "pass" : "FAIL", t.detail.c_str());
+                         std::fflush(stdout);
+                         return t.passed;
+                       }),
+        unit);
   };
-  char detail[160];
   const std::vector<double> slopes = range(10, 45, 5);
-  add("incline_climbed_deg", "steepest incline climbed (mu 0.8)",
-      largestPassing(slopes,
-                     [&](double s) {
-                       const InclineResult r = climbIncline(v, s, 0.8);
-                       std::snprintf(detail, sizeof detail,
-                                     "crest %s, %.1f m in %.1f s, pitch up to %.1f deg",
-                                     r.reached_crest ? "reached" : "not reached", r.progress_m,
-                                     r.seconds, r.top_pitch_deg);
-                       return trial("incline", s, r.climbed, detail);
-                     }),
-      "deg");
+  sweep("incline_climbed_deg", "steepest incline climbed (mu 0.8)", "deg", "incline", slopes,
+        [&](double slope) {
+          const InclineResult r = climbIncline(v, slope, 0.8);
+          return Trial{r.climbed, format("crest %s, %.1f m in %.1f s, pitch up to %.1f deg",
+                                         r.reached_crest ? "reached" : "not reached", r.progress_m,
+                                         r.seconds, r.top_pitch_deg)};
+        });
   for (const auto& [handbrake, key, what] :
        {std::tuple{true, "incline_held_handbrake_deg", "steepest incline held, handbrake"},
         std::tuple{false, "incline_held_free_deg", "steepest incline held, no handbrake"}})
-    add(key, what,
-        largestPassing(
-            slopes,
-            [&](double s) {
-              const SlopeHoldResult r = holdOnSlope(v, s, handbrake);
-              std::snprintf(detail, sizeof detail, "slid %.3f m in %.0f s", r.slide_m, r.seconds);
-              return trial(handbrake ? "hold, brake" : "hold, free", s, r.slide_m < 0.05, detail);
-            }),
-        "deg");
-  add("step_m", "highest step climbed",
-      largestPassing(range(0.10, 0.60, 0.05),
-                     [&](double h) {
-                       const CrossingResult r = climbStep(v, h);
-                       std::snprintf(detail, sizeof detail, "%.1f m in %.1f s", r.progress_m,
-                                     r.seconds);
-                       return trial("step", h, r.crossed, detail);
-                     }),
-      "m");
-  add("bars_m", "highest bars at the wheel pitch",
-      largestPassing(range(0.04, 0.20, 0.02),
-                     [&](double h) {
-                       const CrossingResult r = crossBars(v, h, 0.04, v.road_wheel_pitch, 8);
-                       std::snprintf(detail, sizeof detail, "%.1f m in %.1f s", r.progress_m,
-                                     r.seconds);
-                       return trial("bars", h, r.crossed, detail);
-                     }),
-      "m");
-  add("gap_m", "widest gap crossed",
-      largestPassing(range(0.2, 1.5, 0.1),
-                     [&](double w) {
-                       const GapResult r = crossGap(v, w);
-                       std::snprintf(detail, sizeof detail, "%s in %.1f s",
-                                     r.fell_in ? "fell in" : "kept up", r.seconds);
-                       return trial("gap", w, r.crossed, detail);
-                     }),
-      "m");
+    sweep(key, what, "deg", handbrake ? "hold, brake" : "hold, free", slopes, [&](double slope) {
+      const SlopeHoldResult r = holdOnSlope(v, slope, handbrake);
+      return Trial{r.slide_m < 0.05, format("slid %.3f m in %.0f s", r.slide_m, r.seconds)};
+    });
+  sweep("step_m", "highest step climbed", "m", "step", range(0.10, 0.60, 0.05), [&](double h) {
+    const CrossingResult r = climbStep(v, h);
+    return Trial{r.crossed, format("%.1f m in %.1f s", r.progress_m, r.seconds)};
+  });
+  sweep("bars_m", "highest bars at the wheel pitch", "m", "bars", range(0.04, 0.20, 0.02),
+        [&](double h) {
+          const CrossingResult r = crossBars(v, h, 0.04, v.road_wheel_pitch, 8);
+          return Trial{r.crossed, format("%.1f m in %.1f s", r.progress_m, r.seconds)};
+        });
+  sweep("gap_m", "widest gap crossed", "m", "gap", range(0.2, 1.5, 0.1), [&](double w) {
+    const GapResult r = crossGap(v, w);
+    return Trial{r.crossed, format("%s in %.1f s", r.fell_in ? "fell in" : "kept up", r.seconds)};
+  });
   add("sled_pull_1500_n", "rope pull on a 1500 kg sled, low gear", towSled(v, 1500).pull_n, "N");
-  add("sled_heaviest_kg", "heaviest sled kept moving, low gear",
-      largestPassing(range(1000, 12000, 1000),
-                     [&](double kg) {
-                       const SledResult r = towSled(v, kg);
-                       std::snprintf(detail, sizeof detail, "moved %.1f m, pull %.0f N", r.moved_m,
-                                     r.pull_n);
-                       return trial("sled", kg, r.pulled, detail);
-                     }),
-      "kg");
-  add("side_slope_deg", "steepest side slope stood on",
-      largestPassing(range(10, 60, 5),
-                     [&](double s) {
-                       const SideSlopeResult r = standOnSideSlope(v, s);
-                       std::snprintf(detail, sizeof detail, "roll up to %.1f deg, slid %.3f m",
-                                     r.roll_deg, r.slide_m);
-                       return trial("side slope", s, !r.tipped && r.slide_m < 0.1, detail);
-                     }),
-      "deg");
+  sweep("sled_heaviest_kg", "heaviest sled kept moving, low gear", "kg", "sled",
+        range(1000, 12000, 1000), [&](double kg) {
+          const SledResult r = towSled(v, kg);
+          return Trial{r.pulled, format("moved %.1f m, pull %.0f N", r.moved_m, r.pull_n)};
+        });
+  sweep("side_slope_deg", "steepest side slope stood on", "deg", "side slope", range(10, 60, 5),
+        [&](double slope) {
+          const SideSlopeResult r = standOnSideSlope(v, slope);
+          return Trial{!r.tipped && r.slide_m < 0.1,
+                       format("roll up to %.1f deg, slid %.3f m", r.roll_deg, r.slide_m)};
+        });
   return sheet;
 }
 
@@ -278,7 +303,8 @@ std::vector<Figure> measure(const TrackedVehicleSettings& v) {
 int runProvingGround(int argc, char** argv) {
   Flags flags(argc, argv, 2);
   if (flags.has("help")) return usage(), 0;
-  if (!flags.check({"vehicle", "json", "help", "lanes", "out", "lanes-only"})) return usage(), 2;
+  if (!flags.check({"vehicle", "json", "help", "lanes", "out", "lanes-only", "compare"}))
+    return usage(), 2;
   if (flags.has("out") && !flags.has("lanes"))
     return std::fprintf(stderr, "--out draws the lanes' traces: give --lanes DIR too\n"), 2;
   const std::string path =
@@ -286,8 +312,9 @@ int runProvingGround(int argc, char** argv) {
   Result<TrackedVehicleSettings> vehicle = loadVehicleSettings(path);
   if (!vehicle) return std::fprintf(stderr, "%s", vehicle.describeErrors().c_str()), 2;
   std::printf("data sheet of %s, measured\n", path.c_str());
-  if (flags.has("lanes-only") && !flags.has("lanes"))
-    return std::fprintf(stderr, "--lanes-only needs --lanes DIR\n"), 2;
+  for (const char* needs_lanes : {"lanes-only", "compare"})
+    if (flags.has(needs_lanes) && !flags.has("lanes"))
+      return std::fprintf(stderr, "--%s needs --lanes DIR\n", needs_lanes), 2;
   const std::vector<Figure> sheet =
       flags.has("lanes-only") ? std::vector<Figure>{} : measure(vehicle.value());
   std::vector<LaneScore> lanes;
@@ -300,7 +327,12 @@ int runProvingGround(int argc, char** argv) {
     const std::string dir = flags.text("lanes");
     if (!std::filesystem::is_directory(dir))
       return std::fprintf(stderr, "--lanes %s: no such folder\n", dir.c_str()), 2;
-    lanes = driveLanes(dir, vehicle.value(), out);
+    std::vector<Entrant> entrants = {{"rig", vehicle.value(), LaneRig::SphereWheels}};
+    if (flags.has("compare")) {
+      entrants.push_back({"five_wheel", fiveWheelVariant(vehicle.value()), LaneRig::SphereWheels});
+      entrants.push_back({"raycast", vehicle.value(), LaneRig::Raycast});
+    }
+    lanes = driveLanes(dir, entrants, out);
   }
   // measured against claimed: each claim must hold within the file's tolerance
   const Capabilities& claims = vehicle->capabilities;
@@ -335,9 +367,11 @@ int runProvingGround(int argc, char** argv) {
          << json_claims << (json_claims.empty() ? "" : "\n") << "  },\n  \"lanes\": {";
     for (size_t i = 0; i < lanes.size(); ++i) {
       const LaneRun& r = lanes[i].run;
-      json << (i ? ",\n" : "\n") << "    \"" << lanes[i].lane
-           << "\": {\"repetitions\": " << r.repetitions << ", \"asked\": " << lanes[i].asked
-           << ", \"faults\": " << r.faults << ", \"mean_repetition_s\": " << r.mean_repetition_s
+      const std::string key =
+          lanes[i].entrant == "rig" ? lanes[i].lane : lanes[i].lane + "/" + lanes[i].entrant;
+      json << (i ? ",\n" : "\n") << "    \"" << key << "\": {\"repetitions\": " << r.repetitions
+           << ", \"asked\": " << lanes[i].asked << ", \"faults\": " << r.faults
+           << ", \"mean_repetition_s\": " << r.mean_repetition_s
            << ", \"stalled\": " << (r.stalled ? "true" : "false") << "}";
     }
     json << (lanes.empty() ? "" : "\n  ") << "}\n}\n";

@@ -29,10 +29,7 @@ int runRigBench(int argc, char** argv) {
   add("lateral 0.3", [](auto& s) { s.lateral_friction_scale = 0.3; });
   add("lateral 0.6", [](auto& s) { s.lateral_friction_scale = 0.6; });
   add("solver 10 it", [](auto& s) { s.solver_iterations = 10; });
-  add("5 road wheels", [](auto& s) {
-    s.road_wheels_per_side = 5;
-    s.road_wheel_pitch = 0.575;
-  });
+  add("5 road wheels", [](auto& s) { s = fiveWheelVariant(s); });
   add("solver 20 it", [](auto& s) { s.solver_iterations = 20; });
   const std::string only = flags.text("variant");
 

@@ -1,12 +1,14 @@
 #include "experiments.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 
 #include "rcvsim/core/tilt.h"
 #include "rcvsim/physics/raycast_vehicle.h"
 #include "rcvsim/sim/autopilot.h"
+#include "rcvsim/sim/objective_tracker.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/sim/world_bodies.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
@@ -35,10 +37,11 @@ std::unique_ptr<Simulation> build(const SimulationDef& def, Heightfield terrain)
   return std::move(sim).value();
 }
 
-// Bullet's btRaycastVehicle as a near-rigid stand-in for the rig: the same mass and road-wheel
-// positions, a very stiff suspension. Stiffness is per unit chassis mass in Bullet's units:
-// with twelve wheels the static sag is g / (12 * 100) = 8 mm, as near rigid as the ray-cast
-// model stays stable at.
+// Bullet's btRaycastVehicle as a near-rigid stand-in for the rig: the same mass, a ray at each
+// road wheel and at each raised idler (as a cast-wheel tracked vehicle has, Jolt's for one), a
+// very stiff suspension. The road wheels come first, left then right, then the idlers. Stiffness is
+// per unit chassis mass in Bullet's units: with twelve wheels the static sag is g / (12 * 100) = 8
+// mm, as near rigid as the ray-cast model stays stable at.
 constexpr double kRaycastStiffness = 100.0;
 constexpr double kRaycastRestLength = 0.10;
 
@@ -50,14 +53,19 @@ RaycastVehicleDef raycastReference(const TrackedVehicleSettings& s, const Pose& 
   def.chassis.group = kGroupVehicle;
   def.chassis.mask = kGroupStatic | kGroupDynamic;
   def.chassis.pose = {spawn.transformPoint(s.comOffset()), spawn.orientation};
+  // the rig's hull between the tracks is the body; the vehicle's whole outline its inertia
   const double length = s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
-  def.chassis_half_extents = Vec3(length / 2, (s.track_gauge + s.track_width) / 2, 0.3);
+  def.chassis.inertia_box = Vec3(length / 2, (s.track_gauge + s.track_width) / 2, 0.3);
+  def.chassis_half_extents = s.hull_size / 2;
+  def.chassis_box_centre = Vec3(0, 0, s.hull_bottom + s.hull_size.z() / 2) - s.comOffset();
   def.rest_length = kRaycastRestLength;
   def.stiffness = kRaycastStiffness;
   def.damping = 4.0;
   def.compression = 4.0;
   def.max_travel_cm = 5.0;
-  def.friction_slip = 2.0;
+  // Bullet's wheel friction is the whole contact's, along the wheel and across it alike: the
+  // rig's track on the default ground (the rig's own friction across its tracks is lower)
+  def.friction_slip = s.track_friction * TerrainDef{}.friction;
   def.max_suspension_force = 1e7;  // the default 6 kN cannot carry a 5.6 t body on 12 wheels
   def.roll_influence = 0.1;
   const double sag = 9.81 / (2 * s.road_wheels_per_side * kRaycastStiffness);
@@ -68,6 +76,13 @@ RaycastVehicleDef raycastReference(const TrackedVehicleSettings& s, const Pose& 
                                  s.road_wheel_radius + kRaycastRestLength - sag) -
                                 s.comOffset(),
                             s.road_wheel_radius, i == 0});
+  // the idlers' rays reach the ground only where it rises under them, as the idlers do
+  for (double side : {0.5, -0.5})
+    for (double end : {1.0, -1.0})
+      def.wheels.push_back({Vec3(end * (first_x + s.idler_offset), side * s.track_gauge,
+                                 s.idler_lift + s.idler_radius + kRaycastRestLength - sag) -
+                                s.comOffset(),
+                            s.idler_radius, end > 0});
   return def;
 }
 
@@ -408,7 +423,135 @@ WheelTrace traceRaycastOverStep(const TrackedVehicleSettings& vehicle, double sp
   return trace;
 }
 
-LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds) {
+namespace {
+
+// what the lane driver drives: the sphere rig in its simulation, or the ray-cast reference
+class LaneVehicle {
+ public:
+  virtual ~LaneVehicle() = default;
+  /// The chassis now.
+  virtual Pose pose() const = 0;
+  /// Speed along the chassis' forward axis (m/s).
+  virtual double forwardSpeed() const = 0;
+  /// One step under `control`, the objectives scored after it.
+  virtual void step(const ControlFrame& control) = 0;
+  /// Simulated time (s) and steps so far.
+  virtual double time() const = 0;
+  virtual uint64_t stepCount() const = 0;
+  /// How the run stands, and the objective at `index`.
+  virtual RunState runState() const = 0;
+  virtual ObjectiveSnapshot objective(size_t index) const = 0;
+};
+
+class SphereRigOnLane : public LaneVehicle {
+ public:
+  explicit SphereRigOnLane(const SimulationDef& def) {
+    auto sim = Simulation::create(def);
+    RCVSIM_ASSERT(sim.ok(), "a lane's simulation could not be built");
+    sim_ = std::move(sim).value();
+  }
+  Pose pose() const override { return sim_->vehicle().chassisPose(); }
+  double forwardSpeed() const override { return sim_->vehicle().forwardSpeed(); }
+  void step(const ControlFrame& control) override { sim_->step(control); }
+  double time() const override { return sim_->time(); }
+  uint64_t stepCount() const override { return sim_->stepCount(); }
+  RunState runState() const override { return sim_->runState(); }
+  ObjectiveSnapshot objective(size_t index) const override { return sim_->objectives()[index]; }
+
+ private:
+  std::unique_ptr<Simulation> sim_;
+};
+
+// The ray-cast reference on the lane's ground and obstacles, scored by the simulation's own
+// objective tracker. Its tracks are the side's wheels, each side held to the speed the rig's
+// tracks are commanded (trackSpeedTargets) within the gear's force.
+class RaycastOnLane : public LaneVehicle {
+ public:
+  explicit RaycastOnLane(const SimulationDef& def)
+      : def_(def), physics_(rigPhysicsSettings(def.vehicle)), tracker_(def_) {
+    Result<Heightfield> terrain = buildTerrain(def.world.terrain);
+    RCVSIM_ASSERT(terrain.ok(), "a lane's terrain could not be built");
+    terrain_ = std::move(terrain).value();
+    buildWorld(physics_, def.world, terrain_);
+    Pose spawn = def.spawn;
+    spawn.position.z() = terrain_.heightAt(spawn.position.x(), spawn.position.y());
+    const RaycastVehicleDef car = raycastReference(def.vehicle, spawn);
+    for (const RaycastVehicleDef::Wheel& wheel : car.wheels)
+      left_.push_back(wheel.connection.y() > 0);
+    per_side_ = 0.5 * double(car.wheels.size());
+    car_ = std::make_unique<RaycastVehicle>(physics_, car);
+    touched_.assign(def.world.obstacles.size(), false);
+    in_ = inputs(0);
+  }
+  Pose pose() const override { return physics_.pose(car_->chassis()); }
+  double forwardSpeed() const override { return car_->forwardSpeed(); }
+  void step(const ControlFrame& control) override {
+    const TrackedVehicleSettings& s = def_.vehicle;
+    const std::array<double, 2> target = trackSpeedTargets(s, control);
+    const double side_force = 0.5 * s.gear_max_force[control.gear == Gear::Low ? 1 : 0];
+    const Vec3 forward = physics_.toWorldDirection(car_->chassis(), Vec3::UnitX());
+    for (int side = 0; side < 2; ++side) {
+      const Vec3 track = physics_.toWorldDirection(
+          car_->chassis(), Vec3(0, (side == 0 ? 0.5 : -0.5) * s.track_gauge, 0));
+      const double speed = physics_.velocityAt(car_->chassis(), track).dot(forward);
+      // the gear's whole force at 5 cm/s off the target, as the rig's hinge motors give it
+      const double force = side_force * std::clamp((target[side] - speed) / 0.05, -1.0, 1.0);
+      for (int w = 0; w < car_->wheelCount(); ++w)
+        if (left_[size_t(w)] == (side == 0)) car_->setWheelForce(w, force / per_side_);
+    }
+    const double dt = 1.0 / def_.step_hz;
+    physics_.step(dt);
+    ++steps_;
+    in_ = inputs(dt);
+    tracker_.update(in_, events_);
+    events_.clear();
+  }
+  double time() const override { return double(steps_) / def_.step_hz; }
+  uint64_t stepCount() const override { return steps_; }
+  RunState runState() const override { return tracker_.runState(); }
+  ObjectiveSnapshot objective(size_t index) const override {
+    return tracker_.snapshots(in_)[index];
+  }
+
+ private:
+  ObjectiveInputs inputs(double dt) const {
+    ObjectiveInputs in;
+    in.time = time();
+    in.dt = dt;
+    in.chassis = pose();
+    in.ground_speed = physics_.linearVelocity(car_->chassis()).head<2>().norm();
+    in.props = &props_;
+    in.prop_positions = &prop_positions_;
+    in.obstacle_touched = &touched_;
+    return in;
+  }
+
+  const SimulationDef& def_;
+  PhysicsWorld physics_;
+  Heightfield terrain_;
+  std::unique_ptr<RaycastVehicle> car_;
+  std::vector<bool> left_;  ///< each wheel's side
+  double per_side_ = 0;     ///< wheels a side: a track's force is shared evenly among them
+  ObjectiveTracker tracker_;
+  // a lane has no props, and nothing here tells the tracker what touched an obstacle
+  std::vector<PropState> props_;
+  std::vector<Vec3> prop_positions_;
+  std::vector<bool> touched_;
+  std::vector<Event> events_;
+  ObjectiveInputs in_;
+  uint64_t steps_ = 0;
+};
+
+}  // namespace
+
+TrackedVehicleSettings fiveWheelVariant(const TrackedVehicleSettings& vehicle) {
+  TrackedVehicleSettings five = vehicle;
+  five.road_wheels_per_side = 5;
+  five.road_wheel_pitch = vehicle.contactLength() / 4;
+  return five;
+}
+
+LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds, LaneRig rig) {
   const auto lane_objective =
       std::find_if(def.objectives.begin(), def.objectives.end(),
                    [](const Objective& o) { return o.kind == ObjectiveKind::RepeatLane; });
@@ -430,44 +573,47 @@ LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds) {
   drive.pivot_error_deg = 30;
   drive.align_deg = 5;
   WaypointDriver driver(waypoints, drive);
-  auto sim = Simulation::create(def);
-  RCVSIM_ASSERT(sim.ok(), "a lane's simulation could not be built");
-  Simulation& s = *sim.value();
+  std::unique_ptr<LaneVehicle> vehicle;
+  if (rig == LaneRig::Raycast)
+    vehicle = std::make_unique<RaycastOnLane>(def);
+  else
+    vehicle = std::make_unique<SphereRigOnLane>(def);
+  LaneVehicle& v = *vehicle;
   const int asked = std::min(repetitions, lane.repetitions);
   LaneRun run;
   std::vector<std::pair<double, Pose>> recent;
   const int sample_every = std::max(1, int(std::lround(0.1 * def.step_hz)));
-  while (s.time() < seconds && s.runState() == RunState::Running) {
-    ControlFrame control = driver.drive(s.vehicle().chassisPose());
+  while (v.time() < seconds && v.runState() == RunState::Running) {
+    ControlFrame control = driver.drive(v.pose());
     control.gear = gear;
-    s.step(control);
-    if (s.stepCount() % uint64_t(sample_every) != 0) continue;
-    const Pose pose = s.vehicle().chassisPose();
+    v.step(control);
+    if (v.stepCount() % uint64_t(sample_every) != 0) continue;
+    const Pose pose = v.pose();
     const Tilt tilt = tiltOf(pose, 90, 90);
-    run.time.push_back(s.time());
+    run.time.push_back(v.time());
     run.x.push_back(pose.position.x());
     run.y.push_back(pose.position.y());
     run.z.push_back(pose.position.z());
     run.pitch_deg.push_back(tilt.pitch_deg);
     run.roll_deg.push_back(tilt.roll_deg);
-    run.speed.push_back(s.vehicle().forwardSpeed());
-    if (s.objectives()[index].repetitions >= asked) break;
+    run.speed.push_back(v.forwardSpeed());
+    if (v.objective(index).repetitions >= asked) break;
     // stalled: nowhere in 15 s, neither moved nor turned
-    recent.push_back({s.time(), pose});
-    while (recent.front().first < s.time() - 15) recent.erase(recent.begin());
+    recent.push_back({v.time(), pose});
+    while (recent.front().first < v.time() - 15) recent.erase(recent.begin());
     const Pose& then = recent.front().second;
-    if (s.time() > 15 && (then.position - pose.position).norm() < 0.3 &&
+    if (v.time() > 15 && (then.position - pose.position).norm() < 0.3 &&
         std::abs(wrapAngle(then.yaw() - pose.yaw())) < 10 * M_PI / 180) {
       run.stalled = true;
       break;
     }
   }
-  const ObjectiveSnapshot snap = s.objectives()[index];
+  const ObjectiveSnapshot snap = v.objective(index);
   run.repetitions = snap.repetitions;
   run.faults = snap.repetition_faults;
   run.mean_repetition_s = snap.repetition_time_s;
-  run.seconds = s.time();
-  run.result = s.runState();
+  run.seconds = v.time();
+  run.result = v.runState();
   return run;
 }
 

@@ -127,12 +127,21 @@ struct LaneRun {
   RunState result = RunState::Running;  ///< how the scenario stood at the end
   std::vector<double> time, x, y, z, pitch_deg, roll_deg, speed;  ///< the chassis, every 0.1 s
 };
+/// The rig on five road wheels a side over the same track contact length.
+TrackedVehicleSettings fiveWheelVariant(const TrackedVehicleSettings& vehicle);
+
+/// Which vehicle a lane is driven with.
+enum class LaneRig {
+  SphereWheels,  ///< the rig, in the simulation, with `def.vehicle`'s settings
+  Raycast,       ///< Bullet's ray-cast vehicle of the same mass and wheel layout (no tools)
+};
 /// Drives `def`'s first repeat_lane objective with a waypoint driver, in the low gear (a loop, at
 /// speed, in the normal one): along the lane's points to its end and, out and back, back again,
-/// turning on the spot at the ends; until the
-/// repetitions asked for are done (or `repetitions` of them, when that is less), the run ends,
-/// `seconds` pass, or the vehicle has neither moved 0.3 m nor turned 10 degrees in 15 s.
-LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds);
+/// turning on the spot at the ends; until the repetitions asked for are done (or `repetitions` of
+/// them, when that is less), the run ends, `seconds` pass, or the vehicle has neither moved 0.3 m
+/// nor turned 10 degrees in 15 s.
+LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds,
+                  LaneRig rig = LaneRig::SphereWheels);
 
 /// A front wheel's trace over a step (the paper's Fig. 3).
 struct WheelTrace {

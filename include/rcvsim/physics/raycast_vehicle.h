@@ -20,6 +20,7 @@ struct RaycastVehicleDef {
   };
   BodyDef chassis;                           ///< the chassis body (a box)
   Vec3 chassis_half_extents = Vec3::Ones();  ///< its half sizes (m)
+  Vec3 chassis_box_centre = Vec3::Zero();    ///< the box's centre in the chassis frame (m)
   std::vector<Wheel> wheels;                 ///< the wheels
   double rest_length = 0.1;                  ///< suspension rest length (m)
   double stiffness = 5.88;                   ///< suspension stiffness per unit chassis mass
@@ -42,6 +43,8 @@ class RaycastVehicle {
 
   /// Drives every wheel with this force for the next step (N per wheel).
   void setEngineForce(double per_wheel);
+  /// Drives one wheel with this force for the next step (N).
+  void setWheelForce(int wheel, double force);
   /// Speed along the chassis' forward axis (m/s).
   double forwardSpeed() const;
   /// World position of a wheel's centre, as the ray places it.

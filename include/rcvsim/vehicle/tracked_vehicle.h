@@ -2,6 +2,7 @@
 // drive; built through the physics API only.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -20,6 +21,12 @@ enum class Side { Left = 0, Right = 1 };
 /// The physics settings the rig needs from the world it is built in (solver iterations, and
 /// two friction directions with a randomised constraint order; see tracked_vehicle.cpp).
 PhysicsSettings rigPhysicsSettings(const TrackedVehicleSettings& settings);
+
+/// The speed each track (left, right) is driven towards for a control frame (m/s): steering
+/// right speeds the left track up and slows the right one, at zero throttle it pivots, and the
+/// handbrake holds both.
+std::array<double, 2> trackSpeedTargets(const TrackedVehicleSettings& settings,
+                                        const ControlFrame& control);
 
 /// A rig built in a PhysicsWorld from settings; it owns its bodies' lifetime in that world.
 class TrackedVehicle {
@@ -95,11 +102,12 @@ class TrackedVehicle {
   std::vector<BodyId> bodies_;
   std::vector<Wheel> wheels_;
   double chassis_mass_ = 0;
-  uint32_t guard_children_ = 0;      ///< a bit per guard child index of the chassis compound
-  int guard_child_[2] = {-1, -1};    ///< the left and right guard's child index
-  double track_target_[2] = {0, 0};  ///< each track's commanded speed this step (m/s)
-  int spike_child_ = -1;             ///< compound child of the spike, -1 when none is fitted
-  int shield_child_ = -1;            ///< compound child of the shield, -1 when none is fitted
+  uint32_t guard_children_ = 0;    ///< a bit per guard child index of the chassis compound
+  int guard_child_[2] = {-1, -1};  ///< the left and right guard's child index
+  /// each track's commanded speed this step (m/s)
+  std::array<double, 2> track_target_ = {0, 0};
+  int spike_child_ = -1;   ///< compound child of the spike, -1 when none is fitted
+  int shield_child_ = -1;  ///< compound child of the shield, -1 when none is fitted
   ControlFrame last_control_;
 };
 
