@@ -20,10 +20,6 @@
 //   (Bullet's rolling friction on spheres is not a physical model of a track).
 #include "rcvsim/vehicle/tracked_vehicle.h"
 
-#include <cmath>
-
-#include "rcvsim/vehicle/tracked_vehicle.h"
-
 #include <algorithm>
 #include <cmath>
 

@@ -47,6 +47,19 @@ TEST(Lanes, AreWhatTheGeneratorWritesAndEveryOneLoads) {
         << committed.path() << " is no longer written by tools/lanegen";
 }
 
+TEST(Lanes, TheSledIsTiedAndPulledIntoItsZone) {
+  Result<Scenario> scenario =
+      loadScenario(kLanes + "/sled_tow.toml", std::string(RCVSIM_SOURCE_DIR) + "/assets");
+  ASSERT_TRUE(scenario.ok()) << scenario.describeErrors();
+  const LaneRun run = driveTowLane(scenario->sim, 120);
+  EXPECT_EQ(run.repetitions, 1) << (run.stalled ? "stalled" : "") << " after " << run.seconds
+                                << " s";
+  EXPECT_EQ(run.result, RunState::Success);
+  // the vehicle ended past the zone, 20 m east, with the sled behind it
+  ASSERT_FALSE(run.x.empty());
+  EXPECT_GT(run.x.back(), 20.0);
+}
+
 // the vehicles the lanes compare (rcvsim-bench proving-ground --compare)
 enum class Entrant { Rig, FiveWheel, Raycast };
 

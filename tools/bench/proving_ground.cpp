@@ -47,6 +47,7 @@ struct Entrant {
 // one lane driven and scored as the test methods score it
 struct LaneScore {
   std::string lane, entrant;
+  std::string not_driven;  ///< why the entrant could not drive it (empty: it did)
   int asked = 0;
   LaneRun run;
 };
@@ -54,6 +55,7 @@ struct LaneScore {
 // how a lane's run ended
 std::string ending(const LaneScore& s) {
   const LaneRun& r = s.run;
+  if (!s.not_driven.empty()) return s.not_driven;
   return r.stalled                       ? "stalled"
          : r.repetitions >= s.asked      ? "done"
          : r.result == RunState::Running ? "time"
@@ -146,16 +148,24 @@ std::vector<LaneScore> driveLanes(const std::string& dir, const std::vector<Entr
       continue;
     }
     SimulationDef def = scenario->sim;
+    // a lane of repetitions, or the sled tow: tied and pulled once, by the rig's rope
     const auto lane = std::find_if(def.objectives.begin(), def.objectives.end(),
                                    [](auto& o) { return o.kind == ObjectiveKind::RepeatLane; });
-    if (lane == def.objectives.end()) continue;
+    const bool tow = std::any_of(def.objectives.begin(), def.objectives.end(),
+                                 [](auto& o) { return o.kind == ObjectiveKind::TowIntoZone; });
+    if (lane == def.objectives.end() && !tow) continue;
     for (const Entrant& entrant : entrants) {
       def.vehicle = entrant.vehicle;
       LaneScore score;
       score.lane = std::filesystem::path(file).stem().string();
       score.entrant = entrant.name;
-      score.asked = std::min(3, lane->repetitions);
-      score.run = driveLane(def, score.asked, 400, entrant.rig);
+      score.asked = lane != def.objectives.end() ? std::min(3, lane->repetitions) : 1;
+      if (lane != def.objectives.end())
+        score.run = driveLane(def, score.asked, 400, entrant.rig);
+      else if (entrant.rig == LaneRig::SphereWheels)
+        score.run = driveTowLane(def, 400);
+      else
+        score.not_driven = "no tow rope";
       const LaneRun& r = score.run;
       std::printf("  %-20s %-10s %8d of %d %7d %12.1f %9.1f  %s\n", score.lane.c_str(),
                   entrant.name.c_str(), r.repetitions, score.asked, r.faults, r.mean_repetition_s,
@@ -372,7 +382,10 @@ int runProvingGround(int argc, char** argv) {
       json << (i ? ",\n" : "\n") << "    \"" << key << "\": {\"repetitions\": " << r.repetitions
            << ", \"asked\": " << lanes[i].asked << ", \"faults\": " << r.faults
            << ", \"mean_repetition_s\": " << r.mean_repetition_s
-           << ", \"stalled\": " << (r.stalled ? "true" : "false") << "}";
+           << ", \"stalled\": " << (r.stalled ? "true" : "false");
+      if (!lanes[i].not_driven.empty())
+        json << ", \"not_driven\": \"" << lanes[i].not_driven << "\"";
+      json << "}";
     }
     json << (lanes.empty() ? "" : "\n  ") << "}\n}\n";
     if (!json) return std::fprintf(stderr, "cannot write %s\n", flags.text("json").c_str()), 1;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include "rcvsim/core/tilt.h"
 #include "rcvsim/physics/raycast_vehicle.h"
@@ -457,6 +458,8 @@ class SphereRigOnLane : public LaneVehicle {
   uint64_t stepCount() const override { return sim_->stepCount(); }
   RunState runState() const override { return sim_->runState(); }
   ObjectiveSnapshot objective(size_t index) const override { return sim_->objectives()[index]; }
+  /// The simulation it drives in.
+  Simulation& simulation() { return *sim_; }
 
  private:
   std::unique_ptr<Simulation> sim_;
@@ -542,6 +545,46 @@ class RaycastOnLane : public LaneVehicle {
   uint64_t steps_ = 0;
 };
 
+// Steps `v` under `policy` until `finished` (asked every 0.1 s), the run ends, `seconds` pass or
+// the vehicle has neither moved 0.3 m nor turned 10 degrees in 15 s; the chassis goes into `run`
+// every 0.1 s.
+void driveUntil(LaneVehicle& v, double step_hz, double seconds,
+                const std::function<ControlFrame(const Pose&)>& policy,
+                const std::function<bool()>& finished, LaneRun& run) {
+  std::vector<std::pair<double, Pose>> recent;
+  const int sample_every = std::max(1, int(std::lround(0.1 * step_hz)));
+  while (v.time() < seconds && v.runState() == RunState::Running) {
+    v.step(policy(v.pose()));
+    if (v.stepCount() % uint64_t(sample_every) != 0) continue;
+    const Pose pose = v.pose();
+    const Tilt tilt = tiltOf(pose, 90, 90);
+    run.time.push_back(v.time());
+    run.x.push_back(pose.position.x());
+    run.y.push_back(pose.position.y());
+    run.z.push_back(pose.position.z());
+    run.pitch_deg.push_back(tilt.pitch_deg);
+    run.roll_deg.push_back(tilt.roll_deg);
+    run.speed.push_back(v.forwardSpeed());
+    if (finished()) break;
+    recent.push_back({v.time(), pose});
+    while (recent.front().first < v.time() - 15) recent.erase(recent.begin());
+    const Pose& then = recent.front().second;
+    if (v.time() > 15 && (then.position - pose.position).norm() < 0.3 &&
+        std::abs(wrapAngle(then.yaw() - pose.yaw())) < 10 * M_PI / 180) {
+      run.stalled = true;
+      break;
+    }
+  }
+  run.seconds = v.time();
+  run.result = v.runState();
+}
+
+// steering that turns the chassis' `heading` (rad) towards `bearing` (rad): steering right
+// turns clockwise, so a bearing to the left asks for negative steering
+float steerTowards(double heading, double bearing) {
+  return float(-std::clamp(wrapAngle(bearing - heading) / 0.3, -1.0, 1.0));
+}
+
 }  // namespace
 
 TrackedVehicleSettings fiveWheelVariant(const TrackedVehicleSettings& vehicle) {
@@ -581,39 +624,70 @@ LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds, Lan
   LaneVehicle& v = *vehicle;
   const int asked = std::min(repetitions, lane.repetitions);
   LaneRun run;
-  std::vector<std::pair<double, Pose>> recent;
-  const int sample_every = std::max(1, int(std::lround(0.1 * def.step_hz)));
-  while (v.time() < seconds && v.runState() == RunState::Running) {
-    ControlFrame control = driver.drive(v.pose());
-    control.gear = gear;
-    v.step(control);
-    if (v.stepCount() % uint64_t(sample_every) != 0) continue;
-    const Pose pose = v.pose();
-    const Tilt tilt = tiltOf(pose, 90, 90);
-    run.time.push_back(v.time());
-    run.x.push_back(pose.position.x());
-    run.y.push_back(pose.position.y());
-    run.z.push_back(pose.position.z());
-    run.pitch_deg.push_back(tilt.pitch_deg);
-    run.roll_deg.push_back(tilt.roll_deg);
-    run.speed.push_back(v.forwardSpeed());
-    if (v.objective(index).repetitions >= asked) break;
-    // stalled: nowhere in 15 s, neither moved nor turned
-    recent.push_back({v.time(), pose});
-    while (recent.front().first < v.time() - 15) recent.erase(recent.begin());
-    const Pose& then = recent.front().second;
-    if (v.time() > 15 && (then.position - pose.position).norm() < 0.3 &&
-        std::abs(wrapAngle(then.yaw() - pose.yaw())) < 10 * M_PI / 180) {
-      run.stalled = true;
-      break;
-    }
-  }
+  driveUntil(
+      v, def.step_hz, seconds,
+      [&](const Pose& chassis) {
+        ControlFrame control = driver.drive(chassis);
+        control.gear = gear;
+        return control;
+      },
+      [&] { return v.objective(index).repetitions >= asked; }, run);
   const ObjectiveSnapshot snap = v.objective(index);
   run.repetitions = snap.repetitions;
   run.faults = snap.repetition_faults;
   run.mean_repetition_s = snap.repetition_time_s;
-  run.seconds = v.time();
-  run.result = v.runState();
+  return run;
+}
+
+LaneRun driveTowLane(const SimulationDef& def, double seconds) {
+  const auto tow =
+      std::find_if(def.objectives.begin(), def.objectives.end(),
+                   [](const Objective& o) { return o.kind == ObjectiveKind::TowIntoZone; });
+  RCVSIM_ASSERT(tow != def.objectives.end(), "driveTowLane needs a tow_into_zone");
+  const size_t index = size_t(tow - def.objectives.begin());
+  SphereRigOnLane rig(def);
+  Simulation& sim = rig.simulation();
+  const Vec3 zone(tow->zone->anchor().x(), tow->zone->anchor().y(), 0);
+  // turn to face the zone, back up to the sled until the rope reaches it, tie it, pull
+  enum class Phase { Turn, Reverse, Pull } phase = Phase::Turn;
+  std::optional<WaypointDriver> driver;
+  const uint64_t every_tenth = std::max<uint64_t>(1, uint64_t(std::lround(0.1 * def.step_hz)));
+  LaneRun run;
+  driveUntil(
+      rig, def.step_hz, seconds,
+      [&](const Pose& chassis) {
+        ControlFrame control;
+        const Vec3 at(chassis.position.x(), chassis.position.y(), 0);
+        const Vec3 sled = sim.objectives()[index].target_position.cwiseProduct(Vec3(1, 1, 0));
+        const double to_zone = std::atan2(zone.y() - at.y(), zone.x() - at.x());
+        if (phase == Phase::Turn) {
+          control.steering = steerTowards(chassis.yaw(), to_zone);
+          if (std::abs(wrapAngle(to_zone - chassis.yaw())) < 3 * M_PI / 180) phase = Phase::Reverse;
+        } else if (phase == Phase::Reverse) {
+          // the rear, where the tow eye is, aims at the sled
+          control.throttle = -0.5f;
+          control.steering =
+              steerTowards(chassis.yaw() + M_PI, std::atan2(sled.y() - at.y(), sled.x() - at.x()));
+          // a whole snapshot is dear: asked ten times a second
+          if (sim.stepCount() % every_tenth == 0 && sim.snapshot().hold.tow_in_reach.valid()) {
+            control = ControlFrame{};
+            control.buttons = kButtonTow;
+            // past the zone's anchor by the sled's distance behind, so the sled ends inside
+            WaypointSettings pull;
+            pull.reach_m = 1.0;
+            driver.emplace(
+                std::vector<Vec3>{zone + (zone - sled).normalized() * (at - sled).norm()}, pull);
+            phase = Phase::Pull;
+          }
+        } else {
+          control = driver->drive(chassis);
+        }
+        control.gear = Gear::Low;
+        return control;
+      },
+      [&] { return sim.objectives()[index].done(); }, run);
+  run.repetitions = sim.objectives()[index].done() ? 1 : 0;
+  if (run.repetitions) run.mean_repetition_s = sim.objectives()[index].settled_time;
   return run;
 }
 

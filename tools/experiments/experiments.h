@@ -143,6 +143,12 @@ enum class LaneRig {
 LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds,
                   LaneRig rig = LaneRig::SphereWheels);
 
+/// Drives `def`'s first tow_into_zone objective with the rig, in the low gear: turns to face the
+/// zone, backs up to the sled until the rope reaches it, ties it and pulls it into the zone;
+/// until that is met, the run ends, `seconds` pass or the vehicle stalls as in driveLane. One
+/// repetition when the sled got there (its time: when the objective was met).
+LaneRun driveTowLane(const SimulationDef& def, double seconds);
+
 /// A front wheel's trace over a step (the paper's Fig. 3).
 struct WheelTrace {
   std::vector<double> time, x, z;  ///< front wheel centre per step
