@@ -35,24 +35,26 @@ const char* linkFaultKindName(LinkFaultKind kind) {
 namespace {
 
 // "name must lie in [lo, hi]" when `value` does not (NaN included)
-std::string outside(const char* name, double value, double lo, double hi) {
-  if (value >= lo && value <= hi) return "";
+std::string outside(const char* name, double value, Bounds b) {
+  if (value >= b.lo && value <= b.hi) return "";
   char text[128];
-  std::snprintf(text, sizeof text, "%s must lie in [%g, %g]", name, lo, hi);
+  std::snprintf(text, sizeof text, "%s must lie in [%g, %g]", name, b.lo, b.hi);
   return text;
 }
 
 }  // namespace
 
 std::string linkSettingsProblem(const LinkSettings& s) {
+  const LinkBounds& b = kLinkBounds;
   for (const std::string& problem :
-       {outside("latency_ms", s.latency_ms, 0, 5000), outside("jitter_ms", s.jitter_ms, 0, 2000),
-        outside("frame_rate", s.frame_rate, 1, 60),
-        outside("bandwidth_kbps", s.bandwidth_bps / 1000, 16, 100000),
-        outside("loss", s.loss, 0, 0.9), outside("range_m", s.range_m, 10, 50000),
-        outside("control_timeout_s", s.control_timeout_s, 0.05, 10),
-        outside("key_frame_interval_s", s.key_frame_interval_s, 0.1, 10),
-        outside("no_signal_timeout_s", s.no_signal_timeout_s, 0.1, 10)})
+       {outside("latency_ms", s.latency_ms, b.latency_ms),
+        outside("jitter_ms", s.jitter_ms, b.jitter_ms),
+        outside("frame_rate", s.frame_rate, b.frame_rate),
+        outside("bandwidth_kbps", s.bandwidth_bps / 1000, b.bandwidth_kbps),
+        outside("loss", s.loss, b.loss), outside("range_m", s.range_m, b.range_m),
+        outside("control_timeout_s", s.control_timeout_s, b.control_timeout_s),
+        outside("key_frame_interval_s", s.key_frame_interval_s, b.key_frame_interval_s),
+        outside("no_signal_timeout_s", s.no_signal_timeout_s, b.no_signal_timeout_s)})
     if (!problem.empty()) return problem;
   if (!s.station.allFinite()) return "station must be finite";
   if (s.kind != LinkKind::Off && s.control_timeout_s <= (s.latency_ms + s.jitter_ms) / 1000)
@@ -61,12 +63,13 @@ std::string linkSettingsProblem(const LinkSettings& s) {
 }
 
 std::string linkFaultProblem(const LinkFault& f) {
-  for (const std::string& problem :
-       {outside("at_s", f.time_s, 0, 86400), outside("duration_s", f.duration_s, 0, 86400),
-        outside("level", f.level, 0, 1)})
+  const LinkBounds& b = kLinkBounds;
+  for (const std::string& problem : {outside("at_s", f.time_s, b.fault_time_s),
+                                     outside("duration_s", f.duration_s, b.fault_time_s),
+                                     outside("level", f.level, b.fault_level)})
     if (!problem.empty()) return problem;
   if (f.kind == LinkFaultKind::Bandwidth)
-    return outside("bandwidth_kbps", f.bandwidth_bps / 1000, 1, 100000);
+    return outside("bandwidth_kbps", f.bandwidth_bps / 1000, b.fault_bandwidth_kbps);
   if (f.kind == LinkFaultKind::CameraFail && (f.camera < 0 || f.camera >= 32))
     return "camera must name one of the vehicle's cameras";
   return "";

@@ -16,22 +16,28 @@ constexpr std::initializer_list<std::pair<const char*, LinkFaultKind>> kFaultKin
     {"bandwidth", LinkFaultKind::Bandwidth},
     {"dust_storm", LinkFaultKind::DustStorm}};
 
+// a number within the bounds the link's own checks apply
+void number(Reader& t, const char* key, double& value, Bounds b) {
+  t.number(key, value, b.lo, b.hi);
+}
+
 void readLinkTable(Reader& t, LinkSettings& link) {
+  const LinkBounds& b = kLinkBounds;
   t.choice("kind", link.kind, kLinkKinds);
-  t.number("latency_ms", link.latency_ms, 0.0, 5000.0);
-  t.number("jitter_ms", link.jitter_ms, 0.0, 2000.0);
-  t.number("frame_rate", link.frame_rate, 1.0, 60.0);
+  number(t, "latency_ms", link.latency_ms, b.latency_ms);
+  number(t, "jitter_ms", link.jitter_ms, b.jitter_ms);
+  number(t, "frame_rate", link.frame_rate, b.frame_rate);
   double kbps = link.bandwidth_bps / 1000.0;
-  t.number("bandwidth_kbps", kbps, 16.0, 100000.0);
+  number(t, "bandwidth_kbps", kbps, b.bandwidth_kbps);
   link.bandwidth_bps = kbps * 1000.0;
-  t.number("loss", link.loss, 0.0, 0.9);
+  number(t, "loss", link.loss, b.loss);
   // x and y on the ground, z the mast's height above it
   t.vec3("station", link.station, -kWorld, kWorld);
-  t.number("range_m", link.range_m, 10.0, 50000.0);
-  t.number("control_timeout_s", link.control_timeout_s, 0.05, 10.0);
+  number(t, "range_m", link.range_m, b.range_m);
+  number(t, "control_timeout_s", link.control_timeout_s, b.control_timeout_s);
   t.boolean("single_feed", link.single_feed);
-  t.number("key_frame_interval_s", link.key_frame_interval_s, 0.1, 10.0);
-  t.number("no_signal_timeout_s", link.no_signal_timeout_s, 0.1, 10.0);
+  number(t, "key_frame_interval_s", link.key_frame_interval_s, b.key_frame_interval_s);
+  number(t, "no_signal_timeout_s", link.no_signal_timeout_s, b.no_signal_timeout_s);
   if (t.schema()) return;
   // the failsafe must not fire on a link that only delays commands
   const double slowest_s = (link.latency_ms + link.jitter_ms) / 1000.0;
@@ -43,18 +49,19 @@ void readLinkTable(Reader& t, LinkSettings& link) {
 }
 
 void readFault(Reader& t, Scenario& s) {
+  const LinkBounds& b = kLinkBounds;
   LinkFault f;
   t.require("at_s");
   t.require("kind");
-  t.number("at_s", f.time_s, 0.0, 86400.0);
+  number(t, "at_s", f.time_s, b.fault_time_s);
   t.choice("kind", f.kind, kFaultKinds);
-  t.number("duration_s", f.duration_s, 0.0, 86400.0);
+  number(t, "duration_s", f.duration_s, b.fault_time_s);
   std::string camera;
   t.string("camera", camera);
   double kbps = 0;
-  t.number("bandwidth_kbps", kbps, 1.0, 100000.0);
+  number(t, "bandwidth_kbps", kbps, b.fault_bandwidth_kbps);
   f.bandwidth_bps = kbps * 1000.0;
-  t.number("level", f.level, 0.0, 1.0);
+  number(t, "level", f.level, b.fault_level);
   // the keys that go with a kind are checked once the kind is known
   if (t.schema() || !t.has("kind")) return;
   const std::vector<CameraMount>& mounts = s.sim.vehicle.cameras;

@@ -84,8 +84,33 @@ const char* linkKindName(LinkKind kind);
 /// Name of a fault kind as scenario files write it ("camera_fail").
 const char* linkFaultKindName(LinkFaultKind kind);
 
+/// A closed range a setting must lie in.
+struct Bounds {
+  double lo = 0.0;  ///< least allowed
+  double hi = 0.0;  ///< most allowed
+};
+
+/// The range of each link setting, by its scenario key: the scenario reader and
+/// linkSettingsProblem apply these same bounds.
+struct LinkBounds {
+  Bounds latency_ms{0, 5000};              ///< one-way delay (ms)
+  Bounds jitter_ms{0, 2000};               ///< delay spread (ms)
+  Bounds frame_rate{1, 60};                ///< video frames a second
+  Bounds bandwidth_kbps{16, 100000};       ///< video capacity (kbit/s)
+  Bounds loss{0, 0.9};                     ///< packet loss at full signal
+  Bounds range_m{10, 50000};               ///< range in clear sight (m)
+  Bounds control_timeout_s{0.05, 10};      ///< failsafe after silence (s)
+  Bounds key_frame_interval_s{0.1, 10};    ///< between key frames (s)
+  Bounds no_signal_timeout_s{0.1, 10};     ///< "no signal" after silence (s)
+  Bounds fault_time_s{0, 86400};           ///< a fault's start and duration (s)
+  Bounds fault_bandwidth_kbps{1, 100000};  ///< a bandwidth fault's capacity (kbit/s)
+  Bounds fault_level{0, 1};                ///< a dust storm's thickness
+};
+/// The bounds in force.
+inline constexpr LinkBounds kLinkBounds{};
+
 /// The first problem with these settings ("latency_ms must lie in [0, 5000]"); empty: none.
-/// The ranges are the scenario file's.
+/// The ranges are kLinkBounds, the scenario file's.
 std::string linkSettingsProblem(const LinkSettings& settings);
 /// The first problem with a fault (a negative duration, a level out of 0..1); empty: none.
 std::string linkFaultProblem(const LinkFault& fault);
