@@ -215,6 +215,11 @@ struct Renderer::Impl {
   void placeRope(const RopeSnapshot& rope);
   /// GL viewport (lower-left origin) of a view's region in the atlas.
   Rect atlasRegion(int view) const { return {view * cam_w, 0, cam_w, cam_h}; }
+  /// A view's picture out of a read-back atlas (its rows run top down, GL's bottom up).
+  Image atlasSlot(const Image& atlas_image, int view) const {
+    const Rect r = atlasRegion(view);
+    return atlas_image.crop(r.x, atlas_image.height - r.y - r.h, r.w, r.h);
+  }
   /// GL rectangle (lower-left origin) of a top-left-origin screen rectangle.
   Rect glRect(const Rect& r) const { return {r.x, settings.height - r.y - r.h, r.w, r.h}; }
   bool hasSlot(const HudState& hud, int view) const {
@@ -746,9 +751,7 @@ void Renderer::Impl::sendCaptures(const SimSnapshot& snap, int active_feed) {
     const Image all = readTexture(last.color, last.width, last.height);
     for (int v = 0; v < cameras; ++v) {
       if (slot_pending[size_t(v)] < 0) continue;
-      const Rect r = atlasRegion(v);
-      link.send(v, all.crop(r.x, last.height - r.y - r.h, r.w, r.h), slot_pending[size_t(v)],
-                snap.link, active_feed);
+      link.send(v, atlasSlot(all, v), slot_pending[size_t(v)], snap.link, active_feed);
       slot_pending[size_t(v)] = -1.0;
     }
   }
@@ -920,9 +923,8 @@ Image Renderer::readFramebuffer() {
 Image Renderer::readSlotImage(int view) {
   const Impl& m = *impl_;
   const Target& atlas = m.atlas[m.frame % 2];  // the one the last frame showed
-  const Rect r = m.atlasRegion(cycleView(view, 0, viewCount(m.cameras)));
-  return readTexture(atlas.color, atlas.width, atlas.height)
-      .crop(r.x, atlas.height - r.y - r.h, r.w, r.h);
+  return m.atlasSlot(readTexture(atlas.color, atlas.width, atlas.height),
+                     cycleView(view, 0, viewCount(m.cameras)));
 }
 
 const VideoLink* Renderer::videoLink() const {
