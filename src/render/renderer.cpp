@@ -793,16 +793,18 @@ bool Renderer::Impl::captureDue(int feed, const SimSnapshot& snap, int active_fe
 
 // the cameras' small windows from the link; black until a first picture arrives
 void Renderer::Impl::drawFeedSlots(const HudState& hud) {
-  glEnable(GL_SCISSOR_TEST);
   for (int v = 0; v < cameras; ++v) {
     if (!hasSlot(hud, v)) continue;
     const Rect r = glRect(layout.slots[v]);
     if (feeds->draw(v, r)) continue;
+    // no picture has come yet: black. The scissor is for this clear alone; left on, the last
+    // view's rectangle clipped the feeds away and the slots showed the main view's sky.
+    glEnable(GL_SCISSOR_TEST);
     glScissor(r.x, r.y, r.w, r.h);
     const float black[4] = {0, 0, 0, 1};
     glClearBufferfv(GL_COLOR, 0, black);
+    glDisable(GL_SCISSOR_TEST);
   }
-  glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::Impl::drawOverlay(const HudState& hud, const SimSnapshot& snap,

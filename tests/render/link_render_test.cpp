@@ -1,6 +1,7 @@
 // The HUD over a radio link, headless on llvmpipe: the operator sees what the link delivered,
-// a thinner budget shows as a worse picture, a replay shows the same artefacts bit for bit,
-// single-feed mode sends one feed, and a failed camera says so.
+// in the main view and in each camera's slot, a thinner budget shows as a worse picture, a replay
+// shows the same artefacts bit for bit, single-feed mode sends one feed, and a failed camera says
+// so.
 #include <gtest/gtest.h>
 
 #include "rcvsim/render/renderer.h"
@@ -64,6 +65,23 @@ TEST(LinkedHud, TheMainViewIsTheDecodedFeedAndAThinnerBudgetLooksWorse) {
   const FeedStats& thin_front = thin->videoLink()->stats(2);
   EXPECT_GT(wide_front.frames_shown, 20u);
   EXPECT_LT(thin_front.last_frame_bytes, wide_front.last_frame_bytes / 4);
+}
+
+TEST(LinkedHud, EachSlotShowsItsOwnCamerasFeed) {
+  auto scene = test::testScene();
+  auto direct = makeRenderer(*scene), linked = makeRenderer(*scene);
+  ASSERT_TRUE(direct && linked);
+  mainViewAfter(*direct, *scene, LinkSnapshot{});
+  mainViewAfter(*linked, *scene, digital(8000));
+  const Image truth = direct->readFramebuffer(), seen = linked->readFramebuffer();
+  for (int v : {0, 1, 3, 4}) {
+    SCOPED_TRACE(v);
+    const Rect slot = linked->layout().slots[size_t(v)];
+    // the camera's picture, coded; it once showed the main feed's sky, clipped by a stale scissor
+    EXPECT_GT(psnr(truth.crop(slot.x, slot.y, slot.w, slot.h - 12),
+                   seen.crop(slot.x, slot.y, slot.w, slot.h - 12)),
+              22.0);
+  }
 }
 
 TEST(LinkedHud, TheSameSnapshotsGiveTheSameArtefactsBitForBit) {
