@@ -658,7 +658,11 @@ LaneRun driveTowLane(const SimulationDef& def, double seconds) {
       [&](const Pose& chassis) {
         ControlFrame control;
         const Vec3 at(chassis.position.x(), chassis.position.y(), 0);
-        const Vec3 sled = sim.objectives()[index].target_position.cwiseProduct(Vec3(1, 1, 0));
+        // the sled's body, not the objectives' standing: that builds every objective's view;
+        // a sled broken or lost ends the drive (the run then stalls)
+        const PropState* towed = sim.prop(tow->target);
+        if (!towed || towed->broken || towed->lost) return control;
+        const Vec3 sled = sim.physics().pose(towed->body).position.cwiseProduct(Vec3(1, 1, 0));
         const double to_zone = std::atan2(zone.y() - at.y(), zone.x() - at.x());
         if (phase == Phase::Turn) {
           control.steering = steerTowards(chassis.yaw(), to_zone);
