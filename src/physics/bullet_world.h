@@ -7,9 +7,9 @@
 #include <memory>
 #include <vector>
 
+#include "heightfield_collision.h"
 #include "rcvsim/core/assert.h"
 #include "rcvsim/physics/physics_world.h"
-#include "sphere_heightfield.h"
 
 // Debian ships Bullet in float and double precision; headers and library must agree or the
 // program links and then corrupts memory. CMake takes the double build through pkg-config.
@@ -77,6 +77,7 @@ struct PhysicsWorld::Impl {
   PhysicsSettings settings;
   btDefaultCollisionConfiguration collision_config;
   SphereHeightfieldCreateFunc sphere_heightfield{false}, heightfield_sphere{true};
+  ConvexHeightfieldCreateFunc convex_heightfield{false}, heightfield_convex{true};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;

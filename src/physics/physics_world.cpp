@@ -99,6 +99,10 @@ PhysicsWorld::Impl::Impl(const PhysicsSettings& s) : settings(s) {
                                          &sphere_heightfield);
   dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE,
                                          &heightfield_sphere);
+  for (int convex : {BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE}) {
+    dispatcher.registerCollisionCreateFunc(convex, TERRAIN_SHAPE_PROXYTYPE, &convex_heightfield);
+    dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, convex, &heightfield_convex);
+  }
   world.setGravity(toBt(s.gravity));
   btContactSolverInfo& solver_info = world.getSolverInfo();
   solver_info.m_numIterations = s.solver_iterations;

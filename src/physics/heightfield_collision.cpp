@@ -1,4 +1,4 @@
-#include "sphere_heightfield.h"
+#include "heightfield_collision.h"
 
 #include <BulletCollision/CollisionDispatch/SphereTriangleDetector.h>
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
@@ -8,6 +8,8 @@
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
 #include <LinearMath/btAabbUtil2.h>
+
+#include <algorithm>
 
 namespace rcvsim {
 
@@ -115,8 +117,73 @@ class SphereHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   bool swapped_;
 };
 
-// the dispatcher's pool holds elements as large as Bullet's own algorithms; this one must fit
+// Bullet's convex-concave algorithm with a tighter vertical range. Bullet picks the triangles
+// by the convex's box turned with it, which for a long thin slide (the rig's guards, 3.9 m by
+// 0.3 m) reaches centimetres below its lowest point at the first degree of pitch, and so ran GJK
+// on some fifty triangles of flat ground 3 cm below each guard every step, none of them touching.
+// Here the range is the convex's own lowest and highest points, grown by every margin and the
+// contact threshold: a triangle outside it is farther away than any contact Bullet keeps, so
+// skipping it changes no contact (and no state hash), only the time.
+class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  ConvexHeightfieldAlgorithm(const btCollisionAlgorithmConstructionInfo& info,
+                             const btCollisionObjectWrapper* body0,
+                             const btCollisionObjectWrapper* body1, bool swapped)
+      : btActivatingCollisionAlgorithm(info, body0, body1),
+        triangles_(info.m_dispatcher1, body0, body1, swapped),
+        swapped_(swapped) {}
+
+  void processCollision(const btCollisionObjectWrapper* body0,
+                        const btCollisionObjectWrapper* body1, const btDispatcherInfo& dispatch,
+                        btManifoldResult* result) override {
+    const btCollisionObjectWrapper* convex_wrap = swapped_ ? body1 : body0;
+    const btCollisionObjectWrapper* field_wrap = swapped_ ? body0 : body1;
+    const auto* field =
+        static_cast<const btHeightfieldTerrainShape*>(field_wrap->getCollisionShape());
+    const auto* convex = static_cast<const btConvexShape*>(convex_wrap->getCollisionShape());
+    // what btConvexConcaveCollisionAlgorithm::processCollision does, but for the range passed
+    result->setPersistentManifold(triangles_.m_manifoldPtr);
+    triangles_.setTimeStepAndCounters(field->getMargin(), dispatch, convex_wrap, field_wrap,
+                                      result);
+    triangles_.m_manifoldPtr->setBodies(convex_wrap->getCollisionObject(),
+                                        field_wrap->getCollisionObject());
+    btVector3 aabb_min = triangles_.getAabbMin(), aabb_max = triangles_.getAabbMax();
+    const int up = field->getUpAxis();
+    const btTransform convex_in_field =
+        field_wrap->getWorldTransform().inverse() * convex_wrap->getWorldTransform();
+    const btVector3 up_in_convex = convex_in_field.getBasis().getRow(up);
+    const btScalar highest =
+        convex_in_field(convex->localGetSupportingVertexWithoutMargin(up_in_convex))[up];
+    const btScalar lowest =
+        convex_in_field(convex->localGetSupportingVertexWithoutMargin(-up_in_convex))[up];
+    // a contact is kept up to the breaking threshold beyond both margins; 1 mm to spare
+    const btScalar reach = convex->getMargin() + field->getMargin() +
+                           triangles_.m_manifoldPtr->getContactBreakingThreshold() +
+                           result->m_closestPointDistanceThreshold + btScalar(0.001);
+    aabb_min[up] = std::max(aabb_min[up], lowest - reach);
+    aabb_max[up] = std::min(aabb_max[up], highest + reach);
+    if (aabb_min[up] <= aabb_max[up]) field->processAllTriangles(&triangles_, aabb_min, aabb_max);
+    result->refreshContactPoints();
+    triangles_.clearWrapperData();
+  }
+
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return 1;
+  }
+
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    if (triangles_.m_manifoldPtr) manifolds.push_back(triangles_.m_manifoldPtr);
+  }
+
+ private:
+  btConvexTriangleCallback triangles_;
+  bool swapped_;
+};
+
+// the dispatcher's pool holds elements as large as Bullet's own algorithms; these must fit
 static_assert(sizeof(SphereHeightfieldAlgorithm) <= sizeof(btConvexConcaveCollisionAlgorithm));
+static_assert(sizeof(ConvexHeightfieldAlgorithm) <= sizeof(btConvexConcaveCollisionAlgorithm));
 
 }  // namespace
 
@@ -125,6 +192,13 @@ btCollisionAlgorithm* SphereHeightfieldCreateFunc::CreateCollisionAlgorithm(
     const btCollisionObjectWrapper* body1) {
   void* memory = info.m_dispatcher1->allocateCollisionAlgorithm(sizeof(SphereHeightfieldAlgorithm));
   return new (memory) SphereHeightfieldAlgorithm(info, body0, body1, m_swapped);
+}
+
+btCollisionAlgorithm* ConvexHeightfieldCreateFunc::CreateCollisionAlgorithm(
+    btCollisionAlgorithmConstructionInfo& info, const btCollisionObjectWrapper* body0,
+    const btCollisionObjectWrapper* body1) {
+  void* memory = info.m_dispatcher1->allocateCollisionAlgorithm(sizeof(ConvexHeightfieldAlgorithm));
+  return new (memory) ConvexHeightfieldAlgorithm(info, body0, body1, m_swapped);
 }
 
 }  // namespace rcvsim
