@@ -39,6 +39,9 @@ void Session::run() {
   } else if (windowed_) {
     while (frame()) {
     }
+    // a run ended by --seconds quits on the end screen's first frame, where ImGui has not yet
+    // sized its new window: one more frame shows it, as a headless run does
+    if (phase_ == SessionPhase::Ended && options_.seconds) present(true);
   } else {
     runHeadless();
   }

@@ -252,6 +252,30 @@ TEST(WindowSession, APausedRunEndsInTheSameStateAsAnUnpausedOne) {
   EXPECT_GT(paused_at, 0u);
 }
 
+// A window run ended by --seconds leaves on its end screen, panel and result drawn: the shot a
+// script takes of it is what the trainee saw. It once quit on the screen's first frame, where
+// Dear ImGui had not yet sized the new panel, and the shot showed the dimmed HUD alone.
+TEST(WindowSession, ARunEndedBySecondsLeavesItsEndScreenDrawn) {
+  AppOptions options = windowOptions(writeScenario());
+  options.autopilot = "none";
+  options.seconds = 0.5;
+  options.skip_briefing = true;
+  auto made = Session::create(options, findAppPaths());
+  ASSERT_TRUE(made.ok()) << made.describeErrors();
+  Session& s = *made.value();
+  s.run();
+  ASSERT_EQ(s.phase(), SessionPhase::Ended);
+  const Image image = shot(s, "bounded_end.png");
+  // the panel's title (STOPPED) in red, in the middle third of the screen
+  int red = 0;
+  for (int y = kHeight / 4; y < kHeight * 3 / 4; ++y)
+    for (int x = kWidth / 3; x < kWidth * 2 / 3; ++x) {
+      const uint8_t* p = &image.rgba[size_t(y * image.width + x) * 4];
+      red += p[0] > 200 && p[1] < 100 && p[2] < 100;
+    }
+  EXPECT_GT(red, 500) << "no end panel in " << testing::TempDir() << "bounded_end.png";
+}
+
 }  // namespace
 }  // namespace rcvsim
 
