@@ -15,13 +15,9 @@ struct RaycastVehicle::Impl {
 
 namespace {
 
-// the chassis' box where the def places it in the body frame
+// the chassis' outline, a thin margin keeping its faces where the points put them
 BodyId createChassis(PhysicsWorld& physics, const RaycastVehicleDef& def) {
-  ShapeInfo compound = compoundShape(def.chassis_half_extents + def.chassis_box_centre.cwiseAbs());
-  Pose at;
-  at.position = def.chassis_box_centre;
-  compound.children.push_back({physics.addShape(boxShape(def.chassis_half_extents)), at});
-  return physics.createBody(def.chassis, physics.addShape(std::move(compound)));
+  return physics.createBody(def.chassis, physics.addShape(hullShape(def.chassis_outline, 0.005)));
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ constexpr double kEvenDriveShare = 0.25;
 // and no wheel more than three even shares: a piece of rubble wedged under one wheel can take
 // more than the vehicle's weight, and the whole track's force on a 40 kg wheel throws it about
 constexpr double kMostDriveShares = 3.0;
-// guard and spike slides are thin hulls: a small margin keeps their faces where they are drawn
+// the hull, guard and spike slides are hulls: a small margin keeps their faces where they are drawn
 constexpr double kThinHullMargin = 0.005;
 
 double vehicleLength(const TrackedVehicleSettings& s) {
@@ -120,7 +120,10 @@ ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
     compound.children.push_back({physics_.addShape(std::move(child)), pose});
     return int(compound.children.size() - 1);
   };
-  add(boxShape(s.hull_size / 2), Vec3(0, 0, s.hull_bottom + s.hull_size.z() / 2) - com);
+  // the hull: a box whose underside rises from the end road wheels to its nose and tail
+  ShapeInfo hull = hullShape({}, kThinHullMargin);
+  for (const Vec3& p : s.hullPoints()) hull.hull_points.push_back(p - com);
+  add(std::move(hull), Vec3::Zero());
 
   if (s.guard) {
     // one convex guard per track: flat just above the contact line between the road wheels,

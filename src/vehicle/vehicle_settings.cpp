@@ -102,6 +102,18 @@ void checkCamera(const CameraMount& c, size_t i, std::vector<Error>& errors) {
 
 }  // namespace
 
+std::vector<Vec3> TrackedVehicleSettings::hullPoints() const {
+  std::vector<Vec3> points;
+  const double end = hull_size.x() / 2, knee = hullKnee(), rise = hullEndRise();
+  for (double x : {-1.0, 1.0})
+    for (double y : {-0.5 * hull_size.y(), 0.5 * hull_size.y()}) {
+      points.push_back(Vec3(x * end, y, hull_bottom + hull_size.z()));
+      points.push_back(Vec3(x * end, y, hull_bottom + rise));
+      points.push_back(Vec3(x * knee, y, hull_bottom));
+    }
+  return points;
+}
+
 std::vector<Error> TrackedVehicleSettings::rangeErrors() const {
   std::vector<Error> errors;
   Settings copy = *this;  // the table's accessors hand out references to a mutable object

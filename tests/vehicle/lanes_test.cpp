@@ -47,6 +47,19 @@ TEST(Lanes, AreWhatTheGeneratorWritesAndEveryOneLoads) {
         << committed.path() << " is no longer written by tools/lanegen";
 }
 
+// All three repetitions: coming back, the rig meets the field's 30 cm posts with its hull's
+// nose at their height. With a square nose their top edge held it there at full throttle
+// (one repetition of three); the hull's underside rises to its nose and rides up onto them.
+TEST(Lanes, TheStepfieldIsCrossedThreeTimes) {
+  Result<Scenario> scenario =
+      loadScenario(kLanes + "/stepfield.toml", std::string(RCVSIM_SOURCE_DIR) + "/assets");
+  ASSERT_TRUE(scenario.ok()) << scenario.describeErrors();
+  const LaneRun run = driveLane(scenario->sim, 3, 400);
+  EXPECT_EQ(run.repetitions, 3) << (run.stalled ? "stalled" : "") << " after " << run.seconds
+                                << " s";
+  EXPECT_EQ(run.faults, 0);
+}
+
 TEST(Lanes, TheSledIsTiedAndPulledIntoItsZone) {
   Result<Scenario> scenario =
       loadScenario(kLanes + "/sled_tow.toml", std::string(RCVSIM_SOURCE_DIR) + "/assets");
@@ -115,14 +128,15 @@ INSTANTIATE_TEST_SUITE_P(
     caseName);
 
 // the README's comparison: five road wheels a side leave wider spaces between them, so hurdles
-// and gap edges catch them a size earlier; the ray-cast reference spans a 1.5 m gap but
-// high-centres on a 20 cm hurdle and at a 20 degree crest, and climbs 40 degrees, past its
-// friction's traction limit (atan 0.64 = 32.6 degrees)
+// and gap edges catch them a size earlier and the stepfield's posts high-centre them; the ray-cast
+// reference spans a 1.5 m gap but high-centres on a 20 cm hurdle and at a 20 degree crest, and
+// climbs 40 degrees, past its friction's traction limit (atan 0.64 = 32.6 degrees)
 INSTANTIATE_TEST_SUITE_P(Compared, Lane,
                          testing::Values(LaneCase{"hurdle_20", true, Entrant::FiveWheel},
                                          LaneCase{"hurdle_30", false, Entrant::FiveWheel},
                                          LaneCase{"gap_150", true, Entrant::FiveWheel},
                                          LaneCase{"gap_200", false, Entrant::FiveWheel},
+                                         LaneCase{"stepfield", false, Entrant::FiveWheel},
                                          LaneCase{"gap_150", true, Entrant::Raycast},
                                          LaneCase{"hurdle_20", false, Entrant::Raycast},
                                          LaneCase{"incline_20", false, Entrant::Raycast},

@@ -195,16 +195,18 @@ Mesh hullMesh() {
   const double zb = kHullBottom, zt = kHullBottom + kHullHeight;
   Prim body;
   body.material = kArmour;
-  // side profile with chamfered edges; the box's extremes are kept exactly
+  // side profile: the rig's underside, rising from the end road wheels to the nose and tail,
+  // and chamfered top edges; the box's extremes are kept exactly
+  const double knee = kRig.hullKnee(), rise = kRig.hullEndRise();
   prismY(body,
-         {{-hx + 0.10, zb},
-          {hx - 0.15, zb},
-          {hx, zb + 0.15},
+         {{-knee, zb},
+          {knee, zb},
+          {hx, zb + rise},
           {hx, zt - 0.10},
           {hx - 0.10, zt},
           {-hx + 0.10, zt},
           {-hx, zt - 0.10},
-          {-hx, zb + 0.10}},
+          {-hx, zb + rise}},
          -hy, hy);
   Prim lamps;
   lamps.material = kLamp;

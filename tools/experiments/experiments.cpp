@@ -57,8 +57,7 @@ RaycastVehicleDef raycastReference(const TrackedVehicleSettings& s, const Pose& 
   // the rig's hull between the tracks is the body; the vehicle's whole outline its inertia
   const double length = s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
   def.chassis.inertia_box = Vec3(length / 2, (s.track_gauge + s.track_width) / 2, 0.3);
-  def.chassis_half_extents = s.hull_size / 2;
-  def.chassis_box_centre = Vec3(0, 0, s.hull_bottom + s.hull_size.z() / 2) - s.comOffset();
+  for (const Vec3& p : s.hullPoints()) def.chassis_outline.push_back(p - s.comOffset());
   def.rest_length = kRaycastRestLength;
   def.stiffness = kRaycastStiffness;
   def.damping = 4.0;

@@ -18,18 +18,17 @@ struct RaycastVehicleDef {
     double radius = 0.3;             ///< wheel radius (m)
     bool front = false;              ///< a steered wheel in Bullet's sense
   };
-  BodyDef chassis;                           ///< the chassis body (a box)
-  Vec3 chassis_half_extents = Vec3::Ones();  ///< its half sizes (m)
-  Vec3 chassis_box_centre = Vec3::Zero();    ///< the box's centre in the chassis frame (m)
-  std::vector<Wheel> wheels;                 ///< the wheels
-  double rest_length = 0.1;                  ///< suspension rest length (m)
-  double stiffness = 5.88;                   ///< suspension stiffness per unit chassis mass
-  double damping = 0.88;                     ///< suspension damping
-  double compression = 0.83;                 ///< suspension compression damping
-  double max_travel_cm = 500.0;              ///< suspension travel (cm)
-  double friction_slip = 10.5;               ///< tyre friction slip
-  double max_suspension_force = 6000.0;      ///< largest spring force per wheel (N)
-  double roll_influence = 1.0;               ///< how much the wheels' forces roll the chassis
+  BodyDef chassis;                       ///< the chassis body
+  std::vector<Vec3> chassis_outline;     ///< its convex outline in the chassis frame (m)
+  std::vector<Wheel> wheels;             ///< the wheels
+  double rest_length = 0.1;              ///< suspension rest length (m)
+  double stiffness = 5.88;               ///< suspension stiffness per unit chassis mass
+  double damping = 0.88;                 ///< suspension damping
+  double compression = 0.83;             ///< suspension compression damping
+  double max_travel_cm = 500.0;          ///< suspension travel (cm)
+  double friction_slip = 10.5;           ///< tyre friction slip
+  double max_suspension_force = 6000.0;  ///< largest spring force per wheel (N)
+  double roll_influence = 1.0;           ///< how much the wheels' forces roll the chassis
 };
 
 /// A ray-cast vehicle in a PhysicsWorld; it owns its chassis body there.

@@ -1,6 +1,7 @@
 // Every parameter of the tracked-vehicle rig, with MV-3-like defaults (Jolt-style Settings).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -58,6 +59,12 @@ struct Capabilities {
 /// The keys of the data sheet's figures, in its order (also `[capabilities]`' keys).
 const std::vector<std::string>& capabilityKeys();
 
+/// The hull's underside rises at this angle from the end road wheels to its nose and tail
+/// (deg), as a tracked hull's nose and tail plates do. A square edge at the 30 cm clearance met
+/// the top edge of a 30 cm post head-on and held the rig there at full throttle (the stepfield
+/// lane); the slope rides up onto it. 20 degrees keeps the nose's face below the spike's root.
+inline constexpr double kHullEndRiseDeg = 20.0;
+
 /// Geometry, mass, drive and friction of the rig. Everything has a sensible default.
 struct TrackedVehicleSettings {
   std::string name = "MV-3 class";  ///< display name
@@ -113,6 +120,19 @@ struct TrackedVehicleSettings {
   Vec3 comOffset() const { return {com_forward, 0.0, com_height}; }
   /// Length of the track's ground contact, first to last road-wheel centre (m).
   double contactLength() const { return road_wheel_pitch * (road_wheels_per_side - 1); }
+  /// Where the hull's underside starts to rise towards the nose and tail: over the end road
+  /// wheels (m from the middle).
+  double hullKnee() const { return std::min(contactLength() / 2, hull_size.x() / 2); }
+  /// How high the underside has risen at the nose and tail (m): at kHullEndRiseDeg from the knee,
+  /// at most half the hull's height.
+  double hullEndRise() const {
+    return std::min((hull_size.x() / 2 - hullKnee()) * std::tan(kHullEndRiseDeg * M_PI / 180),
+                    hull_size.z() / 2);
+  }
+  /// The hull's outline in the chassis frame: a box whose underside rises from the knee to the
+  /// nose and tail by hullEndRise(). The rig's hull is its convex hull, and so is the ray-cast
+  /// reference's body.
+  std::vector<Vec3> hullPoints() const;
   /// Roll at which the vehicle standing still tips over the outer edge of its lower track (deg):
   /// the centre of mass passes over that edge.
   double tipOverRollDeg() const {
