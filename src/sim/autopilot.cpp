@@ -18,6 +18,10 @@ ControlFrame FlipFlopAutopilot::next(double time) {
   return frame;
 }
 
+float steeringTowards(double heading, double bearing, double gain) {
+  return float(std::clamp(-gain * wrapAngle(bearing - heading), -1.0, 1.0));
+}
+
 WaypointDriver::WaypointDriver(std::vector<Vec3> waypoints, const WaypointSettings& settings)
     : waypoints_(std::move(waypoints)), settings_(settings) {}
 
@@ -33,9 +37,9 @@ ControlFrame WaypointDriver::drive(const Pose& chassis) {
     to = waypoints_[next_] - chassis.position;
   }
   // heading error, positive when the waypoint is to the left
-  const double error = wrapAngle(std::atan2(to.y(), to.x()) - chassis.yaw());
-  // steering + turns right, so a waypoint on the left asks for negative steering
-  frame.steering = float(std::clamp(-settings_.steering_gain * error, -1.0, 1.0));
+  const double bearing = std::atan2(to.y(), to.x());
+  const double error = wrapAngle(bearing - chassis.yaw());
+  frame.steering = steeringTowards(chassis.yaw(), bearing, settings_.steering_gain);
   aligning_ = aligning_ && std::abs(error) > settings_.align_deg * M_PI / 180;
   const bool pivot = aligning_ || std::abs(error) > settings_.pivot_error_deg * M_PI / 180;
   frame.throttle = pivot ? 0.0f : settings_.throttle;

@@ -405,15 +405,21 @@ void Interactions::forget(BodyId body) {
   }
 }
 
+HoldSnapshot Interactions::hold() const {
+  HoldSnapshot hold;
+  if (const PropState* p = towed_ ? nullptr : towCandidate()) hold.tow_in_reach = p->id;
+  if (const PropState* p = carried_ ? nullptr : carryCandidate()) hold.carry_in_reach = p->id;
+  if (towed_) hold.towed = towed_->id;
+  if (carried_) hold.carried = carried_->id;
+  return hold;
+}
+
 void Interactions::fillSnapshot(SimSnapshot& out) const {
   if (towed_) {
     const RopeState r = physics_.ropeState(rope_);
     out.ropes.push_back({r.anchor_a, r.anchor_b, r.length, r.tension});
   }
-  if (const PropState* p = towed_ ? nullptr : towCandidate()) out.hold.tow_in_reach = p->id;
-  if (const PropState* p = carried_ ? nullptr : carryCandidate()) out.hold.carry_in_reach = p->id;
-  if (towed_) out.hold.towed = towed_->id;
-  if (carried_) out.hold.carried = carried_->id;
+  out.hold = hold();
   // props are drawn with their models
   for (const PropState& p : props_) {
     if (p.broken || p.lost) continue;

@@ -48,6 +48,8 @@ class Interactions {
   void forget(BodyId body);
   /// Props (with their models), ropes and the tow and carry prompts.
   void fillSnapshot(SimSnapshot& out) const;
+  /// What the tow and carry buttons would act on now.
+  HoldSnapshot hold() const;
   /// A prop by name, or null.
   const PropState* prop(const std::string& name) const;
   /// The tow rope's state (zero length when there is none).

@@ -62,14 +62,14 @@ std::vector<KeepOut> vegetationKeepOuts(const SimulationDef& def) {
   return out;
 }
 
+}  // namespace
+
 // the spawn's height is taken from the ground, with a centimetre to drop onto it
 Pose groundedSpawn(const SimulationDef& def, const Heightfield& terrain) {
   Pose spawn = def.spawn;
   spawn.position.z() = terrain.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;
   return spawn;
 }
-
-}  // namespace
 
 std::vector<Error> validateSimulationDef(const SimulationDef& def) {
   std::vector<Error> errors;
@@ -371,6 +371,10 @@ void Simulation::resetToSafePose(double now) {
 
 const PropState* Simulation::prop(const std::string& name) const {
   return impl_->interactions->prop(name);
+}
+
+HoldSnapshot Simulation::hold() const {
+  return impl_->interactions->hold();
 }
 
 uint64_t Simulation::dustEmitted() const {

@@ -59,10 +59,15 @@ TEST(Objectives, AStretcherLyingInTheZoneDoesNotCountUntilItIsCarried) {
   drive(*sim, forward(), 1.2);
   drive(*sim, ControlFrame{}, 1.0);
   ASSERT_TRUE(sim->snapshot().hold.carry_in_reach.valid());
+  // the hold on its own is the snapshot's
+  EXPECT_EQ(sim->hold().carry_in_reach, sim->snapshot().hold.carry_in_reach);
+  EXPECT_FALSE(sim->hold().carried.valid());
   ControlFrame carry;
   carry.buttons = kButtonCarry;
   sim->step(carry);
   drive(*sim, ControlFrame{}, 0.5);
+  EXPECT_EQ(sim->hold().carried, sim->snapshot().hold.carried);
+  EXPECT_TRUE(sim->hold().carried.valid());
   EXPECT_EQ(stateOf(*sim, 0), ObjectiveState::Done);
   EXPECT_EQ(sim->runState(), RunState::Success);
 }

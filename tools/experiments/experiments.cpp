@@ -475,9 +475,7 @@ class RaycastOnLane : public LaneVehicle {
     RCVSIM_ASSERT(terrain.ok(), "a lane's terrain could not be built");
     terrain_ = std::move(terrain).value();
     buildWorld(physics_, def.world, terrain_);
-    Pose spawn = def.spawn;
-    spawn.position.z() = terrain_.heightAt(spawn.position.x(), spawn.position.y());
-    const RaycastVehicleDef car = raycastReference(def.vehicle, spawn);
+    const RaycastVehicleDef car = raycastReference(def.vehicle, groundedSpawn(def, terrain_));
     for (const RaycastVehicleDef::Wheel& wheel : car.wheels)
       left_.push_back(wheel.connection.y() > 0);
     per_side_ = 0.5 * double(car.wheels.size());
@@ -578,11 +576,8 @@ void driveUntil(LaneVehicle& v, double step_hz, double seconds,
   run.result = v.runState();
 }
 
-// steering that turns the chassis' `heading` (rad) towards `bearing` (rad): steering right
-// turns clockwise, so a bearing to the left asks for negative steering
-float steerTowards(double heading, double bearing) {
-  return float(-std::clamp(wrapAngle(bearing - heading) / 0.3, -1.0, 1.0));
-}
+// the tow driver's turns and aim: full steering from 0.3 rad off
+constexpr double kTowSteeringGain = 1 / 0.3;
 
 }  // namespace
 
@@ -650,7 +645,6 @@ LaneRun driveTowLane(const SimulationDef& def, double seconds) {
   // turn to face the zone, back up to the sled until the rope reaches it, tie it, pull
   enum class Phase { Turn, Reverse, Pull } phase = Phase::Turn;
   std::optional<WaypointDriver> driver;
-  const uint64_t every_tenth = std::max<uint64_t>(1, uint64_t(std::lround(0.1 * def.step_hz)));
   LaneRun run;
   driveUntil(
       rig, def.step_hz, seconds,
@@ -664,15 +658,15 @@ LaneRun driveTowLane(const SimulationDef& def, double seconds) {
         const Vec3 sled = sim.physics().pose(towed->body).position.cwiseProduct(Vec3(1, 1, 0));
         const double to_zone = std::atan2(zone.y() - at.y(), zone.x() - at.x());
         if (phase == Phase::Turn) {
-          control.steering = steerTowards(chassis.yaw(), to_zone);
+          control.steering = steeringTowards(chassis.yaw(), to_zone, kTowSteeringGain);
           if (std::abs(wrapAngle(to_zone - chassis.yaw())) < 3 * M_PI / 180) phase = Phase::Reverse;
         } else if (phase == Phase::Reverse) {
           // the rear, where the tow eye is, aims at the sled
           control.throttle = -0.5f;
           control.steering =
-              steerTowards(chassis.yaw() + M_PI, std::atan2(sled.y() - at.y(), sled.x() - at.x()));
-          // a whole snapshot is dear: asked ten times a second
-          if (sim.stepCount() % every_tenth == 0 && sim.snapshot().hold.tow_in_reach.valid()) {
+              steeringTowards(chassis.yaw() + M_PI,
+                              std::atan2(sled.y() - at.y(), sled.x() - at.x()), kTowSteeringGain);
+          if (sim.hold().tow_in_reach.valid()) {
             control = ControlFrame{};
             control.buttons = kButtonTow;
             // past the zone's anchor by the sled's distance behind, so the sled ends inside

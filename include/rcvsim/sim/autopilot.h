@@ -81,6 +81,10 @@ struct WaypointSettings {
   bool loop = true;       ///< start again at the first waypoint after the last
 };
 
+/// Steering that turns a chassis at `heading` towards `bearing` (rad), `gain` per radian of
+/// error: steering + turns right (clockwise), so a bearing to the left asks for negative.
+float steeringTowards(double heading, double bearing, double gain);
+
 /// A closed-loop driver: steers the chassis towards each ground point in turn (the soak's laps,
 /// the proving ground's lanes).
 class WaypointDriver {

@@ -100,6 +100,9 @@ class Simulation {
   std::vector<ObjectiveSnapshot> objectives() const;
   /// A prop's state by name (null when there is none).
   const PropState* prop(const std::string& name) const;
+  /// What the tow and carry buttons would act on now, as the snapshot shows it, without the
+  /// rest of a snapshot.
+  HoldSnapshot hold() const;
   /// Dust sprites the tracks have thrown up so far.
   uint64_t dustEmitted() const;
   /// The tow rope (zero length while none is tied).
@@ -136,6 +139,9 @@ class Simulation {
   int operator_resets_ = 0;
   int impacts_ = 0;
 };
+
+/// Where the simulation puts the vehicle: the def's spawn, 1 cm above the ground under it.
+Pose groundedSpawn(const SimulationDef& def, const Heightfield& terrain);
 
 /// Checks what a simulation needs of its def (rates, limits, spawn); one error per bad field.
 std::vector<Error> validateSimulationDef(const SimulationDef& def);
