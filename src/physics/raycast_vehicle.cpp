@@ -15,9 +15,10 @@ struct RaycastVehicle::Impl {
 
 namespace {
 
-// the chassis' outline, a thin margin keeping its faces where the points put them
+// the chassis' outline, its faces where the points put them
 BodyId createChassis(PhysicsWorld& physics, const RaycastVehicleDef& def) {
-  return physics.createBody(def.chassis, physics.addShape(hullShape(def.chassis_outline, 0.005)));
+  return physics.createBody(def.chassis,
+                            physics.addShape(hullShape(def.chassis_outline, kThinHullMargin)));
 }
 
 }  // namespace

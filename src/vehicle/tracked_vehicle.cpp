@@ -43,8 +43,6 @@ constexpr double kEvenDriveShare = 0.25;
 // and no wheel more than three even shares: a piece of rubble wedged under one wheel can take
 // more than the vehicle's weight, and the whole track's force on a 40 kg wheel throws it about
 constexpr double kMostDriveShares = 3.0;
-// the hull, the guard slides and the spike are hulls: a small margin keeps their faces in place
-constexpr double kThinHullMargin = 0.005;
 
 double vehicleLength(const TrackedVehicleSettings& s) {
   return s.contactLength() + 2 * (s.idler_offset + s.idler_radius);

@@ -56,6 +56,9 @@ inline ShapeInfo sphereShape(double radius) {
   shape.radius = radius;
   return shape;
 }
+/// A hull margin small enough that the faces stay where the points put them (Bullet grows a
+/// hull by its margin): the rig's hull, guards and spike, the ray-cast reference's body (m).
+inline constexpr double kThinHullMargin = 0.005;
 /// The convex hull of `points`; a margin of 0 scales it with the hull's size.
 inline ShapeInfo hullShape(std::vector<Vec3> points, double margin = 0.0) {
   ShapeInfo shape;
