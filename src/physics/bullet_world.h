@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "belt_solver.h"
 #include "heightfield_collision.h"
 #include "rcvsim/core/assert.h"
 #include "rcvsim/physics/physics_world.h"
@@ -44,6 +45,7 @@ struct ContactMaterial {
   std::function<double(double x, double y)> ground_friction;  ///< friction over the ground
   uint32_t child_mask = 0;      ///< compound children with their own friction
   double child_friction = 0.0;  ///< their friction
+  std::vector<uint32_t> belts;  ///< the body's belts, as indices into the world's
 };
 
 struct PhysicsWorld::Impl {
@@ -80,7 +82,8 @@ struct PhysicsWorld::Impl {
   ConvexHeightfieldCreateFunc convex_heightfield{false}, heightfield_convex{true};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  std::vector<Belt> belts;  ///< indexed by BeltId; the solver reads them
+  BeltSolver solver{belts};
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   // shapes outlive the bodies that use them: declared first, destroyed last
   std::vector<ShapeInfo> shape_infos;

@@ -108,6 +108,9 @@ PhysicsWorld::Impl::Impl(const PhysicsSettings& s) : settings(s) {
   solver_info.m_numIterations = s.solver_iterations;
   if (s.two_friction_directions) solver_info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   if (s.randomize_constraint_order) solver_info.m_solverMode |= SOLVER_RANDMIZE_ORDER;
+  // belts give their contacts friction directions and motion; every other contact's are still
+  // made afresh each step (Bullet keeps only those it made with SOLVER_DISABLE_VELOCITY_...)
+  solver_info.m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
 }
 
 PhysicsWorld::Impl::~Impl() {
@@ -299,6 +302,8 @@ void PhysicsWorld::destroyBody(BodyId id) {
       ++it;
     }
   }
+  for (Belt& belt : impl_->belts)
+    if (belt.body == body) belt.body = nullptr;
   impl_->world.removeRigidBody(body);
   Impl::Slot& slot = impl_->slots[id.index];
   const uint32_t next_generation = slot.generation + 1;
@@ -403,6 +408,39 @@ void PhysicsWorld::setHingeLimits(JointId id, double lower, double upper) {
 double PhysicsWorld::hingeAngle(JointId id) const {
   btHingeConstraint* hinge = liveHinge(*impl_, id);
   return hinge ? hinge->getHingeAngle() : 0.0;
+}
+
+BeltId PhysicsWorld::createBelt(const BeltDef& def) {
+  const btRigidBody* body = impl_->live(def.body);
+  RCVSIM_ASSERT(body && body->getCollisionShape()->isCompound(), "a belt needs a compound body");
+  RCVSIM_ASSERT(impl_->settings.two_friction_directions,
+                "a belt needs a world with two friction directions (its grip across it)");
+  RCVSIM_ASSERT(def.axle.allFinite() && def.axle.norm() > 0, "a belt needs an axle");
+  RCVSIM_ASSERT(std::isfinite(def.lateral_friction_scale) && def.lateral_friction_scale >= 0,
+                "a belt's lateral friction scale must be finite, not negative");
+  Belt belt;
+  belt.body = body;
+  belt.child_mask = def.child_mask & 0x7fffffffu;
+  belt.axle = toBt(def.axle.normalized());
+  belt.lateral_friction_scale = def.lateral_friction_scale;
+  const BeltId id{uint32_t(impl_->belts.size())};
+  impl_->belts.push_back(belt);
+  impl_->material(def.body).belts.push_back(id.index);
+  return id;
+}
+
+void PhysicsWorld::driveBelt(BeltId id, double speed, double max_force) {
+  RCVSIM_ASSERT(id.index < impl_->belts.size(), "invalid belt id");
+  RCVSIM_ASSERT(std::isfinite(speed) && std::isfinite(max_force) && max_force >= 0,
+                "a belt's speed and force must be finite, its force not negative");
+  impl_->belts[id.index].speed = speed;
+  impl_->belts[id.index].max_force = max_force;
+}
+
+double PhysicsWorld::beltLoad(BeltId id) const {
+  RCVSIM_ASSERT(id.index < impl_->belts.size(), "invalid belt id");
+  const Belt& belt = impl_->belts[id.index];
+  return belt.body ? belt.load : 0.0;
 }
 
 void PhysicsWorld::step(double dt) {

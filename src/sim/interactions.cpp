@@ -308,9 +308,11 @@ void Interactions::sumImpulses(double time, double dt, std::vector<Event>& event
       continue;
     }
     const BodyId other = vehicle_a ? c.b : c.a;
+    const VehiclePart part =
+        vehicle_.partAt(vehicle_a ? c.a : c.b, vehicle_a ? c.child_a : c.child_b);
     // the tracks running on the ground are the rumble, not knocks: without suspension even
     // the 1 cm settle at the spawn puts 40 kN through a road wheel for a step
-    const bool rolling = other == world_.terrain && (vehicle_a ? c.a : c.b) != vehicle_.chassis();
+    const bool rolling = other == world_.terrain && part == VehiclePart::Wheel;
     if (!rolling && c.impulse / dt > settings_.impact_force &&
         time - last_impact_time_ > settings_.impact_gap) {
       last_impact_time_ = time;
@@ -323,8 +325,6 @@ void Interactions::sumImpulses(double time, double dt, std::vector<Event>& event
     p->hit = true;
     if (!p->def->breakable) continue;
     // a hit through the spike puts the load on a point; the hull spreads it over its front
-    const VehiclePart part =
-        vehicle_.partAt(vehicle_a ? c.a : c.b, vehicle_a ? c.child_a : c.child_b);
     const bool through_spike = part == VehiclePart::Spike;
     step_impulse_[p->id.index] += c.impulse * (through_spike ? 1.0 : settings_.blunt_share);
     step_point_[p->id.index] = c.point;

@@ -1,21 +1,26 @@
 // The rig follows the paper's section III. Choices below were measured with `rcvsim-bench rig`
 // (pivot rate, straight-line drift, step and bar crossing, step time); see that tool's table.
 //
-// - Drive: a velocity motor on each wheel hinge, all wheels of a side sharing one target surface
-//   speed, with a torque limit per gear. This is what a track does (it couples its wheels), and it
-//   holds the vehicle still at zero throttle like a hydrostatic drive. Applied torque per wheel
-//   (DriveMode::AppliedTorque, kept for that comparison) lets unloaded wheels spin up on their
-//   own, drifts more on a straight line and needs a speed governor of its own.
+// - Drive (DriveMode::Belt, the default): the wheel spheres are children of the chassis' compound
+//   and a belt per track runs over them (PhysicsWorld::createBelt): each contact's friction
+//   drives the chassis at the track's commanded speed along the belt, the track's force shared
+//   among its contacts by their grip, as a track's belt pushes where it is loaded. It holds the
+//   vehicle still at zero throttle like a hydrostatic drive. One rigid body carries the vehicle,
+//   so the solver has its contacts' rows and no joints.
+// - DriveMode::HingeMotor, the paper's rig, kept for comparison: each wheel its own body on a
+//   hinge with a velocity motor and a share of the track's torque. Its 16 hinges are two thirds
+//   of the solver's rows, and at a 125:1 chassis-to-wheel mass ratio five Gauss-Seidel
+//   iterations leave a drift: it slid 0.36 m across a 10 degree slope with the handbrake on,
+//   where the belts stand on 15 degrees (their friction across holds 16), and crept downhill
+//   without it (rcvsim-bench proving-ground, --compare; the README's tables).
 // - Figures (rcvsim-bench rig, defaults): 10 m straight drifts under 1 mm; a 90 degree pivot
-//   takes 2.0 s at up to 55 deg/s with the centre of mass moving 4 cm; half steering at full
-//   throttle turns at 13 deg/s; the 20 cm step takes 4.6 s, the bar field 6.8 s. Isotropic
-//   friction pivots at 38 deg/s and turns at 7 deg/s; applied torque barely turns (3.5 deg/s)
-//   and neither climbs the step nor crosses the bars.
-// - Solver: 5 iterations behave as 10 and 20 do in every manoeuvre above, for 54 us a step
-//   against 69 and 99 us (same run, machine shared).
-// - Friction: anisotropic friction on the wheel spheres (full along the track, a fraction across
-//   it) with two friction directions in the solver. With isotropic friction the rig pivots far
-//   slower than a real tracked vehicle: the sideways scrubbing of the long track dominates.
+//   takes 1.6 s at up to 69 deg/s; half steering at full throttle turns at 17 deg/s; the 20 cm
+//   step takes 3.4 s, the bar field 4.9 s.
+// - Solver: 5 iterations behave as 10 and 20 do in every manoeuvre above.
+// - Friction: full along the track, a fraction across it (the belt's lateral share; the hinged
+//   wheels' anisotropic friction), with two friction directions in the solver. With isotropic
+//   friction the rig pivots far slower than a real tracked vehicle: the sideways scrubbing of the
+//   long track dominates.
 // - Rolling resistance: a force per track against its ground speed, proportional to the weight
 //   (Bullet's rolling friction on spheres is not a physical model of a track).
 #include "rcvsim/vehicle/tracked_vehicle.h"
@@ -27,8 +32,6 @@ namespace rcvsim {
 
 namespace {
 
-// a ramp from stall to the target speed over this share of a gear's top speed (applied torque)
-constexpr double kTorqueRampShare = 0.25;
 // the tanh width of the rolling resistance: smooth through zero, so it neither chatters nor
 // pushes a vehicle at rest (m/s)
 constexpr double kRollingSmoothing = 0.05;
@@ -85,18 +88,30 @@ Result<std::unique_ptr<TrackedVehicle>> TrackedVehicle::create(
     errors.push_back(Error{"", 0, 0, "spawn", "the spawn pose is not finite"});
   if (!errors.empty()) return errors;
   std::unique_ptr<TrackedVehicle> vehicle(new TrackedVehicle(physics, settings));
-  vehicle->buildChassis(spawn, tools);
   const TrackedVehicleSettings& s = settings;
   const double first_x = 0.5 * s.contactLength();
   for (Side side : {Side::Left, Side::Right}) {
     const double y = (side == Side::Left ? 0.5 : -0.5) * s.track_gauge;
-    vehicle->addWheel(side, Vec3(first_x + s.idler_offset, y, s.idler_lift + s.idler_radius),
-                      s.idler_radius, spawn);
+    auto wheel = [&](const Vec3& offset, double radius) {
+      vehicle->wheels_.push_back(Wheel{BodyId{}, side, radius, offset, JointId{}, -1});
+    };
+    wheel(Vec3(first_x + s.idler_offset, y, s.idler_lift + s.idler_radius), s.idler_radius);
     for (int i = 0; i < s.road_wheels_per_side; ++i)
-      vehicle->addWheel(side, Vec3(first_x - i * s.road_wheel_pitch, y, s.road_wheel_radius),
-                        s.road_wheel_radius, spawn);
-    vehicle->addWheel(side, Vec3(-first_x - s.idler_offset, y, s.idler_lift + s.idler_radius),
-                      s.idler_radius, spawn);
+      wheel(Vec3(first_x - i * s.road_wheel_pitch, y, s.road_wheel_radius), s.road_wheel_radius);
+    wheel(Vec3(-first_x - s.idler_offset, y, s.idler_lift + s.idler_radius), s.idler_radius);
+  }
+  vehicle->buildChassis(spawn, tools);
+  if (s.drive_mode == DriveMode::Belt) {
+    for (Side side : {Side::Left, Side::Right}) {
+      BeltDef belt;
+      belt.body = vehicle->chassis();
+      for (const Wheel& wheel : vehicle->wheels_)
+        if (wheel.side == side) belt.child_mask |= 1u << wheel.child;
+      belt.lateral_friction_scale = s.lateral_friction_scale;
+      vehicle->belts_[int(side)] = physics.createBelt(belt);
+    }
+  } else {
+    for (Wheel& wheel : vehicle->wheels_) vehicle->addWheelBody(wheel, spawn);
   }
   return vehicle;
 }
@@ -141,6 +156,12 @@ ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
       guard_child_[side > 0 ? 0 : 1] = child;
     }
   }
+  if (s.drive_mode == DriveMode::Belt) {
+    for (Wheel& wheel : wheels_) {
+      wheel.child = add(sphereShape(wheel.radius), wheel.offset - com);
+      wheel_children_ |= 1u << wheel.child;
+    }
+  }
   const double hull_top = s.hull_bottom + s.hull_size.z();
   if (tools.spike) {
     // a pointed ram ahead of the hull at bumper height, as in the model: a contact through it
@@ -162,8 +183,9 @@ ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
 
 void TrackedVehicle::buildChassis(const Pose& spawn, const FittedTools& tools) {
   const TrackedVehicleSettings& s = settings_;
-  const int wheel_count = 2 * (s.road_wheels_per_side + 2);
-  chassis_mass_ = s.mass_kg - wheel_count * s.wheel_mass_kg;
+  // with hinged wheels the chassis is the vehicle less its wheels; with belts it is all of it
+  chassis_mass_ =
+      s.mass_kg - (s.drive_mode == DriveMode::Belt ? 0.0 : wheels_.size() * s.wheel_mass_kg);
   BodyDef def;
   def.role = BodyRole::Chassis;
   def.mass = chassis_mass_;
@@ -179,7 +201,7 @@ void TrackedVehicle::buildChassis(const Pose& spawn, const FittedTools& tools) {
   if (s.guard) physics_.setChildFriction(chassis(), guard_children_, s.guard->friction);
 }
 
-void TrackedVehicle::addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn) {
+void TrackedVehicle::addWheelBody(Wheel& wheel, const Pose& spawn) {
   BodyDef def;
   def.role = BodyRole::Wheel;
   def.mass = settings_.wheel_mass_kg;
@@ -189,27 +211,41 @@ void TrackedVehicle::addWheel(Side side, const Vec3& offset, double radius, cons
   def.allow_sleep = false;
   def.group = kGroupVehicle;
   def.mask = kGroupStatic | kGroupDynamic;
-  def.pose = {spawn.transformPoint(offset), spawn.orientation};
-  const BodyId id = physics_.createSphere(def, radius);
+  def.pose = {spawn.transformPoint(wheel.offset), spawn.orientation};
+  wheel.body = physics_.createSphere(def, wheel.radius);
   HingeDef hinge;
   hinge.a = chassis();
-  hinge.b = id;
-  hinge.pivot_a = offset - settings_.comOffset();
-  bodies_.push_back(id);
-  wheels_.push_back(Wheel{id, side, radius, offset, physics_.createHinge(hinge)});
+  hinge.b = wheel.body;
+  hinge.pivot_a = wheel.offset - settings_.comOffset();
+  bodies_.push_back(wheel.body);
+  wheel.hinge = physics_.createHinge(hinge);
 }
 
 void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
-  std::vector<BodyId> wheel_bodies;
-  for (const Wheel& wheel : wheels_) wheel_bodies.push_back(wheel.body);
-  // a wheel's load: the part of its contacts' push that holds the vehicle up off the ground
-  const Vec3 up = physics_.toWorldDirection(chassis(), Vec3::UnitZ());
-  std::vector<double> loads;
-  for (const Vec3& push : physics_.normalImpulses(wheel_bodies))
-    loads.push_back(push.isZero() ? 0.0 : std::max(push.dot(up), 1e-9));
-  driveWheels(control, dt, loads);
+  const TrackedVehicleSettings& s = settings_;
+  track_target_ = trackSpeedTargets(s, control);
+  std::array<bool, 2> grounded = {false, false};
+  if (s.drive_mode == DriveMode::Belt) {
+    const int gear = control.gear == Gear::Low ? 1 : 0;
+    const double track_force = 0.5 * (control.handbrake ? s.brake_force : s.gear_max_force[gear]);
+    for (int side : {0, 1}) {
+      physics_.driveBelt(belts_[side], track_target_[side], track_force);
+      grounded[side] = physics_.beltLoad(belts_[side]) > 0;
+      belt_travel_[side] += track_target_[side] * dt;
+    }
+  } else {
+    std::vector<BodyId> wheel_bodies;
+    for (const Wheel& wheel : wheels_) wheel_bodies.push_back(wheel.body);
+    // a wheel's load: the part of its contacts' push that holds the vehicle up off the ground
+    const Vec3 up = physics_.toWorldDirection(chassis(), Vec3::UnitZ());
+    std::vector<double> loads;
+    for (const Vec3& push : physics_.normalImpulses(wheel_bodies))
+      loads.push_back(push.isZero() ? 0.0 : std::max(push.dot(up), 1e-9));
+    driveWheels(control, dt, loads);
+    for (size_t w = 0; w < wheels_.size(); ++w) grounded[int(wheels_[w].side)] |= loads[w] > 0;
+  }
   driveGuards(dt);
-  applyRollingResistance(loads);
+  applyRollingResistance(grounded);
   last_control_ = control;
 }
 
@@ -221,8 +257,6 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
   double side_load[2] = {0, 0};
   for (size_t w = 0; w < wheels_.size(); ++w) side_load[int(wheels_[w].side)] += loads[w];
   const double wheels_per_side = 0.5 * double(wheels_.size());
-  const Vec3 axle = physics_.toWorldDirection(chassis(), Vec3::UnitY());
-  track_target_ = trackSpeedTargets(s, control);
   for (size_t w = 0; w < wheels_.size(); ++w) {
     const Wheel& wheel = wheels_[w];
     const double target_omega = track_target_[int(wheel.side)] / wheel.radius;
@@ -242,20 +276,8 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
     } else if (!control.handbrake && last_control_.handbrake) {
       physics_.setHingeLimits(wheel.hinge, 1, -1);  // lower above upper: free again
     }
-    if (s.drive_mode == DriveMode::HingeMotor) {
-      // the hinge motor drives b relative to a, so a forward spin of the wheel is negative
-      physics_.setHingeMotor(wheel.hinge, -target_omega, max_torque * dt);
-    } else {
-      // a DC-motor-like curve per wheel: full torque at stall, none at the target speed
-      const double omega =
-          (physics_.angularVelocity(wheel.body) - physics_.angularVelocity(chassis())).dot(axle);
-      const double omega_max = s.gear_max_speed[gear] / wheel.radius;
-      const double torque =
-          max_torque *
-          std::clamp((target_omega - omega) / (kTorqueRampShare * omega_max), -1.0, 1.0);
-      physics_.applyTorque(wheel.body, axle * torque);
-      physics_.applyTorque(chassis(), -axle * torque);
-    }
+    // the hinge motor drives b relative to a, so a forward spin of the wheel is negative
+    physics_.setHingeMotor(wheel.hinge, -target_omega, max_torque * dt);
   }
 }
 
@@ -287,10 +309,8 @@ void TrackedVehicle::driveGuards(double dt) {
 }
 
 // a force on each track against its ground speed while it touches ground
-void TrackedVehicle::applyRollingResistance(const std::vector<double>& loads) {
+void TrackedVehicle::applyRollingResistance(const std::array<bool, 2>& side_grounded) {
   const TrackedVehicleSettings& s = settings_;
-  bool side_grounded[2] = {false, false};
-  for (size_t w = 0; w < wheels_.size(); ++w) side_grounded[int(wheels_[w].side)] |= loads[w] > 0;
   const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
   const double weight = s.mass_kg * physics_.settings().gravity.norm();
   for (Side side : {Side::Left, Side::Right}) {
@@ -308,8 +328,9 @@ void TrackedVehicle::resetTo(const Pose& pose) {
   physics_.teleport(chassis(), {pose.transformPoint(settings_.comOffset()), pose.orientation},
                     Vec3::Zero(), Vec3::Zero());
   for (const Wheel& wheel : wheels_)
-    physics_.teleport(wheel.body, {pose.transformPoint(wheel.offset), pose.orientation},
-                      Vec3::Zero(), Vec3::Zero());
+    if (wheel.body.valid())
+      physics_.teleport(wheel.body, {pose.transformPoint(wheel.offset), pose.orientation},
+                        Vec3::Zero(), Vec3::Zero());
 }
 
 Pose TrackedVehicle::chassisPose() const {
@@ -331,6 +352,8 @@ double TrackedVehicle::yawRate() const {
 }
 
 double TrackedVehicle::trackSpeed(Side side) const {
+  // a belt runs at its commanded speed: where the ground does not follow, the belt slips on it
+  if (settings_.drive_mode == DriveMode::Belt) return track_target_[int(side)];
   const Quat orientation = physics_.pose(chassis()).orientation;
   const Vec3 axle = orientation * Vec3::UnitY();
   const Vec3 chassis_omega = physics_.angularVelocity(chassis());
@@ -344,6 +367,15 @@ double TrackedVehicle::trackSpeed(Side side) const {
   return count ? sum / count : 0.0;
 }
 
+Pose TrackedVehicle::wheelPose(const Wheel& wheel) const {
+  if (wheel.body.valid()) return physics_.pose(wheel.body);
+  // a wheel in the chassis turns with its belt's travel
+  const Pose chassis = chassisPose();
+  const double angle = belt_travel_[int(wheel.side)] / wheel.radius;
+  return {chassis.transformPoint(wheel.offset),
+          chassis.orientation * Quat(Eigen::AngleAxisd(angle, Vec3::UnitY()))};
+}
+
 Vec3 TrackedVehicle::carrySocket() const {
   return Vec3(-0.9, 0, settings_.hull_bottom + settings_.hull_size.z());
 }
@@ -353,12 +385,12 @@ Vec3 TrackedVehicle::towAnchor() const {
 }
 
 Vec3 TrackedVehicle::frontWheelPosition() const {
-  return physics_.pose(wheels_[1].body).position;
+  return wheelPose(wheels_[1]).position;
 }
 
 std::vector<Pose> TrackedVehicle::wheelPoses() const {
   std::vector<Pose> poses;
-  for (const Wheel& wheel : wheels_) poses.push_back(physics_.pose(wheel.body));
+  for (const Wheel& wheel : wheels_) poses.push_back(wheelPose(wheel));
   return poses;
 }
 
@@ -382,6 +414,7 @@ VehiclePart TrackedVehicle::partAt(BodyId body, int child) const {
     if (child == spike_child_ && spike_child_ >= 0) return VehiclePart::Spike;
     if (child == shield_child_ && shield_child_ >= 0) return VehiclePart::Shield;
     if (child >= 0 && child < 32 && (guard_children_ >> child & 1)) return VehiclePart::Guard;
+    if (child >= 0 && child < 32 && (wheel_children_ >> child & 1)) return VehiclePart::Wheel;
     return VehiclePart::Hull;
   }
   return owns(body) ? VehiclePart::Wheel : VehiclePart::None;

@@ -190,9 +190,8 @@ void readNumbers(TomlTable& root, Settings& s) {
       if (std::string(section) == "body")
         t.vec3("hull_size", s.hull_size, kHullSizeRange[0], kHullSizeRange[1]);
       if (std::string(section) == "drive")
-        t.choice(
-            "mode", s.drive_mode,
-            {{"hinge_motor", DriveMode::HingeMotor}, {"applied_torque", DriveMode::AppliedTorque}});
+        t.choice("mode", s.drive_mode,
+                 {{"hinge_motor", DriveMode::HingeMotor}, {"belt", DriveMode::Belt}});
     });
   }
   root.table("guard", [&](TomlTable& t) {

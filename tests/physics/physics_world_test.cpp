@@ -141,6 +141,87 @@ TEST(PhysicsWorld, AHingeMotorSpinsTheWheelAboutItsAxleOnly) {
   EXPECT_NEAR(physics.hingeAngle(joint), angle, 0.02);
 }
 
+// a 1000 kg cart: a box (child 0) on four spheres (children 1 to 4) that a belt runs over,
+// resting on ground of friction 0.8 (the contacts' friction is 0.64: Bullet's product)
+struct Cart {
+  BodyId body;
+  BeltId belt;
+};
+
+PhysicsSettings beltSettings() {
+  PhysicsSettings settings;
+  settings.two_friction_directions = true;
+  return settings;
+}
+
+Cart beltedCart(PhysicsWorld& physics, double lateral_friction_scale) {
+  physics.createHeightfield(test::flatGround(81, 41, 0.5), 0.8);
+  ShapeInfo compound = compoundShape(Vec3(1, 1, 0.5));
+  Pose box;
+  box.position = {0, 0, 0.2};
+  compound.children.push_back({physics.addShape(boxShape(Vec3(0.8, 0.5, 0.1))), box});
+  for (double x : {-0.6, 0.6})
+    for (double y : {-0.4, 0.4}) {
+      Pose wheel;
+      wheel.position = {x, y, 0};
+      compound.children.push_back({physics.addShape(sphereShape(0.1)), wheel});
+    }
+  const BodyId body = physics.createBody(dynamicAt({0, 0, 0.1}, 1000), physics.addShape(compound));
+  BeltDef belt;
+  belt.body = body;
+  belt.child_mask = 0b11110;
+  belt.lateral_friction_scale = lateral_friction_scale;
+  return {body, physics.createBelt(belt)};
+}
+
+TEST(PhysicsWorld, ABeltDrivesItsBodyAtItsSpeedAndCarriesItsWeight) {
+  PhysicsWorld physics(beltSettings());
+  const Cart cart = beltedCart(physics, 1.0);
+  physics.driveBelt(cart.belt, 1.2, 20000);
+  run(physics, 2.0);
+  EXPECT_NEAR(physics.linearVelocity(cart.body).x(), 1.2, 0.01);
+  EXPECT_NEAR(physics.linearVelocity(cart.body).y(), 0.0, 0.01);
+  EXPECT_NEAR(physics.beltLoad(cart.belt), 1000 * 9.81 * kDt, 0.05 * 1000 * 9.81 * kDt);
+  // backwards, and held still at zero speed
+  physics.driveBelt(cart.belt, -0.5, 20000);
+  run(physics, 1.0);
+  EXPECT_NEAR(physics.linearVelocity(cart.body).x(), -0.5, 0.01);
+  physics.driveBelt(cart.belt, 0.0, 20000);
+  run(physics, 1.0);
+  const double x = physics.pose(cart.body).position.x();
+  run(physics, 1.0);
+  EXPECT_NEAR(physics.pose(cart.body).position.x(), x, 1e-4);
+}
+
+TEST(PhysicsWorld, ABeltPushesWithNoMoreThanItsForce) {
+  // 2 kN on 1000 kg: 2 m/s^2, well under the 6.3 m/s^2 the ground's friction would allow
+  PhysicsWorld physics(beltSettings());
+  const Cart cart = beltedCart(physics, 1.0);
+  run(physics, 0.5);
+  physics.driveBelt(cart.belt, 10.0, 2000);
+  run(physics, 1.0);
+  EXPECT_NEAR(physics.linearVelocity(cart.body).x(), 2.0, 0.15);
+}
+
+TEST(PhysicsWorld, ABeltGripsSidewaysWithItsShareOfTheFriction) {
+  // pushed sideways with 0.3 of its weight: a share of 0.6 grips (0.38), 0.3 slides (0.19)
+  for (double scale : {0.6, 0.3}) {
+    PhysicsWorld physics(beltSettings());
+    const Cart cart = beltedCart(physics, scale);
+    physics.driveBelt(cart.belt, 0.0, 20000);
+    run(physics, 0.5);
+    for (int i = 0; i < 240; ++i) {
+      physics.applyForce(cart.body, Vec3(0, 0.3 * 1000 * 9.81, 0), Vec3::Zero());
+      physics.step(kDt);
+    }
+    const double slid = std::abs(physics.pose(cart.body).position.y());
+    if (scale > 0.5)
+      EXPECT_LT(slid, 0.005) << "share " << scale;
+    else
+      EXPECT_GT(slid, 0.5) << "share " << scale;
+  }
+}
+
 // a compound of a plain box (child 0) and a slide under it (child 1) resting on the ground
 BodyId sled(PhysicsWorld& physics) {
   ShapeInfo compound = compoundShape(Vec3(1, 1, 0.3));

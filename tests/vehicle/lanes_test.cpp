@@ -74,7 +74,7 @@ TEST(Lanes, TheSledIsTiedAndPulledIntoItsZone) {
 }
 
 // the vehicles the lanes compare (rcvsim-bench proving-ground --compare)
-enum class Entrant { Rig, FiveWheel, Raycast };
+enum class Entrant { Rig, FiveWheel, Hinged, Raycast };
 
 struct LaneCase {
   const char* lane;
@@ -83,7 +83,17 @@ struct LaneCase {
 };
 
 std::string entrantName(Entrant e) {
-  return e == Entrant::Rig ? "" : e == Entrant::FiveWheel ? "_five_wheel" : "_raycast";
+  switch (e) {
+    case Entrant::Rig:
+      return "";
+    case Entrant::FiveWheel:
+      return "_five_wheel";
+    case Entrant::Hinged:
+      return "_hinged";
+    case Entrant::Raycast:
+      break;
+  }
+  return "_raycast";
 }
 
 void PrintTo(const LaneCase& c, std::ostream* out) {
@@ -98,6 +108,7 @@ TEST_P(Lane, PassesWhatTheDataSheetSaysAndFailsJustBeyond) {
   ASSERT_TRUE(scenario.ok()) << scenario.describeErrors();
   SimulationDef def = scenario->sim;
   if (GetParam().entrant == Entrant::FiveWheel) def.vehicle = fiveWheelVariant(def.vehicle);
+  if (GetParam().entrant == Entrant::Hinged) def.vehicle = hingedVariant(def.vehicle);
   const LaneRun run =
       driveLane(def, 1, 300,
                 GetParam().entrant == Entrant::Raycast ? LaneRig::Raycast : LaneRig::SphereWheels);
@@ -115,8 +126,9 @@ std::string caseName(const testing::TestParamInfo<LaneCase>& info) {
   return std::string(info.param.lane) + entrantName(info.param.entrant);
 }
 
-// the data sheet: inclines to 30 degrees (the traction limit is 32.6), steps to 0.30 m, gaps
-// to 2.0 m; the side slope fails from 20 degrees (it slides sideways: see the README)
+// the data sheet: inclines to 30 degrees (the traction limit is 32.6), hurdles to 0.30 m, gaps
+// to 2.0 m; the side slope fails from 20 degrees (it slides sideways: its friction across the
+// tracks holds 16)
 INSTANTIATE_TEST_SUITE_P(
     ProvingGround, Lane,
     testing::Values(LaneCase{"incline_30", true}, LaneCase{"incline_35", false},
@@ -127,16 +139,19 @@ INSTANTIATE_TEST_SUITE_P(
                     LaneCase{"sustained_speed", true}, LaneCase{"confined_turn", true}),
     caseName);
 
-// the README's comparison: five road wheels a side leave wider spaces between them, so hurdles
-// and gap edges catch them a size earlier and the stepfield's posts high-centre them; the ray-cast
-// reference spans a 1.5 m gap but high-centres on a 20 cm hurdle and at a 20 degree crest, and
-// climbs 40 degrees, past its friction's traction limit (atan 0.64 = 32.6 degrees)
+// the README's comparison: with belts the five-road-wheel variant crosses what the rig does
+// (hurdles, gaps, the stepfield) but stalls in the confined lane's turn; the hinged-wheel rig
+// (the paper's) passes the lanes the rig passes, its slide across slopes showing on the data
+// sheet instead; the ray-cast reference spans a 1.5 m gap but high-centres on a 20 cm hurdle
+// and at a 20 degree crest, and climbs 40 degrees, past its friction's traction limit (atan
+// 0.64 = 32.6 degrees)
 INSTANTIATE_TEST_SUITE_P(Compared, Lane,
-                         testing::Values(LaneCase{"hurdle_20", true, Entrant::FiveWheel},
-                                         LaneCase{"hurdle_30", false, Entrant::FiveWheel},
-                                         LaneCase{"gap_150", true, Entrant::FiveWheel},
-                                         LaneCase{"gap_200", false, Entrant::FiveWheel},
-                                         LaneCase{"stepfield", false, Entrant::FiveWheel},
+                         testing::Values(LaneCase{"hurdle_30", true, Entrant::FiveWheel},
+                                         LaneCase{"stepfield", true, Entrant::FiveWheel},
+                                         LaneCase{"confined_turn", false, Entrant::FiveWheel},
+                                         LaneCase{"incline_30", true, Entrant::Hinged},
+                                         LaneCase{"incline_35", false, Entrant::Hinged},
+                                         LaneCase{"stepfield", true, Entrant::Hinged},
                                          LaneCase{"gap_150", true, Entrant::Raycast},
                                          LaneCase{"hurdle_20", false, Entrant::Raycast},
                                          LaneCase{"incline_20", false, Entrant::Raycast},

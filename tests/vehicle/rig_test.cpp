@@ -37,6 +37,24 @@ TEST(Rig, HoldsStillOnFifteenDegreeSlopeWithHandbrake) {
   EXPECT_LT(r.slide_m, 0.01);
 }
 
+// A track holds across a slope as long as its friction across does: Coulomb. The tracks' 0.64
+// (Bullet's product of 0.8 and 0.8) times the lateral share 0.45 is 0.29, atan 16 degrees: the
+// rig stands on 15 and slides on 20. Each wheel on its own hinge slid off 10 degrees already
+// (the iterative solver at a 125:1 chassis-to-wheel mass ratio); the belts have no such joint.
+TEST(Rig, StandsAcrossASlopeUpToItsLateralFrictionAndSlidesBeyond) {
+  const TrackedVehicleSettings mv3;
+  EXPECT_LT(standOnSideSlope(mv3, 15).slide_m, 0.01);
+  EXPECT_GT(standOnSideSlope(mv3, 20).slide_m, 0.5);
+  EXPECT_GT(standOnSideSlope(hingedVariant(mv3), 10).slide_m, 0.1);
+}
+
+// a hydrostatic drive holds at zero throttle: the belts stand still with the track's force
+TEST(Rig, HoldsOnASteepSlopeWithoutTheHandbrake) {
+  const SlopeHoldResult r = holdOnSlope(TrackedVehicleSettings{}, 25.0, false);
+  EXPECT_LT(r.slide_m, 0.01);
+  EXPECT_GT(holdOnSlope(hingedVariant(TrackedVehicleSettings{}), 10.0, false).slide_m, 0.1);
+}
+
 TEST(Rig, CrossesBarPatternWithGuardAndJamsWithout) {
   TrackedVehicleSettings guarded;
   TrackedVehicleSettings unguarded;

@@ -56,8 +56,9 @@ struct BreakTiming {
   int fragments = 0;        ///< fragments spawned
 };
 
-BreakTiming timeWalls() {
+BreakTiming timeWalls(const TrackedVehicleSettings& vehicle) {
   SimulationDef def;
+  def.vehicle = vehicle;
   def.world = defaultWorld();
   def.world.debris.clear();
   def.tools.spike = true;
@@ -113,7 +114,7 @@ BreakTiming timeWalls() {
 
 int runPhysicsBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
-  if (!flags.check({"json", "seconds", "repeats", "debris", "case"})) return 2;
+  if (!flags.check({"json", "seconds", "repeats", "debris", "case", "vehicle"})) return 2;
   // one case alone, for a profiler: alone, loose, heaped or walls
   const std::string only = flags.text("case");
   if (!only.empty() && only != "alone" && only != "loose" && only != "heaped" && only != "walls")
@@ -125,7 +126,15 @@ int runPhysicsBench(int argc, char** argv) {
   const int repeats = int(flags.number("repeats", 5));
   const int debris = int(flags.number("debris", 300));
 
+  // the built-in vehicle unless a file is given (to set two rigs side by side)
+  TrackedVehicleSettings vehicle;
+  if (flags.has("vehicle")) {
+    Result<TrackedVehicleSettings> loaded = loadVehicleSettings(flags.text("vehicle"));
+    if (!loaded) return std::fprintf(stderr, "%s", loaded.describeErrors().c_str()), 2;
+    vehicle = loaded.value();
+  }
   SimulationDef alone;
+  alone.vehicle = vehicle;
   alone.world = defaultWorld();
   alone.world.debris.clear();
   // rubble where it drives: 300 pieces in front of the spawn, either as a loose single layer
@@ -175,7 +184,7 @@ int runPhysicsBench(int argc, char** argv) {
   // the walls: a run each repeat, the shatter step's worst and the phases' medians
   std::vector<double> shatter, breaking, lying, after;
   for (int r = 0; r < repeats && wanted("walls"); ++r) {
-    const BreakTiming t = timeWalls();
+    const BreakTiming t = timeWalls(vehicle);
     shatter.push_back(t.shatter_us);
     breaking.push_back(t.breaking_us);
     lying.push_back(t.fragments_us);

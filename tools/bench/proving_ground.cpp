@@ -33,8 +33,8 @@ void usage() {
       "them\n"
       "  --out DIR       with --lanes: a PNG of each lane's traces there\n"
       "  --lanes-only    with --lanes: skip the data sheet's manoeuvres\n"
-      "  --compare       with --lanes: drive them with the five-wheel variant and the ray-cast\n"
-      "                  reference too, and print the three side by side\n");
+      "  --compare       with --lanes: drive them with the five-wheel variant, the hinged-wheel\n"
+      "                  variant and the ray-cast reference too, and print them side by side\n");
 }
 
 // a vehicle the lanes are driven with
@@ -340,6 +340,7 @@ int runProvingGround(int argc, char** argv) {
     std::vector<Entrant> entrants = {{"rig", vehicle.value(), LaneRig::SphereWheels}};
     if (flags.has("compare")) {
       entrants.push_back({"five_wheel", fiveWheelVariant(vehicle.value()), LaneRig::SphereWheels});
+      entrants.push_back({"hinged", hingedVariant(vehicle.value()), LaneRig::SphereWheels});
       entrants.push_back({"raycast", vehicle.value(), LaneRig::Raycast});
     }
     lanes = driveLanes(dir, entrants, out);

@@ -18,13 +18,13 @@ int runRigBench(int argc, char** argv) {
   };
   std::vector<Variant> variants;
   const TrackedVehicleSettings base;
-  variants.push_back({"default (motor, lateral 0.45, 5 it)", base});
+  variants.push_back({"default (belts, lateral 0.45, 5 it)", base});
   auto add = [&](const char* name, auto change) {
     TrackedVehicleSettings s = base;
     change(s);
     variants.push_back({name, s});
   };
-  add("applied torque", [](auto& s) { s.drive_mode = DriveMode::AppliedTorque; });
+  add("hinged wheels (the paper's)", [](auto& s) { s.drive_mode = DriveMode::HingeMotor; });
   add("isotropic friction", [](auto& s) { s.lateral_friction_scale = 1.0; });
   add("lateral 0.3", [](auto& s) { s.lateral_friction_scale = 0.3; });
   add("lateral 0.6", [](auto& s) { s.lateral_friction_scale = 0.6; });

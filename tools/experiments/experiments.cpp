@@ -588,6 +588,12 @@ TrackedVehicleSettings fiveWheelVariant(const TrackedVehicleSettings& vehicle) {
   return five;
 }
 
+TrackedVehicleSettings hingedVariant(const TrackedVehicleSettings& vehicle) {
+  TrackedVehicleSettings hinged = vehicle;
+  hinged.drive_mode = DriveMode::HingeMotor;
+  return hinged;
+}
+
 LaneRun driveLane(const SimulationDef& def, int repetitions, double seconds, LaneRig rig) {
   const auto lane_objective =
       std::find_if(def.objectives.begin(), def.objectives.end(),

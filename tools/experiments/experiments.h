@@ -129,6 +129,8 @@ struct LaneRun {
 };
 /// The rig on five road wheels a side over the same track contact length.
 TrackedVehicleSettings fiveWheelVariant(const TrackedVehicleSettings& vehicle);
+/// The paper's rig: the same vehicle with each wheel its own body on a motored hinge.
+TrackedVehicleSettings hingedVariant(const TrackedVehicleSettings& vehicle);
 
 /// Which vehicle a lane is driven with.
 enum class LaneRig {

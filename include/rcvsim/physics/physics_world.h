@@ -94,6 +94,24 @@ struct HingeDef {
   bool collide_connected = false;  ///< whether the two bodies still collide with each other
 };
 
+/// Handle to a belt.
+struct BeltId {
+  uint32_t index = UINT32_MAX;  ///< slot in the world
+  /// Whether it names a belt slot.
+  bool valid() const { return index != UINT32_MAX; }
+};
+
+/// A belt over some compound children of a body: their surface moves round an axle of the
+/// body, as a track's belt round its wheels, and drives what they touch (Bullet's contact
+/// motion). Where a child touches along normal n (into the body) it drives the body along
+/// axle x n; across that, friction is a share of the belt's.
+struct BeltDef {
+  BodyId body;                          ///< a compound body
+  uint32_t child_mask = 0;              ///< its children the belt runs over (bit i: child i < 31)
+  Vec3 axle = Vec3::UnitY();            ///< in the body's frame
+  double lateral_friction_scale = 1.0;  ///< friction along the axle as a share of the belt's
+};
+
 /// A rope's state after a step.
 struct RopeState {
   Vec3 anchor_a = Vec3::Zero();  ///< world position of the anchor on body a
@@ -182,6 +200,14 @@ class PhysicsWorld {
   void setHingeLimits(JointId id, double lower, double upper);
   /// The hinge's angle now (rad).
   double hingeAngle(JointId id) const;
+
+  /// A belt on a live body; it goes with the body.
+  BeltId createBelt(const BeltDef& def);
+  /// Drives a belt for the next steps: its surface moves at `speed` (m/s) relative to the body
+  /// and pushes with at most `max_force` (N) in all, shared by its contacts' loads.
+  void driveBelt(BeltId id, double speed, double max_force);
+  /// The normal impulse a belt's contacts took in the last step (N s).
+  double beltLoad(BeltId id) const;
 
   /// Advances exactly one step of `dt` seconds.
   void step(double dt);

@@ -1,5 +1,5 @@
-// The tracked-vehicle rig: sphere wheels on hinges, frictionless track guards, differential
-// drive; built through the physics API only.
+// The tracked-vehicle rig: sphere wheels under a belt per track (or each on its own hinge),
+// frictionless track guards, differential drive; built through the physics API only.
 #pragma once
 
 #include <array>
@@ -87,14 +87,17 @@ class TrackedVehicle {
     double radius;
     Vec3 offset;  ///< centre in the chassis frame
     JointId hinge;
+    int child;  ///< the chassis compound's child it is with belts, -1 with hinges
   };
   TrackedVehicle(PhysicsWorld& physics, const TrackedVehicleSettings& settings);
   void buildChassis(const Pose& spawn, const FittedTools& tools);
   ShapeInfo chassisShape(const FittedTools& tools);
-  void addWheel(Side side, const Vec3& offset, double radius, const Pose& spawn);
+  /// gives a wheel its own body on a hinge
+  void addWheelBody(Wheel& wheel, const Pose& spawn);
+  Pose wheelPose(const Wheel& wheel) const;
   /// `loads`: each wheel's normal impulse in the last step, in wheels_ order
   void driveWheels(const ControlFrame& control, double dt, const std::vector<double>& loads);
-  void applyRollingResistance(const std::vector<double>& loads);
+  void applyRollingResistance(const std::array<bool, 2>& side_grounded);
   void driveGuards(double dt);
 
   PhysicsWorld& physics_;
@@ -102,8 +105,11 @@ class TrackedVehicle {
   std::vector<BodyId> bodies_;
   std::vector<Wheel> wheels_;
   double chassis_mass_ = 0;
-  uint32_t guard_children_ = 0;    ///< a bit per guard child index of the chassis compound
-  int guard_child_[2] = {-1, -1};  ///< the left and right guard's child index
+  uint32_t guard_children_ = 0;  ///< a bit per guard child index of the chassis compound
+  uint32_t wheel_children_ = 0;  ///< a bit per wheel child index, with belts
+  std::array<BeltId, 2> belts_;  ///< left and right track's belt, with belts
+  std::array<double, 2> belt_travel_ = {0, 0};  ///< how far each belt has run (m)
+  int guard_child_[2] = {-1, -1};               ///< the left and right guard's child index
   /// each track's commanded speed this step (m/s)
   std::array<double, 2> track_target_ = {0, 0};
   int spike_child_ = -1;   ///< compound child of the spike, -1 when none is fitted

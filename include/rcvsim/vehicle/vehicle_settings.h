@@ -15,8 +15,8 @@ namespace rcvsim {
 
 /// How the drive applies force to the wheels.
 enum class DriveMode {
-  HingeMotor,     ///< a velocity motor per wheel hinge with a torque limit (default, see rig)
-  AppliedTorque,  ///< an external torque per wheel from a throttle-to-torque curve
+  Belt,        ///< wheels fixed in the chassis, a belt per track over them (default, see rig)
+  HingeMotor,  ///< each wheel its own body on a hinge with a velocity motor (the paper's rig)
 };
 
 /// A camera fixed to the vehicle (vehicle frame: x forward, y left, z up).
@@ -83,7 +83,7 @@ struct TrackedVehicleSettings {
   int road_wheels_per_side = 6;     ///< road wheels on the ground per track
   double road_wheel_radius = 0.20;  ///< radius of a road-wheel sphere, track included (m)
   double road_wheel_pitch = 0.46;   ///< spacing between road-wheel centres (m)
-  double wheel_mass_kg = 40.0;      ///< mass of one wheel body (kg)
+  double wheel_mass_kg = 40.0;      ///< mass of one hinged wheel body (kg; HingeMotor only)
   double idler_radius = 0.22;       ///< radius of the front and rear idler spheres (m)
   double idler_lift = 0.14;         ///< idler's lowest point above the contact line (m)
   double idler_offset = 0.55;  ///< idler centre ahead of (behind) the first (last) road wheel (m)
@@ -92,7 +92,7 @@ struct TrackedVehicleSettings {
   std::optional<TrackGuard> guard = TrackGuard{};
 
   // drive
-  DriveMode drive_mode = DriveMode::HingeMotor;  ///< how torque reaches the wheels
+  DriveMode drive_mode = DriveMode::Belt;  ///< how the drive reaches the ground
   std::array<double, 2> gear_max_speed = {1.6,
                                           0.7};  ///< track speed at full throttle per gear (m/s)
   double steering_gain = 0.6;  ///< track-speed difference per unit steering (pivot: +-gain)
