@@ -14,13 +14,15 @@
 //   where the belts stand on 15 degrees (their friction across holds 16), and crept downhill
 //   without it (rcvsim-bench proving-ground, --compare; the README's tables).
 // - Figures (rcvsim-bench rig, defaults): 10 m straight drifts under 1 mm; a 90 degree pivot
-//   takes 1.6 s at up to 69 deg/s; half steering at full throttle turns at 17 deg/s; the 20 cm
-//   step takes 3.4 s, the bar field 4.9 s.
-// - Solver: 5 iterations behave as 10 and 20 do in every manoeuvre above.
+//   takes 1.6 s at up to 69 deg/s with the centre of mass moving 10 cm; half steering at full
+//   throttle turns at 17 deg/s; the 20 cm step takes 3.5 s, the bar field 5.0 s; 18 us a step
+//   against the hinged rig's 45 us (same run).
+// - Solver: 5 iterations behave as 10 and 20 do in every manoeuvre above, for 18 us a step
+//   against 22 and 30 us.
 // - Friction: full along the track, a fraction across it (the belt's lateral share; the hinged
 //   wheels' anisotropic friction), with two friction directions in the solver. With isotropic
-//   friction the rig pivots far slower than a real tracked vehicle: the sideways scrubbing of the
-//   long track dominates.
+//   friction a 90 degree pivot takes 2.5 s instead of 1.6: the sideways scrubbing of the long
+//   track dominates.
 // - Rolling resistance: a force per track against its ground speed, proportional to the weight
 //   (Bullet's rolling friction on spheres is not a physical model of a track).
 #include "rcvsim/vehicle/tracked_vehicle.h"
