@@ -9,6 +9,7 @@
 
 #include "belt_solver.h"
 #include "heightfield_collision.h"
+#include "hull_collision.h"
 #include "rcvsim/core/assert.h"
 #include "rcvsim/physics/physics_world.h"
 
@@ -80,6 +81,8 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration collision_config;
   SphereHeightfieldCreateFunc sphere_heightfield{false}, heightfield_sphere{true};
   ConvexHeightfieldCreateFunc convex_heightfield{false}, heightfield_convex{true};
+  btGjkEpaPenetrationDepthSolver epa;
+  HullPairCreateFunc hull_pair{&epa};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   std::vector<Belt> belts;  ///< indexed by BeltId; the solver reads them

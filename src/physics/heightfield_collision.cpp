@@ -10,6 +10,7 @@
 #include <LinearMath/btAabbUtil2.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace rcvsim {
 
@@ -117,6 +118,52 @@ class SphereHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   bool swapped_;
 };
 
+// Contacts of a small hull's corners with the triangles under them, in the heightfield's
+// frame: for each triangle, each corner above it (seen from up) and within reach of its plane.
+struct CornerTriangles : btTriangleCallback {
+  const btCollisionObjectWrapper* field = nullptr;
+  btManifoldResult* result = nullptr;
+  bool field_first = false;                         ///< the result's first body is the heightfield
+  const std::vector<btVector3>* corners = nullptr;  ///< its vertices in the field's frame
+  btScalar margins = 0;                             ///< the polyhedron's and the triangles' margins
+  btScalar field_margin = 0;                        ///< the triangles' margin
+  btScalar reach = 0;                               ///< farthest contact kept, beyond the margins
+
+  void processTriangle(btVector3* t, int part, int index) override {
+    btVector3 normal = (t[1] - t[0]).cross(t[2] - t[0]);
+    // a triangle seen edge on from above has no corner above it
+    if (std::abs(normal.z()) < SIMD_EPSILON) return;
+    if (normal.z() < 0) normal = -normal;
+    normal.normalize();
+    // twice the triangle's area seen from above, signed: its corners' weights divide by it
+    const btVector3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+    const btScalar inverse_area = 1 / (e1.x() * e2.y() - e2.x() * e1.y());
+    const btScalar top = std::max({t[0].z(), t[1].z(), t[2].z()});
+    for (const btVector3& c : *corners) {
+      // far above the triangle's highest point: no contact (over the triangle its plane lies
+      // no higher, and the distance to it is the height above it times the normal's rise)
+      if ((c.z() - top) * normal.z() > margins + reach) continue;
+      // the corner's place in the triangle, from above: inside when both weights and their sum
+      // lie in [0, 1]
+      const btScalar dx = c.x() - t[0].x(), dy = c.y() - t[0].y();
+      const btScalar w1 = (dx * e2.y() - e2.x() * dy) * inverse_area;
+      const btScalar w2 = (e1.x() * dy - dx * e1.y()) * inverse_area;
+      if (w1 < 0 || w2 < 0 || w1 + w2 > 1) continue;
+      const btScalar height = normal.dot(c - t[0]);
+      const btScalar distance = height - margins;
+      if (distance > reach) continue;
+      // the point on the triangle's margin under the corner, and the normal out of the ground
+      const btTransform& to_world = field->getWorldTransform();
+      const btVector3 on_field = to_world(c - normal * (height - field_margin));
+      if (field_first)
+        result->setShapeIdentifiersA(part, index);
+      else
+        result->setShapeIdentifiersB(part, index);
+      result->addContactPoint(to_world.getBasis() * normal, on_field, distance);
+    }
+  }
+};
+
 // Bullet's convex-concave algorithm with a tighter vertical range. Bullet picks the triangles
 // by the convex's box turned with it, which for a long thin slide (the rig's guards, 3.9 m by
 // 0.3 m) reaches centimetres below its lowest point at the first degree of pitch, and so ran GJK
@@ -162,7 +209,12 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
                            result->m_closestPointDistanceThreshold + btScalar(0.001);
     aabb_min[up] = std::max(aabb_min[up], lowest - reach);
     aabb_max[up] = std::min(aabb_max[up], highest + reach);
-    if (aabb_min[up] <= aabb_max[up]) field->processAllTriangles(&triangles_, aabb_min, aabb_max);
+    if (aabb_min[up] <= aabb_max[up]) {
+      if (meetsWithCorners(*convex, *field, up))
+        touchCorners(*convex, convex_in_field, field_wrap, result, aabb_min, aabb_max);
+      else
+        field->processAllTriangles(&triangles_, aabb_min, aabb_max);
+    }
     result->refreshContactPoints();
     triangles_.clearWrapperData();
   }
@@ -177,6 +229,46 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   }
 
  private:
+  // A hull no wider than two ground cells meets the ground with its corners: the ground's
+  // own edges and corners under it are folds of a surface far smoother than a cell, and poke
+  // into its faces by no more than millimetres. Debris and fragments are such pieces; the rig's
+  // hull and guards, metres long over ridges and steps, keep GJK on every triangle.
+  static bool meetsWithCorners(const btConvexShape& convex, const btHeightfieldTerrainShape& field,
+                               int up) {
+    // a hull's points lie inside its margin, as the corners below take them (a box's do not)
+    if (up != 2 || convex.getShapeType() != CONVEX_HULL_SHAPE_PROXYTYPE) return false;
+    btVector3 low, high;
+    convex.getAabb(btTransform::getIdentity(), low, high);
+    const btVector3 cell = field.getLocalScaling();
+    return (high - low).length() <= 2 * std::min(cell.x(), cell.y());
+  }
+
+  void touchCorners(const btConvexShape& convex, const btTransform& convex_in_field,
+                    const btCollisionObjectWrapper* field_wrap, btManifoldResult* result,
+                    const btVector3& aabb_min, const btVector3& aabb_max) {
+    const auto& hull = static_cast<const btConvexHullShape&>(convex);
+    const auto* field =
+        static_cast<const btHeightfieldTerrainShape*>(field_wrap->getCollisionShape());
+    // one scratch list for every piece: the pool's element has no room for it
+    thread_local std::vector<btVector3> corners;
+    corners.clear();
+    for (int i = 0; i < hull.getNumVertices(); ++i) {
+      btVector3 corner;
+      hull.getVertex(i, corner);
+      corners.push_back(convex_in_field(corner));
+    }
+    CornerTriangles triangles;
+    triangles.field = field_wrap;
+    triangles.result = result;
+    triangles.field_first = result->getBody0Internal() == field_wrap->getCollisionObject();
+    triangles.corners = &corners;
+    triangles.field_margin = field->getMargin();
+    triangles.margins = convex.getMargin() + triangles.field_margin;
+    triangles.reach = triangles_.m_manifoldPtr->getContactBreakingThreshold() +
+                      result->m_closestPointDistanceThreshold;
+    field->processAllTriangles(&triangles, aabb_min, aabb_max);
+  }
+
   btConvexTriangleCallback triangles_;
   bool swapped_;
 };

@@ -103,6 +103,8 @@ PhysicsWorld::Impl::Impl(const PhysicsSettings& s) : settings(s) {
     dispatcher.registerCollisionCreateFunc(convex, TERRAIN_SHAPE_PROXYTYPE, &convex_heightfield);
     dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, convex, &heightfield_convex);
   }
+  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                         &hull_pair);
   world.setGravity(toBt(s.gravity));
   btContactSolverInfo& solver_info = world.getSolverInfo();
   solver_info.m_numIterations = s.solver_iterations;

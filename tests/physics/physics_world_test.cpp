@@ -141,6 +141,70 @@ TEST(PhysicsWorld, AHingeMotorSpinsTheWheelAboutItsAxleOnly) {
   EXPECT_NEAR(physics.hingeAngle(joint), angle, 0.02);
 }
 
+std::vector<Vec3> cubePoints(double half) {
+  std::vector<Vec3> points;
+  for (double x : {-half, half})
+    for (double y : {-half, half})
+      for (double z : {-half, half}) points.push_back({x, y, z});
+  return points;
+}
+
+// A rock smaller than two ground cells meets the ground with its corners
+// (heightfield_collision.cpp): dropped, it comes to rest on them at its own height above the
+// ground, upright, where a ground without those contacts would let it fall through.
+TEST(PhysicsWorld, ASmallHullRestsOnTheGroundOnItsCorners) {
+  PhysicsWorld physics;
+  physics.createHeightfield(test::flatGround(41, 41, 0.5), 0.8);
+  const std::vector<Vec3> cube = cubePoints(0.15);
+  BodyDef def = dynamicAt({0.1, 0.2, 0.6}, 20);
+  def.pose.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  const BodyId rock = physics.createConvexHull(def, cube);
+  run(physics, 2.0);
+  const Pose rest = physics.pose(rock);
+  // Bullet's hull surface lies its margin (a tenth of its size here) outside its points
+  EXPECT_NEAR(rest.position.z(), 0.15 + 0.03, 0.003);
+  EXPECT_LT(physics.linearVelocity(rock).norm(), 1e-3);
+  EXPECT_NEAR((rest.orientation * Vec3::UnitZ()).z(), 1.0, 1e-3);
+  EXPECT_GE(physics.contactPoints(rock).size(), 3u);
+}
+
+// Two hulls apart are skipped until they could have closed their gap (hull_collision.cpp): a
+// spinning one whose corners sweep past its faces must still hit its neighbour, where a bound
+// on its centre's travel alone would let the corner through.
+TEST(PhysicsWorld, AHullThatOnlyTurnsStillHitsItsNeighbour) {
+  PhysicsSettings settings;
+  settings.gravity = Vec3::Zero();
+  PhysicsWorld physics(settings);
+  BodyDef spinner = dynamicAt({0, 0, 0}, 20);
+  spinner.allow_sleep = false;
+  const BodyId a = physics.createConvexHull(spinner, cubePoints(0.15));
+  // 5 cm clear of its faces, inside the 0.21 m its corners reach
+  const BodyId b =
+      physics.createConvexHull(dynamicAt({0.15 + 0.05 + 0.15 + 0.06, 0, 0}, 20), cubePoints(0.15));
+  run(physics, 0.1);  // measured apart first
+  physics.teleport(a, physics.pose(a), Vec3::Zero(), Vec3(0, 0, 6.0));
+  run(physics, 0.5);
+  EXPECT_GT(physics.linearVelocity(b).norm(), 0.05) << "the corner went through";
+}
+
+// and one that comes straight on meets the other with no more overlap than a plain step gives
+TEST(PhysicsWorld, AHullComingStraightOnMeetsItsNeighbour) {
+  PhysicsSettings settings;
+  settings.gravity = Vec3::Zero();
+  PhysicsWorld physics(settings);
+  const BodyId a = physics.createConvexHull(dynamicAt({0, 0, 0}, 20), cubePoints(0.15));
+  const BodyId b = physics.createConvexHull(dynamicAt({1.0, 0, 0}, 20), cubePoints(0.15));
+  run(physics, 0.1);
+  physics.setLinearVelocity(a, Vec3(2, 0, 0));
+  double closest = 1;
+  for (int i = 0; i < 240; ++i) {
+    physics.step(kDt);
+    closest = std::min(closest, physics.pose(b).position.x() - physics.pose(a).position.x());
+  }
+  EXPECT_GT(physics.linearVelocity(b).x(), 0.5) << "never met";
+  EXPECT_GT(closest, 0.3 - 0.01) << "overlapped by more than a step's travel";
+}
+
 // a 1000 kg cart: a box (child 0) on four spheres (children 1 to 4) that a belt runs over,
 // resting on ground of friction 0.8 (the contacts' friction is 0.64: Bullet's product)
 struct Cart {

@@ -1,0 +1,149 @@
+#include "hull_collision.h"
+
+#include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btConvexConcaveCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <algorithm>
+
+namespace rcvsim {
+
+namespace {
+
+// how far beyond the contact threshold GJK measures a separated pair (m): the farther, the
+// longer a pair may be skipped, and the longer GJK works on pairs that will not touch soon
+constexpr btScalar kLookahead = 0.05;
+
+// a hull's reach: the farthest any point of it (margin included) lies from its frame's origin
+btScalar reachOf(const btCollisionShape& shape) {
+  btVector3 centre;
+  btScalar radius;
+  shape.getBoundingSphere(centre, radius);
+  return centre.length() + radius;
+}
+
+// An orientation kept in single precision: it only bounds how far a body has turned, against
+// clearances of millimetres and more, and two in double would not fit the dispatcher's pool.
+struct CompactBasis {
+  float m[9] = {};
+  void set(const btMatrix3x3& basis) {
+    for (int i = 0; i < 9; ++i) m[i] = float(basis[i / 3][i % 3]);
+  }
+  // how far the turn from this to `now` moves a point at unit distance, at most: the
+  // difference's Frobenius norm bounds its spectral norm (no angles, no trigonometry)
+  btScalar turnTo(const btMatrix3x3& now) const {
+    btScalar sum = 0;
+    for (int i = 0; i < 9; ++i) {
+      const btScalar d = now[i / 3][i % 3] - btScalar(m[i]);
+      sum += d * d;
+    }
+    return btSqrt(sum);
+  }
+};
+
+// what single precision can hide in a turn's bound, and more (m per m of reach)
+constexpr btScalar kRoundingAllowance = 1e-5;
+
+// passes GJK's contacts on to the manifold and remembers the nearest distance it reported
+struct NearestResult : btDiscreteCollisionDetectorInterface::Result {
+  explicit NearestResult(btManifoldResult* out) : out(out) {}
+  void setShapeIdentifiersA(int part, int index) override {
+    out->setShapeIdentifiersA(part, index);
+  }
+  void setShapeIdentifiersB(int part, int index) override {
+    out->setShapeIdentifiersB(part, index);
+  }
+  void addContactPoint(const btVector3& normal, const btVector3& point, btScalar depth) override {
+    nearest = std::min(nearest, depth);
+    out->addContactPoint(normal, point, depth);
+  }
+  btManifoldResult* out;
+  btScalar nearest = BT_LARGE_FLOAT;
+};
+
+class HullPairAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  HullPairAlgorithm(const btCollisionAlgorithmConstructionInfo& info,
+                    const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                    btConvexPenetrationDepthSolver* depth_solver)
+      : btActivatingCollisionAlgorithm(info, body0, body1), depth_solver_(depth_solver) {
+    manifold_ =
+        m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
+    reach_[0] = reachOf(*body0->getCollisionShape());
+    reach_[1] = reachOf(*body1->getCollisionShape());
+  }
+  ~HullPairAlgorithm() override {
+    m_dispatcher->clearManifold(manifold_);
+    m_dispatcher->releaseManifold(manifold_);
+  }
+
+  void processCollision(const btCollisionObjectWrapper* body0,
+                        const btCollisionObjectWrapper* body1, const btDispatcherInfo& dispatch,
+                        btManifoldResult* result) override {
+    result->setPersistentManifold(manifold_);
+    const btTransform& a = body0->getWorldTransform();
+    const btTransform& b = body1->getWorldTransform();
+    if (clearance_ > 0) {
+      // how far any point of one can have come towards the other since they were measured
+      const btVector3 apart = a.getOrigin() - b.getOrigin();
+      const btScalar travel =
+          (apart - last_apart_).length() +
+          reach_[0] * (last_basis_[0].turnTo(a.getBasis()) + kRoundingAllowance) +
+          reach_[1] * (last_basis_[1].turnTo(b.getBasis()) + kRoundingAllowance);
+      if (travel < clearance_) return;
+    }
+    const auto* shape0 = static_cast<const btConvexShape*>(body0->getCollisionShape());
+    const auto* shape1 = static_cast<const btConvexShape*>(body1->getCollisionShape());
+    btVoronoiSimplexSolver simplex;
+    btGjkPairDetector gjk(shape0, shape1, &simplex, depth_solver_);
+    btDiscreteCollisionDetectorInterface::ClosestPointInput input;
+    const btScalar threshold =
+        manifold_->getContactBreakingThreshold() + result->m_closestPointDistanceThreshold;
+    const btScalar range = shape0->getMargin() + shape1->getMargin() + threshold + kLookahead;
+    input.m_maximumDistanceSquared = range * range;
+    input.m_transformA = a;
+    input.m_transformB = b;
+    NearestResult nearest(result);
+    gjk.getClosestPoints(input, nearest, dispatch.m_debugDraw);
+    result->refreshContactPoints();
+    // a pair nearer than the threshold is measured again every step, as Bullet does
+    clearance_ = std::min(nearest.nearest, threshold + kLookahead) - threshold;
+    last_apart_ = a.getOrigin() - b.getOrigin();
+    last_basis_[0].set(a.getBasis());
+    last_basis_[1].set(b.getBasis());
+  }
+
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return 1;
+  }
+
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    manifolds.push_back(manifold_);
+  }
+
+ private:
+  btConvexPenetrationDepthSolver* depth_solver_;
+  btPersistentManifold* manifold_ = nullptr;
+  btScalar reach_[2] = {0, 0};  ///< each hull's reach
+  btScalar clearance_ = 0;      ///< how far they may close before a contact could be kept (m)
+  btVector3 last_apart_;        ///< body 0's origin less body 1's when last measured
+  CompactBasis last_basis_[2];  ///< both orientations when last measured
+};
+
+static_assert(sizeof(HullPairAlgorithm) <= sizeof(btConvexConcaveCollisionAlgorithm),
+              "the dispatcher's pool holds elements as large as Bullet's own algorithms");
+
+}  // namespace
+
+btCollisionAlgorithm* HullPairCreateFunc::CreateCollisionAlgorithm(
+    btCollisionAlgorithmConstructionInfo& info, const btCollisionObjectWrapper* body0,
+    const btCollisionObjectWrapper* body1) {
+  void* memory = info.m_dispatcher1->allocateCollisionAlgorithm(sizeof(HullPairAlgorithm));
+  return new (memory) HullPairAlgorithm(info, body0, body1, depth_solver_);
+}
+
+}  // namespace rcvsim
