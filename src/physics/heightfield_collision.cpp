@@ -118,23 +118,40 @@ class SphereHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   bool swapped_;
 };
 
-// Contacts of a small hull's corners with the triangles under them, in the heightfield's
-// frame: for each triangle, each corner above it (seen from up) and within reach of its plane.
+// the most the ground may fold under a hull that meets it with its corners (cosine of 1 degree)
+constexpr btScalar kFlatEnough = 0.99985;
+
+// A hull's corners against the triangles under it, in the heightfield's frame: for each triangle,
+// each corner above it (seen from up) within reach of its plane. The contacts are gathered, not
+// yet kept: they stand for the hull's contacts only where the ground under it is flat enough.
 struct CornerTriangles : btTriangleCallback {
-  const btCollisionObjectWrapper* field = nullptr;
-  btManifoldResult* result = nullptr;
-  bool field_first = false;                         ///< the result's first body is the heightfield
-  const std::vector<btVector3>* corners = nullptr;  ///< its vertices in the field's frame
-  btScalar margins = 0;                             ///< the polyhedron's and the triangles' margins
+  struct Contact {
+    btVector3 normal, point;  ///< out of the ground, on its margin (the field's frame)
+    btScalar distance;
+    int part, index;  ///< the triangle's
+  };
+  const std::vector<btVector3>* corners = nullptr;  ///< the hull's vertices in the field's frame
+  std::vector<Contact>* contacts = nullptr;         ///< what was found
+  btScalar margins = 0;                             ///< the hull's and the triangles' margins
   btScalar field_margin = 0;                        ///< the triangles' margin
   btScalar reach = 0;                               ///< farthest contact kept, beyond the margins
+  btVector3 first_normal{0, 0, 0};                  ///< the first triangle's
+  bool folded = false;  ///< two triangles under the hull differ by more than kFlatEnough
 
   void processTriangle(btVector3* t, int part, int index) override {
     btVector3 normal = (t[1] - t[0]).cross(t[2] - t[0]);
-    // a triangle seen edge on from above has no corner above it
-    if (std::abs(normal.z()) < SIMD_EPSILON) return;
+    // a triangle seen edge on from above has no corner above it, and folds the ground
+    if (std::abs(normal.z()) < SIMD_EPSILON) {
+      folded = true;
+      return;
+    }
     if (normal.z() < 0) normal = -normal;
     normal.normalize();
+    if (first_normal.isZero())
+      first_normal = normal;
+    else
+      folded |= normal.dot(first_normal) < kFlatEnough;
+    if (folded) return;
     // twice the triangle's area seen from above, signed: its corners' weights divide by it
     const btVector3 e1 = t[1] - t[0], e2 = t[2] - t[0];
     const btScalar inverse_area = 1 / (e1.x() * e2.y() - e2.x() * e1.y());
@@ -152,14 +169,7 @@ struct CornerTriangles : btTriangleCallback {
       const btScalar height = normal.dot(c - t[0]);
       const btScalar distance = height - margins;
       if (distance > reach) continue;
-      // the point on the triangle's margin under the corner, and the normal out of the ground
-      const btTransform& to_world = field->getWorldTransform();
-      const btVector3 on_field = to_world(c - normal * (height - field_margin));
-      if (field_first)
-        result->setShapeIdentifiersA(part, index);
-      else
-        result->setShapeIdentifiersB(part, index);
-      result->addContactPoint(to_world.getBasis() * normal, on_field, distance);
+      contacts->push_back({normal, c - normal * (height - field_margin), distance, part, index});
     }
   }
 };
@@ -209,12 +219,10 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
                            result->m_closestPointDistanceThreshold + btScalar(0.001);
     aabb_min[up] = std::max(aabb_min[up], lowest - reach);
     aabb_max[up] = std::min(aabb_max[up], highest + reach);
-    if (aabb_min[up] <= aabb_max[up]) {
-      if (meetsWithCorners(*convex, *field, up))
-        touchCorners(*convex, convex_in_field, field_wrap, result, aabb_min, aabb_max);
-      else
-        field->processAllTriangles(&triangles_, aabb_min, aabb_max);
-    }
+    if (aabb_min[up] <= aabb_max[up] &&
+        !(smallHull(*convex, *field, up) &&
+          touchCorners(*convex, convex_in_field, field_wrap, result, aabb_min, aabb_max)))
+      field->processAllTriangles(&triangles_, aabb_min, aabb_max);
     result->refreshContactPoints();
     triangles_.clearWrapperData();
   }
@@ -229,44 +237,57 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   }
 
  private:
-  // A hull no wider than two ground cells meets the ground with its corners: the ground's
-  // own edges and corners under it are folds of a surface far smoother than a cell, and poke
-  // into its faces by no more than millimetres. Debris and fragments are such pieces; the rig's
-  // hull and guards, metres long over ridges and steps, keep GJK on every triangle.
-  static bool meetsWithCorners(const btConvexShape& convex, const btHeightfieldTerrainShape& field,
-                               int up) {
-    // a hull's points lie inside its margin, as the corners below take them (a box's do not)
+  // A hull no wider than three ground cells, on ground that folds by no more than a degree under
+  // it, meets the ground with its corners: a fold of a degree under a face lets the ground into
+  // it by at most a quarter of the hull's width times 1/60, some 6 mm, inside the margin the
+  // pieces float by anyway. Debris and fragments are such pieces; the rig's hull and guards,
+  // metres long over ridges and steps, keep GJK on every triangle, as a hull does over a fold.
+  static bool smallHull(const btConvexShape& convex, const btHeightfieldTerrainShape& field,
+                        int up) {
+    // a hull's points lie inside its margin, as the corners take them (a box's do not)
     if (up != 2 || convex.getShapeType() != CONVEX_HULL_SHAPE_PROXYTYPE) return false;
     btVector3 low, high;
     convex.getAabb(btTransform::getIdentity(), low, high);
     const btVector3 cell = field.getLocalScaling();
-    return (high - low).length() <= 2 * std::min(cell.x(), cell.y());
+    return (high - low).length() <= 3 * std::min(cell.x(), cell.y());
   }
 
-  void touchCorners(const btConvexShape& convex, const btTransform& convex_in_field,
+  // the corners' contacts kept, or false (and none kept) where the ground folds under the hull
+  bool touchCorners(const btConvexShape& convex, const btTransform& convex_in_field,
                     const btCollisionObjectWrapper* field_wrap, btManifoldResult* result,
                     const btVector3& aabb_min, const btVector3& aabb_max) {
     const auto& hull = static_cast<const btConvexHullShape&>(convex);
     const auto* field =
         static_cast<const btHeightfieldTerrainShape*>(field_wrap->getCollisionShape());
-    // one scratch list for every piece: the pool's element has no room for it
+    // scratch lists for every piece: the pool's element has no room for them
     thread_local std::vector<btVector3> corners;
+    thread_local std::vector<CornerTriangles::Contact> contacts;
     corners.clear();
+    contacts.clear();
     for (int i = 0; i < hull.getNumVertices(); ++i) {
       btVector3 corner;
       hull.getVertex(i, corner);
       corners.push_back(convex_in_field(corner));
     }
     CornerTriangles triangles;
-    triangles.field = field_wrap;
-    triangles.result = result;
-    triangles.field_first = result->getBody0Internal() == field_wrap->getCollisionObject();
     triangles.corners = &corners;
+    triangles.contacts = &contacts;
     triangles.field_margin = field->getMargin();
     triangles.margins = convex.getMargin() + triangles.field_margin;
     triangles.reach = triangles_.m_manifoldPtr->getContactBreakingThreshold() +
                       result->m_closestPointDistanceThreshold;
     field->processAllTriangles(&triangles, aabb_min, aabb_max);
+    if (triangles.folded) return false;
+    const bool field_first = result->getBody0Internal() == field_wrap->getCollisionObject();
+    const btTransform& to_world = field_wrap->getWorldTransform();
+    for (const CornerTriangles::Contact& c : contacts) {
+      if (field_first)
+        result->setShapeIdentifiersA(c.part, c.index);
+      else
+        result->setShapeIdentifiersB(c.part, c.index);
+      result->addContactPoint(to_world.getBasis() * c.normal, to_world(c.point), c.distance);
+    }
+    return true;
   }
 
   btConvexTriangleCallback triangles_;

@@ -1,14 +1,19 @@
 // Internal: collision algorithms against the heightfield, registered with Bullet's dispatcher in
-// place of its convex-concave one. Both make the contacts Bullet makes, to the bit; they only
-// spend less time finding them.
+// place of its convex-concave one.
 //
 // - Spheres (the rig's wheels) go without Bullet's per-triangle dispatch. Bullet's convex-concave
 //   path looks an algorithm up, allocates it from the pool, runs it and frees it again for every
 //   triangle under every wheel: a third of the rig's collision time went there (perf:
 //   btConvexTriangleCallback::processTriangle). This one walks the same triangles in the same
-//   order and runs Bullet's own sphere-triangle test on each into the same manifold.
+//   order and runs Bullet's own sphere-triangle test on each into the same manifold: the same
+//   contacts, to the bit.
+// - Small hulls (debris, fragments: no wider than three ground cells) on ground that folds by no
+//   more than a degree under them meet it with their corners, one pass over the triangles under
+//   them, in place of GJK on each triangle (half of a heap's collision time). Where the ground
+//   folds more, they take the path below.
 // - Other convex shapes keep Bullet's per-triangle path over fewer triangles: those within reach
-//   of the shape's own lowest and highest points, not of its turned bounding box.
+//   of the shape's own lowest and highest points, not of its turned bounding box (the same
+//   contacts, to the bit).
 #pragma once
 
 #include <btBulletDynamicsCommon.h>

@@ -168,6 +168,27 @@ TEST(PhysicsWorld, ASmallHullRestsOnTheGroundOnItsCorners) {
   EXPECT_GE(physics.contactPoints(rock).size(), 3u);
 }
 
+// Over a ridge the corners are not enough: a plate laid across one folds of 40 degrees (two 20
+// degree slopes) rests on the ridge, as Bullet's GJK on each triangle has it, instead of sinking
+// until its corners reach the slopes (15 cm lower).
+TEST(PhysicsWorld, APlateAcrossARidgeRestsOnTheRidge) {
+  PhysicsWorld physics;
+  Heightfield tent = test::flatGround(41, 41, 0.5);
+  for (int row = 0; row < tent.rows; ++row)
+    for (int column = 0; column < tent.columns; ++column)
+      tent.heights[size_t(row * tent.columns + column)] =
+          -std::abs(tent.minX() + column * tent.spacing) * std::tan(20 * M_PI / 180);
+  physics.createHeightfield(tent, 0.8);
+  std::vector<Vec3> plate;
+  for (double x : {-0.4, 0.4})
+    for (double y : {-0.4, 0.4})
+      for (double z : {-0.025, 0.025}) plate.push_back({x, y, z});
+  const BodyId body = physics.createConvexHull(dynamicAt({0, 0.1, 0.2}, 20), plate);
+  run(physics, 2.0);
+  const double ridge = *std::max_element(tent.heights.begin(), tent.heights.end());
+  EXPECT_GT(physics.pose(body).position.z(), ridge + 0.02) << "the ridge went into the plate";
+}
+
 // Two hulls apart are skipped until they could have closed their gap (hull_collision.cpp): a
 // spinning one whose corners sweep past its faces must still hit its neighbour, where a bound
 // on its centre's travel alone would let the corner through.
