@@ -1,5 +1,7 @@
 #include "heightfield_collision.h"
 
+#include "manifold_algorithm.h"
+
 #include <BulletCollision/CollisionDispatch/SphereTriangleDetector.h>
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
@@ -60,22 +62,14 @@ struct SphereTriangles : btTriangleCallback {
   }
 };
 
-class SphereHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
+class SphereHeightfieldAlgorithm : public ManifoldAlgorithm {
  public:
   SphereHeightfieldAlgorithm(const btCollisionAlgorithmConstructionInfo& info,
                              const btCollisionObjectWrapper* body0,
                              const btCollisionObjectWrapper* body1, bool swapped)
-      : btActivatingCollisionAlgorithm(info, body0, body1), swapped_(swapped) {
-    const btCollisionObjectWrapper* sphere = swapped ? body1 : body0;
-    const btCollisionObjectWrapper* field = swapped ? body0 : body1;
-    manifold_ =
-        m_dispatcher->getNewManifold(sphere->getCollisionObject(), field->getCollisionObject());
-    m_dispatcher->clearManifold(manifold_);
-  }
-  ~SphereHeightfieldAlgorithm() override {
-    m_dispatcher->clearManifold(manifold_);
-    m_dispatcher->releaseManifold(manifold_);
-  }
+      : ManifoldAlgorithm(info, body0, body1, (swapped ? body1 : body0)->getCollisionObject(),
+                          (swapped ? body0 : body1)->getCollisionObject()),
+        swapped_(swapped) {}
 
   void processCollision(const btCollisionObjectWrapper* body0,
                         const btCollisionObjectWrapper* body1, const btDispatcherInfo& dispatch,
@@ -103,18 +97,7 @@ class SphereHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
     result->refreshContactPoints();
   }
 
-  // the rig's bodies run without continuous collision detection
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return 1;
-  }
-
-  void getAllContactManifolds(btManifoldArray& manifolds) override {
-    manifolds.push_back(manifold_);
-  }
-
  private:
-  btPersistentManifold* manifold_ = nullptr;
   bool swapped_;
 };
 

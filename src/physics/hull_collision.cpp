@@ -1,7 +1,7 @@
 #include "hull_collision.h"
 
-#include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
-#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include "manifold_algorithm.h"
+
 #include <BulletCollision/CollisionDispatch/btConvexConcaveCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
@@ -64,20 +64,16 @@ struct NearestResult : btDiscreteCollisionDetectorInterface::Result {
   btScalar nearest = BT_LARGE_FLOAT;
 };
 
-class HullPairAlgorithm : public btActivatingCollisionAlgorithm {
+class HullPairAlgorithm : public ManifoldAlgorithm {
  public:
   HullPairAlgorithm(const btCollisionAlgorithmConstructionInfo& info,
                     const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                     btConvexPenetrationDepthSolver* depth_solver)
-      : btActivatingCollisionAlgorithm(info, body0, body1), depth_solver_(depth_solver) {
-    manifold_ =
-        m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
+      : ManifoldAlgorithm(info, body0, body1, body0->getCollisionObject(),
+                          body1->getCollisionObject()),
+        depth_solver_(depth_solver) {
     reach_[0] = reachOf(*body0->getCollisionShape());
     reach_[1] = reachOf(*body1->getCollisionShape());
-  }
-  ~HullPairAlgorithm() override {
-    m_dispatcher->clearManifold(manifold_);
-    m_dispatcher->releaseManifold(manifold_);
   }
 
   void processCollision(const btCollisionObjectWrapper* body0,
@@ -116,18 +112,8 @@ class HullPairAlgorithm : public btActivatingCollisionAlgorithm {
     last_basis_[1].set(b.getBasis());
   }
 
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return 1;
-  }
-
-  void getAllContactManifolds(btManifoldArray& manifolds) override {
-    manifolds.push_back(manifold_);
-  }
-
  private:
   btConvexPenetrationDepthSolver* depth_solver_;
-  btPersistentManifold* manifold_ = nullptr;
   btScalar reach_[2] = {0, 0};  ///< each hull's reach
   btScalar clearance_ = 0;      ///< how far they may close before a contact could be kept (m)
   btVector3 last_apart_;        ///< body 0's origin less body 1's when last measured
