@@ -3,6 +3,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -38,6 +39,14 @@ inline btTransform toBt(const Pose& p) {
 }
 inline Pose fromBt(const btTransform& t) {
   return {fromBt(t.getOrigin()), fromBt(t.getRotation())};
+}
+
+/// Bullet's default collision setup, with room in its pool for rcvsim's own algorithms.
+inline btDefaultCollisionConstructionInfo collisionConstruction() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_customCollisionAlgorithmMaxElementSize =
+      int(std::max(largestHeightfieldAlgorithm(), hullPairAlgorithmSize()));
+  return info;
 }
 
 /// How a body's contacts take their friction where Bullet's per-body friction is not enough;
@@ -78,7 +87,8 @@ struct PhysicsWorld::Impl {
   btCollisionShape* btShape(ShapeId id) const;
 
   PhysicsSettings settings;
-  btDefaultCollisionConfiguration collision_config;
+  /// Bullet's configuration, its pool's elements large enough for rcvsim's algorithms
+  btDefaultCollisionConfiguration collision_config{collisionConstruction()};
   SphereHeightfieldCreateFunc sphere_heightfield{false}, heightfield_sphere{true};
   ConvexHeightfieldCreateFunc convex_heightfield{false}, heightfield_convex{true};
   btGjkEpaPenetrationDepthSolver epa;

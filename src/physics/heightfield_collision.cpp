@@ -1,6 +1,7 @@
 #include "heightfield_collision.h"
 
 #include "manifold_algorithm.h"
+#include "motion_bound.h"
 
 #include <BulletCollision/CollisionDispatch/SphereTriangleDetector.h>
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
@@ -202,10 +203,19 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
                            result->m_closestPointDistanceThreshold + btScalar(0.001);
     aabb_min[up] = std::max(aabb_min[up], lowest - reach);
     aabb_max[up] = std::min(aabb_max[up], highest + reach);
-    if (aabb_min[up] <= aabb_max[up] &&
-        !(smallHull(*convex, *field, up) &&
-          touchCorners(*convex, convex_in_field, field_wrap, result, aabb_min, aabb_max)))
+    const bool small = smallHull(*convex, *field, up);
+    if (small && restsOnItsCorners(convex_wrap->getWorldTransform())) {
+      // a piece at rest on the ground keeps its corners' contacts, moved with it
+    } else if (aabb_min[up] <= aabb_max[up] &&
+               !(small &&
+                 touchCorners(*convex, convex_in_field, field_wrap, result, aabb_min, aabb_max))) {
       field->processAllTriangles(&triangles_, aabb_min, aabb_max);
+      rest_reach_ = -1;
+    } else {
+      rest_origin_ = convex_wrap->getWorldTransform().getOrigin();
+      rest_basis_.set(convex_wrap->getWorldTransform().getBasis());
+      rest_reach_ = reachOf(*convex);
+    }
     result->refreshContactPoints();
     triangles_.clearWrapperData();
   }
@@ -220,6 +230,15 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   }
 
  private:
+  // whether the hull touches the ground by the corners found last and has moved less than
+  // kRestingTravel since
+  bool restsOnItsCorners(const btTransform& now) const {
+    if (rest_reach_ < 0 || triangles_.m_manifoldPtr->getNumContacts() == 0) return false;
+    const btScalar travel = (now.getOrigin() - rest_origin_).length() +
+                            rest_reach_ * rest_basis_.turnTo(now.getBasis());
+    return travel < kRestingTravel;
+  }
+
   // A hull no wider than three ground cells, on ground that folds by no more than a degree under
   // it, meets the ground with its corners: a fold of a degree under a face lets the ground into
   // it by at most a quarter of the hull's width times 1/60, some 6 mm, inside the margin the
@@ -275,13 +294,16 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
 
   btConvexTriangleCallback triangles_;
   bool swapped_;
+  btVector3 rest_origin_;     ///< where the hull was when its corners were last found
+  CompactBasis rest_basis_;   ///< and how it was turned
+  btScalar rest_reach_ = -1;  ///< its reach then; negative when GJK found the contacts
 };
 
-// the dispatcher's pool holds elements as large as Bullet's own algorithms; these must fit
-static_assert(sizeof(SphereHeightfieldAlgorithm) <= sizeof(btConvexConcaveCollisionAlgorithm));
-static_assert(sizeof(ConvexHeightfieldAlgorithm) <= sizeof(btConvexConcaveCollisionAlgorithm));
-
 }  // namespace
+
+std::size_t largestHeightfieldAlgorithm() {
+  return std::max(sizeof(SphereHeightfieldAlgorithm), sizeof(ConvexHeightfieldAlgorithm));
+}
 
 btCollisionAlgorithm* SphereHeightfieldCreateFunc::CreateCollisionAlgorithm(
     btCollisionAlgorithmConstructionInfo& info, const btCollisionObjectWrapper* body0,

@@ -9,8 +9,9 @@
 //   contacts, to the bit.
 // - Small hulls (debris, fragments: no wider than three ground cells) on ground that folds by no
 //   more than a degree under them meet it with their corners, one pass over the triangles under
-//   them, in place of GJK on each triangle (half of a heap's collision time). Where the ground
-//   folds more, they take the path below.
+//   them, in place of GJK on each triangle (half of a heap's collision time), and a piece at
+//   rest (moved under 1 mm since) keeps those contacts, moved with it. Where the ground folds
+//   more, they take the path below.
 // - Other convex shapes keep Bullet's per-triangle path over fewer triangles: those within reach
 //   of the shape's own lowest and highest points, not of its turned bounding box (the same
 //   contacts, to the bit).
@@ -18,7 +19,12 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <cstddef>
+
 namespace rcvsim {
+
+/// The size of the largest algorithm here, for the dispatcher's pool.
+std::size_t largestHeightfieldAlgorithm();
 
 /// Creates the sphere-heightfield algorithm; `swapped` when the heightfield is the pair's first.
 struct SphereHeightfieldCreateFunc : btCollisionAlgorithmCreateFunc {

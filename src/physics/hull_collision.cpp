@@ -1,6 +1,7 @@
 #include "hull_collision.h"
 
 #include "manifold_algorithm.h"
+#include "motion_bound.h"
 
 #include <BulletCollision/CollisionDispatch/btConvexConcaveCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
@@ -16,36 +17,6 @@ namespace {
 // how far beyond the contact threshold GJK measures a separated pair (m): the farther, the
 // longer a pair may be skipped, and the longer GJK works on pairs that will not touch soon
 constexpr btScalar kLookahead = 0.05;
-
-// a hull's reach: the farthest any point of it (margin included) lies from its frame's origin
-btScalar reachOf(const btCollisionShape& shape) {
-  btVector3 centre;
-  btScalar radius;
-  shape.getBoundingSphere(centre, radius);
-  return centre.length() + radius;
-}
-
-// An orientation kept in single precision: it only bounds how far a body has turned, against
-// clearances of millimetres and more, and two in double would not fit the dispatcher's pool.
-struct CompactBasis {
-  float m[9] = {};
-  void set(const btMatrix3x3& basis) {
-    for (int i = 0; i < 9; ++i) m[i] = float(basis[i / 3][i % 3]);
-  }
-  // how far the turn from this to `now` moves a point at unit distance, at most: the
-  // difference's Frobenius norm bounds its spectral norm (no angles, no trigonometry)
-  btScalar turnTo(const btMatrix3x3& now) const {
-    btScalar sum = 0;
-    for (int i = 0; i < 9; ++i) {
-      const btScalar d = now[i / 3][i % 3] - btScalar(m[i]);
-      sum += d * d;
-    }
-    return btSqrt(sum);
-  }
-};
-
-// what single precision can hide in a turn's bound, and more (m per m of reach)
-constexpr btScalar kRoundingAllowance = 1e-5;
 
 // passes GJK's contacts on to the manifold and remembers the nearest distance it reported
 struct NearestResult : btDiscreteCollisionDetectorInterface::Result {
@@ -82,14 +53,19 @@ class HullPairAlgorithm : public ManifoldAlgorithm {
     result->setPersistentManifold(manifold_);
     const btTransform& a = body0->getWorldTransform();
     const btTransform& b = body1->getWorldTransform();
-    if (clearance_ > 0) {
+    const bool touching = manifold_->getNumContacts() > 0;
+    if (clearance_ >= 0) {
       // how far any point of one can have come towards the other since they were measured
       const btVector3 apart = a.getOrigin() - b.getOrigin();
-      const btScalar travel =
-          (apart - last_apart_).length() +
-          reach_[0] * (last_basis_[0].turnTo(a.getBasis()) + kRoundingAllowance) +
-          reach_[1] * (last_basis_[1].turnTo(b.getBasis()) + kRoundingAllowance);
+      const btScalar travel = (apart - last_apart_).length() +
+                              reach_[0] * last_basis_[0].turnTo(a.getBasis()) +
+                              reach_[1] * last_basis_[1].turnTo(b.getBasis());
       if (travel < clearance_) return;
+      // two at rest on each other keep the contacts GJK gave them, moved with them
+      if (touching && travel < kRestingTravel) {
+        result->refreshContactPoints();
+        return;
+      }
     }
     const auto* shape0 = static_cast<const btConvexShape*>(body0->getCollisionShape());
     const auto* shape1 = static_cast<const btConvexShape*>(body1->getCollisionShape());
@@ -106,7 +82,8 @@ class HullPairAlgorithm : public ManifoldAlgorithm {
     gjk.getClosestPoints(input, nearest, dispatch.m_debugDraw);
     result->refreshContactPoints();
     // a pair nearer than the threshold is measured again every step, as Bullet does
-    clearance_ = std::min(nearest.nearest, threshold + kLookahead) - threshold;
+    clearance_ =
+        std::max<btScalar>(std::min(nearest.nearest, threshold + kLookahead) - threshold, 0);
     last_apart_ = a.getOrigin() - b.getOrigin();
     last_basis_[0].set(a.getBasis());
     last_basis_[1].set(b.getBasis());
@@ -115,15 +92,17 @@ class HullPairAlgorithm : public ManifoldAlgorithm {
  private:
   btConvexPenetrationDepthSolver* depth_solver_;
   btScalar reach_[2] = {0, 0};  ///< each hull's reach
-  btScalar clearance_ = 0;      ///< how far they may close before a contact could be kept (m)
+  /// how far they may close before a contact could be kept (m); negative before GJK first ran
+  btScalar clearance_ = -1;
   btVector3 last_apart_;        ///< body 0's origin less body 1's when last measured
   CompactBasis last_basis_[2];  ///< both orientations when last measured
 };
 
-static_assert(sizeof(HullPairAlgorithm) <= sizeof(btConvexConcaveCollisionAlgorithm),
-              "the dispatcher's pool holds elements as large as Bullet's own algorithms");
-
 }  // namespace
+
+std::size_t hullPairAlgorithmSize() {
+  return sizeof(HullPairAlgorithm);
+}
 
 btCollisionAlgorithm* HullPairCreateFunc::CreateCollisionAlgorithm(
     btCollisionAlgorithmConstructionInfo& info, const btCollisionObjectWrapper* body0,

@@ -6,13 +6,19 @@
 // (a lookahead beyond the contact threshold), remembers how far apart a separated pair was and
 // where both stood, and skips the pair until they could have moved that far together: the
 // relative travel of the centres plus each hull's turn times its reach. A skipped pair is one
-// GJK would have found apart, so it makes no contact either way.
+// GJK would have found apart, so it makes no contact either way. Two touching hulls that have
+// moved under 1 mm against each other since keep their contacts, moved with them.
 #pragma once
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <cstddef>
+
 namespace rcvsim {
+
+/// The algorithm's size, for the dispatcher's pool.
+std::size_t hullPairAlgorithmSize();
 
 /// Creates the hull-hull algorithm.
 struct HullPairCreateFunc : btCollisionAlgorithmCreateFunc {

@@ -208,6 +208,30 @@ TEST(PhysicsWorld, AHullThatOnlyTurnsStillHitsItsNeighbour) {
   EXPECT_GT(physics.linearVelocity(b).norm(), 0.05) << "the corner went through";
 }
 
+// Two hulls at rest on each other keep their contacts, moved with them, until they move a
+// millimetre against each other: a stack of two rocks stands, the upper neither sinking into the
+// lower nor rising off it, and a push still topples it.
+TEST(PhysicsWorld, AStackOfTwoHullsStandsAndStillFallsWhenPushed) {
+  PhysicsWorld physics;
+  physics.createHeightfield(test::flatGround(41, 41, 0.5), 0.8);
+  const BodyId lower = physics.createConvexHull(dynamicAt({0, 0, 0.2}, 20), cubePoints(0.15));
+  BodyDef upper_def = dynamicAt({0.05, 0, 0.55}, 10);
+  upper_def.allow_sleep = false;
+  const BodyId upper = physics.createConvexHull(upper_def, cubePoints(0.15));
+  run(physics, 2.0);
+  const double settled = physics.pose(upper).position.z() - physics.pose(lower).position.z();
+  run(physics, 5.0);
+  const double later = physics.pose(upper).position.z() - physics.pose(lower).position.z();
+  EXPECT_NEAR(later, settled, 0.001);
+  EXPECT_NEAR(settled, 0.3 + 2 * 0.03, 0.005) << "the two faces their margins apart";
+  for (int i = 0; i < 120; ++i) {
+    physics.applyForce(upper, Vec3(200, 0, 0), Vec3::Zero());
+    physics.step(kDt);
+  }
+  run(physics, 2.0);
+  EXPECT_LT(physics.pose(upper).position.z(), 0.3) << "it should have been pushed off";
+}
+
 // and one that comes straight on meets the other with no more overlap than a plain step gives
 TEST(PhysicsWorld, AHullComingStraightOnMeetsItsNeighbour) {
   PhysicsSettings settings;
