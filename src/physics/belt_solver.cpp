@@ -16,27 +16,36 @@ constexpr double kLeastShare = 1e-3;
 // the belt would then put its whole force through a quarter of its contacts.
 constexpr double kGripHold = 0.9;
 
-// the belt a contact point's side touches with, or null
-Belt* beltAt(std::vector<Belt>& belts, const btCollisionObject* body, int child) {
+// the belts of a body, or null for a body without any
+const std::vector<uint32_t>* beltsOf(const btCollisionObject* body) {
   const auto* material = static_cast<const ContactMaterial*>(body->getUserPointer());
-  if (!material || child < 0 || child > 30) return nullptr;
-  for (uint32_t index : material->belts)
+  return material && !material->belts.empty() ? &material->belts : nullptr;
+}
+
+// of a body's belts, the one over compound child `child`, or null
+Belt* beltAt(std::vector<Belt>& belts, const std::vector<uint32_t>* own, int child) {
+  if (!own || child < 0 || child > 30) return nullptr;
+  for (uint32_t index : *own)
     if (belts[index].child_mask >> child & 1) return &belts[index];
   return nullptr;
 }
 
 // calls visit(belt, point, side) for each point of the manifolds on a belt; side is +1 where the
-// belt is body 0's, -1 where it is body 1's
+// belt is body 0's, -1 where it is body 1's. A manifold between bodies without belts (every one
+// in a heap of rubble) is passed over whole.
 template <typename Visit>
 void forEachBeltPoint(std::vector<Belt>& belts, btPersistentManifold** manifolds, int count,
                       Visit&& visit) {
   for (int m = 0; m < count; ++m) {
     btPersistentManifold* manifold = manifolds[m];
+    const std::vector<uint32_t>* first = beltsOf(manifold->getBody0());
+    const std::vector<uint32_t>* second = beltsOf(manifold->getBody1());
+    if (!first && !second) continue;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       btManifoldPoint& point = manifold->getContactPoint(p);
-      if (Belt* belt = beltAt(belts, manifold->getBody0(), point.m_index0))
+      if (Belt* belt = beltAt(belts, first, point.m_index0))
         visit(*belt, point, 1.0);
-      else if (Belt* other = beltAt(belts, manifold->getBody1(), point.m_index1))
+      else if (Belt* other = beltAt(belts, second, point.m_index1))
         visit(*other, point, -1.0);
     }
   }

@@ -172,7 +172,13 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
                              const btCollisionObjectWrapper* body1, bool swapped)
       : btActivatingCollisionAlgorithm(info, body0, body1),
         triangles_(info.m_dispatcher1, body0, body1, swapped),
-        swapped_(swapped) {}
+        swapped_(swapped) {
+    // the pair's shapes stay as they are: whether corners serve is decided once
+    const auto& convex = *(swapped ? body1 : body0)->getCollisionShape();
+    const auto& field = static_cast<const btHeightfieldTerrainShape&>(
+        *(swapped ? body0 : body1)->getCollisionShape());
+    if (smallHull(convex, field)) corner_reach_ = reachOf(convex);
+  }
 
   void processCollision(const btCollisionObjectWrapper* body0,
                         const btCollisionObjectWrapper* body1, const btDispatcherInfo& dispatch,
@@ -203,18 +209,18 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
                            result->m_closestPointDistanceThreshold + btScalar(0.001);
     aabb_min[up] = std::max(aabb_min[up], lowest - reach);
     aabb_max[up] = std::min(aabb_max[up], highest + reach);
-    const bool small = smallHull(*convex, *field, up);
+    const bool small = corner_reach_ >= 0;
     if (small && restsOnItsCorners(convex_wrap->getWorldTransform())) {
       // a piece at rest on the ground keeps its corners' contacts, moved with it
     } else if (aabb_min[up] <= aabb_max[up] &&
                !(small &&
                  touchCorners(*convex, convex_in_field, field_wrap, result, aabb_min, aabb_max))) {
       field->processAllTriangles(&triangles_, aabb_min, aabb_max);
-      rest_reach_ = -1;
+      on_corners_ = false;
     } else {
       rest_origin_ = convex_wrap->getWorldTransform().getOrigin();
       rest_basis_.set(convex_wrap->getWorldTransform().getBasis());
-      rest_reach_ = reachOf(*convex);
+      on_corners_ = true;
     }
     result->refreshContactPoints();
     triangles_.clearWrapperData();
@@ -233,9 +239,9 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   // whether the hull touches the ground by the corners found last and has moved less than
   // kRestingTravel since
   bool restsOnItsCorners(const btTransform& now) const {
-    if (rest_reach_ < 0 || triangles_.m_manifoldPtr->getNumContacts() == 0) return false;
+    if (!on_corners_ || triangles_.m_manifoldPtr->getNumContacts() == 0) return false;
     const btScalar travel = (now.getOrigin() - rest_origin_).length() +
-                            rest_reach_ * rest_basis_.turnTo(now.getBasis());
+                            corner_reach_ * rest_basis_.turnTo(now.getBasis());
     return travel < kRestingTravel;
   }
 
@@ -244,10 +250,10 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
   // it by at most a quarter of the hull's width times 1/60, some 6 mm, inside the margin the
   // pieces float by anyway. Debris and fragments are such pieces; the rig's hull and guards,
   // metres long over ridges and steps, keep GJK on every triangle, as a hull does over a fold.
-  static bool smallHull(const btConvexShape& convex, const btHeightfieldTerrainShape& field,
-                        int up) {
+  static bool smallHull(const btCollisionShape& convex, const btHeightfieldTerrainShape& field) {
     // a hull's points lie inside its margin, as the corners take them (a box's do not)
-    if (up != 2 || convex.getShapeType() != CONVEX_HULL_SHAPE_PROXYTYPE) return false;
+    if (field.getUpAxis() != 2 || convex.getShapeType() != CONVEX_HULL_SHAPE_PROXYTYPE)
+      return false;
     btVector3 low, high;
     convex.getAabb(btTransform::getIdentity(), low, high);
     const btVector3 cell = field.getLocalScaling();
@@ -294,9 +300,10 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
 
   btConvexTriangleCallback triangles_;
   bool swapped_;
-  btVector3 rest_origin_;     ///< where the hull was when its corners were last found
-  CompactBasis rest_basis_;   ///< and how it was turned
-  btScalar rest_reach_ = -1;  ///< its reach then; negative when GJK found the contacts
+  btScalar corner_reach_ = -1;  ///< a small hull's reach; negative for one that takes GJK
+  bool on_corners_ = false;     ///< whether the last contacts were its corners'
+  btVector3 rest_origin_;       ///< where the hull was when its corners were last found
+  CompactBasis rest_basis_;     ///< and how it was turned
 };
 
 }  // namespace

@@ -276,10 +276,11 @@ void Interactions::shatter(PropState& prop, const Vec3& where, double energy, Ve
   events.push_back(e);
 }
 
-Event Interactions::impactEvent(const ContactImpulse& c, bool vehicle_is_a, double time) const {
+Event Interactions::impactEvent(const ContactImpulse& c, bool vehicle_is_a, VehiclePart part,
+                                double time) const {
   const BodyId other = vehicle_is_a ? c.b : c.a;
   Event e{EventKind::Impact, time, c.point};
-  e.part = vehicle_.partAt(vehicle_is_a ? c.a : c.b, vehicle_is_a ? c.child_a : c.child_b);
+  e.part = part;
   e.hit = physics_.exists(other) ? physics_.role(other) : BodyRole::Debris;
   e.obstacle = indexOf<ObstacleId>(world_.obstacles, other);
   e.plant = indexOf<PlantId>(world_.plants, other);
@@ -316,7 +317,7 @@ void Interactions::sumImpulses(double time, double dt, std::vector<Event>& event
     if (!rolling && c.impulse / dt > settings_.impact_force &&
         time - last_impact_time_ > settings_.impact_gap) {
       last_impact_time_ = time;
-      events.push_back(impactEvent(c, vehicle_a, time));
+      events.push_back(impactEvent(c, vehicle_a, part, time));
     }
     const ObstacleId obstacle = indexOf<ObstacleId>(world_.obstacles, other);
     if (obstacle.valid()) obstacle_touched_[obstacle.index] = true;

@@ -75,7 +75,8 @@ class Interactions {
   Event refused(double time, Hold hold, Refusal why) const;
   Event propEvent(EventKind kind, double time, const Vec3& where, const PropState& prop,
                   Hold hold = Hold::None) const;
-  Event impactEvent(const ContactImpulse& contact, bool vehicle_is_a, double time) const;
+  Event impactEvent(const ContactImpulse& contact, bool vehicle_is_a, VehiclePart part,
+                    double time) const;
   void shatter(PropState& prop, const Vec3& where, double energy, VehiclePart part, double time,
                std::vector<Event>& events);
   void toggleTow(std::vector<Event>& events, double time);

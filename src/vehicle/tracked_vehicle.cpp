@@ -369,10 +369,9 @@ double TrackedVehicle::trackSpeed(Side side) const {
   return count ? sum / count : 0.0;
 }
 
-Pose TrackedVehicle::wheelPose(const Wheel& wheel) const {
+Pose TrackedVehicle::wheelPose(const Wheel& wheel, const Pose& chassis) const {
   if (wheel.body.valid()) return physics_.pose(wheel.body);
   // a wheel in the chassis turns with its belt's travel
-  const Pose chassis = chassisPose();
   const double angle = belt_travel_[int(wheel.side)] / wheel.radius;
   return {chassis.transformPoint(wheel.offset),
           chassis.orientation * Quat(Eigen::AngleAxisd(angle, Vec3::UnitY()))};
@@ -387,12 +386,13 @@ Vec3 TrackedVehicle::towAnchor() const {
 }
 
 Vec3 TrackedVehicle::frontWheelPosition() const {
-  return wheelPose(wheels_[1]).position;
+  return wheelPose(wheels_[1], chassisPose()).position;
 }
 
 std::vector<Pose> TrackedVehicle::wheelPoses() const {
   std::vector<Pose> poses;
-  for (const Wheel& wheel : wheels_) poses.push_back(wheelPose(wheel));
+  const Pose chassis = chassisPose();
+  for (const Wheel& wheel : wheels_) poses.push_back(wheelPose(wheel, chassis));
   return poses;
 }
 

@@ -94,7 +94,9 @@ class TrackedVehicle {
   ShapeInfo chassisShape(const FittedTools& tools);
   /// gives a wheel its own body on a hinge
   void addWheelBody(Wheel& wheel, const Pose& spawn);
-  Pose wheelPose(const Wheel& wheel) const;
+  /// a wheel's pose, its own body's or, in the chassis, at `chassis` (chassisPose()) turned by
+  /// its belt's travel
+  Pose wheelPose(const Wheel& wheel, const Pose& chassis) const;
   /// `loads`: each wheel's normal impulse in the last step, in wheels_ order
   void driveWheels(const ControlFrame& control, double dt, const std::vector<double>& loads);
   void applyRollingResistance(const std::array<bool, 2>& side_grounded);
