@@ -8,7 +8,8 @@ namespace rcvsim {
 namespace fs = std::filesystem;
 
 AppPaths findAppPaths() {
-  AppPaths paths{RCVSIM_SOURCE_DIR "/assets", RCVSIM_SOURCE_DIR "/scenarios"};
+  AppPaths paths{RCVSIM_SOURCE_DIR "/assets", RCVSIM_SOURCE_DIR "/scenarios",
+                 RCVSIM_SOURCE_DIR "/courses"};
   std::error_code ec;
   // Linux names the running executable here, wherever it was started from
   const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
@@ -16,6 +17,7 @@ AppPaths findAppPaths() {
   if (!ec && fs::is_directory(share / "assets", ec)) {
     paths.assets = (share / "assets").string();
     paths.scenarios = (share / "scenarios").string();
+    paths.courses = (share / "courses").string();
   }
   if (const char* assets = std::getenv("RCVSIM_ASSETS")) paths.assets = assets;
   return paths;

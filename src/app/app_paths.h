@@ -10,6 +10,7 @@ namespace rcvsim {
 struct AppPaths {
   std::string assets;     ///< models, sounds, vehicle files, bindings
   std::string scenarios;  ///< the shipped scenarios (training_yard.toml is the default)
+  std::string courses;    ///< the shipped courses (mv3_operator.toml)
   /// The scenario a run without --scenario loads.
   std::string defaultScenario() const { return scenarios + "/training_yard.toml"; }
 };

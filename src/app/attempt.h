@@ -11,6 +11,7 @@
 
 #include "rcvsim/core/progress.h"
 #include "rcvsim/hud/hud.h"
+#include "rcvsim/records/records.h"
 #include "rcvsim/scenario/scenario.h"
 #include "rcvsim/sim/assessment.h"
 #include "rcvsim/sim/autopilot.h"
@@ -39,6 +40,16 @@ struct AttemptPlan {
   Recording header;                    ///< seed, rate, scenario and vehicle text
   double expert_time_s = 0.0;          ///< the scenario's expert run's length; 0: none
   uint64_t steps = 0;                  ///< the steps it may take at most
+};
+
+/// Whose attempt it is in the training records: the trainee, and the course's exercise it is
+/// of. No trainee: it goes to no records.
+struct AttemptOwner {
+  std::string trainee;        ///< who drives
+  std::string course;         ///< the course's id; empty for free practice
+  std::string course_name;    ///< as the course shows it
+  std::string exercise;       ///< the exercise's id in the course
+  std::string exercise_name;  ///< as the course shows it
 };
 
 /// The driver an autopilot spec names: none when the trainee drives, the recording's when one
@@ -102,6 +113,18 @@ class Attempt {
   const Recording* replay() const { return plan_.replay; }
   /// Its place in the session, from 1.
   int number() const { return number_; }
+  /// Its id in the records, made when it started: unique across stations.
+  const std::string& id() const { return id_; }
+  /// When it started (UTC, ISO 8601).
+  const std::string& startedAt() const { return started_at_; }
+  /// Whose it is in the records.
+  const AttemptOwner& owner() const { return owner_; }
+  /// Makes it `owner`'s.
+  void setOwner(AttemptOwner owner) { owner_ = std::move(owner); }
+  /// The instructor's notes on it.
+  const std::string& notes() const { return notes_; }
+  /// Sets the instructor's notes.
+  void setNotes(std::string notes) { notes_ = std::move(notes); }
   /// Where its report was written, once it was.
   const std::string& reportFolder() const { return report_folder_; }
   /// Notes where its report was written.
@@ -112,6 +135,10 @@ class Attempt {
 
   AttemptPlan plan_;
   int number_ = 1;
+  std::string id_ = newUuid();
+  std::string started_at_ = utcNow();
+  AttemptOwner owner_;
+  std::string notes_;
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<Autopilot> driver_;
   std::unique_ptr<Assessor> assessor_;

@@ -55,6 +55,13 @@ Result<std::string> checkScenario(const std::string& path, const AppPaths& app) 
   return "scenario: " + shortened(scenario->name) + text;
 }
 
+Result<std::string> checkCourse(const std::string& path, const AppPaths& app) {
+  Result<Course> course = loadRunCourse(path, app);
+  if (!course) return course.errors();
+  return "course: " + shortened(course->name) + ", " + std::to_string(course->exercises().size()) +
+         " exercises in " + std::to_string(course->modules.size()) + " modules";
+}
+
 Result<std::string> checkRecording(const std::string& path, const AppPaths& app) {
   Result<Recording> recording = readRecording(path);
   if (!recording) return recording.errors();
@@ -108,6 +115,8 @@ Result<std::string> checkAs(FileKind kind, const std::string& path, const AppPat
       if (!script) return script.errors();
       return std::string("autopilot script");
     }
+    case FileKind::Course:
+      return checkCourse(path, app);
     case FileKind::Scenario:
       break;
   }
@@ -131,6 +140,7 @@ FileKind fileKindOf(const std::string& path, const std::string& text) {
   for (const auto& [key, node] : doc.value()) {
     const std::string_view name = key.str();
     if (name == "command") return FileKind::Script;
+    if (name == "modules") return FileKind::Course;
     bindings &= name == "ramp" || name == "keyboard" || name == "gamepad";
     vehicle |= name == "body" || name == "tracks" || name == "guard" || name == "drive" ||
                name == "contact";

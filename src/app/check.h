@@ -12,7 +12,7 @@
 namespace rcvsim {
 
 /// What a file to check is, told from its content and its name.
-enum class FileKind { Scenario, Vehicle, Bindings, Script, Recording, Model, Heightmap };
+enum class FileKind { Scenario, Vehicle, Bindings, Script, Recording, Model, Heightmap, Course };
 
 /// TOML text past this size is no file an instructor writes (a scenario's limit): it is checked
 /// as a scenario, whose loader refuses it for its size.

@@ -8,6 +8,7 @@
 #include "interrupt.h"
 #include "options.h"
 #include "rcvsim/core/log.h"
+#include "records_command.h"
 #include "score.h"
 #include "session.h"
 
@@ -42,6 +43,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args.front() == "score")
     return scoreRecordings({args.begin() + 1, args.end()}, findAppPaths());
+  if (!args.empty() && args.front() == "records")
+    return recordsCommand({args.begin() + 1, args.end()}, findAppPaths());
   Result<AppOptions> options = parseAppOptions(args);
   if (!options) {
     printErrors(options.errors());

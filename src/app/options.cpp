@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "rcvsim/core/quote.h"
+#include "rcvsim/records/records.h"
 
 namespace rcvsim {
 
@@ -24,12 +25,19 @@ const char* appUsage() {
          "              [--vehicle FILE] [--seed N] [--step-hz HZ] [--json FILE]\n"
          "              [--junit FILE] [--report DIR] [--record FILE | --replay FILE]\n"
          "              [--skip-briefing] [--quiet]\n"
+         "              [--trainee NAME [--course FILE [--exercise ID]]] [--records PATH|URL]\n"
          "       rcvsim --review FILE.rec [--headless --frames DIR [--fps N]]   after-action "
          "review\n"
          "       rcvsim --check FILE...     validate files and exit: scenarios, vehicle files,\n"
          "                                  bindings, autopilot scripts and recordings\n"
          "       rcvsim score [--out PREFIX] [--jobs N] FILE.rec...   re-score recordings\n"
-         "  Without --scenario the training yard (scenarios/training_yard.toml) is loaded.\n"
+         "       rcvsim records [--records PATH|URL] list | export --format csv|json|xapi\n"
+         "                      --out FILE | report --out DIR | import DIR | notes ID TEXT |\n"
+         "                      delete --trainee NAME                 the training records\n"
+         "  Without --scenario a window opens on the launcher (sign in, a course's exercises,\n"
+         "  free practice, settings); headless, the training yard is loaded, or with --course\n"
+         "  the trainee's next open exercise (--exercise names one). --trainee records every\n"
+         "  attempt under that name in the records (--records, else the user's data folder).\n"
          "  A headless run ends when the scenario's objectives are met or failed, or at\n"
          "  --seconds (10 s when not given).\n"
          "  Without --headless a window opens on the scenario's briefing (Enter or gamepad A\n"
@@ -149,6 +157,17 @@ const Flag kFlags[] = {
      [](AppOptions& o, const std::string& v) { return o.frames_dir = v, std::string(); }},
     {"--scenario", true,
      [](AppOptions& o, const std::string& v) { return o.scenario_path = v, std::string(); }},
+    {"--trainee", true,
+     [](AppOptions& o, const std::string& v) {
+       o.trainee = v;
+       return traineeNameProblem(v);
+     }},
+    {"--course", true,
+     [](AppOptions& o, const std::string& v) { return o.course_path = v, std::string(); }},
+    {"--exercise", true,
+     [](AppOptions& o, const std::string& v) { return o.exercise = v, std::string(); }},
+    {"--records", true,
+     [](AppOptions& o, const std::string& v) { return o.records = v, std::string(); }},
     {"--audio-wav", true,
      [](AppOptions& o, const std::string& v) { return o.audio_wav_path = v, std::string(); }},
     {"--vehicle", true,
@@ -168,6 +187,14 @@ void checkCombinations(const AppOptions& options, std::vector<Error>& errors) {
     fail("--audio-wav", "is for headless runs (add --headless or --no-render)");
   if (options.record_path && options.replay_path)
     fail("--replay", "cannot be combined with --record");
+  if (options.course_path && options.trainee.empty())
+    fail("--course", "needs --trainee: a course's progress is a trainee's");
+  if (!options.exercise.empty() && !options.course_path)
+    fail("--exercise", "names an exercise of a course: it needs --course");
+  if (!options.trainee.empty() && (options.replay_path || options.review))
+    fail("--trainee", "records new attempts: a replay or a review is not one");
+  if (options.course_path && !options.scenario_path.empty())
+    fail("--scenario", "cannot be combined with --course: the exercise names its scenario");
   if (options.frames_dir && !(options.review && options.headless))
     fail("--frames", "writes a review's frames: it needs --review FILE.rec --headless");
   if (options.review && options.no_render)

@@ -39,6 +39,10 @@ struct AppOptions {
   std::optional<double> step_hz;               ///< overrides the scenario's physics rate
   bool quiet = false;                          ///< print only the summary
   bool skip_briefing = false;                  ///< a window run starts driving at once
+  std::string trainee;                         ///< who drives: their attempts are recorded
+  std::optional<std::string> course_path;      ///< the course the attempts belong to
+  std::string exercise;                        ///< the course's exercise; empty: the next open
+  std::optional<std::string> records;          ///< a records file or postgresql:// URL
   bool help = false;                           ///< print usage and stop
 };
 

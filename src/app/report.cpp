@@ -47,6 +47,16 @@ Json scenarioJson(const Attempt& attempt) {
             {"wind_mps", finiteJson(def.wind.norm())}}}};
 }
 
+// whose attempt it is: null for one that goes to no records
+Json traineeJson(const AttemptOwner& owner) {
+  if (owner.trainee.empty()) return nullptr;
+  return {{"name", owner.trainee},
+          {"course", owner.course},
+          {"course_name", owner.course_name},
+          {"exercise", owner.exercise},
+          {"exercise_name", owner.exercise_name}};
+}
+
 Json scoreJson(const Assessment& a) {
   Json skills = Json::object();
   for (int i = 0; i < kSkillCount; ++i)
@@ -228,6 +238,10 @@ Json eventsJson(const std::vector<Event>& events, const SimulationDef& def) {
 
 }  // namespace
 
+std::string chartJsPath() {
+  return kChartJs;
+}
+
 Json reportJson(const Attempt& attempt) {
   const Assessment& a = attempt.assessment();
   const Simulation& sim = attempt.simulation();
@@ -237,6 +251,12 @@ Json reportJson(const Attempt& attempt) {
           {"version", 2},
           {"scenario", scenarioJson(attempt)},
           {"attempt", attempt.number()},
+          {"attempt_id", attempt.id()},
+          {"started_at", attempt.startedAt()},
+          {"ended_at", utcNow()},
+          {"station", stationName()},
+          {"trainee", traineeJson(attempt.owner())},
+          {"notes", attempt.notes()},
           {"result", attempt.resultName()},
           {"abort", a.abort},
           {"tally", tallyJson(a.tally)},

@@ -12,6 +12,8 @@ namespace rcvsim {
 
 class Attempt;
 
+/// Where Debian's Chart.js is, which every page rcvsim writes inlines.
+std::string chartJsPath();
 /// report.json's content for the attempt.
 Json reportJson(const Attempt& attempt);
 /// The numbers of a report without its plots, map and events: what `rcvsim score` tabulates.

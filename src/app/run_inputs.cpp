@@ -48,4 +48,19 @@ Result<Scenario> loadRunScenario(const AppOptions& options, const AppPaths& path
   return scenario;
 }
 
+Result<Course> loadRunCourse(const std::string& path, const AppPaths& paths) {
+  Result<Course> course = loadCourse(path);
+  if (!course) return course.errors();
+  std::vector<Error> errors;
+  for (const Exercise* e : course->exercises()) {
+    AppOptions options;
+    options.scenario_path = e->scenario;
+    std::string vehicle_text;
+    if (Result<Scenario> s = loadRunScenario(options, paths, vehicle_text); !s)
+      errors.insert(errors.end(), s.errors().begin(), s.errors().end());
+  }
+  if (!errors.empty()) return errors;
+  return course;
+}
+
 }  // namespace rcvsim

@@ -7,6 +7,7 @@
 #include "app_paths.h"
 #include "options.h"
 #include "rcvsim/core/result.h"
+#include "rcvsim/records/course.h"
 #include "rcvsim/scenario/scenario.h"
 
 namespace rcvsim {
@@ -21,5 +22,9 @@ Status checkRunScenario(const Scenario& scenario);
 /// checkRunScenario. `vehicle_text` gets the vehicle file as it was read, for the recording.
 Result<Scenario> loadRunScenario(const AppOptions& options, const AppPaths& paths,
                                  std::string& vehicle_text);
+
+/// A course a run takes its exercises from, with every exercise's scenario loaded and checked
+/// as a run of it would (loadRunScenario): a course is refused whole, before any exercise runs.
+Result<Course> loadRunCourse(const std::string& path, const AppPaths& paths);
 
 }  // namespace rcvsim

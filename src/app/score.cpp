@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "attempt.h"
+#include "csv.h"
 #include "expert.h"
 #include "options.h"
 #include "rcvsim/core/files.h"
@@ -46,27 +47,6 @@ Json readResult(const fs::path& file, const std::string& recording) {
   return parsed;
 }
 
-// A spreadsheet takes a cell that begins with one of these for a formula (OWASP's CSV
-// injection): such a cell is written as text, behind a single quote.
-bool looksLikeAFormula(const std::string& text) {
-  return !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string::npos;
-}
-
-std::string csvField(const Json& value) {
-  if (value.is_null()) return "";
-  if (value.is_string()) {
-    const std::string& text = value.get_ref<const std::string&>();
-    std::string quoted = looksLikeAFormula(text) ? "\"'" : "\"";
-    for (char c : text) {
-      if (c == '"') quoted.push_back('"');  // a quote inside is doubled
-      quoted.push_back(c);
-    }
-    quoted.push_back('"');
-    return quoted;
-  }
-  return value.dump();
-}
-
 }  // namespace
 
 std::string scoresCsv(const Json& runs) {
@@ -86,11 +66,7 @@ std::string scoresCsv(const Json& runs) {
       row.push_back(at(metrics, key));
     row.push_back(at(r, "replay_matches"));
     row.push_back(at(r, "error"));
-    for (size_t i = 0; i < row.size(); ++i) {
-      if (i > 0) out.push_back(',');
-      out.append(csvField(row[i]));
-    }
-    out.push_back('\n');
+    out += csvRow(row);
   }
   return out;
 }

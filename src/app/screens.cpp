@@ -55,42 +55,66 @@ std::string controlOf(const InputConfig& config, ControlDevice device, Action ac
 
 }  // namespace
 
+Result<Display> openDisplay(const AppOptions& options, const AppPaths& paths, bool windowed,
+                            const std::optional<InputConfig>& bindings, const std::string& title) {
+  Display display;
+  Result<std::unique_ptr<GlContext>> made =
+      windowed ? createWindowContext(title, options.width, options.height, true)
+               : createHeadlessContext();
+  if (!made) return made.errors();
+  display.context = std::move(made).value();
+  Result<std::unique_ptr<UiLayer>> ui = UiLayer::create({options.height});
+  if (!ui) return ui.errors();
+  display.ui = std::move(ui).value();
+  if (bindings) {
+    SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER);
+    // SDL does not announce a joystick again once it has a mapping: mappings go first
+    loadGamepadMappings(paths.assets + "/input/gamecontrollerdb.txt");
+    display.input = std::make_unique<ControlInput>(*bindings);
+  }
+  return display;
+}
+
 Result<std::unique_ptr<Screens>> Screens::open(const AppOptions& options, const AppPaths& paths,
                                                const Scenario& scenario, bool windowed,
                                                const std::optional<InputConfig>& bindings,
-                                               const std::string& driver) {
+                                               const std::string& driver, Display* reuse) {
   std::unique_ptr<Screens> screens(new Screens(options, scenario, driver));
   screens->bindings_ = bindings;
   screens->hud_.active_view = startView(scenario);
   if (options.no_render) return screens;
-  if (Status opened = screens->openContext(paths, windowed); !opened) return opened.errors();
+  const std::string title = "rcvsim - " + scenario.name;
+  if (reuse && reuse->context) {
+    if (windowed) SDL_SetWindowTitle(SDL_GL_GetCurrentWindow(), title.c_str());
+    screens->take(std::move(*reuse));
+    return screens;
+  }
+  Result<Display> display = openDisplay(options, paths, windowed, bindings, title);
+  if (!display) return display.errors();
+  screens->take(std::move(display).value());
   return screens;
+}
+
+void Screens::take(Display display) {
+  context_ = std::move(display.context);
+  ui_ = std::move(display.ui);
+  input_ = std::move(display.input);
+  training_ = std::make_unique<TrainingUi>(sessionInfo());
+}
+
+Display Screens::release() {
+  // what draws with the context goes first; the window itself stays open
+  renderer_.reset();
+  training_.reset();
+  wav_.reset();
+  audio_.reset();
+  return {std::move(context_), std::move(ui_), std::move(input_)};
 }
 
 Screens::~Screens() {
   // the renderer and the UI layer use the GL context, so they go before it
   renderer_.reset();
   ui_.reset();
-}
-
-Status Screens::openContext(const AppPaths& paths, bool windowed) {
-  Result<std::unique_ptr<GlContext>> made =
-      windowed
-          ? createWindowContext("rcvsim - " + scenario_.name, options_.width, options_.height, true)
-          : createHeadlessContext();
-  if (!made) return made.errors();
-  context_ = std::move(made).value();
-  Result<std::unique_ptr<UiLayer>> ui = UiLayer::create({options_.height});
-  if (!ui) return ui.errors();
-  ui_ = std::move(ui).value();
-  if (bindings_) {
-    SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER);
-    // SDL does not announce a joystick again once it has a mapping: mappings go first
-    loadGamepadMappings(paths.assets + "/input/gamecontrollerdb.txt");
-    input_ = std::make_unique<ControlInput>(*bindings_);
-  }
-  training_ = std::make_unique<TrainingUi>(sessionInfo());
-  return Ok{};
 }
 
 SessionInfo Screens::sessionInfo() const {

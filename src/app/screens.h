@@ -34,6 +34,19 @@ struct RunTimings {
   std::vector<double> frame_ms;  ///< every frame's render time, in order
 };
 
+/// The window's own parts, which outlive one session: a launcher hands them to each exercise's
+/// screens and takes them back, so the window stays open between exercises.
+struct Display {
+  std::unique_ptr<GlContext> context;   ///< the window or the headless context
+  std::unique_ptr<UiLayer> ui;          ///< Dear ImGui over it
+  std::unique_ptr<ControlInput> input;  ///< the trainee's keyboard and gamepads (a window only)
+};
+
+/// Opens a window titled `title` (or a headless context), its UI layer and, with bindings, the
+/// trainee's input.
+Result<Display> openDisplay(const AppOptions& options, const AppPaths& paths, bool windowed,
+                            const std::optional<InputConfig>& bindings, const std::string& title);
+
 /// The presentation of a session.
 class Screens {
  public:
@@ -44,7 +57,9 @@ class Screens {
   static Result<std::unique_ptr<Screens>> open(const AppOptions& options, const AppPaths& paths,
                                                const Scenario& scenario, bool windowed,
                                                const std::optional<InputConfig>& bindings,
-                                               const std::string& driver);
+                                               const std::string& driver, Display* reuse = nullptr);
+  /// Gives the window back (the views and the sound go): the screens draw nothing after it.
+  Display release();
   ~Screens();
   Screens(const Screens&) = delete;
   Screens& operator=(const Screens&) = delete;
@@ -106,7 +121,7 @@ class Screens {
  private:
   Screens(const AppOptions& options, const Scenario& scenario, std::string driver)
       : options_(options), scenario_(scenario), driver_(std::move(driver)) {}
-  Status openContext(const AppPaths& paths, bool windowed);
+  void take(Display display);
 
   AppOptions options_;
   const Scenario& scenario_;

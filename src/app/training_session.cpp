@@ -36,6 +36,18 @@ std::string driverLabel(const AppOptions& options, const std::string& autopilot)
 
 Result<std::unique_ptr<TrainingSession>> TrainingSession::create(const AppOptions& options,
                                                                  const AppPaths& paths) {
+  Result<TraineeContext> trainee = traineeContext(options, paths);
+  if (!trainee) return trainee.errors();
+  return create(options, paths, std::move(trainee).value());
+}
+
+Result<std::unique_ptr<TrainingSession>> TrainingSession::create(const AppOptions& given,
+                                                                 const AppPaths& paths,
+                                                                 TraineeContext trainee,
+                                                                 Display* display) {
+  AppOptions options = given;
+  if (const Exercise* exercise = trainee.currentExercise())
+    options.scenario_path = exercise->scenario;
   std::optional<Recording> replay;
   std::string vehicle_text;
   if (options.replay_path) {
@@ -51,6 +63,7 @@ Result<std::unique_ptr<TrainingSession>> TrainingSession::create(const AppOption
   TrainingSession& s = *session;
   s.paths_ = paths;
   s.replay_ = std::move(replay);
+  s.trainee_ = std::move(trainee);
   Recording& header = s.plan_.header;
   header.seed = s.scenario_.sim.seed;
   header.step_hz = s.scenario_.sim.step_hz;
@@ -58,10 +71,17 @@ Result<std::unique_ptr<TrainingSession>> TrainingSession::create(const AppOption
   header.scenario_folder = s.scenario_.base_dir;
   header.scenario_text = s.scenario_.source_text;
   header.vehicle_text = s.replay_ ? s.replay_->vehicle_text : vehicle_text;
-  if (!options.quiet)
+  if (!options.quiet) {
     std::printf("scenario     %s (%s)\n", s.scenario_.name.c_str(),
                 s.scenario_.source_path.c_str());
-  if (Status prepared = s.prepare(paths); !prepared) return prepared.errors();
+    if (const Exercise* e = s.trainee_.currentExercise())
+      std::printf("exercise     %s: %s (%s)\n", s.trainee_.course->name.c_str(), e->name.c_str(),
+                  e->id.c_str());
+    if (!s.trainee_.trainee.empty())
+      std::printf("trainee      %s, records in %s\n", s.trainee_.trainee.c_str(),
+                  s.trainee_.records->where().c_str());
+  }
+  if (Status prepared = s.prepare(paths, display); !prepared) return prepared.errors();
   return session;
 }
 
@@ -71,7 +91,7 @@ TrainingSession::~TrainingSession() {
 }
 
 // the driver, the window and its input, the first attempt, the views and the sound
-Status TrainingSession::prepare(const AppPaths& paths) {
+Status TrainingSession::prepare(const AppPaths& paths, Display* display) {
   // in a window with no autopilot the trainee drives; without a window an autopilot must
   windowed_ = !options_.headless && !options_.no_render;
   plan_.scenario = &scenario_;
@@ -92,7 +112,7 @@ Status TrainingSession::prepare(const AppPaths& paths) {
   if (!bindings) return bindings.errors();
   Result<std::unique_ptr<Screens>> screens =
       Screens::open(options_, paths, scenario_, windowed_, bindings.value(),
-                    driverLabel(options_, plan_.autopilot));
+                    driverLabel(options_, plan_.autopilot), display);
   if (!screens) return screens.errors();
   screens_ = std::move(screens).value();
   Result<std::unique_ptr<Attempt>> attempt = buildAttempt(1);
@@ -113,7 +133,11 @@ Status TrainingSession::prepare(const AppPaths& paths) {
 // estimated build time is long, with a line per stage on the terminal
 Result<std::unique_ptr<Attempt>> TrainingSession::buildAttempt(int number) {
   const BuildCost cost = estimateBuildCost(scenario_);
-  if (cost.seconds <= BuildLimits{}.warn_seconds) return Attempt::create(plan_, number);
+  const auto owned = [&](Result<std::unique_ptr<Attempt>> made) {
+    if (made) made.value()->setOwner(ownerOf(trainee_));
+    return made;
+  };
+  if (cost.seconds <= BuildLimits{}.warn_seconds) return owned(Attempt::create(plan_, number));
   std::printf("building     %s: about %.0f s\n", scenario_.name.c_str(), cost.seconds);
   std::mutex mutex;
   std::string stage = "terrain";
@@ -125,7 +149,7 @@ Result<std::unique_ptr<Attempt>> TrainingSession::buildAttempt(int number) {
     stage = name;
     fraction = done;
   };
-  if (!windowed_ || !screens_->ui()) return Attempt::create(plan_, number, progress);
+  if (!windowed_ || !screens_->ui()) return owned(Attempt::create(plan_, number, progress));
   const Clock::time_point start = Clock::now();
   auto job =
       std::async(std::launch::async, [&] { return Attempt::create(plan_, number, progress); });
@@ -136,7 +160,7 @@ Result<std::unique_ptr<Attempt>> TrainingSession::buildAttempt(int number) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     screens_->drawLoading(stage, std::max(fraction, std::min(0.95, elapsed / cost.seconds)));
   }
-  return job.get();
+  return owned(job.get());
 }
 
 // the folder the next attempt's report goes to: --report DIR for the first, DIR-2, DIR-3 for
@@ -177,7 +201,26 @@ void TrainingSession::endAttempt(Interruption how) {
                 ended.result.c_str(), ended.score, folder.c_str());
     std::fflush(stdout);
   }
+  recordAttempt();
   ended_.push_back(ended);
+}
+
+// a trainee's attempt goes to the records with its report and recording, whole or not at all
+void TrainingSession::recordAttempt() {
+  if (!trainee_.records || replay_) return;
+  const AttemptRecord record = recordOf(*attempt_, trainee_, reportJson(*attempt_).dump(2) + "\n");
+  if (Status stored = trainee_.records->addAttempt(record); !stored) {
+    logWarning("the attempt could not be recorded: " + stored.describeErrors());
+    return;
+  }
+  const Exercise* exercise = trainee_.currentExercise();
+  std::printf("recorded     %s, %s: %s, score %.1f%s\n", record.trainee.c_str(),
+              exercise ? exercise->name.c_str() : "free practice", record.result.c_str(),
+              record.score, exercise ? (record.passed ? ", passed" : ", not passed") : "");
+  if (const size_t waiting = trainee_.records->waiting())
+    std::printf("records      %zu attempt%s waiting for the server, kept on this station\n",
+                waiting, waiting == 1 ? "" : "s");
+  std::fflush(stdout);
 }
 
 // the same scenario from its start: a new attempt, recording and HUD; the one left mid-run is

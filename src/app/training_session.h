@@ -13,6 +13,7 @@
 #include "screens.h"
 #include "session.h"
 #include "step_clock.h"
+#include "training_records.h"
 
 namespace rcvsim {
 
@@ -28,8 +29,14 @@ class TrainingSession : public Session {
  public:
   /// Loads the scenario (or the recording's), opens a window or a headless context, builds the
   /// first attempt (showing its progress when that takes long), the views, input and sound.
+  /// With --trainee every attempt that ends goes to the records; with --course the scenario is
+  /// the trainee's exercise. A launcher hands over its trainee context and its window.
   static Result<std::unique_ptr<TrainingSession>> create(const AppOptions& options,
                                                          const AppPaths& paths);
+  static Result<std::unique_ptr<TrainingSession>> create(const AppOptions& options,
+                                                         const AppPaths& paths,
+                                                         TraineeContext trainee,
+                                                         Display* display = nullptr);
   ~TrainingSession() override;
 
   void run() override;
@@ -60,6 +67,8 @@ class TrainingSession : public Session {
   void giveLinkCommand(const LinkCommand& command) { instructor_commands_.push_back(command); }
   /// The review of the last attempt, while the trainee watches it from the end screen.
   const Review* review() const { return review_.get(); }
+  /// Who trains, and on what; no trainee: nothing is recorded.
+  const TraineeContext& trainee() const { return trainee_; }
   /// The screens.
   Screens& screens() { return *screens_; }
   /// The renderer, when the session draws.
@@ -68,7 +77,8 @@ class TrainingSession : public Session {
  private:
   TrainingSession(const AppOptions& options, Scenario scenario)
       : options_(options), scenario_(std::move(scenario)) {}
-  Status prepare(const AppPaths& paths);
+  Status prepare(const AppPaths& paths, Display* display);
+  void recordAttempt();
   Result<std::unique_ptr<Attempt>> buildAttempt(int number);
   void restart();
   void endAttempt(Interruption how);
@@ -88,6 +98,7 @@ class TrainingSession : public Session {
   AppPaths paths_;
   Scenario scenario_;
   std::optional<Recording> replay_;
+  TraineeContext trainee_;
   AttemptPlan plan_;
   bool windowed_ = false;
   std::unique_ptr<Screens> screens_;

@@ -1,7 +1,7 @@
 # the app's own parts (option parsing) and the executable as its users run it
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp score_test.cpp report_page_test.cpp
-                                review_test.cpp hostile_input_test.cpp one_verdict_test.cpp)
+                                review_test.cpp hostile_input_test.cpp one_verdict_test.cpp records_app_test.cpp)
 target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
                                                nlohmann_json::nlohmann_json)
 target_include_directories(rcvsim_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)

@@ -93,6 +93,7 @@ TEST(OneVerdict, CheckTellsAFilesKindByItsContentAndName) {
   EXPECT_EQ(fileKindOf("x.toml", "[[command]]\nat = 1\n"), FileKind::Script);
   EXPECT_EQ(fileKindOf("x.toml", "[body]\nmass_kg = 1\n"), FileKind::Vehicle);
   EXPECT_EQ(fileKindOf("x.toml", "name = \"s\"\n"), FileKind::Scenario);
+  EXPECT_EQ(fileKindOf("x.toml", "name = \"c\"\n[[modules]]\nname = \"m\"\n"), FileKind::Course);
 }
 
 // What a run makes of `path` as a file of `kind`: the loading Session::create, the driver, the
@@ -123,6 +124,9 @@ Status runVerdict(FileKind kind, const std::string& path, const AppPaths& paths)
       if (!h) return h.errors();
       return Ok{};
     }
+    case FileKind::Course:
+      if (Result<Course> c = loadRunCourse(path, paths); !c) return c.errors();
+      return Ok{};
     case FileKind::Recording: {
       Result<Recording> r = readRecording(path);
       if (!r) return r.errors();
@@ -149,7 +153,9 @@ TEST(OneVerdict, EveryShippedAndFuzzCorpusFileGetsTheSameVerdictFromCheckAndARun
                              {"assets/vehicles", ".toml", FileKind::Vehicle},
                              {"assets/input", ".toml", FileKind::Bindings},
                              {"tests/scenario/solutions", ".toml", FileKind::Script},
-                             {"scenarios/experts", ".rec", FileKind::Recording}};
+                             {"scenarios/experts", ".rec", FileKind::Recording},
+                             {"courses", ".toml", FileKind::Course},
+                             {"tests/records/bad", ".toml", FileKind::Course}};
   for (const auto& [folder, kind] :
        {std::pair{"scenario", FileKind::Scenario}, std::pair{"vehicle", FileKind::Vehicle},
         std::pair{"autopilot", FileKind::Script}, std::pair{"bindings", FileKind::Bindings},

@@ -16,6 +16,7 @@
 #include <set>
 #include <string>
 
+#include "../support/headless_chromium.h"
 #include "rcvsim/render/image.h"
 #include "report_page.h"
 
@@ -27,7 +28,6 @@ using nlohmann::json;
 
 const std::string kChartJs = RCVSIM_CHART_JS;
 const std::string kTemplate = RCVSIM_REPORT_TEMPLATE;
-const std::string kChromium = "/usr/bin/chromium";
 const std::string kHostile = "</script><b>bold";  // would end the data's <script> if not escaped
 
 fs::path scratch(const std::string& name) {
@@ -240,72 +240,23 @@ fs::path writePage(const fs::path& dir, const json& report) {
   return page;
 }
 
-std::string fileUrl(const fs::path& path) {
-  std::string url = "file://";
-  for (const char c : fs::absolute(path).string()) {
-    const bool plain = std::isalnum(static_cast<unsigned char>(c)) ||
-                       std::string("/-._~").find(c) != std::string::npos;
-    char escaped[4];
-    std::snprintf(escaped, sizeof escaped, "%%%02X", static_cast<unsigned char>(c));
-    url += plain ? std::string(1, c) : std::string(escaped);
-  }
-  return url;
-}
-
-// chromium's stdout, with a fresh profile so that runs share no storage
-std::string chromium(const fs::path& dir, const std::string& action, const fs::path& page) {
-  const fs::path profile = dir / "profile";
-  fs::remove_all(profile);
-  const std::string command =
-      "timeout 60 " + kChromium +
-      " --headless --no-sandbox --disable-gpu --hide-scrollbars"
-      " --window-size=1280,2400 --virtual-time-budget=5000 --user-data-dir='" +
-      profile.string() + "' " + action + " '" + fileUrl(page) + "' 2>'" +
-      (dir / "chromium.log").string() + "'";
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[65536];
-  size_t n = 0;
-  while (pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  if (pipe) pclose(pipe);
-  return out;
-}
-
-// the attributes of #rcvsim-status in the dumped DOM: errors, canvases, nonblank, map-rect...
-std::map<std::string, std::string> pageStatus(const std::string& dom) {
-  std::map<std::string, std::string> status;
-  // searched from the element on: a regex over the whole inlined library is slow
-  const size_t at = dom.find("<div id=\"rcvsim-status\"");
-  if (at == std::string::npos) return status;
-  const std::string element = dom.substr(at, 4096);
-  std::smatch tag;
-  if (!std::regex_search(element, tag, std::regex("^<div[^>]*>([^<]*)"))) return status;
-  status["text"] = tag[1];
-  const std::string attributes = tag[0];
-  const std::regex attribute("data-([a-z-]+)=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(attributes.begin(), attributes.end(), attribute);
-       it != std::sregex_iterator(); ++it)
-    status[(*it)[1]] = (*it)[2];
-  return status;
-}
-
 int count(const std::map<std::string, std::string>& status, const std::string& key) {
   const auto found = status.find(key);
   return found == status.end() || found->second.empty() ? -1 : std::stoi(found->second);
 }
 
 std::map<std::string, std::string> drawnStatus(const fs::path& dir, const fs::path& page) {
-  const std::string dom = chromium(dir, "--dump-dom", page);
-  const auto status = pageStatus(dom);
+  const std::string dom = test::chromium(dir, "--dump-dom", page);
+  const auto status = test::pageStatus(dom);
   EXPECT_TRUE(status.count("errors")) << "the page wrote no status; chromium said:\n"
                                       << readText(dir / "chromium.log") << "\nDOM tail:\n"
                                       << dom.substr(dom.size() > 2000 ? dom.size() - 2000 : 0);
   return status;
 }
 
-#define REQUIRE_CHROMIUM()           \
-  ASSERT_TRUE(fs::exists(kChromium)) \
-      << kChromium << " is missing: run tools/setup, which installs chromium"
+#define REQUIRE_CHROMIUM()                 \
+  ASSERT_TRUE(fs::exists(test::kChromium)) \
+      << test::kChromium << " is missing: run tools/setup, which installs chromium"
 
 struct Rect {
   int x = 0, y = 0, width = 0, height = 0;
@@ -384,7 +335,7 @@ TEST(ReportPage, SampleDrawsEveryCanvasWithoutAnErrorAndItsScreenshotShowsMapAnd
 
   const fs::path shot = fs::path(testing::TempDir()) / "rcvsim_report.png";
   fs::remove(shot);
-  chromium(dir, "--screenshot='" + shot.string() + "'", page);
+  test::chromium(dir, "--screenshot='" + shot.string() + "'", page);
   Result<Image> png = readPng(shot.string());
   ASSERT_TRUE(png.ok()) << png.describeErrors() << readText(dir / "chromium.log");
   EXPECT_EQ(png->width, 1280);

@@ -42,6 +42,7 @@ const std::vector<ModuleRule>& moduleRules() {
       {"hud", {"core", "hud"}},
       {"audio", {"core", "audio"}},
       {"render", {"core", "world", "hud", "render"}, {"rcvsim/vehicle/vehicle_settings.h"}},
+      {"records", {"core", "records"}},
       {"app", {}, {}, true},
   };
   return rules;
@@ -119,6 +120,9 @@ const std::vector<LibraryRule>& libraryRules() {
        {"PkgConfig::SDL2"},
        {"input"}},
       {"OpenAL", {"audio"}, {"AL/"}, {}, {"PkgConfig::OPENAL"}},
+      // the records' databases stay behind their store
+      {"SQLite", {"records"}, {"sqlite3.h"}, {}, {"PkgConfig::SQLITE3"}},
+      {"libpq", {"records"}, {"libpq-fe.h", "postgresql/"}, {}, {"PkgConfig::LIBPQ"}},
       {"assimp", {"render"}, {"assimp/"}, {}, {"PkgConfig::ASSIMP"}},
       // the hud fills ImGui's draw lists; render owns its GL back end; app feeds it input
       {"Dear ImGui",
