@@ -99,6 +99,7 @@ void Screens::take(Display display) {
   context_ = std::move(display.context);
   ui_ = std::move(display.ui);
   input_ = std::move(display.input);
+  launcher_ = display.launcher;
   training_ = std::make_unique<TrainingUi>(sessionInfo());
 }
 
@@ -108,7 +109,7 @@ Display Screens::release() {
   training_.reset();
   wav_.reset();
   audio_.reset();
-  return {std::move(context_), std::move(ui_), std::move(input_)};
+  return {std::move(context_), std::move(ui_), std::move(input_), launcher_};
 }
 
 Screens::~Screens() {
@@ -126,6 +127,7 @@ SessionInfo Screens::sessionInfo() const {
   info.tip_roll_deg = def.vehicle.tipOverRollDeg();
   info.tip_pitch_deg = def.vehicle.tipOverPitchDeg();
   info.device = driver_.empty() ? "keyboard" : driver_;
+  if (launcher_) info.quit_label = "Back to the exercises", info.quit_closes_app = false;
   if (bindings_) {
     const bool pad = input_ && input_->connectedGamepads() > 0;
     const ControlDevice device = pad ? ControlDevice::Gamepad : ControlDevice::Keyboard;
@@ -203,21 +205,26 @@ Status Screens::openSound(const AppPaths& paths) {
   return Ok{};
 }
 
-void Screens::trackPointer(const SDL_Event& event) {
+void trackPointer(const SDL_Event& event, const GlContext* context, int width, int height,
+                  UiInput& input) {
   // the pointer in HUD pixels: the frame is stretched over the window's drawable
-  int w = options_.width, h = options_.height;
-  if (context_) context_->drawableSize(w, h);
-  const float sx = float(options_.width) / float(std::max(1, w));
-  const float sy = float(options_.height) / float(std::max(1, h));
+  int w = width, h = height;
+  if (context) context->drawableSize(w, h);
+  const float sx = float(width) / float(std::max(1, w));
+  const float sy = float(height) / float(std::max(1, h));
   if (event.type == SDL_MOUSEMOTION) {
-    ui_input_.pointer_x = float(event.motion.x) * sx;
-    ui_input_.pointer_y = float(event.motion.y) * sy;
+    input.pointer_x = float(event.motion.x) * sx;
+    input.pointer_y = float(event.motion.y) * sy;
   } else if (event.type == SDL_MOUSEBUTTONDOWN || event.type == SDL_MOUSEBUTTONUP) {
-    ui_input_.pointer_x = float(event.button.x) * sx;
-    ui_input_.pointer_y = float(event.button.y) * sy;
+    input.pointer_x = float(event.button.x) * sx;
+    input.pointer_y = float(event.button.y) * sy;
     if (event.button.button == SDL_BUTTON_LEFT)
-      ui_input_.pointer_down = event.type == SDL_MOUSEBUTTONDOWN;
+      input.pointer_down = event.type == SDL_MOUSEBUTTONDOWN;
   }
+}
+
+void Screens::trackPointer(const SDL_Event& event) {
+  rcvsim::trackPointer(event, context_.get(), options_.width, options_.height, ui_input_);
 }
 
 void Screens::hear(const SimSnapshot& snapshot, std::span<const Event> events, uint32_t buttons,

@@ -40,12 +40,18 @@ struct Display {
   std::unique_ptr<GlContext> context;   ///< the window or the headless context
   std::unique_ptr<UiLayer> ui;          ///< Dear ImGui over it
   std::unique_ptr<ControlInput> input;  ///< the trainee's keyboard and gamepads (a window only)
+  bool launcher = false;  ///< a launcher's: leaving an exercise goes back to it, not out of rcvsim
 };
 
 /// Opens a window titled `title` (or a headless context), its UI layer and, with bindings, the
 /// trainee's input.
 Result<Display> openDisplay(const AppOptions& options, const AppPaths& paths, bool windowed,
                             const std::optional<InputConfig>& bindings, const std::string& title);
+
+/// Follows the pointer of a window event into `input`, in the pixels of a `width` x `height`
+/// HUD frame stretched over `context`'s drawable.
+void trackPointer(const SDL_Event& event, const GlContext* context, int width, int height,
+                  UiInput& input);
 
 /// The presentation of a session.
 class Screens {
@@ -122,6 +128,7 @@ class Screens {
   Screens(const AppOptions& options, const Scenario& scenario, std::string driver)
       : options_(options), scenario_(scenario), driver_(std::move(driver)) {}
   void take(Display display);
+  bool launcher_ = false;  ///< the window is a launcher's
 
   AppOptions options_;
   const Scenario& scenario_;

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "launcher_session.h"
 #include "review.h"
 #include "run_inputs.h"
 #include "training_session.h"
@@ -60,6 +61,13 @@ Result<std::unique_ptr<Session>> Session::create(const AppOptions& options, cons
     Result<std::unique_ptr<ReviewSession>> review = ReviewSession::create(options, paths);
     if (!review) return review.errors();
     return std::unique_ptr<Session>(std::move(review).value());
+  }
+  // a window without a scenario opens on the launcher
+  const bool windowed = !options.headless && !options.no_render;
+  if (windowed && options.scenario_path.empty() && !options.replay_path) {
+    Result<std::unique_ptr<LauncherSession>> launcher = LauncherSession::create(options, paths);
+    if (!launcher) return launcher.errors();
+    return std::unique_ptr<Session>(std::move(launcher).value());
   }
   Result<std::unique_ptr<TrainingSession>> training = TrainingSession::create(options, paths);
   if (!training) return training.errors();

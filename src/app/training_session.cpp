@@ -205,15 +205,39 @@ void TrainingSession::endAttempt(Interruption how) {
   ended_.push_back(ended);
 }
 
+namespace {
+
+// the end screen's line on the exercise's standard
+std::string standardLine(const PassStandard& pass, bool passed) {
+  char score[32];
+  std::snprintf(score, sizeof score, "%.0f", pass.min_score);
+  std::string wanted = std::string("objectives met, a score of ") + score;
+  for (const auto& [skill, at_least] : pass.min_skills) {
+    std::snprintf(score, sizeof score, "%.0f", at_least);
+    wanted += std::string(", ") + skill + " " + score;
+  }
+  return (passed ? "Passed the standard: " : "Not passed yet: the standard is ") + wanted;
+}
+
+}  // namespace
+
 // a trainee's attempt goes to the records with its report and recording, whole or not at all
 void TrainingSession::recordAttempt() {
-  if (!trainee_.records || replay_) return;
+  // an attempt left on its briefing was never driven: nothing of the trainee's to keep
+  if (!trainee_.records || replay_ || attempt_->simulation().stepCount() == 0) return;
   const AttemptRecord record = recordOf(*attempt_, trainee_, reportJson(*attempt_).dump(2) + "\n");
   if (Status stored = trainee_.records->addAttempt(record); !stored) {
     logWarning("the attempt could not be recorded: " + stored.describeErrors());
     return;
   }
   const Exercise* exercise = trainee_.currentExercise();
+  passed_ = record.passed;
+  standard_ = exercise ? standardLine(exercise->pass, record.passed) : "";
+  next_exercise_ = nullptr;
+  if (exercise && record.passed)
+    if (Result<std::vector<AttemptRecord>> theirs =
+            trainee_.records->attempts({record.trainee, record.course, "", false}))
+      next_exercise_ = nextExercise(*trainee_.course, theirs.value(), exercise->id);
   std::printf("recorded     %s, %s: %s, score %.1f%s\n", record.trainee.c_str(),
               exercise ? exercise->name.c_str() : "free practice", record.result.c_str(),
               record.score, exercise ? (record.passed ? ", passed" : ", not passed") : "");

@@ -67,6 +67,12 @@ class TrainingSession : public Session {
   void giveLinkCommand(const LinkCommand& command) { instructor_commands_.push_back(command); }
   /// The review of the last attempt, while the trainee watches it from the end screen.
   const Review* review() const { return review_.get(); }
+  /// The exercise the last attempt's pass opened, which its end screen offers; none else.
+  const Exercise* offeredNextExercise() const { return next_exercise_; }
+  /// The exercise the trainee chose to go on to from the end screen; none when they did not.
+  const Exercise* chosenNextExercise() const { return next_chosen_ ? next_exercise_ : nullptr; }
+  /// Whether the window was closed (not left for the launcher from a menu).
+  bool windowClosed() const { return window_closed_; }
   /// Who trains, and on what; no trainee: nothing is recorded.
   const TraineeContext& trainee() const { return trainee_; }
   /// The screens.
@@ -116,6 +122,11 @@ class TrainingSession : public Session {
   bool muted_before_pause_ = false;
   bool quit_ = false;
   int restarts_ = 0;
+  std::string standard_;                     ///< how the last attempt stood against its standard
+  bool passed_ = false;                      ///< it met it
+  const Exercise* next_exercise_ = nullptr;  ///< what its pass opened, offered on the end screen
+  bool next_chosen_ = false;                 ///< the trainee chose it
+  bool window_closed_ = false;               ///< the window's close button, or the desktop's quit
 };
 
 }  // namespace rcvsim

@@ -60,7 +60,8 @@ void TrainingSession::enterPhase(SessionPhase next) {
 bool TrainingSession::frame() {
   if (review_) {
     if (review_->frame()) return true;
-    quit_ |= review_->windowClosed();
+    window_closed_ |= review_->windowClosed();
+    quit_ |= window_closed_;
     review_.reset();
     screens_->renderer()->setFreeCamera(std::nullopt);
     if (ControlInput* input = screens_->input()) input->armMenu();
@@ -92,7 +93,8 @@ void TrainingSession::pollEvents() {
         screens_->deviceChanged();
       continue;
     }
-    quit_ |= event.type == SDL_QUIT;
+    window_closed_ |= event.type == SDL_QUIT;
+    quit_ |= window_closed_;
     // the instructor's panel: live runs only, a replay does what was recorded
     if (event.type == SDL_KEYDOWN && event.key.keysym.scancode == SDL_SCANCODE_F2 && !replay_)
       screens_->instructorPanel().toggle();
@@ -166,6 +168,9 @@ UiChoice TrainingSession::present(bool draw) {
   if (phase_ == SessionPhase::Ended) {
     figures.score = attempt_->assessment().total;
     figures.report_folder = attempt_->reportFolder();
+    figures.standard = standard_;
+    figures.passed = passed_;
+    if (next_exercise_) figures.next_exercise = next_exercise_->name;
   }
   std::optional<LinkCommand> command;
   const UiChoice choice = screens_->present(phase_, snapshot, figures, &command);
@@ -188,6 +193,10 @@ void TrainingSession::apply(UiChoice choice) {
       break;
     case UiChoice::Review:
       startReview();
+      break;
+    case UiChoice::NextExercise:
+      next_chosen_ = true;
+      quit_ = true;
       break;
     case UiChoice::Quit:
       quit_ = true;

@@ -12,22 +12,11 @@ namespace {
 
 using ui::font;
 
-// a centred screen window of the given share of the frame; its height fits its content
 bool beginScreen(const char* id, const HudLayout& layout, float width_share) {
-  const ImVec2 size{float(layout.screen.w), float(layout.screen.h)};
-  ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(0, 0), size, IM_COL32(0, 0, 0, 110));
-  ImGui::SetNextWindowPos(ImVec2(size.x / 2, size.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(width_share * size.x, 0.0f));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(size.x, 0.92f * size.y));
-  ImGui::SetNextWindowBgAlpha(0.88f);
-  return ImGui::Begin(id, nullptr, ui::kScreenFlags);
+  return ui::beginScreen(id, layout.screen.w, layout.screen.h, width_share);
 }
 
-void heading(const char* text, ImU32 colour = ui::kText) {
-  ImGui::PushFont(font(UiFont::Heading));
-  ImGui::TextColored(ImColor(colour), "%s", text);
-  ImGui::PopFont();
-}
+using ui::heading;
 
 const char* objectiveStateText(const ObjectiveSnapshot& o) {
   switch (o.state) {
@@ -113,26 +102,10 @@ void TrainingUi::openOverlay(Overlay overlay) {
 }
 
 UiChoice TrainingUi::drawMenuButtons(const std::vector<Entry>& entries, const UiInput& input) {
-  const int chosen = cursor_.navigate(input, int(entries.size()));
-  UiChoice choice = chosen >= 0 ? entries[size_t(chosen)].first : UiChoice::None;
-  const float width = ImGui::GetContentRegionAvail().x;
-  ImGui::PushFont(font(UiFont::Heading));
-  for (size_t i = 0; i < entries.size(); ++i) {
-    const bool selected = int(i) == cursor_.selected;
-    if (selected) {
-      ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-      ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, 2.0f);
-    }
-    if (ImGui::Button(entries[i].second.c_str(), ImVec2(width, 0))) choice = entries[i].first;
-    if (ImGui::IsItemHovered() && ImGui::GetIO().MouseDelta.x != 0) cursor_.selected = int(i);
-    if (selected) {
-      ImGui::PopStyleVar();
-      ImGui::PopStyleColor();
-    }
-  }
-  ImGui::PopFont();
-  ImGui::TextColored(ImColor(ui::kDim), "Up / Down to choose, Enter or (A) to confirm");
-  return choice;
+  std::vector<std::string> labels;
+  for (const Entry& e : entries) labels.push_back(e.second);
+  const int chosen = ui::menuButtons(cursor_, labels, input);
+  return chosen >= 0 ? entries[size_t(chosen)].first : UiChoice::None;
 }
 
 UiChoice TrainingUi::drawBriefing(const SimSnapshot& snap, const HudLayout& layout,
@@ -160,9 +133,9 @@ UiChoice TrainingUi::drawBriefing(const SimSnapshot& snap, const HudLayout& layo
           input.back)
         openOverlay(Overlay::None);
     } else {
-      choice = drawMenuButtons(
-          {{UiChoice::Start, "Start  (" + info_.start_control + ")"}, {UiChoice::Quit, "Quit"}},
-          input);
+      choice = drawMenuButtons({{UiChoice::Start, "Start  (" + info_.start_control + ")"},
+                                {UiChoice::Quit, info_.quit_label}},
+                               input);
     }
   }
   ImGui::End();
@@ -179,7 +152,7 @@ UiChoice TrainingUi::drawPauseMenu(const HudLayout& layout, const UiInput& input
     if (info_.can_restart) entries.push_back({UiChoice::Restart, "Restart the scenario"});
     entries.push_back({UiChoice::ResetVehicle, "Reset the vehicle"});
     entries.push_back({UiChoice::ShowBriefing, "The briefing"});
-    entries.push_back({UiChoice::Quit, "Quit"});
+    entries.push_back({UiChoice::Quit, info_.quit_label});
     if (const UiChoice chosen = drawMenuButtons(entries, input); chosen != UiChoice::None)
       choice = chosen;
     ImGui::TextColored(ImColor(ui::kDim), "Reset: back where the vehicle last stood safely");
@@ -232,12 +205,17 @@ UiChoice TrainingUi::drawEndScreen(const SimSnapshot& snap, const HudLayout& lay
     }
     ImGui::Separator();
     ImGui::TextUnformatted(tallyLine(figures.tally).c_str());
+    if (!figures.standard.empty())
+      ImGui::TextColored(ImColor(figures.passed ? ui::kGood : ui::kWarning), "%s",
+                         figures.standard.c_str());
     if (!figures.report_folder.empty())
       ImGui::TextColored(ImColor(ui::kDim), "Report: %s", figures.report_folder.c_str());
     std::vector<Entry> entries;
+    if (!figures.next_exercise.empty())
+      entries.push_back({UiChoice::NextExercise, "Next exercise: " + figures.next_exercise});
     if (info_.can_restart) entries.push_back({UiChoice::Restart, "Restart the scenario"});
     if (info_.can_review) entries.push_back({UiChoice::Review, "Review this attempt"});
-    entries.push_back({UiChoice::Quit, "Quit"});
+    entries.push_back({UiChoice::Quit, info_.quit_label});
     choice = drawMenuButtons(entries, input);
   }
   ImGui::End();
@@ -247,11 +225,11 @@ UiChoice TrainingUi::drawEndScreen(const SimSnapshot& snap, const HudLayout& lay
 UiChoice TrainingUi::drawConfirmQuit(const HudLayout& layout, const UiInput& input) {
   UiChoice choice = UiChoice::None;
   if (beginScreen("##confirm_quit", layout, 0.3f)) {
-    heading("Quit rcvsim?", ui::kWarning);
+    heading(info_.quit_closes_app ? "Quit rcvsim?" : "Leave the exercise?", ui::kWarning);
     ImGui::TextWrapped("An attempt still running is kept as stopped, with its report.");
     // the first entry keeps the trainee in: one press more than they meant never quits
     const UiChoice chosen =
-        drawMenuButtons({{UiChoice::Resume, "Back"}, {UiChoice::Quit, "Quit"}}, input);
+        drawMenuButtons({{UiChoice::Resume, "Back"}, {UiChoice::Quit, info_.quit_label}}, input);
     if (chosen == UiChoice::Quit) choice = UiChoice::Quit;
     if (chosen == UiChoice::Resume || input.back) openOverlay(Overlay::None);
   }
@@ -292,6 +270,8 @@ UiChoice TrainingUi::draw(SessionPhase phase, const SimSnapshot& snap, const Hud
       break;
   }
   if (choice != UiChoice::Quit) return choice;
+  // an ended attempt is kept already: going back to the launcher from it loses nothing
+  if (phase == SessionPhase::Ended && !info_.quit_closes_app) return choice;
   openOverlay(Overlay::ConfirmQuit);
   return UiChoice::None;
 }

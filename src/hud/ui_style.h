@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "rcvsim/hud/objective_colours.h"
 #include "rcvsim/hud/training_ui.h"
@@ -48,6 +50,15 @@ inline constexpr ImGuiWindowFlags kPanelFlags =
 inline constexpr ImGuiWindowFlags kScreenFlags =
     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
     ImGuiWindowFlags_NoNav;
+
+/// Begins a centred screen window `width_share` of a `width` x `height` frame wide over a
+/// darkened frame; its height fits its content (end it with ImGui::End whatever it returns).
+bool beginScreen(const char* id, int width, int height, float width_share);
+/// A heading in the heading font.
+void heading(const char* text, ImU32 colour = kText);
+/// A menu of full-width buttons, the cursor's one marked, moved by the keyboard and gamepad
+/// and by the pointer; returns the entry chosen this frame, or -1.
+int menuButtons(MenuCursor& cursor, const std::vector<std::string>& labels, const UiInput& input);
 
 /// The bottom of the HUD's top camera row (px), where panels start.
 int cameraRowBottom(const HudLayout& layout);

@@ -12,6 +12,11 @@ namespace rcvsim {
 
 namespace {
 
+// the characters the fonts carry: Latin-1 and Latin Extended-A, so that a trainee's name
+// (Kovač, Šimić, Łukasz) reads as typed and not as question marks; then the degree sign and
+// the typographic dashes and quotes the briefings use
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x017F, 0x2010, 0x2027, 0};
+
 // font sizes at a 720-px frame, in UiFont order
 constexpr float kFontPixels[kUiFontCount] = {17.0f, 24.0f, 56.0f};
 
@@ -28,7 +33,7 @@ void addFonts(const UiLayerSettings& settings) {
     const float pixels = std::max(8.0f, std::round(kFontPixels[i] * scale));
     if (have_ttf) {
       const std::string& file = i == int(UiFont::Body) ? settings.body_font : settings.heading_font;
-      io.Fonts->AddFontFromFileTTF(file.c_str(), pixels);
+      io.Fonts->AddFontFromFileTTF(file.c_str(), pixels, nullptr, kGlyphRanges);
     } else {
       ImFontConfig config;
       config.SizePixels =

@@ -29,12 +29,20 @@ set_tests_properties(window_session_xvfb PROPERTIES TIMEOUT 300)
 # every shipped scenario walked with the keyboard in the window as a careful first-timer walks
 # it, in real time (about 8 minutes for all of them: tools/walk-scenarios); the suite walks the
 # two shortest, the breach and the breach on one feed
-add_executable(rcvsim_keyboard_walks keyboard_walk_test.cpp)
+add_executable(rcvsim_keyboard_walks keyboard_walk_test.cpp launcher_walk_test.cpp)
 target_link_libraries(rcvsim_keyboard_walks PRIVATE rcvsim_app rcvsim_experiments GTest::gtest_main
-                                                    rcvsim_warnings)
+                                                    rcvsim_warnings nlohmann_json::nlohmann_json)
 target_include_directories(rcvsim_keyboard_walks PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
-target_compile_definitions(rcvsim_keyboard_walks PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(rcvsim_keyboard_walks PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           RCVSIM_APP="$<TARGET_FILE:rcvsim>")
+add_dependencies(rcvsim_keyboard_walks rcvsim)
 add_test(NAME keyboard_walks_xvfb
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:rcvsim_keyboard_walks>
                  --gtest_filter=Shipped/KeyboardWalk.ACarefulFirstTimerPasses/breach*)
 set_tests_properties(keyboard_walks_xvfb PROPERTIES TIMEOUT 300)
+# a new trainee on a fresh install: the launcher, the course's first exercise passed by
+# keyboard, the second open, the attempt in the records (about a minute)
+add_test(NAME launcher_walk_xvfb
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:rcvsim_keyboard_walks>
+                 --gtest_filter=LauncherWalk.*)
+set_tests_properties(launcher_walk_xvfb PROPERTIES TIMEOUT 300)

@@ -35,6 +35,7 @@ enum class UiChoice : uint8_t {
   ResetVehicle,
   ShowBriefing,
   Review,
+  NextExercise,
   Quit
 };
 
@@ -75,6 +76,8 @@ struct SessionInfo {
   double tip_pitch_deg = 45.0;          ///< pitch at which it tips over (deg)
   bool can_restart = true;              ///< whether the menus offer a restart
   bool can_review = true;               ///< whether the end screen offers a review of the attempt
+  std::string quit_label = "Quit";      ///< the menus' last entry ("Back to the exercises")
+  bool quit_closes_app = true;          ///< Quit closes rcvsim; false: back to the launcher
 };
 
 /// What the end screen shows of an attempt beside its objectives.
@@ -82,6 +85,9 @@ struct AttemptFigures {
   RunTally tally;               ///< its totals, as every report gives them
   std::optional<double> score;  ///< its total score (0..100), once it is over
   std::string report_folder;    ///< where its report and recording went, once written
+  std::string standard;         ///< how it stands against its exercise's standard, if any
+  bool passed = false;          ///< it met that standard
+  std::string next_exercise;    ///< the course's next exercise it opened; empty: none
 };
 
 /// The end screen's line of totals ("Time 01:02    Distance 12.3 m    Impacts 2    Resets 0").
