@@ -2,6 +2,7 @@
 // heightfield grid and the one "did you mean".
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "rcvsim/core/result.h"
 #include "rcvsim/core/shape.h"
 #include "rcvsim/core/suggest.h"
+#include "rcvsim/core/tilt.h"
 
 namespace rcvsim {
 namespace {
@@ -107,6 +109,42 @@ TEST(Heightfield, BilinearBetweenSamplesAndClampedOutside) {
   EXPECT_TRUE(field.contains(-2, 1));
   EXPECT_FALSE(field.contains(-2.1, 0));
   EXPECT_EQ(field.range(), std::make_pair(0.0, 4.0));
+}
+
+Pose turned(double yaw_deg, double pitch_deg, double roll_deg) {
+  constexpr double kRadians = M_PI / 180;
+  Pose pose;
+  // yaw about z, then pitch about y (nose down is positive about y), then roll about x
+  pose.orientation = Quat(Eigen::AngleAxisd(yaw_deg * kRadians, Vec3::UnitZ()) *
+                          Eigen::AngleAxisd(-pitch_deg * kRadians, Vec3::UnitY()) *
+                          Eigen::AngleAxisd(roll_deg * kRadians, Vec3::UnitX()));
+  return pose;
+}
+
+// The tilt is read from the whole rotation: a vehicle on its roof reads 180 degrees of roll and
+// far past its tip-over angle, on its side 90 (asin of the left axis' height read the roof as
+// level).
+TEST(Tilt, UpsideDownReadsOneHundredAndEightyAndOnItsSideNinety) {
+  const Tilt roof = tiltOf(turned(30, 0, 180), 60, 60);
+  EXPECT_NEAR(std::abs(roof.roll_deg), 180, 1e-6);
+  EXPECT_NEAR(roof.pitch_deg, 0, 1e-6);
+  EXPECT_NEAR(roof.risk, 3.0, 1e-6);
+  EXPECT_GE(roof.risk, kTiltDanger) << "the HUD's tilt gauge shows danger, not green";
+  // flipped end over end is as upside down as rolled over
+  const Tilt flipped = tiltOf(turned(0, 180, 0), 60, 60);
+  EXPECT_NEAR(std::abs(flipped.roll_deg), 180, 1e-6);
+  EXPECT_NEAR(flipped.pitch_deg, 0, 1e-6);
+  const Tilt side = tiltOf(turned(-45, 0, 90), 60, 60);
+  EXPECT_NEAR(side.roll_deg, 90, 1e-6);  // right side down is +
+  EXPECT_NEAR(tiltOf(turned(0, 0, -90), 60, 60).roll_deg, -90, 1e-6);
+  // past 90 degrees of roll the reading goes on rising rather than falling back
+  EXPECT_NEAR(tiltOf(turned(10, 0, 120), 60, 60).roll_deg, 120, 1e-6);
+  EXPECT_NEAR(tiltOf(turned(10, 0, 120), 60, 60).risk, 2.0, 1e-6);
+  // an ordinary lean reads as before
+  const Tilt lean = tiltOf(turned(70, 20, -10), 45, 40);
+  EXPECT_NEAR(lean.pitch_deg, 20, 1e-6);
+  EXPECT_NEAR(lean.roll_deg, -10, 1e-6);
+  EXPECT_NEAR(lean.risk, 0.5, 1e-6);
 }
 
 TEST(Suggest, OneDidYouMeanForEveryLoader) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "rcvsim/scenario/scenario.h"
+#include "rcvsim/sim/objective_tracker.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
 #include "simulation_fixture.h"
@@ -260,6 +261,34 @@ TEST(Objectives, OutsideTheLaneLongerThanItsGraceIsAFault) {
   const ObjectiveSnapshot s = sim->snapshot().objectives[0];
   EXPECT_EQ(s.repetition_faults, 1);
   EXPECT_EQ(s.repetitions, 0);
+}
+
+// A vehicle on its roof has tipped over: the repetition under way is void. The tilt read level
+// upside down, so a rig that rolled onto its roof in a lane drove on without a fault.
+TEST(Objectives, AVehicleOnItsRoofVoidsTheRepetition) {
+  const std::optional<Scenario> scenario = test::levelFieldScenario(kTestLane);
+  ASSERT_TRUE(scenario);
+  ObjectiveTracker tracker(scenario->sim);
+  std::vector<Event> events;
+  const std::vector<PropState> no_props;
+  const std::vector<Vec3> no_positions;
+  const std::vector<bool> no_obstacles;
+  ObjectiveInputs in;
+  in.dt = 0.1;
+  in.props = &no_props;
+  in.prop_positions = &no_positions;
+  in.obstacle_touched = &no_obstacles;
+  auto at = [&](double x, const Quat& orientation) {
+    in.time += in.dt;
+    in.chassis.position = Vec3(x, 0, 0);
+    in.chassis.orientation = orientation;
+    tracker.update(in, events);
+    return tracker.snapshots(in)[0];
+  };
+  at(0.0, Quat::Identity());  // at the start
+  EXPECT_EQ(at(3.0, Quat::Identity()).repetition_faults, 0) << "under way, upright";
+  const Quat roof(Eigen::AngleAxisd(M_PI, Vec3::UnitX()));
+  EXPECT_EQ(at(3.1, roof).repetition_faults, 1);
 }
 
 TEST(Objectives, AOneWayLaneCountsOnReachingItsEnd) {

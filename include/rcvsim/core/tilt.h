@@ -8,8 +8,8 @@ namespace rcvsim {
 
 /// The vehicle's tilt against the angles it tips over at.
 struct Tilt {
-  double roll_deg = 0.0;   ///< right side down is +
-  double pitch_deg = 0.0;  ///< nose up is +
+  double roll_deg = 0.0;   ///< right side down is + (-180..180: on its roof 180)
+  double pitch_deg = 0.0;  ///< nose up is + (-90..90)
   double risk = 0.0;       ///< the larger of |roll| / tip roll and |pitch| / tip pitch
 };
 
