@@ -31,6 +31,28 @@ MaterialInfo materialInfo(Material m) {
   return {16, 1000};
 }
 
+// Whether two boxes overlap: no separating axis among their faces' normals and the cross
+// products of their edges (the fifteen axes of the separating-axis test for boxes).
+bool boxesOverlap(const Pose& a, const Vec3& half_a, const Pose& b, const Vec3& half_b) {
+  const Eigen::Matrix3d axes_a = a.orientation.toRotationMatrix();
+  const Eigen::Matrix3d axes_b = b.orientation.toRotationMatrix();
+  const Vec3 apart = b.position - a.position;
+  auto separates = [&](const Vec3& axis) {
+    if (axis.squaredNorm() < 1e-12) return false;  // parallel edges: a face normal decides
+    double reach = 0;
+    for (int i = 0; i < 3; ++i)
+      reach += half_a[i] * std::abs(axes_a.col(i).dot(axis)) +
+               half_b[i] * std::abs(axes_b.col(i).dot(axis));
+    return std::abs(apart.dot(axis)) > reach;
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (separates(axes_a.col(i)) || separates(axes_b.col(i))) return false;
+    for (int j = 0; j < 3; ++j)
+      if (separates(axes_a.col(i).cross(axes_b.col(j)))) return false;
+  }
+  return true;
+}
+
 template <typename Id>
 Id indexOf(const std::vector<BodyId>& bodies, BodyId body) {
   const auto it = std::find(bodies.begin(), bodies.end(), body);
@@ -97,30 +119,32 @@ const PropState* Interactions::propOfBody(BodyId id) const {
   return nullptr;
 }
 
-// the towable prop nearest the tow eye within the rope's length
+// the towable prop nearest the tow eye within the rope's length: the few towable props are
+// measured, the world is not queried (a box query around the vehicle tested every ground triangle
+// under it, twice a frame: 5 ms of a --no-render frame)
 const PropState* Interactions::towCandidate() const {
   const Vec3 eye = vehicle_.chassisPose().transformPoint(vehicle_.towAnchor());
   const PropState* best = nullptr;
   double best_distance = settings_.rope_length;
-  for (BodyId id : inReach()) {
-    const PropState* p = propOfBody(id);
-    if (!p || !p->def->towable || p->carried) continue;
-    const double d = (physics_.pose(p->body).transformPoint(p->def->towable->anchor) - eye).norm();
-    if (d <= best_distance) best = p, best_distance = d;
+  for (const PropState& p : props_) {
+    if (!p.def->towable || p.broken || p.lost || p.carried) continue;
+    const double d = (physics_.pose(p.body).transformPoint(p.def->towable->anchor) - eye).norm();
+    if (d <= best_distance) best = &p, best_distance = d;
   }
   return best;
 }
 
-// the carryable prop in reach nearest the vehicle
+// the carryable prop nearest the vehicle whose box reaches into its footprint grown by the reach
 const PropState* Interactions::carryCandidate() const {
-  const Vec3 centre = vehicle_.chassisPose().position;
+  const Pose chassis = vehicle_.chassisPose();
   const PropState* best = nullptr;
   double best_distance = 1e9;
-  for (BodyId id : inReach()) {
-    const PropState* p = propOfBody(id);
-    if (!p || !p->def->carryable || p->towed) continue;
-    const double d = (physics_.pose(p->body).position - centre).norm();
-    if (d < best_distance) best = p, best_distance = d;
+  for (const PropState& p : props_) {
+    if (!p.def->carryable || p.broken || p.lost || p.towed) continue;
+    const Pose pose = physics_.pose(p.body);
+    if (!inReach(pose, p.def->size / 2)) continue;
+    const double d = (pose.position - chassis.position).norm();
+    if (d < best_distance) best = &p, best_distance = d;
   }
   return best;
 }
@@ -142,15 +166,16 @@ RopeState Interactions::rope() const {
   return physics_.ropeState(rope_);
 }
 
-std::vector<BodyId> Interactions::inReach() const {
-  // the query volume: the vehicle's footprint grown by the reach on every side
+// whether a box at `pose` reaches into the reach volume: the vehicle's footprint grown by the
+// reach on every side, from 1 m below its contact line to 3 m above
+bool Interactions::inReach(const Pose& pose, const Vec3& half_extents) const {
   const TrackedVehicleSettings& s = vehicle_.settings();
   const double length = s.contactLength() + 2 * (s.idler_offset + s.idler_radius);
   const Vec3 half(length / 2 + settings_.reach,
                   (s.track_gauge + s.track_width) / 2 + settings_.reach, 2.0);
   Pose volume = vehicle_.chassisPose();
   volume.position += volume.orientation * Vec3(0, 0, 1.0);
-  return physics_.overlapBox(volume, half, kGroupDynamic | kGroupStatic);
+  return boxesOverlap(volume, half, pose, half_extents);
 }
 
 void Interactions::beforeStep(const ControlFrame& control, double time,

@@ -18,10 +18,10 @@ namespace rcvsim {
 
 /// Tuning of the interactions; the defaults are what the tests and scenarios assume.
 struct InteractionSettings {
-  double rope_length = 4.0;        ///< tow rope length (m)
-  double reach = 3.0;              ///< query volume margin around the vehicle (m)
-  double break_window = 0.1;       ///< impulses are summed over this long for a break (s)
-  double blunt_share = 0.05;       ///< a hit through the hull counts this much of a spike hit
+  double rope_length = 4.0;   ///< tow rope length (m)
+  double reach = 3.0;         ///< a carried load is picked up this far around the footprint (m)
+  double break_window = 0.1;  ///< impulses are summed over this long for a break (s)
+  double blunt_share = 0.05;  ///< a hit through the hull counts this much of a spike hit
   double fragment_life_min = 4.0;  ///< shortest fragment lifetime (s)
   double fragment_life_max = 8.0;  ///< longest fragment lifetime (s)
   double impact_force = 40000.0;   ///< a vehicle contact above this force is an impact (N)
@@ -67,7 +67,7 @@ class Interactions {
   const std::vector<std::string>& meshes() const { return meshes_; }
 
  private:
-  std::vector<BodyId> inReach() const;
+  bool inReach(const Pose& pose, const Vec3& half_extents) const;
   PropState* propOfBody(BodyId id);
   const PropState* propOfBody(BodyId id) const;
   const PropState* towCandidate() const;

@@ -121,6 +121,34 @@ TEST(Towing, TowsACarTenMetresWithinTheRopeLength) {
   EXPECT_LT(worst_stretch, 0.05) << "the rope holds its length";
 }
 
+// The tow prompt is the rope's reach, from the tow eye to the prop's anchor, and nothing else: a
+// crate in a ditch 2 m below the vehicle, its anchor 2.5 m from the eye, is offered (the prompts
+// were found by a box query around the vehicle, which reached 1 m below it and tested every
+// ground triangle under it each frame). Beyond the rope's 4 m nothing is offered.
+TEST(Towing, APropIsOfferedWhereverItLiesWithinTheRopesReach) {
+  for (const double behind : {3.5, 6.5}) {
+    SimulationDef def = flatYard();
+    PropDef crate;
+    crate.name = "crate";
+    crate.kind = PropKind::Crate;
+    crate.pose.position = Vec3(-behind, 0, 0);
+    crate.size = {1.0, 1.0, 0.4};
+    crate.mass_kg = 200;
+    crate.towable = Towable{Vec3(0.5, 0, 0.2)};  // its front top edge
+    def.props.push_back(crate);
+    Heightfield ground = makeFlatTerrain(81, 41, 0.5);
+    for (int row = 0; row < ground.rows; ++row)
+      for (int column = 0; column < ground.columns; ++column)
+        if (ground.minX() + column * ground.spacing < -2.25)
+          ground.heights[size_t(row * ground.columns + column)] = -2.0;
+    const std::unique_ptr<Simulation> made = test::buildSimulation(def, ground);
+    Simulation& sim = *made;
+    for (int i = 0; i < 120; ++i) sim.step(ControlFrame{});
+    const bool offered = sim.hold().tow_in_reach == sim.prop("crate")->id;
+    EXPECT_EQ(offered, behind < 5) << "a crate " << behind << " m behind";
+  }
+}
+
 TEST(Carrying, PicksUpAStretcherCarriesItTenMetresAndSetsItDownOnTheRight) {
   SimulationDef def = flatYard();
   PropDef stretcher;
