@@ -3,13 +3,11 @@
 #include "manifold_algorithm.h"
 #include "motion_bound.h"
 
-#include <BulletCollision/CollisionDispatch/SphereTriangleDetector.h>
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btConvexConcaveCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
-#include <BulletCollision/CollisionShapes/btTriangleShape.h>
 #include <LinearMath/btAabbUtil2.h>
 
 #include <algorithm>
@@ -19,47 +17,93 @@ namespace rcvsim {
 
 namespace {
 
+// How far below the ground a sphere's centre may lie and still be pushed out of it, in radii: its
+// box is grown upwards by as much, so the triangles over it are looked at.
+constexpr btScalar kBuriedReach = 1;
+
+// Bullet's sphere-triangle test (SphereTriangleDetector::collide) made one-sided, as the ground
+// is: a centre below a triangle's plane, under the triangle, is pushed out along the triangle's
+// upward normal, by its depth under the plane plus the radius. Bullet's test turns the normal
+// round for a centre behind the plane, so a wheel centre under the ground was pushed further
+// down (a spawn upright on a slope of 15 degrees or more buried the uphill track 0.6 m deep).
+// Above the plane it is Bullet's test: the nearest point of the face, else of an edge (the
+// nearest edge, where Bullet's takes the last one within reach). The triangle is in the field's
+// frame, whose up is +z; `normal` is out of the ground.
+bool sphereMeetsTriangle(const btVector3* t, const btVector3& centre, btScalar radius,
+                         btScalar threshold, btVector3& point, btVector3& normal, btScalar& depth) {
+  btVector3 face = (t[1] - t[0]).cross(t[2] - t[0]);
+  const btScalar area2 = face.length2();
+  if (area2 < SIMD_EPSILON * SIMD_EPSILON) return false;
+  face /= btSqrt(area2);
+  if (face.z() < 0) face = -face;
+  const btScalar height = (centre - t[0]).dot(face);
+  const btScalar reach = radius + threshold;
+  if (height >= reach || height < -kBuriedReach * radius) return false;
+  // inside the triangle seen along its normal: on the inner side of each edge
+  bool inside = true;
+  for (int i = 0; i < 3; ++i) {
+    const btVector3 edge = t[(i + 1) % 3] - t[i];
+    const btVector3 inward = face.cross(edge);
+    const btScalar side = (centre - t[i]).dot(inward) * inward.dot(t[(i + 2) % 3] - t[i]);
+    inside &= side >= 0;
+  }
+  if (height < 0) {
+    // under the ground: out along the face, never further in
+    if (!inside) return false;
+    point = centre - face * height;
+    normal = face;
+    depth = height - radius;
+    return true;
+  }
+  btVector3 nearest = centre - face * height;
+  if (!inside) {
+    btScalar best = reach * reach;
+    bool found = false;
+    for (int i = 0; i < 3; ++i) {
+      const btVector3 a = t[i], edge = t[(i + 1) % 3] - t[i];
+      const btScalar along =
+          btClamped((centre - a).dot(edge) / edge.length2(), btScalar(0), btScalar(1));
+      const btVector3 on_edge = a + edge * along;
+      if ((centre - on_edge).length2() < best) {
+        best = (centre - on_edge).length2();
+        nearest = on_edge;
+        found = true;
+      }
+    }
+    if (!found) return false;
+  }
+  const btVector3 out = centre - nearest;
+  const btScalar distance = out.length();
+  if (distance >= reach) return false;
+  point = nearest;
+  normal = distance > SIMD_EPSILON ? out / distance : face;
+  depth = distance - radius;
+  return true;
+}
+
 // what btConvexTriangleCallback and btSphereTriangleCollisionAlgorithm do for each triangle,
-// without making and freeing an algorithm for it
+// without making and freeing an algorithm for it, and with the one-sided test above
 struct SphereTriangles : btTriangleCallback {
   const btCollisionObjectWrapper* sphere = nullptr;
   const btCollisionObjectWrapper* field = nullptr;
   btManifoldResult* result = nullptr;
   btPersistentManifold* manifold = nullptr;
   btVector3 aabb_min, aabb_max;
-  btScalar triangle_margin = 0;
-  btIDebugDraw* debug_draw = nullptr;
+  btVector3 centre;  ///< the sphere's, in the field's frame
+  btScalar radius = 0, threshold = 0;
 
   void processTriangle(btVector3* triangle, int part, int index) override {
     if (!TestTriangleAgainstAabb2(triangle, aabb_min, aabb_max)) return;
-    btTriangleShape shape(triangle[0], triangle[1], triangle[2]);
-    shape.setMargin(triangle_margin);
-    btCollisionObjectWrapper wrap(field, &shape, field->getCollisionObject(),
-                                  field->getWorldTransform(), part, index);
+    btVector3 point, normal;
+    btScalar depth;
+    if (!sphereMeetsTriangle(triangle, centre, radius, threshold, point, normal, depth)) return;
     // the result reports the triangle in place of the heightfield, on whichever side it is
-    const bool field_first = result->getBody0Internal() == field->getCollisionObject();
-    const btCollisionObjectWrapper* held =
-        field_first ? result->getBody0Wrap() : result->getBody1Wrap();
-    if (field_first) {
-      result->setBody0Wrap(&wrap);
+    if (result->getBody0Internal() == field->getCollisionObject())
       result->setShapeIdentifiersA(part, index);
-    } else {
-      result->setBody1Wrap(&wrap);
-      result->setShapeIdentifiersB(part, index);
-    }
-    result->setPersistentManifold(manifold);
-    SphereTriangleDetector detector(
-        static_cast<btSphereShape*>(const_cast<btCollisionShape*>(sphere->getCollisionShape())),
-        &shape, manifold->getContactBreakingThreshold() + result->m_closestPointDistanceThreshold);
-    btDiscreteCollisionDetectorInterface::ClosestPointInput input;
-    input.m_maximumDistanceSquared = btScalar(BT_LARGE_FLOAT);
-    input.m_transformA = sphere->getWorldTransform();
-    input.m_transformB = wrap.getWorldTransform();
-    detector.getClosestPoints(input, *result, debug_draw, false);
-    if (field_first)
-      result->setBody0Wrap(held);
     else
-      result->setBody1Wrap(held);
+      result->setShapeIdentifiersB(part, index);
+    const btTransform& to_world = field->getWorldTransform();
+    result->addContactPoint(to_world.getBasis() * normal, to_world(point), depth);
   }
 };
 
@@ -73,24 +117,27 @@ class SphereHeightfieldAlgorithm : public ManifoldAlgorithm {
         swapped_(swapped) {}
 
   void processCollision(const btCollisionObjectWrapper* body0,
-                        const btCollisionObjectWrapper* body1, const btDispatcherInfo& dispatch,
+                        const btCollisionObjectWrapper* body1, const btDispatcherInfo&,
                         btManifoldResult* result) override {
     SphereTriangles triangles;
     triangles.sphere = swapped_ ? body1 : body0;
     triangles.field = swapped_ ? body0 : body1;
     triangles.result = result;
     triangles.manifold = manifold_;
-    triangles.debug_draw = dispatch.m_debugDraw;
     const auto* field = static_cast<const btConcaveShape*>(triangles.field->getCollisionShape());
-    triangles.triangle_margin = field->getMargin();
+    const auto* sphere = static_cast<const btSphereShape*>(triangles.sphere->getCollisionShape());
     result->setPersistentManifold(manifold_);
-    // the sphere's box in the heightfield's frame, grown by the triangles' margin
+    // the sphere in the heightfield's frame, its box grown by the triangles' margin and upwards
+    // by the depth from which a buried sphere is still pushed out
     const btTransform sphere_in_field =
         triangles.field->getWorldTransform().inverse() * triangles.sphere->getWorldTransform();
-    triangles.sphere->getCollisionShape()->getAabb(sphere_in_field, triangles.aabb_min,
-                                                   triangles.aabb_max);
-    const btScalar extra = triangles.triangle_margin + result->m_closestPointDistanceThreshold;
-    triangles.aabb_max += btVector3(extra, extra, extra);
+    triangles.centre = sphere_in_field.getOrigin();
+    triangles.radius = sphere->getRadius();
+    triangles.threshold =
+        manifold_->getContactBreakingThreshold() + result->m_closestPointDistanceThreshold;
+    sphere->getAabb(sphere_in_field, triangles.aabb_min, triangles.aabb_max);
+    const btScalar extra = field->getMargin() + result->m_closestPointDistanceThreshold;
+    triangles.aabb_max += btVector3(extra, extra, extra + kBuriedReach * triangles.radius);
     triangles.aabb_min -= btVector3(extra, extra, extra);
     manifold_->setBodies(triangles.sphere->getCollisionObject(),
                          triangles.field->getCollisionObject());

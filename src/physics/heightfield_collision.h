@@ -5,8 +5,10 @@
 //   path looks an algorithm up, allocates it from the pool, runs it and frees it again for every
 //   triangle under every wheel: a third of the rig's collision time went there (perf:
 //   btConvexTriangleCallback::processTriangle). This one walks the same triangles in the same
-//   order and runs Bullet's own sphere-triangle test on each into the same manifold: the same
-//   contacts, to the bit.
+//   order and runs Bullet's sphere-triangle test on each into the same manifold, made one-sided
+//   as the ground is: a centre under the ground is pushed out, never further in (Bullet's test is
+//   two-sided). Above the ground the contacts are Bullet's, but that a sphere past a face meets
+//   its nearest edge rather than the last edge within reach.
 // - Small hulls (debris, fragments: no wider than three ground cells) on ground that folds by no
 //   more than a degree under them meet it with their corners, one pass over the triangles under
 //   them, in place of GJK on each triangle (half of a heap's collision time), and a piece at

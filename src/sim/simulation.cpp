@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <optional>
 
 #include "dust_emitter.h"
@@ -64,11 +65,60 @@ std::vector<KeepOut> vegetationKeepOuts(const SimulationDef& def) {
 
 }  // namespace
 
-// the spawn's height is taken from the ground, with a centimetre to drop onto it
-Pose groundedSpawn(const SimulationDef& def, const Heightfield& terrain) {
-  Pose spawn = def.spawn;
-  spawn.position.z() = terrain.heightAt(spawn.position.x(), spawn.position.y()) + 0.01;
-  return spawn;
+namespace {
+
+// the orientation of `heading` with its up along the plane fitted (least squares) through the
+// ground under the road wheels, z = a + b u + c v in the heading's frame (u forward, v left)
+Quat slopeUnder(const TrackedVehicleSettings& vehicle, const Heightfield& terrain,
+                const Pose& heading) {
+  Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+  Vec3 moments = Vec3::Zero();
+  for (const WheelPlace& wheel : vehicle.wheelPlaces()) {
+    if (wheel.idler) continue;  // raised off the ground: no part of the footprint
+    const Vec3 at = heading.transformPoint(Vec3(wheel.centre.x(), wheel.centre.y(), 0));
+    const Vec3 row(1, wheel.centre.x(), wheel.centre.y());
+    normal_matrix += row * row.transpose();
+    moments += row * terrain.heightAt(at.x(), at.y());
+  }
+  const Vec3 plane = normal_matrix.ldlt().solve(moments);
+  const Vec3 up = heading.orientation * Vec3(-plane[1], -plane[2], 1).normalized();
+  return Quat::FromTwoVectors(heading.orientation * Vec3::UnitZ(), up) * heading.orientation;
+}
+
+// how far a wheel's centre must rise (or may sink, when negative) for its sphere to clear the
+// ground by kSpawnClearance: over points across its disc seen from above, the height at which a
+// sphere of radius r + clearance above the ground at horizontal distance d no longer meets it
+double liftToClear(const Heightfield& terrain, const Vec3& centre, double radius) {
+  const double reach = radius + kSpawnClearance;
+  double lift = -std::numeric_limits<double>::infinity();
+  for (double share : {0.0, 0.25, 0.5, 0.75, 1.0})
+    for (int k = 0; k < (share == 0 ? 1 : 8); ++k) {
+      const double d = share * radius, angle = k * M_PI / 4;
+      const double z =
+          terrain.heightAt(centre.x() + d * std::cos(angle), centre.y() + d * std::sin(angle));
+      lift = std::max(lift, z + std::sqrt(reach * reach - d * d) - centre.z());
+    }
+  return lift;
+}
+
+}  // namespace
+
+// The heightfield's bilinear height stands in for the physics' triangles: the same on a plane, and
+// on a twisted cell off by no more than a quarter of its twist (h00 + h11 - h01 - h10), by which a
+// wheel may start in the ground and is pushed out, never further in. Static obstacles
+// are not looked at: a scenario's spawn stands clear of them (checkPlacement), and a reset that
+// would stand the vehicle on one is refused by clearPoseNear's overlap test rather than lifted
+// onto it.
+Pose poseOnGround(const TrackedVehicleSettings& vehicle, const Heightfield& terrain,
+                  const Pose& pose) {
+  const Pose heading{pose.position, yawRotation(pose.yaw())};
+  Pose placed{pose.position, slopeUnder(vehicle, terrain, heading)};
+  placed.position.z() = terrain.heightAt(pose.position.x(), pose.position.y());
+  double lift = -std::numeric_limits<double>::infinity();
+  for (const WheelPlace& wheel : vehicle.wheelPlaces())
+    lift = std::max(lift, liftToClear(terrain, placed.transformPoint(wheel.centre), wheel.radius));
+  placed.position.z() += lift;
+  return placed;
 }
 
 std::vector<Error> validateSimulationDef(const SimulationDef& def) {
@@ -149,7 +199,7 @@ Status Simulation::build(const BuildProgress& progress, const BuildCost& cost) {
                             def_.seed ^ 0x5EEDF1E1D5ull);
   std::vector<BodyId> plant_bodies = addPlantBodies(physics, plants_);
   stage("the vehicle and props", cost.seconds - cost.body_seconds / 2);
-  const Pose spawn = groundedSpawn(def_, terrain_);
+  const Pose spawn = poseOnGround(def_.vehicle, terrain_, def_.spawn);
   Result<std::unique_ptr<TrackedVehicle>> vehicle =
       TrackedVehicle::create(physics, def_.vehicle, spawn, def_.tools);
   if (!vehicle) return vehicle.errors();
@@ -297,11 +347,10 @@ std::optional<Pose> Simulation::clearPoseNear(const Pose& pose) const {
                   (s.hull_bottom + s.hull_size.z()) / 2);
   for (double ring : {0.0, 1.0, 2.0, 4.0}) {
     for (int k = 0; k < (ring == 0 ? 1 : 8); ++k) {
-      Pose candidate = pose;
-      candidate.position += ring * Vec3(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4), 0);
-      const Vec3& p = candidate.position;
-      if (!terrain_.contains(p.x(), p.y())) continue;
-      candidate.position.z() = terrain_.heightAt(p.x(), p.y()) + 0.05;
+      Pose around = pose;
+      around.position += ring * Vec3(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4), 0);
+      if (!terrain_.contains(around.position.x(), around.position.y())) continue;
+      const Pose candidate = poseOnGround(s, terrain_, around);
       // the box the vehicle fills, lifted clear of the ground it stands on
       Pose box = candidate;
       box.position = candidate.transformPoint(Vec3(0, 0, half.z() + 0.15));

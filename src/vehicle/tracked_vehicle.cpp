@@ -91,17 +91,9 @@ Result<std::unique_ptr<TrackedVehicle>> TrackedVehicle::create(
   if (!errors.empty()) return errors;
   std::unique_ptr<TrackedVehicle> vehicle(new TrackedVehicle(physics, settings));
   const TrackedVehicleSettings& s = settings;
-  const double first_x = 0.5 * s.contactLength();
-  for (Side side : {Side::Left, Side::Right}) {
-    const double y = (side == Side::Left ? 0.5 : -0.5) * s.track_gauge;
-    auto wheel = [&](const Vec3& offset, double radius) {
-      vehicle->wheels_.push_back(Wheel{BodyId{}, side, radius, offset, JointId{}, -1});
-    };
-    wheel(Vec3(first_x + s.idler_offset, y, s.idler_lift + s.idler_radius), s.idler_radius);
-    for (int i = 0; i < s.road_wheels_per_side; ++i)
-      wheel(Vec3(first_x - i * s.road_wheel_pitch, y, s.road_wheel_radius), s.road_wheel_radius);
-    wheel(Vec3(-first_x - s.idler_offset, y, s.idler_lift + s.idler_radius), s.idler_radius);
-  }
+  for (const WheelPlace& place : s.wheelPlaces())
+    vehicle->wheels_.push_back(Wheel{BodyId{}, place.left ? Side::Left : Side::Right, place.radius,
+                                     place.centre, JointId{}, -1});
   vehicle->buildChassis(spawn, tools);
   if (s.drive_mode == DriveMode::Belt) {
     for (Side side : {Side::Left, Side::Right}) {

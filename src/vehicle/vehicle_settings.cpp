@@ -104,6 +104,20 @@ void checkCamera(const CameraMount& c, size_t i, std::vector<Error>& errors) {
 
 }  // namespace
 
+std::vector<WheelPlace> TrackedVehicleSettings::wheelPlaces() const {
+  std::vector<WheelPlace> wheels;
+  const double first_x = 0.5 * contactLength(), idler_z = idler_lift + idler_radius;
+  for (const bool left : {true, false}) {
+    const double y = (left ? 0.5 : -0.5) * track_gauge;
+    wheels.push_back({Vec3(first_x + idler_offset, y, idler_z), idler_radius, left, true});
+    for (int i = 0; i < road_wheels_per_side; ++i)
+      wheels.push_back(
+          {Vec3(first_x - i * road_wheel_pitch, y, road_wheel_radius), road_wheel_radius, left});
+    wheels.push_back({Vec3(-first_x - idler_offset, y, idler_z), idler_radius, left, true});
+  }
+  return wheels;
+}
+
 std::vector<Vec3> TrackedVehicleSettings::hullPoints() const {
   std::vector<Vec3> points;
   const double end = hull_size.x() / 2, knee = hullKnee(), rise = hullEndRise();

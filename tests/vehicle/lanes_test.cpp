@@ -78,7 +78,7 @@ enum class Entrant { Rig, FiveWheel, Hinged, Raycast };
 
 struct LaneCase {
   const char* lane;
-  bool passes;  ///< one clean repetition; else none before it stalls
+  bool passes;  ///< one clean repetition; else none before it stalls or slides off
   Entrant entrant = Entrant::Rig;
 };
 
@@ -118,7 +118,9 @@ TEST_P(Lane, PassesWhatTheDataSheetSaysAndFailsJustBeyond) {
     EXPECT_EQ(run.faults, 0);
   } else {
     EXPECT_EQ(run.repetitions, 0) << "a repetition in " << run.mean_repetition_s << " s";
-    EXPECT_TRUE(run.stalled);
+    // it stalls, or it slides off the lane's ground and the stability guard ends the run
+    EXPECT_TRUE(run.stalled || run.result == RunState::Aborted)
+        << "ended " << int(run.result) << " after " << run.seconds << " s";
   }
 }
 
@@ -127,8 +129,8 @@ std::string caseName(const testing::TestParamInfo<LaneCase>& info) {
 }
 
 // the data sheet: inclines to 30 degrees (the traction limit is 32.6), hurdles to 0.30 m, gaps
-// to 2.0 m; the side slope fails from 20 degrees (it slides sideways: its friction across the
-// tracks holds 16)
+// to 2.0 m; the side slope fails from 20 degrees (it slides sideways off the lane: its friction
+// across the tracks holds 16)
 INSTANTIATE_TEST_SUITE_P(
     ProvingGround, Lane,
     testing::Values(LaneCase{"incline_30", true}, LaneCase{"incline_35", false},

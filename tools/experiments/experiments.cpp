@@ -475,7 +475,8 @@ class RaycastOnLane : public LaneVehicle {
     RCVSIM_ASSERT(terrain.ok(), "a lane's terrain could not be built");
     terrain_ = std::move(terrain).value();
     buildWorld(physics_, def.world, terrain_);
-    const RaycastVehicleDef car = raycastReference(def.vehicle, groundedSpawn(def, terrain_));
+    const RaycastVehicleDef car =
+        raycastReference(def.vehicle, poseOnGround(def.vehicle, terrain_, def.spawn));
     for (const RaycastVehicleDef::Wheel& wheel : car.wheels)
       left_.push_back(wheel.connection.y() > 0);
     per_side_ = 0.5 * double(car.wheels.size());

@@ -137,8 +137,13 @@ class Simulation {
   int operator_resets_ = 0;
 };
 
-/// Where the simulation puts the vehicle: the def's spawn, 1 cm above the ground under it.
-Pose groundedSpawn(const SimulationDef& def, const Heightfield& terrain);
+/// `pose`'s place and heading on `terrain`: the chassis' up along the slope under its road wheels
+/// (a plane fitted through the ground under them), lowered or lifted until the wheel nearest the
+/// ground clears it by kSpawnClearance. The simulation spawns and resets the vehicle so.
+Pose poseOnGround(const TrackedVehicleSettings& vehicle, const Heightfield& terrain,
+                  const Pose& pose);
+/// How far the wheel nearest the ground starts above it (m).
+inline constexpr double kSpawnClearance = 0.01;
 
 /// Checks what a simulation needs of its def (rates, limits, spawn); one error per bad field.
 std::vector<Error> validateSimulationDef(const SimulationDef& def);

@@ -43,6 +43,14 @@ struct TrackGuard {
   double friction = 0.0;
 };
 
+/// Where a wheel of the rig sits: a road wheel or a raised idler.
+struct WheelPlace {
+  Vec3 centre = Vec3::Zero();  ///< in the chassis frame (m)
+  double radius = 0.0;         ///< m
+  bool left = true;            ///< on the left track
+  bool idler = false;          ///< a raised idler, not a road wheel on the contact line
+};
+
 /// One figure of a data sheet as the manufacturer states it.
 struct ClaimedFigure {
   std::string key;   ///< the figure, as rcvsim-bench proving-ground names it ("step_m")
@@ -129,6 +137,9 @@ struct TrackedVehicleSettings {
     return std::min((hull_size.x() / 2 - hullKnee()) * std::tan(kHullEndRiseDeg * M_PI / 180),
                     hull_size.z() / 2);
   }
+  /// Every wheel: the left track then the right, each from its front idler over the road wheels
+  /// to its rear idler.
+  std::vector<WheelPlace> wheelPlaces() const;
   /// The hull's outline in the chassis frame: a box whose underside rises from the knee to the
   /// nose and tail by hullEndRise(). The rig's hull is its convex hull, and so is the ray-cast
   /// reference's body.
