@@ -4,7 +4,8 @@ add_library(rcvsim_app STATIC options.cpp app_paths.cpp check.cpp run_inputs.cpp
                               training_session.cpp training_session_loop.cpp review.cpp
                               review_session.cpp training_records.cpp summary.cpp run_report.cpp report_page.cpp
                               report.cpp expert.cpp score.cpp csv.cpp records_command.cpp
-                              progress_pages.cpp launcher_session.cpp launcher_settings.cpp)
+                              progress_pages.cpp launcher_session.cpp launcher_settings.cpp
+                              text_entry.cpp)
 target_link_libraries(rcvsim_app PUBLIC rcvsim_sim rcvsim_scenario rcvsim_render rcvsim_input
                                         rcvsim_audio rcvsim_records PkgConfig::SDL2 PRIVATE rcvsim_toml rcvsim_warnings
                                         nlohmann_json::nlohmann_json)

@@ -10,6 +10,7 @@
 #include "rcvsim/core/log.h"
 #include "rcvsim/render/ui_layer.h"
 #include "run_inputs.h"
+#include "text_entry.h"
 #include "training_session.h"
 
 namespace rcvsim {
@@ -30,15 +31,6 @@ std::vector<std::string> tomlFiles(const std::string& folder) {
     if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   return files;
-}
-
-// the last UTF-8 character of `text` taken off, not its last byte
-void eraseLastCharacter(std::string& text) {
-  while (!text.empty()) {
-    const unsigned char c = static_cast<unsigned char>(text.back());
-    text.pop_back();
-    if ((c & 0xC0) != 0x80) break;  // not a continuation byte: the character's first
-  }
 }
 
 std::string detailOf(const ExerciseProgress& p) {
@@ -178,15 +170,9 @@ void LauncherSession::pollEvents(UiInput& ui) {
       continue;
     }
     // typing a name: the keys type, Return adds, Escape goes back
-    if (event.type == SDL_TEXTINPUT) {
-      for (const char* c = event.text.text; *c; ++c)
-        if (static_cast<unsigned char>(*c) >= 0x20 && typed_.size() < kMaxTypedBytes) typed_ += *c;
-    } else if (event.type == SDL_KEYDOWN) {
-      const SDL_Keycode key = event.key.keysym.sym;
-      if (key == SDLK_BACKSPACE) eraseLastCharacter(typed_);
-      ui.confirm |= key == SDLK_RETURN || key == SDLK_KP_ENTER;
-      ui.back |= key == SDLK_ESCAPE;
-    }
+    const TextEntryKeys keys = typeInto(event, typed_, kMaxTypedBytes);
+    ui.confirm |= keys.confirm;
+    ui.back |= keys.back;
   }
   if (!ui_.typing() && input) {
     const MenuInput menu = input->menu();

@@ -128,6 +128,8 @@ SessionInfo Screens::sessionInfo() const {
   info.tip_pitch_deg = def.vehicle.tipOverPitchDeg();
   info.device = driver_.empty() ? "keyboard" : driver_;
   if (launcher_) info.quit_label = "Back to the exercises", info.quit_closes_app = false;
+  // a window's attempts keep their reports, and the notes go with them; a replay's are not new
+  info.can_take_notes = bindings_.has_value() && driver_ != "replay";
   if (bindings_) {
     const bool pad = input_ && input_->connectedGamepads() > 0;
     const ControlDevice device = pad ? ControlDevice::Gamepad : ControlDevice::Keyboard;

@@ -209,14 +209,14 @@ namespace {
 
 // the end screen's line on the exercise's standard
 std::string standardLine(const PassStandard& pass, bool passed) {
-  char score[32];
-  std::snprintf(score, sizeof score, "%.0f", pass.min_score);
-  std::string wanted = std::string("objectives met, a score of ") + score;
+  char figure[32];
+  std::snprintf(figure, sizeof figure, "%.0f", pass.min_score);
+  std::string wanted = std::string("objectives met and a score of at least ") + figure;
   for (const auto& [skill, at_least] : pass.min_skills) {
-    std::snprintf(score, sizeof score, "%.0f", at_least);
-    wanted += std::string(", ") + skill + " " + score;
+    std::snprintf(figure, sizeof figure, "%.0f", at_least);
+    wanted += std::string(", ") + skill + " at least " + figure;
   }
-  return (passed ? "Passed the standard: " : "Not passed yet: the standard is ") + wanted;
+  return (passed ? "Passed the exercise: " : "Not passed yet: the exercise asks for ") + wanted;
 }
 
 }  // namespace
@@ -244,6 +244,20 @@ void TrainingSession::recordAttempt() {
   if (const size_t waiting = trainee_.records->waiting())
     std::printf("records      %zu attempt%s waiting for the server, kept on this station\n",
                 waiting, waiting == 1 ? "" : "s");
+  std::fflush(stdout);
+}
+
+// the instructor's notes typed at the end screen: kept with the attempt in the records, its
+// report.json and its page
+void TrainingSession::saveNotes() {
+  attempt_->setNotes(typed_notes_);
+  if (!attempt_->reportFolder().empty())
+    if (Status s = writeReportFolder(attempt_->reportFolder(), *attempt_, paths_); !s)
+      logWarning("the notes could not be written into the report: " + s.describeErrors());
+  if (trainee_.records && attempt_->simulation().stepCount() > 0)
+    if (Status s = trainee_.records->setNotes(attempt_->id(), typed_notes_); !s)
+      logWarning("the notes could not be kept in the records: " + s.describeErrors());
+  std::printf("notes        kept with attempt %d\n", attempt_->number());
   std::fflush(stdout);
 }
 

@@ -13,6 +13,7 @@
 #include "screens.h"
 #include "session.h"
 #include "step_clock.h"
+#include "text_entry.h"
 #include "training_records.h"
 
 namespace rcvsim {
@@ -85,6 +86,7 @@ class TrainingSession : public Session {
       : options_(options), scenario_(std::move(scenario)) {}
   Status prepare(const AppPaths& paths, Display* display);
   void recordAttempt();
+  void saveNotes();
   Result<std::unique_ptr<Attempt>> buildAttempt(int number);
   void restart();
   void endAttempt(Interruption how);
@@ -127,6 +129,8 @@ class TrainingSession : public Session {
   const Exercise* next_exercise_ = nullptr;  ///< what its pass opened, offered on the end screen
   bool next_chosen_ = false;                 ///< the trainee chose it
   bool window_closed_ = false;               ///< the window's close button, or the desktop's quit
+  std::string typed_notes_;                  ///< the instructor's notes as being typed
+  TextEntryKeys notes_keys_;  ///< Return or Escape typed into them since the last frame
 };
 
 }  // namespace rcvsim

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "interrupt.h"
+#include "text_entry.h"
 #include "training_session.h"
 
 namespace rcvsim {
@@ -19,6 +20,8 @@ constexpr uint32_t kViewerButtons = kButtonNextCamera | kButtonPrevCamera | kBut
                                     kButtonMute | kButtonPause | kButtonQuit;
 // the impulse of a hard knock on a 5.6 t vehicle: full rumble (N s)
 constexpr double kRumbleImpulse = 4000.0;
+// an instructor's notes on one attempt: a paragraph or two
+constexpr size_t kMaxNotesBytes = 2000;
 
 }  // namespace
 
@@ -71,7 +74,11 @@ bool TrainingSession::frame() {
   quit_ |= stopRequested();
   if (quit_) return false;
   ControlInput* input = screens_->input();
-  if (phase_ != SessionPhase::Driving && input) {
+  if (const TrainingUi* training = screens_->training(); training && training->typingNotes()) {
+    UiInput& ui = screens_->uiInput();
+    ui.confirm = std::exchange(notes_keys_.confirm, false);
+    ui.back = std::exchange(notes_keys_.back, false);
+  } else if (phase_ != SessionPhase::Driving && input) {
     const MenuInput menu = input->menu();
     UiInput& ui = screens_->uiInput();
     ui.up = menu.up;
@@ -87,7 +94,18 @@ bool TrainingSession::frame() {
 void TrainingSession::pollEvents() {
   SDL_Event event;
   ControlInput* input = screens_->input();
+  const TrainingUi* training = screens_->training();
+  const bool typing = training && training->typingNotes();
+  if (!typing) typed_notes_ = attempt_->notes();
   while (SDL_PollEvent(&event)) {
+    if (typing && event.type != SDL_QUIT) {
+      // the instructor types the notes: the keys type, Return keeps them, Escape leaves them
+      const TextEntryKeys keys = typeInto(event, typed_notes_, kMaxNotesBytes);
+      notes_keys_.confirm |= keys.confirm;
+      notes_keys_.back |= keys.back;
+      screens_->trackPointer(event);
+      continue;
+    }
     if (input && input->handleEvent(event)) {
       if (event.type == SDL_CONTROLLERDEVICEADDED || event.type == SDL_CONTROLLERDEVICEREMOVED)
         screens_->deviceChanged();
@@ -171,6 +189,8 @@ UiChoice TrainingSession::present(bool draw) {
     figures.standard = standard_;
     figures.passed = passed_;
     if (next_exercise_) figures.next_exercise = next_exercise_->name;
+    figures.notes = attempt_->notes();
+    figures.typed_notes = typed_notes_;
   }
   std::optional<LinkCommand> command;
   const UiChoice choice = screens_->present(phase_, snapshot, figures, &command);
@@ -201,6 +221,10 @@ void TrainingSession::apply(UiChoice choice) {
     case UiChoice::Quit:
       quit_ = true;
       break;
+    case UiChoice::SaveNotes:
+      saveNotes();
+      break;
+    case UiChoice::OpenNotes:  // the screens open them
     case UiChoice::ShowBriefing:
     case UiChoice::None:
       break;

@@ -215,11 +215,39 @@ UiChoice TrainingUi::drawEndScreen(const SimSnapshot& snap, const HudLayout& lay
       entries.push_back({UiChoice::NextExercise, "Next exercise: " + figures.next_exercise});
     if (info_.can_restart) entries.push_back({UiChoice::Restart, "Restart the scenario"});
     if (info_.can_review) entries.push_back({UiChoice::Review, "Review this attempt"});
+    if (info_.can_take_notes)
+      entries.push_back({UiChoice::OpenNotes, figures.notes.empty() ? "Instructor's notes"
+                                                                    : "Instructor's notes (kept)"});
     entries.push_back({UiChoice::Quit, info_.quit_label});
     choice = drawMenuButtons(entries, input);
+    if (choice == UiChoice::OpenNotes) {
+      openOverlay(Overlay::Notes);
+      choice = UiChoice::None;
+    }
   }
   ImGui::End();
   return choice;
+}
+
+// the instructor's notes on the attempt, typed in a box; Enter keeps them with the attempt
+UiChoice TrainingUi::drawNotes(const HudLayout& layout, const UiInput& input,
+                               const AttemptFigures& figures) {
+  if (beginScreen("##notes", layout, 0.6f)) {
+    heading("Instructor's notes");
+    ImGui::TextWrapped(
+        "What the trainee did well and what to work on: kept with this attempt in "
+        "the records and its report.");
+    const bool caret = std::fmod(ImGui::GetTime(), 1.0) < 0.6;
+    ImGui::PushStyleColor(ImGuiCol_ChildBg, IM_COL32(30, 36, 42, 255));
+    ImGui::BeginChild("##typed", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 5), true);
+    ImGui::TextWrapped("%s%s", figures.typed_notes.c_str(), caret ? "_" : " ");
+    ImGui::EndChild();
+    ImGui::PopStyleColor();
+    ImGui::TextColored(ImColor(ui::kDim), "Enter to keep them, Escape to leave them as they were");
+  }
+  ImGui::End();
+  if (input.confirm || input.back) openOverlay(Overlay::None);
+  return input.confirm ? UiChoice::SaveNotes : UiChoice::None;
 }
 
 UiChoice TrainingUi::drawConfirmQuit(const HudLayout& layout, const UiInput& input) {
@@ -263,7 +291,8 @@ UiChoice TrainingUi::draw(SessionPhase phase, const SimSnapshot& snap, const Hud
                                              : drawPauseMenu(layout, input);
       break;
     case SessionPhase::Ended:
-      choice = drawEndScreen(snap, layout, input, figures);
+      choice = overlay_ == Overlay::Notes ? drawNotes(layout, input, figures)
+                                          : drawEndScreen(snap, layout, input, figures);
       break;
     case SessionPhase::Loading:
     case SessionPhase::Driving:

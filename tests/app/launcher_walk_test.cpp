@@ -22,14 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::framesUntil;
 using test::tap;
-
-// text typed into the window, as SDL delivers it from the keyboard
-void type(const std::string& text) {
-  SDL_Event e{};
-  e.type = SDL_TEXTINPUT;
-  std::snprintf(e.text.text, sizeof e.text.text, "%s", text.c_str());
-  ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
-}
+using test::type;
 
 std::string stateOf(const LauncherSession& l, size_t exercise) {
   const LauncherView v = l.view();

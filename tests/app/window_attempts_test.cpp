@@ -165,6 +165,55 @@ TEST(WindowAttempts, ThreeAttemptsLeaveThreeReportsScoredAsTheirRecordingsAre) {
   }
 }
 
+TEST(WindowAttempts, TheInstructorsNotesTypedAtTheEndScreenGoWithTheAttempt) {
+  const fs::path dir = scratch("notes");
+  AppOptions options = windowOptions(dir);
+  options.trainee = "Ana";
+  options.records = (dir / "records.db").string();
+  auto made = TrainingSession::create(options, findAppPaths());
+  ASSERT_TRUE(made.ok()) << made.describeErrors();
+  TrainingSession& s = *made.value();
+  ASSERT_TRUE(test::startDriving(s));
+  key(SDL_SCANCODE_W, true);
+  ASSERT_TRUE(framesUntil(
+      s, [&] { return s.phase() == SessionPhase::Ended; }, 60));
+  key(SDL_SCANCODE_W, false);
+  frames(s, 3);
+  // Restart, Review, the notes, Quit
+  menuPresses(s, {SDL_SCANCODE_DOWN, SDL_SCANCODE_DOWN, SDL_SCANCODE_RETURN});
+  ASSERT_TRUE(s.screens().training()->typingNotes());
+  test::type("Stopped well; ");
+  test::type("watch the rear camera.");
+  frames(s, 1);
+  // the menu keys type, they do not walk the menu or quit: S, Down and Escape leave it open
+  tap(SDL_SCANCODE_S);
+  tap(SDL_SCANCODE_BACKSPACE);
+  test::type(".");
+  frames(s, 2);
+  ASSERT_TRUE(s.screens().training()->typingNotes());
+  tap(SDL_SCANCODE_RETURN);
+  frames(s, 2);
+  EXPECT_FALSE(s.screens().training()->typingNotes());
+  EXPECT_EQ(s.phase(), SessionPhase::Ended);
+  const std::string notes = "Stopped well; watch the rear camera.";
+  EXPECT_EQ(s.attempt().notes(), notes);
+  const Json report = readJson(fs::path(s.attempt().reportFolder()) / "report.json");
+  EXPECT_EQ(report["notes"], notes);
+  Result<std::vector<AttemptRecord>> kept = s.trainee().records->attempts({});
+  ASSERT_TRUE(kept.ok()) << kept.describeErrors();
+  ASSERT_EQ(kept->size(), 1u);
+  EXPECT_EQ(kept->front().notes, notes);
+  EXPECT_EQ(kept->front().id, report["attempt_id"]);
+  // opened again and left with Escape: kept as they were
+  menuPresses(s, {SDL_SCANCODE_DOWN, SDL_SCANCODE_DOWN, SDL_SCANCODE_RETURN});
+  ASSERT_TRUE(s.screens().training()->typingNotes());
+  test::type(" And more.");
+  tap(SDL_SCANCODE_ESCAPE);
+  frames(s, 2);
+  EXPECT_FALSE(s.screens().training()->typingNotes());
+  EXPECT_EQ(s.attempt().notes(), notes);
+}
+
 TEST(WindowAttempts, TheDrivingKeysChooseNothingOnAScreenThatAppearsUnderThem) {
   const fs::path dir = scratch("keys");
   auto made = TrainingSession::create(windowOptions(dir), findAppPaths());

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -29,6 +30,14 @@ inline void key(SDL_Scancode code, bool down, bool repeat = false) {
 inline void tap(SDL_Scancode code) {
   key(code, true);
   key(code, false);
+}
+
+/// Text typed into the window, as SDL delivers it from the keyboard and the input method.
+inline void type(const std::string& text) {
+  SDL_Event e{};
+  e.type = SDL_TEXTINPUT;
+  std::snprintf(e.text.text, sizeof e.text.text, "%s", text.c_str());
+  ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
 }
 
 /// Frames until `done` holds or `seconds` of wall time pass; false on a timeout or the

@@ -3,6 +3,10 @@
 // spent without a pass; the standard asks for a success and the scores it names.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <ostream>
+#include <string>
+
 #include "rcvsim/records/course.h"
 #include "records_support.h"
 
@@ -97,6 +101,14 @@ TEST(Course, AnExerciseIsLockedUntilItsPrerequisiteIsPassedAndClosedWhenItsAttem
 struct BadCourse {
   const char* text;
   const char* expected;  // file:line:column: field: message, as printed
+  // a test's name shows the case by its field, not by its bytes
+  friend void PrintTo(const BadCourse& c, std::ostream* os) {
+    std::string field = c.expected;
+    field = field.substr(0, field.find(": ", field.find("test.toml:") == 0 ? 10 : 0));
+    for (char& ch : field)
+      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    *os << field;
+  }
 };
 
 class BadCourses : public testing::TestWithParam<BadCourse> {};

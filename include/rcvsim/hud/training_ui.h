@@ -36,6 +36,8 @@ enum class UiChoice : uint8_t {
   ShowBriefing,
   Review,
   NextExercise,
+  OpenNotes,
+  SaveNotes,
   Quit
 };
 
@@ -78,6 +80,7 @@ struct SessionInfo {
   bool can_review = true;               ///< whether the end screen offers a review of the attempt
   std::string quit_label = "Quit";      ///< the menus' last entry ("Back to the exercises")
   bool quit_closes_app = true;          ///< Quit closes rcvsim; false: back to the launcher
+  bool can_take_notes = false;          ///< the end screen takes the instructor's notes
 };
 
 /// What the end screen shows of an attempt beside its objectives.
@@ -88,6 +91,8 @@ struct AttemptFigures {
   std::string standard;         ///< how it stands against its exercise's standard, if any
   bool passed = false;          ///< it met that standard
   std::string next_exercise;    ///< the course's next exercise it opened; empty: none
+  std::string notes;            ///< the instructor's notes kept with it
+  std::string typed_notes;      ///< the notes as being typed, while the notes are open
 };
 
 /// The end screen's line of totals ("Time 01:02    Distance 12.3 m    Impacts 2    Resets 0").
@@ -153,6 +158,8 @@ class TrainingUi {
   void reset();
   /// The session's fixed information.
   const SessionInfo& info() const { return info_; }
+  /// Whether the instructor's notes are open: the keyboard types into them.
+  bool typingNotes() const { return overlay_ == Overlay::Notes; }
   /// Updates the device shown (a gamepad plugged in or out).
   void setDevice(std::string device, std::vector<LegendRow> controls);
 
@@ -169,7 +176,7 @@ class TrainingUi {
   /// A menu entry: what it chooses and its label.
   using Entry = std::pair<UiChoice, std::string>;
   /// What the screens show over the phase's own: the briefing again, a quit to confirm.
-  enum class Overlay : uint8_t { None, Briefing, ConfirmQuit };
+  enum class Overlay : uint8_t { None, Briefing, ConfirmQuit, Notes };
 
   UiChoice drawBriefing(const SimSnapshot& snap, const HudLayout& layout, const UiInput& input,
                         bool from_pause);
@@ -177,6 +184,7 @@ class TrainingUi {
   UiChoice drawEndScreen(const SimSnapshot& snap, const HudLayout& layout, const UiInput& input,
                          const AttemptFigures& figures);
   UiChoice drawConfirmQuit(const HudLayout& layout, const UiInput& input);
+  UiChoice drawNotes(const HudLayout& layout, const UiInput& input, const AttemptFigures& figures);
   UiChoice drawMenuButtons(const std::vector<Entry>& entries, const UiInput& input);
   void drawDrivingPanels(SessionPhase phase, const SimSnapshot& snap, const HudLayout& layout);
   void openOverlay(Overlay overlay);
