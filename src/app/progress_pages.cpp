@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "rcvsim/core/files.h"
+#include "records_command.h"
 #include "report.h"
 #include "report_page.h"
 
@@ -59,38 +60,16 @@ Json progressJson(const std::vector<TraineeRecord>& trainees,
   for (const Course& c : courses) course_list.push_back(courseJson(c));
   Json rows = Json::array();
   for (const AttemptRecord& a : attempts) {
-    Json skills = Json::object();
-    for (const auto& [skill, score] : a.skills) skills[skill] = finiteJson(score);
-    Json criteria = Json::array();
-    for (const CriterionScore& c : a.criteria)
-      criteria.push_back({{"metric", c.metric},
-                          {"skill", c.skill},
-                          {"actual", finiteJson(c.actual)},
-                          {"score", finiteJson(c.score)}});
+    Json row = attemptJson(a);
     // the expert run's time, from the attempt's report
-    Json expert_time = nullptr;
+    row["expert_time_s"] = nullptr;
     if (!a.report_json.empty()) {
       const Json report = Json::parse(a.report_json, nullptr, false);
       if (report.is_object() && report.value("expert", Json(nullptr)).is_object())
-        expert_time = report["expert"].value("time_s", Json(nullptr));
+        row["expert_time_s"] = report["expert"].value("time_s", Json(nullptr));
     }
-    rows.push_back({{"id", a.id},
-                    {"trainee", a.trainee},
-                    {"course", a.course},
-                    {"exercise", a.exercise},
-                    {"scenario", a.scenario_name},
-                    {"scenario_file", a.scenario_file},
-                    {"started_at", a.started_at},
-                    {"duration_s", finiteJson(a.duration_s)},
-                    {"result", a.result},
-                    {"score", finiteJson(a.score)},
-                    {"passed", a.passed},
-                    {"skills", skills},
-                    {"criteria", criteria},
-                    {"expert_time_s", expert_time},
-                    {"notes", a.notes},
-                    {"report", a.report_json.empty() ? Json(nullptr)
-                                                     : Json(attemptFolder(a) + "/report.html")}});
+    row["report"] = a.report_json.empty() ? Json(nullptr) : Json(attemptFolder(a) + "/report.html");
+    rows.push_back(std::move(row));
   }
   // where each trainee stands with each exercise, as the launcher and --course decide it
   Json states = Json::object();

@@ -349,31 +349,34 @@ std::string attemptsCsv(const std::vector<AttemptRecord>& attempts) {
   return out;
 }
 
+Json attemptJson(const AttemptRecord& a) {
+  return {{"id", a.id},
+          {"trainee", a.trainee},
+          {"course", a.course},
+          {"exercise", a.exercise},
+          {"scenario_file", a.scenario_file},
+          {"scenario", a.scenario_name},
+          {"scenario_hash", a.scenario_hash},
+          {"vehicle_hash", a.vehicle_hash},
+          {"station", a.station},
+          {"started_at", a.started_at},
+          {"ended_at", a.ended_at},
+          {"duration_s", finiteJson(a.duration_s)},
+          {"result", a.result},
+          {"score", finiteJson(a.score)},
+          {"passed", a.passed},
+          {"skills", skillsJson(a)},
+          {"criteria", criteriaJson(a)},
+          {"notes", a.notes}};
+}
+
 Json recordsJson(const std::vector<TraineeRecord>& trainees,
                  const std::vector<AttemptRecord>& attempts) {
   Json roster = Json::array();
   for (const TraineeRecord& t : trainees)
     roster.push_back({{"name", t.name}, {"added_at", t.added_at}});
   Json rows = Json::array();
-  for (const AttemptRecord& a : attempts)
-    rows.push_back({{"id", a.id},
-                    {"trainee", a.trainee},
-                    {"course", a.course},
-                    {"exercise", a.exercise},
-                    {"scenario_file", a.scenario_file},
-                    {"scenario", a.scenario_name},
-                    {"scenario_hash", a.scenario_hash},
-                    {"vehicle_hash", a.vehicle_hash},
-                    {"station", a.station},
-                    {"started_at", a.started_at},
-                    {"ended_at", a.ended_at},
-                    {"duration_s", finiteJson(a.duration_s)},
-                    {"result", a.result},
-                    {"score", finiteJson(a.score)},
-                    {"passed", a.passed},
-                    {"skills", skillsJson(a)},
-                    {"criteria", criteriaJson(a)},
-                    {"notes", a.notes}});
+  for (const AttemptRecord& a : attempts) rows.push_back(attemptJson(a));
   return {{"schema", "rcvsim-records"},
           {"version", recordsSchemaVersion()},
           {"trainees", roster},

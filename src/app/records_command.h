@@ -21,6 +21,9 @@ const char* recordsUsage();
 
 /// The attempts as CSV: a row each, with its sub-scores, every text cell quoted.
 std::string attemptsCsv(const std::vector<AttemptRecord>& attempts);
+/// One attempt as JSON, its sub-scores and criteria with it (no files): the records export's
+/// and the progress page's rows.
+Json attemptJson(const AttemptRecord& attempt);
 /// The records as JSON (schema "rcvsim-records"): the roster and every attempt with its
 /// sub-scores and criteria.
 Json recordsJson(const std::vector<TraineeRecord>& trainees,

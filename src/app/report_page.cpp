@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <filesystem>
 #include <string_view>
 
 #include "rcvsim/core/files.h"
@@ -13,6 +14,9 @@ namespace {
 
 constexpr std::string_view kChartJsPlaceholder = "/*RCVSIM_CHART_JS*/";
 constexpr std::string_view kReportPlaceholder = "/*RCVSIM_REPORT_JSON*/";
+constexpr std::string_view kChecksPlaceholder = "/*RCVSIM_PAGE_CHECKS_JS*/";
+// the pages' own checks, beside their templates
+constexpr const char* kChecksFile = "page_checks.js";
 constexpr size_t kMaxTemplateBytes = size_t(1) << 20;
 constexpr size_t kMaxChartJsBytes = size_t(8) << 20;
 
@@ -67,10 +71,10 @@ struct Fill {
 
 // every placeholder is found in the template itself, so text already put in (a prop's name that
 // spells a placeholder) is never searched
-std::string filled(std::string_view page, std::array<Fill, 2> fills) {
+std::string filled(std::string_view page, std::array<Fill, 3> fills) {
   std::sort(fills.begin(), fills.end(), [](const Fill& a, const Fill& b) { return a.at < b.at; });
   std::string out;
-  out.reserve(page.size() + fills[0].text.size() + fills[1].text.size());
+  out.reserve(page.size() + fills[0].text.size() + fills[1].text.size() + fills[2].text.size());
   size_t from = 0;
   for (const Fill& fill : fills) {
     out += page.substr(from, fill.at - from);
@@ -93,7 +97,15 @@ Status writeReportPage(const std::string& path, const nlohmann::json& report,
   if (!chart_js) return chart_js.errors();
   if (!fitsInScript(chart_js.value()))
     return Error{chart_js_path, 0, 0, "", "holds </script or <!--, so it cannot be inlined"};
-  for (std::string_view placeholder : {kChartJsPlaceholder, kReportPlaceholder}) {
+  const std::string checks_path =
+      (std::filesystem::path(template_path).parent_path() / kChecksFile).string();
+  Result<std::string> checks = readInput(checks_path, kMaxTemplateBytes, "page checks",
+                                         "it belongs beside the page templates in assets/report/");
+  if (!checks) return checks.errors();
+  if (!fitsInScript(checks.value()))
+    return Error{checks_path, 0, 0, "", "holds </script or <!--, so it cannot be inlined"};
+  for (std::string_view placeholder :
+       {kChartJsPlaceholder, kReportPlaceholder, kChecksPlaceholder}) {
     if (page->find(placeholder) == std::string::npos)
       return Error{template_path, 0, 0, "",
                    "has no " + std::string(placeholder) + "; it is not the report page template"};
@@ -102,7 +114,8 @@ Status writeReportPage(const std::string& path, const nlohmann::json& report,
   return writeFileAtomically(
       path, filled(page.value(),
                    {Fill{page->find(kChartJsPlaceholder), kChartJsPlaceholder, chart_js.value()},
-                    Fill{page->find(kReportPlaceholder), kReportPlaceholder, json}}));
+                    Fill{page->find(kReportPlaceholder), kReportPlaceholder, json},
+                    Fill{page->find(kChecksPlaceholder), kChecksPlaceholder, checks.value()}}));
 }
 
 }  // namespace rcvsim

@@ -10,7 +10,8 @@
 namespace rcvsim {
 
 /// Writes the self-contained report page for `report` (report.json's content) to `path`:
-/// the template with Chart.js and the data inlined.
+/// the template with Chart.js, the pages' checks (page_checks.js beside the template) and the
+/// data inlined.
 Status writeReportPage(const std::string& path, const nlohmann::json& report,
                        const std::string& template_path, const std::string& chart_js_path);
 

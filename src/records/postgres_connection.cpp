@@ -22,12 +22,6 @@ class PostgresConnection final : public SqlConnection {
   PostgresConnection(PGconn* db, std::string url) : db_(db), where_(shownUrl(url)) {}
   ~PostgresConnection() override { PQfinish(db_); }
 
-  Status exec(const std::string& sql, const std::vector<SqlValue>& params) override {
-    Result<std::vector<SqlRow>> rows = query(sql, params);
-    if (!rows) return rows.errors();
-    return Ok{};
-  }
-
   Result<std::vector<SqlRow>> query(const std::string& sql,
                                     const std::vector<SqlValue>& params) override {
     std::vector<std::string> texts(params.size());

@@ -30,8 +30,12 @@ enum class SqlDialect { Sqlite, Postgres };
 class SqlConnection {
  public:
   virtual ~SqlConnection() = default;
-  /// Runs a statement that returns no rows.
-  virtual Status exec(const std::string& sql, const std::vector<SqlValue>& params = {}) = 0;
+  /// Runs a statement whose rows, if any, are not wanted.
+  Status exec(const std::string& sql, const std::vector<SqlValue>& params = {}) {
+    Result<std::vector<SqlRow>> rows = query(sql, params);
+    if (!rows) return rows.errors();
+    return Ok{};
+  }
   /// Runs a query and returns its rows.
   virtual Result<std::vector<SqlRow>> query(const std::string& sql,
                                             const std::vector<SqlValue>& params = {}) = 0;

@@ -29,12 +29,6 @@ class SqliteConnection final : public SqlConnection {
   SqliteConnection(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
   ~SqliteConnection() override { sqlite3_close_v2(db_); }
 
-  Status exec(const std::string& sql, const std::vector<SqlValue>& params) override {
-    Result<std::vector<SqlRow>> rows = query(sql, params);
-    if (!rows) return rows.errors();
-    return Ok{};
-  }
-
   Result<std::vector<SqlRow>> query(const std::string& sql,
                                     const std::vector<SqlValue>& params) override {
     sqlite3_stmt* statement = nullptr;

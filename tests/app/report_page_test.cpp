@@ -375,7 +375,7 @@ TEST(ReportPage, AScriptThatThrowsIsCountedAsAnError) {
   EXPECT_NE(status["text"].find("planted"), std::string::npos) << status["text"];
 }
 
-TEST(ReportPage, AMissingTemplateOrChartJsIsAnErrorNamingTheFile) {
+TEST(ReportPage, AMissingTemplateChartJsOrPageChecksIsAnErrorNamingTheFile) {
   const fs::path dir = scratch("missing");
   const std::string page = (dir / "report.html").string();
   const std::string no_template = (dir / "no_template.html").string();
@@ -389,6 +389,14 @@ TEST(ReportPage, AMissingTemplateOrChartJsIsAnErrorNamingTheFile) {
   EXPECT_NE(without_chart.describeErrors().find(no_chart), std::string::npos);
   EXPECT_NE(without_chart.describeErrors().find("install libjs-chart.js"), std::string::npos)
       << without_chart.describeErrors();
+  // a template copied away from the checks it inlines
+  fs::copy_file(kTemplate, dir / "report_template.html");
+  const Status without_checks =
+      writeReportPage(page, sampleReport(), (dir / "report_template.html").string(), kChartJs);
+  ASSERT_FALSE(without_checks.ok());
+  EXPECT_NE(without_checks.describeErrors().find((dir / "page_checks.js").string()),
+            std::string::npos)
+      << without_checks.describeErrors();
   EXPECT_FALSE(fs::exists(page));
 }
 

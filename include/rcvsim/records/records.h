@@ -33,7 +33,7 @@ struct AttemptRecord {
   std::string scenario_hash;  ///< of the scenario file's text as it ran (16 hex digits)
   std::string vehicle_hash;   ///< of the vehicle file's text as it ran
   std::string station;        ///< the machine it ran on
-  std::string started_at;     ///< UTC, ISO 8601 ("2026-12-24T18:49:55Z")
+  std::string started_at;     ///< UTC, ISO 8601 ("2026-12-24T18:49:55.042Z")
   std::string ended_at;       ///< UTC, ISO 8601
   double duration_s = 0.0;    ///< simulated time (s)
   std::string result;         ///< success, failure, time-out, aborted, abandoned or stopped
@@ -101,7 +101,7 @@ std::string traineeNameProblem(const std::string& name);
 std::string newUuid();
 /// This machine's name, which the records keep of each attempt made on it.
 std::string stationName();
-/// Now in UTC as ISO 8601, to the second ("2026-12-24T18:49:55Z").
+/// Now in UTC as ISO 8601, to the millisecond ("2026-12-24T18:49:55.042Z").
 std::string utcNow();
 
 }  // namespace rcvsim
