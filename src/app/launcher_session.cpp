@@ -92,6 +92,8 @@ Result<std::unique_ptr<LauncherSession>> LauncherSession::create(const AppOption
     window.width = s->settings_.width, window.height = s->settings_.height;
   window.volume = s->settings_.volume;
   window.mute = s->settings_.mute || options.mute;
+  if (options.quality == AppOptions{}.quality)
+    window.quality = renderQualityOf(s->settings_.quality).value_or(RenderQuality::High);
   s->options_ = window;
   Result<Display> display = openDisplay(s->options_, paths, true, s->bindings_, "rcvsim");
   if (!display) return display.errors();
@@ -242,6 +244,10 @@ void LauncherSession::apply(const LauncherAction& action) {
       break;
     case Kind::SaveSettings:
       settings_ = action.settings;
+      // the exercises from now on: the sound and the views; the window's size from the next start
+      options_.volume = settings_.volume;
+      options_.mute = settings_.mute;
+      options_.quality = renderQualityOf(settings_.quality).value_or(options_.quality);
       if (Status saved = saveSettings(settingsPath(), settings_); !saved)
         message_ = saved.describeErrors();
       if (display_.input) display_.input->armMenu();
@@ -262,8 +268,6 @@ void LauncherSession::startExercise(const Course* course, const Exercise* exerci
   context.records = records_;
   AppOptions options = options_;
   options.trainee = trainee_;
-  options.volume = settings_.volume;
-  options.mute = settings_.mute;
   if (exercise) {
     for (const auto& c : courses_)
       if (c.get() == course) context.course = c;

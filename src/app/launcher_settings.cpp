@@ -6,6 +6,7 @@
 
 #include "rcvsim/core/files.h"
 #include "rcvsim/core/toml_reader.h"
+#include "rcvsim/render/render_quality.h"
 
 namespace rcvsim {
 
@@ -37,6 +38,8 @@ Result<LauncherSettings> loadSettings(const std::string& path) {
   root.boolean("mute", settings.mute);
   root.integer("width", settings.width, 320, 7680);
   root.integer("height", settings.height, 240, 4320);
+  root.string("quality", settings.quality);
+  if (!renderQualityOf(settings.quality)) root.fail("quality", "is low, medium or high");
   root.finish();
   if (!errors.empty()) return errors;
   return settings;
@@ -48,8 +51,8 @@ Status saveSettings(const std::string& path, const LauncherSettings& s) {
   char text[256];
   std::snprintf(text, sizeof text,
                 "# rcvsim's launcher settings, as its Settings screen keeps them\n"
-                "volume = %.2f\nmute = %s\nwidth = %d\nheight = %d\n",
-                s.volume, s.mute ? "true" : "false", s.width, s.height);
+                "volume = %.2f\nmute = %s\nwidth = %d\nheight = %d\nquality = \"%s\"\n",
+                s.volume, s.mute ? "true" : "false", s.width, s.height, s.quality.c_str());
   return writeFileAtomically(path, text);
 }
 

@@ -1,5 +1,6 @@
 // The launcher's settings, kept between runs in $XDG_CONFIG_HOME/rcvsim/settings.toml
-// (~/.config/rcvsim/settings.toml): the volume, the sound at the start and the window's size.
+// (~/.config/rcvsim/settings.toml): the volume, the sound at the start, the window's size and
+// the views' quality.
 #pragma once
 
 #include <string>

@@ -21,6 +21,7 @@ bool parseNumber(const std::string& text, T& out) {
 const char* appUsage() {
   return "usage: rcvsim [--scenario FILE] [--headless | --no-render] [--seconds S] [--size WxH]\n"
          "              [--fps F] [--audio-wav FILE] [--volume V] [--mute] [--bindings FILE]\n"
+         "              [--quality low|medium|high]\n"
          "              [--autopilot flipflop|none|script:FILE] [--screenshot FILE.png]\n"
          "              [--vehicle FILE] [--seed N] [--step-hz HZ] [--json FILE]\n"
          "              [--junit FILE] [--report DIR] [--record FILE | --replay FILE]\n"
@@ -95,6 +96,12 @@ const Flag kFlags[] = {
     {"-h", false, [](AppOptions& o, const std::string&) { return o.help = true, std::string(); }},
     {"--mute", false,
      [](AppOptions& o, const std::string&) { return o.mute = true, std::string(); }},
+    {"--quality", true,
+     [](AppOptions& o, const std::string& v) {
+       const std::optional<RenderQuality> quality = renderQualityOf(v);
+       if (quality) o.quality = *quality;
+       return quality ? std::string() : std::string("is low, medium or high");
+     }},
     {"--size", true,
      [](AppOptions& o, const std::string& v) {
        const size_t x = v.find('x');

@@ -247,6 +247,7 @@ void Review::present(bool with_controls) {
     state.marks = t.marks;
     state.readout = readoutAt(t.assessment, t.cursor);
     state.title = title_;
+    state.notes = notes_;
     command = drawReviewControls(state, renderer.layout());
   }
   renderer.render(snap, hud, screens_.ui());

@@ -50,6 +50,8 @@ class Review {
                                                 const Recording& recording, std::string title,
                                                 std::optional<double> frame_dt,
                                                 const ReviewSettings& settings = {});
+  /// Shows the instructor's notes on the attempt with its timeline.
+  void setNotes(std::string notes) { notes_ = std::move(notes); }
   /// One window frame: the reviewer's keys and pointer, the cursor, the frame drawn. False once
   /// the reviewer leaves (Escape, Q, or the window closed: see windowClosed()).
   bool frame();
@@ -72,6 +74,7 @@ class Review {
 
   Screens& screens_;
   std::string title_;
+  std::string notes_;
   Recording recording_;
   AttemptPlan plan_;
   std::unique_ptr<Attempt> attempt_;

@@ -1,11 +1,32 @@
 #include <chrono>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "interrupt.h"
+#include "rcvsim/core/files.h"
 #include "review.h"
 #include "summary.h"
 
 namespace rcvsim {
+
+namespace {
+
+// the instructor's notes in the report.json beside a recording, as a report folder has them
+std::string notesBeside(const std::string& recording) {
+  const std::filesystem::path report =
+      std::filesystem::path(recording).parent_path() / "report.json";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(report, ec)) return "";
+  Result<std::string> text = readFileLimited(report.string(), size_t(64) << 20, "report");
+  if (!text) return "";
+  const nlohmann::json parsed = nlohmann::json::parse(text.value(), nullptr, false);
+  return parsed.is_object() && parsed.value("notes", nlohmann::json()).is_string()
+             ? parsed["notes"].get<std::string>()
+             : "";
+}
+
+}  // namespace
 
 Result<std::unique_ptr<ReviewSession>> ReviewSession::create(const AppOptions& options,
                                                              const AppPaths& paths) {
@@ -34,6 +55,7 @@ Result<std::unique_ptr<ReviewSession>> ReviewSession::create(const AppOptions& o
       Review::create(*s.screens_, s.scenario_, s.recording_, title, frame_dt);
   if (!review) return review.errors();
   s.review_ = std::move(review).value();
+  s.review_->setNotes(notesBeside(*options.replay_path));
   // the views draw the replayed simulation's world: its terrain, shapes and plants are fixed
   if (Status views = s.screens_->openViews(paths, s.review_->attempt().simulation()); !views)
     return views.errors();

@@ -174,6 +174,7 @@ Status Screens::openViews(const AppPaths& paths, const Simulation& sim) {
   settings.height = options_.height;
   settings.assets_dir = paths.assets + "/models";
   applyScenarioLook(scenario_, settings);
+  applyQuality(settings, options_.quality);
   const SimulationDef& def = sim.def();
   Result<std::unique_ptr<Renderer>> built =
       Renderer::create(*context_, settings, sim.terrain(), def.vehicle,

@@ -290,6 +290,7 @@ void TrainingSession::startReview() {
     return;
   }
   review_ = std::move(review).value();
+  review_->setNotes(attempt_->notes());
 }
 
 int TrainingSession::finish(const AppPaths& paths) {

@@ -224,11 +224,15 @@ LauncherAction LauncherUi::drawSettings(const LauncherView& view, const UiInput&
   std::snprintf(window, sizeof window, "Window: %d x %d (from the next start)", editing_.width,
                 editing_.height);
   const std::vector<std::string> labels = {
-      volume, std::string("Sound at the start: ") + (editing_.mute ? "off" : "on"), window,
-      "Save and go back", "Back without saving"};
+      volume,
+      std::string("Sound at the start: ") + (editing_.mute ? "off" : "on"),
+      window,
+      "Quality: " + editing_.quality + " (terrain detail, dust, the small views' reach)",
+      "Save and go back",
+      "Back without saving"};
   ImGui::TextColored(ImColor(ui::kDim), "Input bindings: %s", view.bindings.c_str());
   const int chosen = ui::menuButtons(cursor_, labels, input);
-  if (input.back || chosen == 4) {
+  if (input.back || chosen == 5) {
     open(Screen::Home);
     return {};
   }
@@ -248,7 +252,12 @@ LauncherAction LauncherUi::drawSettings(const LauncherView& view, const UiInput&
       editing_.height = kWindowSizes[next].second;
       break;
     }
-    case 3: {
+    case 3:  // down a step, and round to the top
+      editing_.quality = editing_.quality == "high"     ? "medium"
+                         : editing_.quality == "medium" ? "low"
+                                                        : "high";
+      break;
+    case 4: {
       open(Screen::Home);
       LauncherAction action;
       action.kind = Kind::SaveSettings;

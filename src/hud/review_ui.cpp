@@ -116,6 +116,7 @@ ReviewCommand drawReviewControls(const ReviewState& s, const HudLayout& layout) 
     ImGui::TextColored(ImColor(ui::kWarning), "REVIEW");
     ImGui::SameLine();
     ImGui::TextUnformatted(s.title.c_str());
+    if (!s.notes.empty()) ImGui::TextWrapped("Instructor's notes: %s", s.notes.c_str());
     const ReviewCommand seek = timeBar(s, ImGui::GetContentRegionAvail().x);
     const ReviewCommand pressed = buttons(s);
     readout(s);

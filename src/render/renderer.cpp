@@ -940,4 +940,36 @@ const HudLayout& Renderer::layout() const {
   return impl_->layout;
 }
 
+std::optional<RenderQuality> renderQualityOf(const std::string& name) {
+  for (RenderQuality q : {RenderQuality::Low, RenderQuality::Medium, RenderQuality::High})
+    if (name == renderQualityName(q)) return q;
+  return std::nullopt;
+}
+
+const char* renderQualityName(RenderQuality quality) {
+  switch (quality) {
+    case RenderQuality::Low:
+      return "low";
+    case RenderQuality::Medium:
+      return "medium";
+    case RenderQuality::High:
+      return "high";
+  }
+  return "high";
+}
+
+void applyQuality(RendererSettings& settings, RenderQuality quality) {
+  // the three costs that grow with the scene: the terrain's triangles (its LOD follows the
+  // error allowed on screen), the dust's blended fragments, and what the five small windows
+  // draw out to their far plane; by Low, Medium, High
+  struct Level {
+    double pixel_error, dust_share, small_view_far_m;
+  };
+  constexpr Level kLevels[] = {{4.0, 1.0 / 3.0, 40.0}, {2.0, 2.0 / 3.0, 60.0}, {1.0, 1.0, 80.0}};
+  const Level& level = kLevels[static_cast<int>(quality)];
+  settings.terrain_pixel_error = level.pixel_error;
+  settings.dust_overdraw = RendererSettings{}.dust_overdraw * level.dust_share;
+  settings.small_view_far = level.small_view_far_m;
+}
+
 }  // namespace rcvsim

@@ -1,7 +1,8 @@
 # the app's own parts (option parsing) and the executable as its users run it
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp score_test.cpp report_page_test.cpp
-                                review_test.cpp hostile_input_test.cpp one_verdict_test.cpp records_app_test.cpp)
+                                review_test.cpp hostile_input_test.cpp one_verdict_test.cpp records_app_test.cpp
+                                launcher_settings_test.cpp)
 target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
                                                nlohmann_json::nlohmann_json)
 target_include_directories(rcvsim_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
@@ -46,3 +47,5 @@ add_test(NAME launcher_walk_xvfb
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:rcvsim_keyboard_walks>
                  --gtest_filter=LauncherWalk.*)
 set_tests_properties(launcher_walk_xvfb PROPERTIES TIMEOUT 300)
+# the walks drive in real time against the wall clock: never two at once on two cores
+set_tests_properties(keyboard_walks_xvfb launcher_walk_xvfb PROPERTIES RESOURCE_LOCK real_time_walk)

@@ -71,13 +71,13 @@ inline void carefulKeys(Keys& keys, const ControlFrame& wish, const SimSnapshot&
   if (wish.buttons & kButtonCarry) tap(SDL_SCANCODE_E);
   const double pace = std::min(std::abs(wish.throttle) * kTopSpeed[int(v.gear)],
                                kCarefulShare * limitInForce(snap));
-  // the speed the next frame will show if it keeps gaining as it did since the last: a driver
-  // eases off before the pace, and on a slow machine, whose frames are far apart, earlier
+  // the speed two frames on if it keeps gaining as it did since the last frame (the throttle
+  // takes about a frame to ramp down once let go): a driver eases off before the pace, and on a
+  // slow machine, whose frames are far apart, earlier
   const double speed = v.ground_speed;
   const double gain = speed - std::exchange(memory.last_speed, speed);
-  keys.hold(SDL_SCANCODE_W, wish.throttle > 0.05 && std::max(speed, speed + gain) < pace);
-  keys.hold(SDL_SCANCODE_S, wish.throttle < -0.05 && std::max(-speed, -speed - gain) < pace);
-
+  keys.hold(SDL_SCANCODE_W, wish.throttle > 0.05 && std::max(speed, speed + 2 * gain) < pace);
+  keys.hold(SDL_SCANCODE_S, wish.throttle < -0.05 && std::max(-speed, -speed - 2 * gain) < pace);
   keys.hold(SDL_SCANCODE_A, wish.steering < -0.2);
   keys.hold(SDL_SCANCODE_D, wish.steering > 0.2);
 }

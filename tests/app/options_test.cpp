@@ -65,7 +65,7 @@ TEST(AppOptions, ReadsEveryFlagAndItsValue) {
 TEST(AppOptions, BadValuesAreReportedWithTheirFlag) {
   const Result<AppOptions> r =
       parse({"--size", "100x100", "--fps", "0", "--seconds", "-3", "--step-hz", "5", "--seed", "-1",
-             "--autopilot", "flipflp", "--volume", "2", "--bogus"});
+             "--autopilot", "flipflp", "--volume", "2", "--quality", "ultra", "--bogus"});
   ASSERT_FALSE(r.ok());
   EXPECT_NE(errorFor(r, "--size").find("160x90"), std::string::npos);
   EXPECT_NE(errorFor(r, "--fps").find("[1, 240]"), std::string::npos);
@@ -74,7 +74,25 @@ TEST(AppOptions, BadValuesAreReportedWithTheirFlag) {
   EXPECT_NE(errorFor(r, "--seed").find("non-negative"), std::string::npos);
   EXPECT_NE(errorFor(r, "--autopilot").find("flipflp"), std::string::npos);
   EXPECT_NE(errorFor(r, "--volume").find("[0, 1]"), std::string::npos);
+  EXPECT_NE(errorFor(r, "--quality").find("is low, medium or high"), std::string::npos);
   EXPECT_NE(errorFor(r, "--bogus").find("unknown option"), std::string::npos);
+}
+
+TEST(AppOptions, QualityAndTheTraineesFlags) {
+  const Result<AppOptions> r = parse({"--quality", "medium", "--trainee", "Ana Kovač", "--course",
+                                      "c.toml", "--exercise", "gap", "--records", "r.db"});
+  ASSERT_TRUE(r.ok()) << r.describeErrors();
+  EXPECT_EQ(r->quality, RenderQuality::Medium);
+  EXPECT_EQ(r->trainee, "Ana Kovač");
+  EXPECT_EQ(r->course_path, "c.toml");
+  EXPECT_EQ(r->exercise, "gap");
+  EXPECT_EQ(r->records, "r.db");
+  EXPECT_EQ(parse({})->quality, RenderQuality::High);
+  EXPECT_NE(errorFor(parse({"--exercise", "gap"}), "--exercise").find("needs --course"),
+            std::string::npos);
+  EXPECT_NE(errorFor(parse({"--trainee", "Ana", "--replay", "x.rec"}), "--trainee")
+                .find("a replay or a review is not one"),
+            std::string::npos);
 }
 
 TEST(AppOptions, AHugeValueOrFlagIsEchoedByItsStartOnly) {

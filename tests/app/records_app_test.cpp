@@ -153,8 +153,7 @@ TEST_F(RecordsApp, TheXapiExportHasTheFieldsALearningRecordStoreRequires) {
   ASSERT_EQ(statements.size(), 2u);
   const std::regex uuid("^[0-9a-f]{8}-[0-9a-f]{4}-4[0-9a-f]{3}-[89ab][0-9a-f]{3}-[0-9a-f]{12}$");
   const std::regex duration("^PT([0-9]+M)?[0-9]+(\\.[0-9]+)?S$");
-  const std::regex timestamp(
-      "^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}\\.[0-9]{3}Z$");
+  const std::regex timestamp("^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}\\.[0-9]{3}Z$");
   for (const json& s : statements) {
     EXPECT_TRUE(std::regex_match(s["id"].get<std::string>(), uuid)) << s["id"];
     EXPECT_EQ(s["actor"]["objectType"], "Agent");

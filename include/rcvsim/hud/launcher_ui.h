@@ -36,10 +36,11 @@ struct LauncherScenario {
 
 /// The settings the launcher changes, kept between runs.
 struct LauncherSettings {
-  double volume = 1.0;  ///< master volume 0..1
-  bool mute = false;    ///< start muted
-  int width = 1280;     ///< the window's width (px), from the next start
-  int height = 720;     ///< its height (px)
+  double volume = 1.0;           ///< master volume 0..1
+  bool mute = false;             ///< start muted
+  int width = 1280;              ///< the window's width (px), from the next start
+  int height = 720;              ///< its height (px)
+  std::string quality = "high";  ///< the views' detail: "low", "medium" or "high"
 };
 
 /// What the launcher shows.

@@ -35,6 +35,7 @@ struct ReviewState {
   std::vector<ReviewMark> marks;  ///< the run's events, in time order
   ReviewReadout readout;          ///< the figures at the cursor
   std::string title;              ///< the scenario's name and the recording's file
+  std::string notes;              ///< the instructor's notes on the attempt; empty: none
 };
 
 /// What the reviewer asked for this frame.

@@ -16,6 +16,7 @@
 #include "rcvsim/hud/hud.h"
 #include "rcvsim/render/gl_context.h"
 #include "rcvsim/render/image.h"
+#include "rcvsim/render/render_quality.h"
 #include "rcvsim/render/ui_layer.h"
 #include "rcvsim/render/video_link.h"
 #include "rcvsim/render/view_pose.h"
@@ -48,6 +49,9 @@ struct RendererSettings {
   /// may send it smaller still when its budget is short.
   int feed_width = 640;
 };
+
+/// Sets the settings' terrain detail, dust and small windows' reach for `quality`.
+void applyQuality(RendererSettings& settings, RenderQuality quality);
 
 /// What stands still for a whole run: the shapes and models bodies are drawn with, how the
 /// ground is painted and what grows on it.
