@@ -115,6 +115,11 @@ Result<std::vector<Course>> coursesOf(const RecordsOptions& o, const AppPaths& p
   return courses;
 }
 
+// "1 attempt", "3 attempts"
+std::string counted(size_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
 std::string shortId(const std::string& id) {
   return id.substr(0, 8);
 }
@@ -127,8 +132,9 @@ int list(RecordStore& store, const RecordsOptions& o, const AppPaths& paths) {
   if (!attempts) return printErrors(attempts.errors());
   Result<std::vector<Course>> courses = coursesOf(o, paths);
   if (!courses) return printErrors(courses.errors());
-  std::printf("records      %s (schema %d): %zu trainees, %zu attempts", store.where().c_str(),
-              recordsSchemaVersion(), trainees->size(), attempts->size());
+  std::printf("records      %s (schema %d): %s, %s", store.where().c_str(), recordsSchemaVersion(),
+              counted(trainees->size(), "trainee").c_str(),
+              counted(attempts->size(), "attempt").c_str());
   if (store.waiting()) std::printf(", %zu waiting for the server", store.waiting());
   std::printf("\n");
   for (const TraineeRecord& t : trainees.value()) {
@@ -136,8 +142,8 @@ int list(RecordStore& store, const RecordsOptions& o, const AppPaths& paths) {
     std::vector<AttemptRecord> theirs;
     for (const AttemptRecord& a : attempts.value())
       if (a.trainee == t.name) theirs.push_back(a);
-    std::printf("\ntrainee      %s (since %s): %zu attempts\n", t.name.c_str(), t.added_at.c_str(),
-                theirs.size());
+    std::printf("\ntrainee      %s (since %s): %s\n", t.name.c_str(), t.added_at.c_str(),
+                counted(theirs.size(), "attempt").c_str());
     for (const AttemptRecord& a : theirs)
       std::printf("  %s  %-8s  %-28s  %-9s  %5.1f  %-10s  %s\n", a.started_at.c_str(),
                   shortId(a.id).c_str(),
@@ -206,8 +212,8 @@ int exportRecords(RecordStore& store, const RecordsOptions& o) {
     printErrors(s.errors());
     return kExitError;
   }
-  std::printf("exported     %zu attempts as %s to %s\n", attempts->size(), o.format.c_str(),
-              o.out.c_str());
+  std::printf("exported     %s as %s to %s\n", counted(attempts->size(), "attempt").c_str(),
+              o.format.c_str(), o.out.c_str());
   return kExitSuccess;
 }
 
@@ -224,8 +230,9 @@ int report(RecordStore& store, const RecordsOptions& o, const AppPaths& paths) {
     printErrors(s.errors());
     return kExitError;
   }
-  std::printf("progress     %s/index.html: %zu trainees, %zu attempts\n", o.out.c_str(),
-              trainees->size(), attempts->size());
+  std::printf("progress     %s/index.html: %s, %s\n", o.out.c_str(),
+              counted(trainees->size(), "trainee").c_str(),
+              counted(attempts->size(), "attempt").c_str());
   return kExitSuccess;
 }
 
@@ -274,7 +281,8 @@ int deleteTrainee(RecordStore& store, const RecordsOptions& o) {
                    [&](const TraineeRecord& t) { return t.name == o.trainee; }))
     return printErrors({Error{"", 0, 0, "--trainee", quote(o.trainee) + " is not on the roster"}});
   if (Status s = store.deleteTrainee(o.trainee); !s) return printErrors(s.errors());
-  std::printf("deleted      %s and %zu attempts\n", o.trainee.c_str(), theirs->size());
+  std::printf("deleted      %s and %s of theirs\n", o.trainee.c_str(),
+              counted(theirs->size(), "attempt").c_str());
   return kExitSuccess;
 }
 

@@ -1,9 +1,9 @@
 // A fresh install as a new trainee meets it, in the window under Xvfb and by keyboard only: the
 // launcher opens on the sign-in screen (nobody on the roster), the trainee adds themselves by
 // typing their name, starts the course's first exercise from the launcher, passes it driving
-// carefully, sees the next exercise offered on the end screen, goes back to the launcher and
-// finds the second exercise open; `rcvsim records list` shows that attempt with the score its
-// report.json has.
+// carefully in the low gear its briefing advises, sees the next exercise offered on the end screen,
+// goes back to the launcher and finds the second exercise open; `rcvsim records list` shows that
+// attempt with the score its report.json has.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -72,6 +72,10 @@ TEST(LauncherWalk, ANewTraineeSignsInPassesTheFirstExerciseAndSeesTheSecondOpen)
   Result<std::vector<PlanLeg>> legs =
       readPlan(std::string(RCVSIM_SOURCE_DIR) + "/tests/scenario/plans/training_yard.toml");
   ASSERT_TRUE(legs.ok()) << legs.describeErrors();
+  // the yard's briefing advises the low gear, which tops out at 2.5 km/h, below its 4.5 km/h
+  // limit: a trainee who follows it walks the yard flat out in it (and a slow machine, whose
+  // frames come far apart, cannot push them past the limit)
+  for (PlanLeg& leg : legs.value()) leg.gear = Gear::Low, leg.throttle = 1.0;
   PlanDriver plan(legs.value());
   test::driveToTheEnd(yard, plan, true);
   ASSERT_EQ(yard.phase(), SessionPhase::Ended);

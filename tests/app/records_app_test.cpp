@@ -229,7 +229,7 @@ TEST_F(RecordsApp, CsvImportNotesAndDeleteWorkAsAnInstructorUsesThem) {
   // deleting a trainee takes theirs only
   const AppRun deleted = records({"delete", "--trainee", "Bo Li"});
   EXPECT_EQ(deleted.exit, 0) << deleted.output;
-  EXPECT_NE(deleted.output.find("deleted      Bo Li and 1 attempts"), std::string::npos);
+  EXPECT_NE(deleted.output.find("deleted      Bo Li and 1 attempt of theirs"), std::string::npos);
   all = exportJson();
   ASSERT_EQ(all["attempts"].size(), 1u);
   EXPECT_EQ(all["trainees"].size(), 1u);

@@ -34,21 +34,31 @@ class TestServer {
  public:
   explicit TestServer(const fs::path& dir) : dir_(dir), bin_(postgresBin()) {
     port_ = 20000 + int(getpid() % 20000);
+    // a Unix socket's path has at most 107 bytes: the socket goes in a short folder of its own
+    char socket_dir[] = "/tmp/rcvsim-pg-XXXXXX";
+    if (mkdtemp(socket_dir)) socket_dir_ = socket_dir;
   }
-  ~TestServer() { stop(); }
+  ~TestServer() {
+    stop();
+    std::error_code ec;
+    if (!socket_dir_.empty()) fs::remove_all(socket_dir_, ec);
+  }
 
   bool init() {
     if (bin_.empty()) return false;
     fs::create_directories(dir_);
+    if (socket_dir_.empty()) return false;
     if (geteuid() == 0) {
       const passwd* pg = getpwnam("postgres");
-      if (!pg || chown(dir_.c_str(), pg->pw_uid, pg->pw_gid) != 0) return false;
+      if (!pg || chown(dir_.c_str(), pg->pw_uid, pg->pw_gid) != 0 ||
+          chown(socket_dir_.c_str(), pg->pw_uid, pg->pw_gid) != 0)
+        return false;
     }
     return run({bin_ + "/initdb", "-D", (dir_ / "data").string(), "-A", "trust", "-U", "postgres",
                 "--no-sync"}) == 0;
   }
   bool start() {
-    const std::string options = "-k " + dir_.string() + " -c listen_addresses='' -p " +
+    const std::string options = "-k " + socket_dir_ + " -c listen_addresses='' -p " +
                                 std::to_string(port_) + " -c fsync=off";
     return run({bin_ + "/pg_ctl", "-D", (dir_ / "data").string(), "-o", options, "-l",
                 (dir_ / "server.log").string(), "-w", "-t", "60", "start"}) == 0 &&
@@ -60,7 +70,7 @@ class TestServer {
     running_ = false;
   }
   std::string url() const {
-    return "postgresql:///postgres?host=" + dir_.string() + "&port=" + std::to_string(port_) +
+    return "postgresql:///postgres?host=" + socket_dir_ + "&port=" + std::to_string(port_) +
            "&user=postgres";
   }
   std::string log() const {
@@ -82,6 +92,7 @@ class TestServer {
   }
 
   fs::path dir_;
+  std::string socket_dir_;  ///< where the server's socket is
   std::string bin_;
   int port_ = 0;
   bool running_ = false;
