@@ -24,21 +24,10 @@ constexpr size_t kMaxTypedBytes = 64;
 // the launcher waits this long between frames: it shows menus, it need not spin (ms)
 constexpr int kFrameMs = 16;
 
-std::vector<std::string> tomlFiles(const std::string& folder) {
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
-    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 std::string detailOf(const ExerciseProgress& p) {
   char text[96] = "";
   if (p.state == ExerciseState::Locked) {
-    std::string first;
-    for (const std::string& r : p.exercise->prerequisites) first += (first.empty() ? "" : ", ") + r;
-    return "pass " + first + " first";
+    return "pass " + prerequisitesText(*p.exercise) + " first";
   }
   if (p.best_score)
     std::snprintf(text, sizeof text, "best %.0f, %d attempt%s", *p.best_score, p.attempts,
@@ -65,14 +54,14 @@ Result<std::unique_ptr<LauncherSession>> LauncherSession::create(const AppOption
   s->records_ = std::move(records).value();
   const std::vector<std::string> course_files = options.course_path
                                                     ? std::vector<std::string>{*options.course_path}
-                                                    : tomlFiles(paths.courses);
+                                                    : tomlFilesIn(paths.courses);
   for (const std::string& file : course_files) {
     Result<Course> course = loadRunCourse(file, paths);
     if (!course) return course.errors();
     s->courses_.push_back(std::make_shared<const Course>(std::move(course).value()));
   }
-  std::vector<std::string> scenarios = tomlFiles(paths.scenarios);
-  const std::vector<std::string> lanes = tomlFiles(paths.scenarios + "/proving_ground");
+  std::vector<std::string> scenarios = tomlFilesIn(paths.scenarios);
+  const std::vector<std::string> lanes = tomlFilesIn(paths.scenarios + "/proving_ground");
   scenarios.insert(scenarios.end(), lanes.begin(), lanes.end());
   for (const std::string& file : scenarios) {
     Result<Scenario> scenario = loadScenario(file, paths.assets);
@@ -99,6 +88,7 @@ Result<std::unique_ptr<LauncherSession>> LauncherSession::create(const AppOption
   if (!display) return display.errors();
   s->display_ = std::move(display).value();
   s->display_.launcher = true;
+  s->readRecords();
   if (!options.trainee.empty()) s->signIn(options.trainee);
   std::printf("launcher     records in %s, %zu course(s), %zu scenarios\n",
               s->records_->where().c_str(), s->courses_.size(), s->scenarios_.size());
@@ -133,31 +123,39 @@ std::vector<AttemptRecord> LauncherSession::attemptsOf(const std::string& traine
   return std::move(theirs).value();
 }
 
+// the roster and where the trainee stands with each course: read from the records when they
+// change (a sign-in, an exercise's end), not every frame
+void LauncherSession::readRecords() {
+  roster_.clear();
+  if (Result<std::vector<TraineeRecord>> roster = records_->trainees())
+    for (const TraineeRecord& t : roster.value()) roster_.push_back(t.name);
+  courses_shown_.clear();
+  if (trainee_.empty()) return;
+  const std::vector<AttemptRecord> theirs = attemptsOf(trainee_);
+  for (const auto& course : courses_) {
+    LauncherCourse c{course->name, course->description, {}};
+    // courseProgress lists the exercises module by module, as they are walked here
+    const std::vector<ExerciseProgress> progress = courseProgress(*course, theirs);
+    auto p = progress.begin();
+    for (const CourseModule& m : course->modules)
+      for (size_t i = 0; i < m.exercises.size(); ++i, ++p)
+        c.exercises.push_back({p->exercise->id, p->exercise->name, m.name,
+                               exerciseStateName(p->state), detailOf(*p)});
+    courses_shown_.push_back(std::move(c));
+  }
+}
+
 LauncherView LauncherSession::view() const {
   LauncherView v;
-  if (Result<std::vector<TraineeRecord>> roster = records_->trainees())
-    for (const TraineeRecord& t : roster.value()) v.roster.push_back(t.name);
+  v.roster = roster_;
   v.trainee = trainee_;
   v.records = records_->where();
+  v.courses = courses_shown_;
   v.scenarios = scenarios_;
   v.settings = settings_;
   v.bindings = bindings_file_;
   v.typed = typed_;
   v.message = message_;
-  if (trainee_.empty()) return v;
-  const std::vector<AttemptRecord> theirs = attemptsOf(trainee_);
-  for (const auto& course : courses_) {
-    LauncherCourse c{course->name, course->description, {}};
-    for (const ExerciseProgress& p : courseProgress(*course, theirs)) {
-      std::string module;
-      for (const CourseModule& m : course->modules)
-        for (const Exercise& e : m.exercises)
-          if (&e == p.exercise) module = m.name;
-      c.exercises.push_back(
-          {p.exercise->id, p.exercise->name, module, exerciseStateName(p.state), detailOf(p)});
-    }
-    v.courses.push_back(std::move(c));
-  }
   return v;
 }
 
@@ -197,8 +195,6 @@ bool LauncherSession::frame() {
   input.pointer_x = pointer_.pointer_x;
   input.pointer_y = pointer_.pointer_y;
   input.pointer_down = pointer_.pointer_down;
-  int w = options_.width, h = options_.height;
-  display_.context->drawableSize(w, h);
   display_.ui->beginFrame(options_.width, options_.height, kFrameMs / 1000.0, input);
   const LauncherAction action = ui_.draw(view(), input, options_.width, options_.height);
   display_.ui->present(*display_.context);
@@ -218,6 +214,7 @@ void LauncherSession::signIn(const std::string& name) {
   trainee_ = name;
   message_.clear();
   typed_.clear();
+  readRecords();
   ui_.open(LauncherUi::Screen::Home);
   std::printf("signed in    %s\n", name.c_str());
   std::fflush(stdout);
@@ -241,6 +238,7 @@ void LauncherSession::apply(const LauncherAction& action) {
     case Kind::SignOut:
       trainee_.clear();
       message_.clear();
+      readRecords();
       break;
     case Kind::SaveSettings:
       settings_ = action.settings;
@@ -301,7 +299,7 @@ void LauncherSession::startExercise(const Course* course, const Exercise* exerci
 // chose it on the end screen, else the launcher
 void LauncherSession::endExercise() {
   exercise_->finish(paths_);
-  attempts_ += int(exercise_->endedAttempts().size());
+  attempts_ += exercise_->recordedAttempts();
   const Exercise* next = exercise_->chosenNextExercise();
   quit_ |= exercise_->windowClosed() || stopRequested();
   display_ = exercise_->screens().release();
@@ -309,6 +307,7 @@ void LauncherSession::endExercise() {
   if (next && !quit_) return startExercise(exercise_course_, next, "");
   SDL_SetWindowTitle(SDL_GL_GetCurrentWindow(), "rcvsim");
   if (display_.input) display_.input->armMenu();
+  readRecords();
   ui_.open(LauncherUi::Screen::Home);
 }
 

@@ -38,7 +38,7 @@ class LauncherSession : public Session {
   const LauncherUi& ui() const { return ui_; }
   /// What it shows now.
   LauncherView view() const;
-  /// The attempts made from it so far.
+  /// The attempts it sent to the records so far.
   int attempts() const { return attempts_; }
 
  private:
@@ -50,6 +50,7 @@ class LauncherSession : public Session {
   void startExercise(const Course* course, const Exercise* exercise, const std::string& scenario);
   void endExercise();
   std::vector<AttemptRecord> attemptsOf(const std::string& trainee) const;
+  void readRecords();
 
   AppOptions options_;
   AppPaths paths_;
@@ -57,6 +58,8 @@ class LauncherSession : public Session {
   std::vector<std::shared_ptr<const Course>> courses_;
   std::vector<LauncherScenario> scenarios_;
   std::vector<std::string> scenario_files_;
+  std::vector<std::string> roster_;            ///< the trainees, as last read
+  std::vector<LauncherCourse> courses_shown_;  ///< the trainee's courses, as last read
   LauncherSettings settings_;
   std::string bindings_file_;
   std::optional<InputConfig> bindings_;

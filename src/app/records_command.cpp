@@ -9,7 +9,6 @@
 #include "options.h"
 #include "progress_pages.h"
 #include "rcvsim/core/files.h"
-#include "rcvsim/core/hash.h"
 #include "rcvsim/core/quote.h"
 #include "rcvsim/records/course.h"
 #include "rcvsim/sim/recording.h"
@@ -99,13 +98,7 @@ int printErrors(const std::vector<Error>& errors) {
 
 // the courses named with --course, else the shipped ones
 Result<std::vector<Course>> coursesOf(const RecordsOptions& o, const AppPaths& paths) {
-  std::vector<std::string> files = o.courses;
-  if (files.empty()) {
-    std::error_code ec;
-    for (const fs::directory_entry& e : fs::directory_iterator(paths.courses, ec))
-      if (e.path().extension() == ".toml") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-  }
+  const std::vector<std::string> files = o.courses.empty() ? tomlFilesIn(paths.courses) : o.courses;
   std::vector<Course> courses;
   for (const std::string& file : files) {
     Result<Course> course = loadCourse(file);
@@ -482,11 +475,8 @@ Result<AttemptRecord> attemptFromFolder(const std::string& folder, const std::st
   const std::string recording_path = folder + "/run.rec";
   Result<Recording> recording = readRecording(recording_path);
   if (!recording) return recording.errors();
-  StateHasher scenario_hash, vehicle_hash;
-  scenario_hash.addBytes(recording->scenario_text.data(), recording->scenario_text.size());
-  vehicle_hash.addBytes(recording->vehicle_text.data(), recording->vehicle_text.size());
-  a.scenario_hash = hashToHex(scenario_hash.value());
-  a.vehicle_hash = hashToHex(vehicle_hash.value());
+  a.scenario_hash = contentHash(recording->scenario_text);
+  a.vehicle_hash = contentHash(recording->vehicle_text);
   a.recording = formatRecording(recording.value());
   a.station = textAt(report, "station");
   a.ended_at = textAt(report, "ended_at");

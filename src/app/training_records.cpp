@@ -1,6 +1,8 @@
 #include "training_records.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 
 #include "expert.h"
 #include "rcvsim/core/hash.h"
@@ -19,13 +21,23 @@ std::string dataFolder() {
   return std::string(home && home[0] ? home : ".") + "/.local/share/rcvsim";
 }
 
+}  // namespace
+
 std::string contentHash(const std::string& text) {
   StateHasher h;
   h.addBytes(text.data(), text.size());
   return hashToHex(h.value());
 }
 
-}  // namespace
+std::vector<std::string> tomlFilesIn(const std::string& folder) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const std::filesystem::directory_entry& e : std::filesystem::directory_iterator(folder, ec))
+    if (e.is_regular_file(ec) && e.path().extension() == ".toml")
+      files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 std::string recordsLocation(const AppOptions& options) {
   return options.records.value_or(dataFolder() + "/records.db");
@@ -55,10 +67,8 @@ Result<const Exercise*> chooseExercise(const Course& course,
   for (const ExerciseProgress& p : courseProgress(course, attempts)) {
     if (p.exercise != chosen) continue;
     if (p.state == ExerciseState::Locked) {
-      std::string first;
-      for (const std::string& r : chosen->prerequisites) first += (first.empty() ? "" : ", ") + r;
       return Error{course.file, 0, 0, "--exercise",
-                   quote(id) + " is locked: pass " + first + " first"};
+                   quote(id) + " is locked: pass " + prerequisitesText(*chosen) + " first"};
     }
     if (p.state == ExerciseState::Closed)
       return Error{course.file, 0, 0, "--exercise",

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app_paths.h"
 #include "attempt.h"
@@ -23,6 +24,11 @@ struct TraineeContext {
   /// The exercise, when there is one.
   const Exercise* currentExercise() const { return course ? course->exercise(exercise) : nullptr; }
 };
+
+/// The hash the records keep of a file's text (16 hex digits, the state hash's FNV).
+std::string contentHash(const std::string& text);
+/// The .toml files in `folder`, sorted: the shipped courses, the shipped scenarios.
+std::vector<std::string> tomlFilesIn(const std::string& folder);
 
 /// Where the records are: --records, else $XDG_DATA_HOME/rcvsim/records.db (by default
 /// ~/.local/share/rcvsim/records.db).

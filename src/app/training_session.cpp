@@ -230,6 +230,7 @@ void TrainingSession::recordAttempt() {
     logWarning("the attempt could not be recorded: " + stored.describeErrors());
     return;
   }
+  ++recorded_;
   const Exercise* exercise = trainee_.currentExercise();
   passed_ = record.passed;
   standard_ = exercise ? standardLine(exercise->pass, record.passed) : "";

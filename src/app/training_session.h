@@ -61,6 +61,8 @@ class TrainingSession : public Session {
   Recording recording() const { return attempt_->recording(); }
   /// Restarts the trainee asked for.
   int restarts() const { return restarts_; }
+  /// The attempts that went to the records so far.
+  int recordedAttempts() const { return recorded_; }
   /// The attempts that ended so far, in order.
   const std::vector<EndedAttempt>& endedAttempts() const { return ended_; }
   /// What the instructor's panel gives: a change to the link or a fault, applied with the next
@@ -124,6 +126,7 @@ class TrainingSession : public Session {
   bool muted_before_pause_ = false;
   bool quit_ = false;
   int restarts_ = 0;
+  int recorded_ = 0;                         ///< attempts stored in the records
   std::string standard_;                     ///< how the last attempt stood against its standard
   bool passed_ = false;                      ///< it met it
   const Exercise* next_exercise_ = nullptr;  ///< what its pass opened, offered on the end screen

@@ -139,6 +139,15 @@ bool meetsStandard(const PassStandard& pass, const AttemptRecord& attempt) {
   return true;
 }
 
+std::string prerequisitesText(const Exercise& exercise) {
+  std::string text;
+  for (const std::string& id : exercise.prerequisites) {
+    if (!text.empty()) text += ", ";
+    text += id;
+  }
+  return text;
+}
+
 const char* exerciseStateName(ExerciseState state) {
   switch (state) {
     case ExerciseState::Locked:

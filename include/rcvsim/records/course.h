@@ -59,6 +59,9 @@ Result<Course> loadCourse(const std::string& path);
 /// scores at least the standard's.
 bool meetsStandard(const PassStandard& pass, const AttemptRecord& attempt);
 
+/// The exercises `exercise` requires, as a trainee reads them ("hurdle, gap, stepfield").
+std::string prerequisitesText(const Exercise& exercise);
+
 /// Where a trainee stands with one exercise.
 enum class ExerciseState : uint8_t {
   Locked,  ///< an exercise it requires is not passed yet
