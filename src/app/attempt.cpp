@@ -58,13 +58,13 @@ ControlFrame Attempt::stepDriven(HudState& hud) {
   return control;
 }
 
-void Attempt::step(const ControlFrame& control, int view, std::vector<LinkCommand> commands) {
-  // the instructor's link commands, live or replayed, take effect with this step and are kept
+void Attempt::step(const ControlFrame& control, int view, std::vector<InstructorCommand> commands) {
+  // the instructor's commands, live or replayed, take effect with this step and are kept
   if (driver_)
-    commands.insert(commands.end(), driver_->linkCommands().begin(), driver_->linkCommands().end());
-  for (const LinkCommand& command : commands) {
+    commands.insert(commands.end(), driver_->commands().begin(), driver_->commands().end());
+  for (const InstructorCommand& command : commands) {
     sim_->command(command);
-    recording_.link_commands.push_back({recording_.frame_count, command});
+    recording_.commands.push_back({recording_.frame_count, command});
   }
   recording_.append(control);  // every attempt keeps its controls: its report carries them
   sim_->step(control);

@@ -71,7 +71,7 @@ class Attempt {
   std::optional<ControlFrame> driverFrame();
   /// One fixed step with `control`, `view` on the main screen and the instructor's link
   /// commands given since the last step (a replay adds the recorded ones); all are recorded.
-  void step(const ControlFrame& control, int view, std::vector<LinkCommand> commands = {});
+  void step(const ControlFrame& control, int view, std::vector<InstructorCommand> commands = {});
   /// One step of the attempt's own driver (a recording, an autopilot), the camera on the main
   /// view following its camera buttons as the trainee's HUD did; returns the frame stepped.
   ControlFrame stepDriven(HudState& hud);

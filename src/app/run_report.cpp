@@ -96,6 +96,20 @@ void addEventFields(Json& out, const EventRecord& record) {
             out["fault"] = linkFaultKindName(d.fault.kind);
             out["duration_s"] = finiteJson(d.fault.duration_s);
           },
+          [&](const VehicleFaultStartedData& d) {
+            out["fault"] = vehicleFaultKindName(d.fault.kind);
+            out["duration_s"] = finiteJson(d.fault.duration_s);
+            if (d.fault.kind == VehicleFaultKind::TrackDrive)
+              out["side"] = d.fault.side == 0 ? "left" : "right";
+            else
+              out["fraction"] = finiteJson(d.fault.fraction);
+          },
+          [&](const WeatherChangedData& d) {
+            out["fog_density"] = finiteJson(d.weather.fog_density);
+            out["time_of_day_h"] = finiteJson(d.weather.time_of_day_h);
+          },
+          [&](const InstructorOrderData& d) { out["order"] = instructorOrderName(d.order); },
+          [&](const InstructorWordsData& d) { out["words"] = d.text; },
           [&](const ObjectiveDoneData& d) { objective(d.objective); },
           [&](const ObjectiveFailedData& d) { objective(d.objective); },
           [](const auto&) {},

@@ -245,7 +245,7 @@ void Screens::hear(const SimSnapshot& snapshot, std::span<const Event> events, u
 
 UiChoice Screens::present(SessionPhase phase, const SimSnapshot& snapshot,
                           const AttemptFigures& figures,
-                          std::optional<LinkCommand>* instructor_command) {
+                          std::optional<InstructorCommand>* instructor_command) {
   if (!renderer_) return UiChoice::None;
   const Clock::time_point start = Clock::now();
   UiChoice choice = UiChoice::None;
@@ -259,7 +259,7 @@ UiChoice Screens::present(SessionPhase phase, const SimSnapshot& snapshot,
         std::span(renderer_->viewNames()).first(scenario_.sim.vehicle.cameras.size());
     std::optional<LinkCommand> command =
         instructor_.draw(snapshot.link, cameras, renderer_->layout());
-    if (instructor_command) *instructor_command = command;
+    if (instructor_command && command) *instructor_command = *command;
   }
   last_frame_clock_ = start;
   renderer_->render(snapshot, hud_, ui_.get());

@@ -93,7 +93,7 @@ class Screens {
   /// the instructor's panel, a link command given this frame.
   UiChoice present(SessionPhase phase, const SimSnapshot& snapshot,
                    const AttemptFigures& figures = {},
-                   std::optional<LinkCommand>* instructor_command = nullptr);
+                   std::optional<InstructorCommand>* instructor_command = nullptr);
 
   /// Whether anything is drawn.
   bool draws() const { return renderer_ != nullptr; }

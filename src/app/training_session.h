@@ -65,9 +65,9 @@ class TrainingSession : public Session {
   int recordedAttempts() const { return recorded_; }
   /// The attempts that ended so far, in order.
   const std::vector<EndedAttempt>& endedAttempts() const { return ended_; }
-  /// What the instructor's panel gives: a change to the link or a fault, applied with the next
-  /// step and kept in the recording.
-  void giveLinkCommand(const LinkCommand& command) { instructor_commands_.push_back(command); }
+  /// What the instructor's panel or station gives, applied with the next step and kept in the
+  /// recording.
+  void giveCommand(const InstructorCommand& command) { instructor_commands_.push_back(command); }
   /// The review of the last attempt, while the trainee watches it from the end screen.
   const Review* review() const { return review_.get(); }
   /// The exercise the last attempt's pass opened, which its end screen offers; none else.
@@ -120,7 +120,7 @@ class TrainingSession : public Session {
   SessionPhase phase_ = SessionPhase::Loading;
   uint32_t pending_buttons_ = 0;                  ///< chosen in a menu, applied with the next step
   std::optional<ControlFrame> held_control_;      ///< the frame a pause press came with
-  std::vector<LinkCommand> instructor_commands_;  ///< given in the panel, for the next step
+  std::vector<InstructorCommand> instructor_commands_;  ///< given, for the next step
   std::vector<Event> frame_events_;               ///< events of the steps since the last frame
   uint32_t frame_buttons_ = 0;                    ///< buttons pressed since the last frame
   bool muted_before_pause_ = false;

@@ -192,9 +192,9 @@ UiChoice TrainingSession::present(bool draw) {
     figures.notes = attempt_->notes();
     figures.typed_notes = typed_notes_;
   }
-  std::optional<LinkCommand> command;
+  std::optional<InstructorCommand> command;
   const UiChoice choice = screens_->present(phase_, snapshot, figures, &command);
-  if (command) giveLinkCommand(*command);
+  if (command) giveCommand(*command);
   return choice;
 }
 

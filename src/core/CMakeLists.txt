@@ -1,4 +1,4 @@
-add_library(rcvsim_core STATIC assert.cpp event.cpp files.cpp hash.cpp heightfield.cpp link.cpp log.cpp noise.cpp result.cpp
+add_library(rcvsim_core STATIC assert.cpp event.cpp files.cpp hash.cpp heightfield.cpp instructor.cpp link.cpp log.cpp noise.cpp result.cpp
                              png.cpp process.cpp quote.cpp suggest.cpp tilt.cpp)
 target_include_directories(rcvsim_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(rcvsim_core PUBLIC Eigen3::Eigen PRIVATE rcvsim_warnings rcvsim_stb)

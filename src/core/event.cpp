@@ -40,6 +40,11 @@ constexpr std::array<EventKindInfo, kEventKindCount> kEventKinds = {{
     {"link_restored", Tone::Neutral, Role::Happening},
     {"failsafe_stop", Tone::Bad, Role::Happening},
     {"link_fault", Tone::Neutral, Role::Happening},
+    {"vehicle_fault", Tone::Neutral, Role::Happening},
+    {"weather_changed", Tone::Neutral, Role::Happening},
+    {"instructor_order", Tone::Neutral, Role::Happening},
+    {"instructor_message", Tone::Neutral, Role::Happening},
+    {"instructor_note", Tone::Neutral, Role::Happening},
 }};
 
 constexpr EventKindInfo kUnknownKind = {"unknown", Tone::Neutral, Role::Happening};

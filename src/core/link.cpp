@@ -32,29 +32,24 @@ const char* linkFaultKindName(LinkFaultKind kind) {
   return "dropout";
 }
 
-namespace {
-
-// "name must lie in [lo, hi]" when `value` does not (NaN included)
-std::string outside(const char* name, double value, Bounds b) {
+std::string outsideBounds(const char* name, double value, Bounds b) {
   if (value >= b.lo && value <= b.hi) return "";
   char text[128];
   std::snprintf(text, sizeof text, "%s must lie in [%g, %g]", name, b.lo, b.hi);
   return text;
 }
 
-}  // namespace
-
 std::string linkSettingsProblem(const LinkSettings& s) {
   const LinkBounds& b = kLinkBounds;
   for (const std::string& problem :
-       {outside("latency_ms", s.latency_ms, b.latency_ms),
-        outside("jitter_ms", s.jitter_ms, b.jitter_ms),
-        outside("frame_rate", s.frame_rate, b.frame_rate),
-        outside("bandwidth_kbps", s.bandwidth_bps / 1000, b.bandwidth_kbps),
-        outside("loss", s.loss, b.loss), outside("range_m", s.range_m, b.range_m),
-        outside("control_timeout_s", s.control_timeout_s, b.control_timeout_s),
-        outside("key_frame_interval_s", s.key_frame_interval_s, b.key_frame_interval_s),
-        outside("no_signal_timeout_s", s.no_signal_timeout_s, b.no_signal_timeout_s)})
+       {outsideBounds("latency_ms", s.latency_ms, b.latency_ms),
+        outsideBounds("jitter_ms", s.jitter_ms, b.jitter_ms),
+        outsideBounds("frame_rate", s.frame_rate, b.frame_rate),
+        outsideBounds("bandwidth_kbps", s.bandwidth_bps / 1000, b.bandwidth_kbps),
+        outsideBounds("loss", s.loss, b.loss), outsideBounds("range_m", s.range_m, b.range_m),
+        outsideBounds("control_timeout_s", s.control_timeout_s, b.control_timeout_s),
+        outsideBounds("key_frame_interval_s", s.key_frame_interval_s, b.key_frame_interval_s),
+        outsideBounds("no_signal_timeout_s", s.no_signal_timeout_s, b.no_signal_timeout_s)})
     if (!problem.empty()) return problem;
   if (!s.station.allFinite()) return "station must be finite";
   if (s.kind != LinkKind::Off && s.control_timeout_s <= (s.latency_ms + s.jitter_ms) / 1000)
@@ -64,12 +59,12 @@ std::string linkSettingsProblem(const LinkSettings& s) {
 
 std::string linkFaultProblem(const LinkFault& f) {
   const LinkBounds& b = kLinkBounds;
-  for (const std::string& problem : {outside("at_s", f.time_s, b.fault_time_s),
-                                     outside("duration_s", f.duration_s, b.fault_time_s),
-                                     outside("level", f.level, b.fault_level)})
+  for (const std::string& problem : {outsideBounds("at_s", f.time_s, b.fault_time_s),
+                                     outsideBounds("duration_s", f.duration_s, b.fault_time_s),
+                                     outsideBounds("level", f.level, b.fault_level)})
     if (!problem.empty()) return problem;
   if (f.kind == LinkFaultKind::Bandwidth)
-    return outside("bandwidth_kbps", f.bandwidth_bps / 1000, b.fault_bandwidth_kbps);
+    return outsideBounds("bandwidth_kbps", f.bandwidth_bps / 1000, b.fault_bandwidth_kbps);
   if (f.kind == LinkFaultKind::CameraFail && (f.camera < 0 || f.camera >= kMaxLinkCameras))
     return "camera must name one of the vehicle's cameras";
   return "";

@@ -29,9 +29,10 @@ std::string hitText(const ImpactData& e, const SimulationDef& def) {
   return bodyRoleName(e.hit);
 }
 
-std::string formatted(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
+template <typename... Values>
+std::string formatted(const char* format, Values... values) {
+  char text[128];
+  std::snprintf(text, sizeof text, format, values...);
   return text;
 }
 
@@ -57,6 +58,30 @@ std::string linkFaultText(const LinkFault& f, const SimulationDef& def) {
   }
   text += f.duration_s > 0 ? formatted(" for %.1f s", f.duration_s) : " for the rest of the run";
   return text;
+}
+
+std::string vehicleFaultText(const VehicleFault& f) {
+  const std::string lasting =
+      f.duration_s > 0 ? formatted(" for %.0f s", f.duration_s) : std::string(" to the end");
+  if (f.kind == VehicleFaultKind::TrackDrive)
+    return std::string(f.side == 0 ? "left" : "right") + " track lost its drive" + lasting;
+  return formatted("engine power cut to %.0f %%", 100 * f.fraction) + lasting;
+}
+
+std::string orderText(InstructorOrder order) {
+  switch (order) {
+    case InstructorOrder::Pause:
+      return "run paused by the instructor";
+    case InstructorOrder::Resume:
+      return "run resumed by the instructor";
+    case InstructorOrder::ResetVehicle:
+      return "vehicle reset by the instructor";
+    case InstructorOrder::Restart:
+      return "attempt restarted by the instructor";
+    case InstructorOrder::End:
+      return "attempt ended by the instructor";
+  }
+  return "unknown order";
 }
 
 }  // namespace
@@ -116,6 +141,17 @@ std::string describeEvent(const Event& e, const SimulationDef& def) {
                 "no command for the control timeout: the failsafe stopped the vehicle");
           },
           [&](const LinkFaultStartedData& d) { return linkFaultText(d.fault, def); },
+          [](const VehicleFaultStartedData& d) { return vehicleFaultText(d.fault); },
+          [](const WeatherChangedData& d) {
+            return d.weather.fog_density > 0
+                       ? formatted("fog %.3f /m (%.0f m to see through), time of day %.1f h",
+                                   d.weather.fog_density, 3.9 / d.weather.fog_density,
+                                   d.weather.time_of_day_h)
+                       : formatted("clear, time of day %.1f h", d.weather.time_of_day_h);
+          },
+          [](const InstructorOrderData& d) { return orderText(d.order); },
+          [](const InstructorMessageData& d) { return "message to the trainee: " + d.text; },
+          [](const InstructorNoteData& d) { return "note: " + d.text; },
       },
       e.data);
 }

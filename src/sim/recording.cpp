@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rcvsim/core/event.h"
 #include "rcvsim/core/files.h"
 #include "rcvsim/core/hash.h"
 #include "rcvsim/core/quote.h"
@@ -42,11 +43,10 @@ std::string formatChange(const ControlChange& c) {
 }
 
 // settings and faults as numbers only, %.17g so they read back to the same bits
-std::string formatLinkCommand(const RecordedLinkCommand& c) {
+std::string formatLinkCommand(unsigned long long step, const LinkCommand& c) {
   char line[512];
-  const auto step = static_cast<unsigned long long>(c.step);
   std::string out;
-  if (const auto& s = c.command.settings) {
+  if (const auto& s = c.settings) {
     std::snprintf(line, sizeof line,
                   "link %llu %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d %.17g %.17g\n", step,
                   int(s->kind), s->latency_ms, s->jitter_ms, s->frame_rate, s->bandwidth_bps,
@@ -54,12 +54,40 @@ std::string formatLinkCommand(const RecordedLinkCommand& c) {
                   s->key_frame_interval_s, s->no_signal_timeout_s);
     out.append(line);
   }
-  if (const auto& f = c.command.fault) {
+  if (const auto& f = c.fault) {
     std::snprintf(line, sizeof line, "fault %llu %d %.17g %d %.17g %.17g\n", step, int(f->kind),
                   f->duration_s, f->camera, f->bandwidth_bps, f->level);
     out.append(line);
   }
   return out;
+}
+
+// a line per command; a message or a note is its byte count and then its text on a line
+std::string formatCommand(const RecordedCommand& c) {
+  const auto step = static_cast<unsigned long long>(c.step);
+  char line[256];
+  return std::visit(Overloaded{
+                        [&](const LinkCommand& l) { return formatLinkCommand(step, l); },
+                        [&](const VehicleFault& f) {
+                          std::snprintf(line, sizeof line, "vfault %llu %d %d %.17g %.17g\n", step,
+                                        int(f.kind), f.side, f.fraction, f.duration_s);
+                          return std::string(line);
+                        },
+                        [&](const WeatherChange& w) {
+                          std::snprintf(line, sizeof line, "weather %llu %.17g %.17g\n", step,
+                                        w.fog_density, w.time_of_day_h);
+                          return std::string(line);
+                        },
+                        [&](InstructorOrder o) {
+                          std::snprintf(line, sizeof line, "order %llu %d\n", step, int(o));
+                          return std::string(line);
+                        },
+                        [&](const InstructorText& t) {
+                          return std::string(t.note ? "note " : "message ") + std::to_string(step) +
+                                 " " + std::to_string(t.text.size()) + "\n" + t.text + "\n";
+                        },
+                    },
+                    c.command);
 }
 
 void appendBlock(std::string& out, const char* key, const std::string& bytes) {
@@ -221,15 +249,25 @@ Status parseChange(Cursor& in, std::string_view line, Recording& r) {
   return Ok{};
 }
 
-// the step of a link line: in order, within the frames, and within the number allowed
-Status linkCommandStep(Cursor& in, const char* field, uint64_t step, const Recording& r,
-                       const RecordingLimits& limits) {
-  const uint64_t first = r.link_commands.empty() ? 0 : r.link_commands.back().step;
+// the step of a command's line: in order, within the frames, and within the number allowed
+Status commandStep(Cursor& in, const char* field, uint64_t step, const Recording& r,
+                   const RecordingLimits& limits) {
+  const uint64_t first = r.commands.empty() ? 0 : r.commands.back().step;
   if (step < first || step >= r.frame_count)
     return in.fail(field, "step " + std::to_string(step) + " is out of order or beyond frames");
-  if (r.link_commands.size() >= limits.max_link_commands)
-    return in.fail(field, "more than " + std::to_string(limits.max_link_commands) +
-                              " link commands; not a recording this simulator writes");
+  if (r.commands.size() >= limits.max_commands)
+    return in.fail(field, "more than " + std::to_string(limits.max_commands) +
+                              " instructor's commands; not a recording this simulator writes");
+  return Ok{};
+}
+
+// a command checked as a live one is, then kept at its step
+Status keepCommand(Cursor& in, const char* field, uint64_t step, InstructorCommand command,
+                   Recording& r, const RecordingLimits& limits) {
+  if (const std::string problem = instructorCommandProblem(command); !problem.empty())
+    return in.fail(field, problem);
+  if (Status ordered = commandStep(in, field, step, r, limits); !ordered) return ordered;
+  r.commands.push_back({step, std::move(command)});
   return Ok{};
 }
 
@@ -248,11 +286,7 @@ Status parseLinkSettings(Cursor& in, std::string_view line, Recording& r,
     return in.fail("link", "value out of range");
   s.kind = LinkKind(kind);
   s.single_feed = single != 0;
-  if (const std::string problem = linkSettingsProblem(s); !problem.empty())
-    return in.fail("link", problem);
-  if (Status ordered = linkCommandStep(in, "link", step, r, limits); !ordered) return ordered;
-  r.link_commands.push_back({step, LinkCommand{s, std::nullopt}});
-  return Ok{};
+  return keepCommand(in, "link", step, LinkCommand{s, std::nullopt}, r, limits);
 }
 
 Status parseLinkFault(Cursor& in, std::string_view line, Recording& r,
@@ -265,11 +299,52 @@ Status parseLinkFault(Cursor& in, std::string_view line, Recording& r,
     return in.fail("fault", "expected \"fault step kind duration camera bandwidth level\"");
   if (kind > unsigned(LinkFaultKind::DustStorm)) return in.fail("fault", "unknown kind");
   f.kind = LinkFaultKind(kind);
-  if (const std::string problem = linkFaultProblem(f); !problem.empty())
-    return in.fail("fault", problem);
-  if (Status ordered = linkCommandStep(in, "fault", step, r, limits); !ordered) return ordered;
-  r.link_commands.push_back({step, LinkCommand{std::nullopt, f}});
-  return Ok{};
+  return keepCommand(in, "fault", step, LinkCommand{std::nullopt, f}, r, limits);
+}
+
+Status parseVehicleFault(Cursor& in, std::string_view line, Recording& r,
+                         const RecordingLimits& limits) {
+  uint64_t step = 0;
+  unsigned kind = 0;
+  VehicleFault f;
+  if (!parseFields(fieldsOf(line), 1, &step, &kind, &f.side, &f.fraction, &f.duration_s))
+    return in.fail("vfault", "expected \"vfault step kind side fraction duration\"");
+  if (kind > unsigned(VehicleFaultKind::Power)) return in.fail("vfault", "unknown kind");
+  f.kind = VehicleFaultKind(kind);
+  return keepCommand(in, "vfault", step, f, r, limits);
+}
+
+Status parseWeather(Cursor& in, std::string_view line, Recording& r,
+                    const RecordingLimits& limits) {
+  uint64_t step = 0;
+  WeatherChange w;
+  if (!parseFields(fieldsOf(line), 1, &step, &w.fog_density, &w.time_of_day_h))
+    return in.fail("weather", "expected \"weather step fog_density time_of_day_h\"");
+  return keepCommand(in, "weather", step, w, r, limits);
+}
+
+Status parseOrder(Cursor& in, std::string_view line, Recording& r, const RecordingLimits& limits) {
+  uint64_t step = 0;
+  unsigned order = 0;
+  if (!parseFields(fieldsOf(line), 1, &step, &order) || order >= unsigned(kInstructorOrderCount))
+    return in.fail("order", "expected \"order step N\" with N an order (0 to " +
+                                std::to_string(kInstructorOrderCount - 1) + ")");
+  return keepCommand(in, "order", step, InstructorOrder(order), r, limits);
+}
+
+// "message step bytes" or "note step bytes", then the text on a line of its own
+Status parseWords(Cursor& in, std::string_view line, bool note, Recording& r,
+                  const RecordingLimits& limits) {
+  const char* field = note ? "note" : "message";
+  uint64_t step = 0;
+  size_t bytes = 0;
+  if (!parseFields(fieldsOf(line), 1, &step, &bytes) || bytes > kMaxInstructorTextBytes)
+    return in.fail(field, std::string("expected \"") + field + " step bytes\" with at most " +
+                              std::to_string(kMaxInstructorTextBytes) + " bytes");
+  InstructorText text{note, {}};
+  if (!in.bytes(bytes, text.text))
+    return in.fail(field, "the text is cut short or not followed by a new line");
+  return keepCommand(in, field, step, std::move(text), r, limits);
 }
 
 // Allocates the frames and the link commands once, at the size the body's lines ask for (a
@@ -279,13 +354,13 @@ void reserveEntries(std::string_view body, Recording& r, const RecordingLimits& 
   size_t frames = 0, commands = 0;
   for (size_t at = 0; at < body.size();) {
     frames += body[at] >= '0' && body[at] <= '9';
-    commands += body[at] == 'l' || body[at] == 'f';
+    commands += body[at] >= 'a' && body[at] <= 'z';
     const size_t end = body.find('\n', at);
     if (end == std::string_view::npos) break;
     at = end + 1;
   }
   r.changes.reserve(size_t(std::min<uint64_t>(frames, r.frame_count)));
-  r.link_commands.reserve(std::min(commands, limits.max_link_commands));
+  r.commands.reserve(std::min(commands, limits.max_commands));
 }
 
 // The scenario folder as a recording at `path` records it: relative to the recording's folder
@@ -329,9 +404,9 @@ std::string formatRecording(const Recording& r) {
   appendBlock(body, "vehicle_bytes", r.vehicle_text);
   body += "# step throttle steering gear handbrake buttons (a line only where the frame changes)\n";
   for (const ControlChange& c : r.changes) body += formatChange(c);
-  if (!r.link_commands.empty())
-    body += "# link step ... / fault step ...: the instructor's changes to the radio link\n";
-  for (const RecordedLinkCommand& c : r.link_commands) body += formatLinkCommand(c);
+  if (!r.commands.empty())
+    body += "# the instructor's commands (link, fault, vfault, weather, order, message, note)\n";
+  for (const RecordedCommand& c : r.commands) body += formatCommand(c);
   body += "end " + hashToHex(r.final_hash) + " " + hashToHex(checksum(body)) + "\n";
   return body;
 }
@@ -378,10 +453,15 @@ Result<Recording> parseRecording(const std::string& text, const std::string& nam
   while (!in.atEnd()) {
     const std::string_view line = in.line();
     if (line.empty() || line.front() == '#') continue;
-    const Status parsed = line.starts_with("link ")    ? parseLinkSettings(in, line, r, limits)
-                          : line.starts_with("fault ") ? parseLinkFault(in, line, r, limits)
-                          : !r.link_commands.empty()
-                              ? in.fail("frame", "a control frame after the link commands")
+    const Status parsed = line.starts_with("link ")      ? parseLinkSettings(in, line, r, limits)
+                          : line.starts_with("fault ")   ? parseLinkFault(in, line, r, limits)
+                          : line.starts_with("vfault ")  ? parseVehicleFault(in, line, r, limits)
+                          : line.starts_with("weather ") ? parseWeather(in, line, r, limits)
+                          : line.starts_with("order ")   ? parseOrder(in, line, r, limits)
+                          : line.starts_with("message ") ? parseWords(in, line, false, r, limits)
+                          : line.starts_with("note ")    ? parseWords(in, line, true, r, limits)
+                          : !r.commands.empty()
+                              ? in.fail("frame", "a control frame after the instructor's commands")
                               : parseChange(in, line, r);
     if (!parsed) return parsed.errors();
   }
@@ -417,7 +497,7 @@ Result<Recording> readRecording(const std::string& path, const RecordingLimits& 
 
 ControlFrame ReplayAutopilot::next(double) {
   commands_.clear();
-  const std::vector<RecordedLinkCommand>& commands = recording_.link_commands;
+  const std::vector<RecordedCommand>& commands = recording_.commands;
   for (; next_command_ < commands.size() && commands[next_command_].step <= step_; ++next_command_)
     if (commands[next_command_].step == step_) commands_.push_back(commands[next_command_].command);
   ControlFrame frame = held_;

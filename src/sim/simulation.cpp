@@ -29,7 +29,9 @@ struct Simulation::Impl {
   std::unique_ptr<ObjectiveTracker> objectives;
   std::unique_ptr<DustEmitter> dust;
   std::unique_ptr<RadioLink> link;
-  std::vector<LinkCommand> link_commands;  ///< the instructor's, for the next step
+  std::vector<InstructorCommand> commands;  ///< the instructor's, for the next step
+  /// the vehicle faults in force and when each started (s); retired when over
+  std::vector<std::pair<double, VehicleFault>> vehicle_faults;
 };
 
 namespace {
@@ -252,6 +254,7 @@ void Simulation::step(const ControlFrame& operator_control) {
   const double now = time();
   const Pose before = vehicle_->chassisPose();
   const bool failsafe_held = impl_->link->failsafeHolds();
+  applyCommands(now);
   const ControlFrame control = acrossTheLink(operator_control, now);
   // the failsafe setting or letting go of its brake is its own doing, not the trainee's
   const EventSource source =
@@ -262,7 +265,7 @@ void Simulation::step(const ControlFrame& operator_control) {
     events_.emplace_back(now, before.position, source, HandbrakeChangedData{control.handbrake});
   impl_->previous_control = control;
 
-  if (control.buttons & kButtonResetVehicle) resetToSafePose(now);
+  if (control.buttons & kButtonResetVehicle) resetToSafePose(now, EventSource::Trainee);
   impl_->interactions->beforeStep(control, now, events_);
   vehicle_->applyControls(control, dt);
   impl_->physics.step(dt);
@@ -287,8 +290,6 @@ void Simulation::step(const ControlFrame& operator_control) {
 // crosses the link, so one choice is one reset.
 ControlFrame Simulation::acrossTheLink(const ControlFrame& sent, double now) {
   RadioLink& link = *impl_->link;
-  for (const LinkCommand& c : std::exchange(impl_->link_commands, {}))
-    link.command(c, EventSource::Instructor, now, events_);
   if (!link.active()) return sent;
   // the signal changes slowly: 20 updates a second cost little and follow a driving vehicle
   const uint64_t every = std::max<uint64_t>(1, uint64_t(std::lround(def_.step_hz / 20.0)));
@@ -305,8 +306,52 @@ ControlFrame Simulation::acrossTheLink(const ControlFrame& sent, double now) {
   return received;
 }
 
-void Simulation::command(const LinkCommand& command) {
-  impl_->link_commands.push_back(command);
+void Simulation::command(const InstructorCommand& command) {
+  impl_->commands.push_back(command);
+}
+
+// the instructor's commands of this step, each with its event; then the drive the vehicle
+// faults in force leave each track
+void Simulation::applyCommands(double now) {
+  const Vec3 at = vehicle_->chassisPose().position;
+  const auto said = [&](auto data) {
+    events_.emplace_back(now, at, EventSource::Instructor, data);
+  };
+  for (InstructorCommand& c : std::exchange(impl_->commands, {}))
+    std::visit(Overloaded{
+                   [&](const LinkCommand& l) {
+                     impl_->link->command(l, EventSource::Instructor, now, events_);
+                   },
+                   [&](const VehicleFault& f) {
+                     impl_->vehicle_faults.emplace_back(now, f);
+                     said(VehicleFaultStartedData{f});
+                   },
+                   [&](const WeatherChange& w) { said(WeatherChangedData{w}); },
+                   [&](InstructorOrder order) {
+                     if (order == InstructorOrder::ResetVehicle)
+                       resetToSafePose(now, EventSource::Instructor);
+                     else
+                       said(InstructorOrderData{order});
+                   },
+                   [&](InstructorText& t) {
+                     if (t.note)
+                       said(InstructorNoteData{{std::move(t.text)}});
+                     else
+                       said(InstructorMessageData{{std::move(t.text)}});
+                   },
+               },
+               c);
+  auto& faults = impl_->vehicle_faults;
+  std::erase_if(faults, [&](const auto& f) {
+    return f.second.duration_s > 0 && now >= f.first + f.second.duration_s;
+  });
+  std::array<double, 2> drive = {1.0, 1.0};
+  for (const auto& [start, f] : faults) {
+    if (f.kind == VehicleFaultKind::TrackDrive) drive[size_t(f.side)] = 0.0;
+    if (f.kind == VehicleFaultKind::Power)
+      for (double& share : drive) share *= f.fraction;
+  }
+  vehicle_->setDriveShare(drive);
 }
 
 // a non-finite or absurd body must not poison the rest of the run: other bodies are taken out,
@@ -405,13 +450,12 @@ ObjectiveInputs Simulation::objectiveInputs(double dt, const std::vector<Vec3>& 
 }
 
 // the operator's reset: back to the last safe pose, recorded in the run as an event
-void Simulation::resetToSafePose(double now) {
+void Simulation::resetToSafePose(double now, EventSource source) {
   const std::optional<Pose> target = clearPoseNear(impl_->safe_pose);
   if (!target) return;
   vehicle_->resetTo(*target);
-  events_.emplace_back(now, target->position, EventSource::Trainee,
-                       VehicleResetData{impl_->last_safe_time});
-  ++operator_resets_;
+  events_.emplace_back(now, target->position, source, VehicleResetData{impl_->last_safe_time});
+  operator_resets_ += source == EventSource::Trainee;
 }
 
 const PropState* Simulation::prop(const std::string& name) const {

@@ -220,10 +220,8 @@ void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
   track_target_ = trackSpeedTargets(s, control);
   std::array<bool, 2> grounded = {false, false};
   if (s.drive_mode == DriveMode::Belt) {
-    const int gear = control.gear == Gear::Low ? 1 : 0;
-    const double track_force = 0.5 * (control.handbrake ? s.brake_force : s.gear_max_force[gear]);
     for (int side : {0, 1}) {
-      physics_.driveBelt(belts_[side], track_target_[side], track_force);
+      physics_.driveBelt(belts_[side], track_target_[side], trackForce(control, side));
       grounded[side] = physics_.beltLoad(belts_[side]) > 0;
       belt_travel_[side] += track_target_[side] * dt;
     }
@@ -243,11 +241,16 @@ void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
   last_control_ = control;
 }
 
+// the force one track may exert for `control`: half the gear's, times the drive it has left;
+// the brake's whole
+double TrackedVehicle::trackForce(const ControlFrame& control, int side) const {
+  const TrackedVehicleSettings& s = settings_;
+  if (control.handbrake) return 0.5 * s.brake_force;
+  return 0.5 * s.gear_max_force[control.gear == Gear::Low ? 1 : 0] * drive_share_[size_t(side)];
+}
+
 void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
                                  const std::vector<double>& loads) {
-  const TrackedVehicleSettings& s = settings_;
-  const int gear = control.gear == Gear::Low ? 1 : 0;
-  const double track_force = 0.5 * (control.handbrake ? s.brake_force : s.gear_max_force[gear]);
   double side_load[2] = {0, 0};
   for (size_t w = 0; w < wheels_.size(); ++w) side_load[int(wheels_[w].side)] += loads[w];
   const double wheels_per_side = 0.5 * double(wheels_.size());
@@ -260,7 +263,7 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
             ? std::min(kEvenDriveShare / wheels_per_side + (1 - kEvenDriveShare) * loads[w] / load,
                        kMostDriveShares / wheels_per_side)
             : 1 / wheels_per_side;
-    const double max_torque = share * track_force * wheel.radius;
+    const double max_torque = share * trackForce(control, int(wheel.side)) * wheel.radius;
     // The handbrake locks each hinge at its current angle. A motor held at zero speed lets a
     // 40 kg wheel under a 5 t body creep (the solver does not converge on that mass ratio:
     // 2.5 cm/s on a 15 degree slope); a limit also corrects the position back, so it holds.
@@ -296,8 +299,9 @@ void TrackedVehicle::driveGuards(double dt) {
     const Vec3 arm = c.point - centre;
     const double slip = physics_.velocityAt(chassis(), arm).dot(forward) - track_target_[side];
     const double normal = std::min(c.impulse / dt, weight);
-    const double pull =
-        -settings_.track_friction * normal * std::clamp(slip / kGuardSlipSpeed, -1.0, 1.0);
+    // a track without drive rolls free: its guard pulls no more than its wheels push
+    const double pull = -settings_.track_friction * normal * drive_share_[size_t(side)] *
+                        std::clamp(slip / kGuardSlipSpeed, -1.0, 1.0);
     physics_.applyForce(chassis(), forward * pull, arm);
   }
 }

@@ -374,7 +374,7 @@ TEST(WindowSession, TheInstructorsPanelOpensAndItsDropoutStopsTheVehicleAndRepla
   LinkFault dropout;
   dropout.kind = LinkFaultKind::Dropout;
   dropout.duration_s = 1.0;
-  s.giveLinkCommand({std::nullopt, dropout});
+  s.giveCommand(LinkCommand{std::nullopt, dropout});
   ASSERT_TRUE(framesUntil(
       s, [&] { return s.simulation().snapshot().link.control_stopped; }, 20));
   // LINK LOST and FAILSAFE STOP blink in red in the status panel, top right: lit in 0.3 s of
@@ -392,7 +392,7 @@ TEST(WindowSession, TheInstructorsPanelOpensAndItsDropoutStopsTheVehicleAndRepla
 
   // the panel's command is in the recording, and the recording replays to the same state
   const Recording live = s.recording();
-  ASSERT_EQ(live.link_commands.size(), 1u);
+  ASSERT_EQ(live.commands.size(), 1u);
   const fs::path rec = fs::path(testing::TempDir()) / "rcvsim_window_session" / "linked.rec";
   ASSERT_TRUE(writeRecording(rec.string(), live).ok());
   AppOptions replay;

@@ -176,9 +176,9 @@ Recording recordLinkedRun(uint64_t seed) {
       LinkFault dropout;
       dropout.kind = LinkFaultKind::Dropout;
       dropout.duration_s = 0.8;
-      const LinkCommand command{std::nullopt, dropout};
+      const InstructorCommand command = LinkCommand{std::nullopt, dropout};
       sim->command(command);
-      r.link_commands.push_back({r.frame_count, command});
+      r.commands.push_back(RecordedCommand{r.frame_count, command});
     }
     const ControlFrame frame = throttleFrame(i % 300 < 200 ? 1.0 : 0.0);
     r.append(frame);
@@ -300,11 +300,11 @@ TEST(RadioLink, ManyFaultsCostWhatTheOnesInForceCost) {
 
 TEST(RadioLink, ARecordedRunWithTheLinkOnReplaysBitForBit) {
   const Recording original = recordLinkedRun(7);
-  ASSERT_EQ(original.link_commands.size(), 1u);
+  ASSERT_EQ(original.commands.size(), 1u);
   Result<Recording> parsed = parseRecording(formatRecording(original), "linked.rec");
   ASSERT_TRUE(parsed.ok()) << parsed.describeErrors();
-  ASSERT_EQ(parsed->link_commands.size(), 1u);
-  EXPECT_EQ(parsed->link_commands[0].step, 500u);
+  ASSERT_EQ(parsed->commands.size(), 1u);
+  EXPECT_EQ(parsed->commands[0].step, 500u);
 
   const std::optional<Scenario> scenario =
       levelFieldScenario("", "seed = 7\n" + linkTable("control_timeout_s = 0.6\n", 60, 0.3));
@@ -314,7 +314,7 @@ TEST(RadioLink, ARecordedRunWithTheLinkOnReplaysBitForBit) {
   ReplayAutopilot replay(parsed.value());
   for (uint64_t i = 0; i < parsed->frame_count; ++i) {
     const ControlFrame frame = replay.next(sim->time());
-    for (const LinkCommand& c : replay.linkCommands()) sim->command(c);
+    for (const InstructorCommand& c : replay.commands()) sim->command(c);
     sim->step(frame);
   }
   EXPECT_EQ(sim->stateHash(), original.final_hash);

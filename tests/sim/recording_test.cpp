@@ -259,19 +259,19 @@ std::string withLinkLines(size_t count) {
   return edited(text.substr(0, end) + lines + text.substr(end), "seed 42", "seed 42");
 }
 
-TEST(Recording, LinkCommandsPastTheLimitAreRefusedAtTheFirstOneOver) {
+TEST(Recording, CommandsPastTheLimitAreRefusedAtTheFirstOneOver) {
   // the 250 MB of link lines took 5.1 GB to replay: a day of an instructor's changes,
   // one a second, is 86 400
-  const size_t limit = RecordingLimits{}.max_link_commands;
+  const size_t limit = RecordingLimits{}.max_commands;
   EXPECT_EQ(limit, 100000u);
   Result<Recording> over = parseRecording(withLinkLines(limit + 1), "links.rec");
   ASSERT_FALSE(over.ok());
   EXPECT_EQ(over.errors()[0].field, "link");
-  EXPECT_NE(over.errors()[0].message.find("more than 100000 link commands"), std::string::npos)
+  EXPECT_NE(over.errors()[0].message.find("more than 100000 instructor's commands"), std::string::npos)
       << over.describeErrors();
   Result<Recording> within = parseRecording(withLinkLines(1000), "links.rec");
   ASSERT_TRUE(within.ok()) << within.describeErrors();
-  EXPECT_EQ(within->link_commands.size(), 1000u);
+  EXPECT_EQ(within->commands.size(), 1000u);
 }
 
 TEST(Recording, ParsedEntriesAreStoredWithoutSlack) {
@@ -279,7 +279,7 @@ TEST(Recording, ParsedEntriesAreStoredWithoutSlack) {
   Result<Recording> parsed = parseRecording(withLinkLines(3000), "exact.rec");
   ASSERT_TRUE(parsed.ok()) << parsed.describeErrors();
   EXPECT_EQ(parsed->changes.capacity(), parsed->changes.size());
-  EXPECT_EQ(parsed->link_commands.capacity(), parsed->link_commands.size());
+  EXPECT_EQ(parsed->commands.capacity(), parsed->commands.size());
 }
 
 TEST(Recording, ReplayReproducesTheStateHash) {

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <variant>
 
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/ids.h"
+#include "rcvsim/core/instructor.h"
 #include "rcvsim/core/link.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/shape.h"
@@ -16,28 +18,33 @@ namespace rcvsim {
 
 /// What happened; the order is that of EventData's alternatives.
 enum class EventKind : uint8_t {
-  StabilityReset,    ///< a vehicle body went non-finite or absurdly fast; it was reset
-  BodyRemoved,       ///< a non-vehicle body went unstable and was taken out of the world
-  GearChanged,       ///< the gear the vehicle gets changed
-  HandbrakeChanged,  ///< the handbrake the vehicle gets was set or released
-  Impact,            ///< the vehicle hit something hard
-  Break,             ///< a prop broke into fragments
-  FragmentsExpired,  ///< a broken prop's fragments reached their lifetime and went
-  Attach,            ///< a tow rope was tied or a load picked up
-  Release,           ///< a tow rope was untied or a load set down
-  RopeTaut,          ///< the tow rope went taut
-  ObjectiveDone,     ///< an objective was met
-  ObjectiveFailed,   ///< an objective was failed
-  RunFinished,       ///< the run ended
-  ActionRefused,     ///< tow or carry pressed with nothing to do it on
-  VehicleReset,      ///< the vehicle was put back to its last safe pose on request
-  LinkLost,          ///< the radio link went down: out of range, shadowed or dropped
-  LinkRestored,      ///< the radio link came back
-  FailsafeStop,      ///< commands were silent for the control timeout: the vehicle was stopped
-  LinkFaultStarted,  ///< a fault on the link began, planned or triggered
+  StabilityReset,        ///< a vehicle body went non-finite or absurdly fast; it was reset
+  BodyRemoved,           ///< a non-vehicle body went unstable and was taken out of the world
+  GearChanged,           ///< the gear the vehicle gets changed
+  HandbrakeChanged,      ///< the handbrake the vehicle gets was set or released
+  Impact,                ///< the vehicle hit something hard
+  Break,                 ///< a prop broke into fragments
+  FragmentsExpired,      ///< a broken prop's fragments reached their lifetime and went
+  Attach,                ///< a tow rope was tied or a load picked up
+  Release,               ///< a tow rope was untied or a load set down
+  RopeTaut,              ///< the tow rope went taut
+  ObjectiveDone,         ///< an objective was met
+  ObjectiveFailed,       ///< an objective was failed
+  RunFinished,           ///< the run ended
+  ActionRefused,         ///< tow or carry pressed with nothing to do it on
+  VehicleReset,          ///< the vehicle was put back to its last safe pose on request
+  LinkLost,              ///< the radio link went down: out of range, shadowed or dropped
+  LinkRestored,          ///< the radio link came back
+  FailsafeStop,          ///< commands were silent for the control timeout: the vehicle was stopped
+  LinkFaultStarted,      ///< a fault on the link began, planned or triggered
+  VehicleFaultStarted,   ///< a fault on the vehicle's drive began
+  WeatherChanged,        ///< the fog or the time of day changed
+  InstructorOrderGiven,  ///< the instructor paused, resumed, restarted or ended the run
+  InstructorMessage,     ///< the instructor sent the trainee a message
+  InstructorNote,        ///< the instructor noted something on the timeline
 };
 /// Number of EventKind values.
-inline constexpr int kEventKindCount = int(EventKind::LinkFaultStarted) + 1;
+inline constexpr int kEventKindCount = int(EventKind::InstructorNote) + 1;
 
 /// Who caused an event. The assessment scores the trainee's own; reports list the rest apart.
 enum class EventSource : uint8_t {
@@ -158,13 +165,35 @@ struct LinkFaultStartedData {
   LinkFault fault;  ///< the fault
 };
 
+/// VehicleFaultStarted.
+struct VehicleFaultStartedData {
+  VehicleFault fault;  ///< the fault
+};
+/// WeatherChanged.
+struct WeatherChangedData {
+  WeatherChange weather;  ///< the fog and time of day from now on
+};
+/// InstructorOrderGiven.
+struct InstructorOrderData {
+  InstructorOrder order = InstructorOrder::Pause;  ///< what was ordered
+};
+/// What InstructorMessage and InstructorNote say.
+struct InstructorWordsData {
+  std::string text;  ///< the words, UTF-8
+};
+/// InstructorMessage.
+struct InstructorMessageData : InstructorWordsData {};
+/// InstructorNote.
+struct InstructorNoteData : InstructorWordsData {};
+
 /// The payload of an event, one alternative per EventKind in its order.
 using EventData =
     std::variant<StabilityResetData, BodyRemovedData, GearChangedData, HandbrakeChangedData,
                  ImpactData, BreakData, FragmentsExpiredData, AttachData, ReleaseData, RopeTautData,
                  ObjectiveDoneData, ObjectiveFailedData, RunFinishedData, ActionRefusedData,
                  VehicleResetData, LinkLostData, LinkRestoredData, FailsafeStopData,
-                 LinkFaultStartedData>;
+                 LinkFaultStartedData, VehicleFaultStartedData, WeatherChangedData,
+                 InstructorOrderData, InstructorMessageData, InstructorNoteData>;
 static_assert(std::variant_size_v<EventData> == size_t(kEventKindCount));
 
 /// One event, stamped with the simulation time it happened at and who caused it.

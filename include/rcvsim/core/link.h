@@ -113,6 +113,9 @@ struct LinkBounds {
 /// The bounds in force.
 inline constexpr LinkBounds kLinkBounds{};
 
+/// "name must lie in [lo, hi]" when `value` lies outside `bounds` (NaN included); else empty.
+std::string outsideBounds(const char* name, double value, Bounds bounds);
+
 /// The first problem with these settings ("latency_ms must lie in [0, 5000]"); empty: none.
 /// The ranges are kLinkBounds, the scenario file's.
 std::string linkSettingsProblem(const LinkSettings& settings);

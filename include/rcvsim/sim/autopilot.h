@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
-#include "rcvsim/core/link.h"
+#include "rcvsim/core/instructor.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
 
@@ -20,9 +20,9 @@ class Autopilot {
   virtual ~Autopilot() = default;
   /// The frame to apply at simulation time `time` (s); called once per step, in order.
   virtual ControlFrame next(double time) = 0;
-  /// The instructor's link commands that go with the step `next` last returned: a recording's;
-  /// no other driver has any.
-  virtual std::span<const LinkCommand> linkCommands() const { return {}; }
+  /// The instructor's commands that go with the step `next` last returned: a recording's; no
+  /// other driver has any.
+  virtual std::span<const InstructorCommand> commands() const { return {}; }
 };
 
 /// Commands nothing: the vehicle stands (for runs that show what doing nothing scores).

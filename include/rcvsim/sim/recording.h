@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "rcvsim/core/control_frame.h"
-#include "rcvsim/core/link.h"
+#include "rcvsim/core/instructor.h"
 #include "rcvsim/core/result.h"
 #include "rcvsim/sim/autopilot.h"
 
@@ -21,10 +21,10 @@ struct ControlChange {
   bool operator==(const ControlChange&) const = default;
 };
 
-/// An instructor's change to the radio link and the step it applies from.
-struct RecordedLinkCommand {
-  uint64_t step = 0;    ///< the step it applies from
-  LinkCommand command;  ///< new settings or a fault
+/// An instructor's command and the step it applies from.
+struct RecordedCommand {
+  uint64_t step = 0;          ///< the step it applies from
+  InstructorCommand command;  ///< what was commanded
 };
 
 /// Everything needed to replay a run, plus the hash it ended with.
@@ -40,7 +40,7 @@ struct Recording {
   std::string scenario_text;                       ///< the scenario file, as it was
   std::string vehicle_text;                        ///< the vehicle file the run used, as it was
   std::vector<ControlChange> changes;              ///< the control stream, one entry per change
-  std::vector<RecordedLinkCommand> link_commands;  ///< the instructor's link changes, in order
+  std::vector<RecordedCommand> commands;  ///< the instructor's commands, in order
   uint64_t final_hash = 0;                         ///< state hash after the last step
 
   /// Adds the next step's frame (stored only where it differs from the last or has buttons).
@@ -52,9 +52,10 @@ struct RecordingLimits {
   size_t max_file_bytes = 256u << 20;    ///< the whole file
   size_t max_embedded_bytes = 4u << 20;  ///< the scenario or the vehicle file inside it
   double max_hours = 24.0;               ///< frames may cover at most this much simulated time
-  /// the instructor's link changes: one per click in the panel (a day of one a second is
-  /// 86 400); each takes 184 bytes parsed, from a line of some 40
-  size_t max_link_commands = 100000;
+  /// the instructor's commands: one per click in the panel or the station (a day of one a
+  /// second is 86 400); each takes some 200 bytes parsed, from a line of some 40 (a message's
+  /// text at most kMaxInstructorTextBytes more)
+  size_t max_commands = 100000;
 };
 
 /// The text writeRecording writes: a header, the scenario and vehicle files, the changes, and an
@@ -83,14 +84,14 @@ class ReplayAutopilot : public Autopilot {
   /// Plays `recording`, which must outlive it.
   explicit ReplayAutopilot(const Recording& recording) : recording_(recording) {}
   ControlFrame next(double time) override;
-  std::span<const LinkCommand> linkCommands() const override { return commands_; }
+  std::span<const InstructorCommand> commands() const override { return commands_; }
 
  private:
   const Recording& recording_;
   uint64_t step_ = 0;
   size_t next_change_ = 0;
   size_t next_command_ = 0;
-  std::vector<LinkCommand> commands_;
+  std::vector<InstructorCommand> commands_;
   ControlFrame held_;
 };
 

@@ -11,6 +11,7 @@
 
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/event.h"
+#include "rcvsim/core/instructor.h"
 #include "rcvsim/core/progress.h"
 #include "rcvsim/core/result.h"
 #include "rcvsim/core/shape.h"
@@ -64,8 +65,8 @@ class Simulation {
   /// Advances one fixed step with the operator's control frame (which crosses the radio link,
   /// when the scenario has one, before the vehicle gets it).
   void step(const ControlFrame& control);
-  /// An instructor's change to the link or a fault, applied at the start of the next step.
-  void command(const LinkCommand& command);
+  /// An instructor's command, applied at the start of the next step with its event.
+  void command(const InstructorCommand& command);
   /// The events of the last step, valid until the next step.
   std::span<const Event> events() const { return events_; }
   /// Seconds per step.
@@ -116,12 +117,13 @@ class Simulation {
   struct Impl;
   Simulation(const SimulationDef& def, Heightfield terrain);
   Status build(const BuildProgress& progress, const BuildCost& cost);
+  void applyCommands(double now);
   ControlFrame acrossTheLink(const ControlFrame& sent, double now);
   bool guardStability(const Pose& before);
   bool onTheGround(const Pose& chassis) const;
   std::optional<Pose> clearPoseNear(const Pose& pose) const;
   void resetVehicle();
-  void resetToSafePose(double now);
+  void resetToSafePose(double now, EventSource source);
   struct ObjectiveInputs objectiveInputs(double dt, const std::vector<Vec3>& positions) const;
 
   SimulationDef def_;

@@ -44,6 +44,9 @@ class TrackedVehicle {
 
   /// Sets motors, brakes and rolling resistance for the next physics step of `dt` seconds.
   void applyControls(const ControlFrame& control, double dt);
+  /// The share of its gear's drive force each track (left, right) gets from now on: 1 whole, 0
+  /// none (it rolls free); faults the instructor triggers. The brakes keep their force.
+  void setDriveShare(const std::array<double, 2>& share) { drive_share_ = share; }
   /// Puts the rig at rest at `pose` (used by the stability guard).
   void resetTo(const Pose& pose);
 
@@ -99,6 +102,7 @@ class TrackedVehicle {
   Pose wheelPose(const Wheel& wheel, const Pose& chassis) const;
   /// `loads`: each wheel's normal impulse in the last step, in wheels_ order
   void driveWheels(const ControlFrame& control, double dt, const std::vector<double>& loads);
+  double trackForce(const ControlFrame& control, int side) const;
   void applyRollingResistance(const std::array<bool, 2>& side_grounded);
   void driveGuards(double dt);
 
@@ -116,6 +120,7 @@ class TrackedVehicle {
   std::array<double, 2> track_target_ = {0, 0};
   int spike_child_ = -1;   ///< compound child of the spike, -1 when none is fitted
   int shield_child_ = -1;  ///< compound child of the shield, -1 when none is fitted
+  std::array<double, 2> drive_share_ = {1.0, 1.0};  ///< see setDriveShare
   ControlFrame last_control_;
 };
 
