@@ -40,6 +40,7 @@ add_subdirectory(src/hud)
 add_subdirectory(src/audio)
 add_subdirectory(src/input)
 add_subdirectory(src/records)
+add_subdirectory(src/station)
 add_subdirectory(src/app)
 add_subdirectory(tools)
 

@@ -4,6 +4,7 @@
 
 #include "rcvsim/core/quote.h"
 #include "rcvsim/records/records.h"
+#include "rcvsim/station/station_server.h"
 
 namespace rcvsim {
 
@@ -27,11 +28,13 @@ const char* appUsage() {
          "              [--junit FILE] [--report DIR] [--record FILE | --replay FILE]\n"
          "              [--skip-briefing] [--quiet]\n"
          "              [--trainee NAME [--course FILE [--exercise ID]]] [--records PATH|URL]\n"
+         "              [--station HOST:PORT [--station-clients N]]\n"
          "       rcvsim --review FILE.rec [--headless --frames DIR [--fps N]]   after-action "
          "review\n"
          "       rcvsim --check FILE...     validate files and exit: scenarios, courses, vehicle\n"
          "                                  files, bindings, autopilot scripts and recordings\n"
          "       rcvsim score [--out PREFIX] [--jobs N] FILE.rec...   re-score recordings\n"
+         "       rcvsim station-lobby --stations HOST:PORT,... [--listen HOST:PORT]   a classroom\n"
          "       rcvsim records [--records PATH|URL] list | export --format csv|json|xapi\n"
          "                      --out FILE | report --out DIR | import DIR | notes ID TEXT |\n"
          "                      delete --trainee NAME                 the training records\n"
@@ -47,6 +50,10 @@ const char* appUsage() {
          "  from the pause menu (P, Escape or Start) or the end screen, or --seconds when given.\n"
          "  --headless renders through EGL with no display; --no-render runs physics only.\n"
          "  --step-hz and --seed override the scenario's own.\n"
+         "  --station 127.0.0.1:8740 serves the instructor's station (docs/station-api.md): open\n"
+         "  the address in a browser to watch the trainee's view and map, and to pause, reset,\n"
+         "  inject faults, change the weather, send messages and take notes; a headless run then\n"
+         "  goes in real time. Beyond loopback every request needs the token it prints.\n"
          "  Every run prints distance, final pose and the state hash. --json writes the run's\n"
          "  figures, objectives and events; --junit writes its objectives as a JUnit XML test\n"
          "  report (one test case per objective) for CI. --report writes the instructor's report\n"
@@ -175,6 +182,16 @@ const Flag kFlags[] = {
      [](AppOptions& o, const std::string& v) { return o.exercise = v, std::string(); }},
     {"--records", true,
      [](AppOptions& o, const std::string& v) { return o.records = v, std::string(); }},
+    {"--station", true,
+     [](AppOptions& o, const std::string& v) {
+       Result<std::pair<std::string, int>> where = parseHostPort(v, "--station");
+       o.station = v;
+       return where ? std::string() : where.errors().front().message;
+     }},
+    {"--station-clients", true,
+     [](AppOptions& o, const std::string& v) {
+       return readNumber(v, o.station_clients, 1, 64, "a number of clients in [1, 64]");
+     }},
     {"--audio-wav", true,
      [](AppOptions& o, const std::string& v) { return o.audio_wav_path = v, std::string(); }},
     {"--vehicle", true,
@@ -206,6 +223,8 @@ void checkCombinations(const AppOptions& options, std::vector<Error>& errors) {
     fail("--frames", "writes a review's frames: it needs --review FILE.rec --headless");
   if (options.review && options.no_render)
     fail("--review", "shows the run: it cannot be combined with --no-render");
+  if (options.review && options.station)
+    fail("--station", "serves live runs and replays (--replay); a review has its own window");
   // a replay runs what was recorded; a flag it would ignore is a mistake worth saying
   if (options.replay_path) {
     const std::pair<bool, const char*> ignored[] = {{!options.scenario_path.empty(), "--scenario"},

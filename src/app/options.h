@@ -45,6 +45,8 @@ struct AppOptions {
   std::optional<std::string> course_path;       ///< the course the attempts belong to
   std::string exercise;                         ///< the course's exercise; empty: the next open
   std::optional<std::string> records;           ///< a records file or postgresql:// URL
+  std::optional<std::string> station;           ///< serve the instructor's station: HOST:PORT
+  int station_clients = 8;                      ///< the station's clients at once, at most
   bool help = false;                            ///< print usage and stop
 };
 

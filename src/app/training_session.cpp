@@ -125,6 +125,18 @@ Status TrainingSession::prepare(const AppPaths& paths, Display* display) {
   // a window opens on the briefing; a replay, a headless run or --skip-briefing drive at once
   const bool brief = windowed_ && !replay_ && !options_.skip_briefing;
   muted_before_pause_ = options_.mute;
+  if (options_.station) {
+    Result<std::unique_ptr<StationBridge>> station =
+        StationBridge::start(*options_.station, options_.station_clients, paths, scenario_);
+    if (!station) return station.errors();
+    station_ = std::move(station).value();
+    std::vector<std::string> cameras;
+    for (const CameraMount& camera : scenario_.sim.vehicle.cameras) cameras.push_back(camera.name);
+    station_->server().publishMap(stationMapJson(attempt_->simulation(), scenario_, cameras));
+    if (TrainingUi* training = screens_->training())
+      training->setStation("Instructor's station: " + station_->server().url() +
+                           (station_->token().empty() ? "" : "   token " + station_->token()));
+  }
   enterPhase(brief ? SessionPhase::Briefing : SessionPhase::Driving);
   return Ok{};
 }
@@ -277,6 +289,7 @@ void TrainingSession::restart() {
   pending_buttons_ = 0;
   held_control_.reset();
   screens_->newAttempt();
+  if (station_) station_->newAttempt();
   ++restarts_;
   enterPhase(SessionPhase::Driving);
 }

@@ -12,6 +12,7 @@
 #include "review.h"
 #include "screens.h"
 #include "session.h"
+#include "station_bridge.h"
 #include "step_clock.h"
 #include "text_entry.h"
 #include "training_records.h"
@@ -82,6 +83,8 @@ class TrainingSession : public Session {
   Screens& screens() { return *screens_; }
   /// The renderer, when the session draws.
   Renderer* renderer() { return screens_->renderer(); }
+  /// The instructor's station, when --station serves one.
+  StationBridge* station() { return station_.get(); }
 
  private:
   TrainingSession(const AppOptions& options, Scenario scenario)
@@ -100,6 +103,10 @@ class TrainingSession : public Session {
   UiChoice present(bool draw);
   void apply(UiChoice choice);
   void runHeadless();
+  void runHeadlessInRealTime();
+  void stepNow();
+  void serveStation(bool now_anyway = false);
+  void takeStationCommand(InstructorCommand command);
   void startReview();
   std::string nextReportFolder() const;
   bool windowRun() const { return windowed_ && !replay_; }
@@ -116,6 +123,7 @@ class TrainingSession : public Session {
   std::vector<EndedAttempt> ended_;
   std::unique_ptr<Review> review_;
   std::optional<StepClock> clock_;
+  std::unique_ptr<StationBridge> station_;
 
   SessionPhase phase_ = SessionPhase::Loading;
   uint32_t pending_buttons_ = 0;                  ///< chosen in a menu, applied with the next step

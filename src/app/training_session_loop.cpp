@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <thread>
 
 #include "interrupt.h"
 #include "text_entry.h"
@@ -88,7 +89,75 @@ bool TrainingSession::frame() {
   }
   if (phase_ == SessionPhase::Driving) driveByClock();
   apply(present(true));
+  serveStation();
   return !quit_;
+}
+
+// what the station's clients sent, then what they see
+void TrainingSession::serveStation(bool now_anyway) {
+  if (!station_) return;
+  for (InstructorCommand& command : station_->takeCommands())
+    takeStationCommand(std::move(command));
+  StationScene scene;
+  scene.phase = phase_;
+  scene.trainee = trainee_.trainee;
+  const Exercise* exercise = trainee_.currentExercise();
+  scene.exercise = exercise ? exercise->name : scenario_.name;
+  scene.takes_commands = !replay_;
+  if (Renderer* renderer = screens_->renderer()) {
+    const std::vector<std::string>& views = renderer->viewNames();
+    const int active = screens_->hud().active_view;
+    if (active >= 0 && active < int(views.size())) scene.main_view = views[size_t(active)];
+  }
+  station_->publish(*attempt_, scene, screens_->renderer(), now_anyway);
+}
+
+// one step now, with the frame a pause held back if there is one: an order that stops or ends
+// the run is recorded at the step it was given, not at the next one driven
+void TrainingSession::stepNow() {
+  if (!attempt_->canStep()) return;
+  const ControlFrame control =
+      held_control_ ? *std::exchange(held_control_, std::nullopt) : nextControl();
+  stepOnce(control);
+}
+
+// an order acts on the session as the trainee's menus would, and goes into the recording
+// like every other command; a replay does what was recorded, and an ended attempt takes none
+void TrainingSession::takeStationCommand(InstructorCommand command) {
+  if (replay_ || phase_ == SessionPhase::Ended || phase_ == SessionPhase::Loading) return;
+  const InstructorOrder* order = std::get_if<InstructorOrder>(&command);
+  if (!order) {
+    giveCommand(command);
+    return;
+  }
+  switch (*order) {
+    case InstructorOrder::Pause:
+      if (phase_ != SessionPhase::Driving) return;
+      giveCommand(command);
+      stepNow();
+      enterPhase(SessionPhase::Paused);
+      break;
+    case InstructorOrder::Resume:
+      if (phase_ == SessionPhase::Driving) return;
+      giveCommand(command);
+      enterPhase(SessionPhase::Driving);
+      break;
+    case InstructorOrder::ResetVehicle:
+      giveCommand(command);
+      break;
+    case InstructorOrder::Restart:
+      giveCommand(command);
+      stepNow();
+      restart();
+      break;
+    case InstructorOrder::End:
+      giveCommand(command);
+      stepNow();
+      endAttempt(Interruption::Stopped);
+      enterPhase(SessionPhase::Ended);
+      quit_ |= !windowed_;
+      break;
+  }
 }
 
 void TrainingSession::pollEvents() {
@@ -231,8 +300,37 @@ void TrainingSession::apply(UiChoice choice) {
   }
 }
 
+// with a station, in real time so that the instructor can watch, pause and steer it: frames at
+// --fps, the steps the clock asks for between them
+void TrainingSession::runHeadlessInRealTime() {
+  const bool draws = screens_->draws();
+  const auto frame = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / options_.fps));
+  Clock::time_point next = Clock::now();
+  while (!quit_ && !stopRequested()) {
+    serveStation();
+    if (phase_ == SessionPhase::Driving) {
+      clock_->advance(Clock::now());
+      while (attempt_->canStep() && clock_->takeStep()) stepOnce(nextControl());
+      if (attempt_->over() || attempt_->spent()) break;
+    }
+    present(draws);
+    next += frame;
+    std::this_thread::sleep_until(std::max(next, Clock::now()));
+  }
+  if (attempt_->result() == RunState::Running) return;
+  enterPhase(SessionPhase::Ended);
+  present(draws);
+  present(draws);
+  serveStation(true);
+}
+
 // as fast as it goes; a headless run ends with the scenario's result, or at --seconds
 void TrainingSession::runHeadless() {
+  if (station_) {
+    runHeadlessInRealTime();
+    return;
+  }
   const double step_hz = scenario_.sim.step_hz;
   const auto steps_per_frame = std::max<uint64_t>(1, std::llround(step_hz / options_.fps));
   const bool draws = screens_->draws();

@@ -166,7 +166,6 @@ namespace rcvsim::ui {
 namespace {
 
 // how long a message stays, and the last part of it in which it fades (simulation s)
-constexpr double kMessageSeconds = 5.0;
 constexpr double kMessageFade = 1.0;
 
 // "E" drawn as a key cap, then the rest of the prompt
@@ -191,7 +190,7 @@ void drawPromptsAndMessages(const SimSnapshot& snap, const HudLayout& layout,
   const std::vector<std::string> prompts = holdPrompts(snap.hold, info);
   std::vector<const TrainingUi::Message*> shown;
   for (const TrainingUi::Message& msg : messages)
-    if (snap.time - msg.time < kMessageSeconds) shown.push_back(&msg);
+    if (snap.time - msg.time < msg.seconds) shown.push_back(&msg);
   if (prompts.empty() && shown.empty()) return;
   // above the readout strip at the bottom of the main view
   const float bottom = float(layout.screen.h) - 2.5f * ImGui::GetTextLineHeightWithSpacing();
@@ -199,12 +198,15 @@ void drawPromptsAndMessages(const SimSnapshot& snap, const HudLayout& layout,
                           ImVec2(0.5f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.55f);
   if (ImGui::Begin("##prompts", nullptr, kPanelFlags)) {
+    // a long message wraps at 60 % of the screen instead of running off it
+    ImGui::PushTextWrapPos(0.6f * float(layout.screen.w));
     for (const TrainingUi::Message* msg : shown) {
       const double age = snap.time - msg->time;
-      const float alpha = float(std::min(1.0, (kMessageSeconds - age) / kMessageFade));
+      const float alpha = float(std::min(1.0, (msg->seconds - age) / kMessageFade));
       ImGui::TextColored(ImColor(withAlpha(msg->bad ? kWarning : kText, alpha)), "%s",
                          msg->text.c_str());
     }
+    ImGui::PopTextWrapPos();
     ImGui::PushFont(font(UiFont::Heading));
     for (const std::string& prompt : prompts) drawPrompt(prompt);
     ImGui::PopFont();

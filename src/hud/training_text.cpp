@@ -126,6 +126,7 @@ std::string eventMessage(const Event& e, const SessionInfo& info,
             return "Failed: " + objectiveName(objectives, d.objective);
           },
           [&](const BreakData& d) { return propName(info, d.prop) + " broke"; },
+          [](const InstructorMessageData& d) { return "Instructor: " + d.text; },
           [](const auto&) { return std::string(); },
       },
       e.data);

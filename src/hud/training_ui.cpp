@@ -77,7 +77,10 @@ void TrainingUi::takeEvents(const std::vector<Event>& events, const SimSnapshot&
   for (const Event& e : events) {
     std::string text = eventMessage(e, info_, snap.objectives);
     if (text.empty()) continue;
-    messages_.push_back({std::move(text), e.time, eventKindInfo(e.kind()).tone == EventTone::Bad});
+    // an instructor's words are read, not glanced at
+    const double seconds = e.kind() == EventKind::InstructorMessage ? 12.0 : 5.0;
+    messages_.push_back(
+        {std::move(text), e.time, eventKindInfo(e.kind()).tone == EventTone::Bad, seconds});
   }
   // the newest few; older ones have faded anyway
   constexpr size_t kKept = 3;
@@ -156,6 +159,7 @@ UiChoice TrainingUi::drawPauseMenu(const HudLayout& layout, const UiInput& input
     if (const UiChoice chosen = drawMenuButtons(entries, input); chosen != UiChoice::None)
       choice = chosen;
     ImGui::TextColored(ImColor(ui::kDim), "Reset: back where the vehicle last stood safely");
+    if (!info_.station.empty()) ImGui::TextColored(ImColor(ui::kDim), "%s", info_.station.c_str());
   }
   ImGui::End();
   if (choice == UiChoice::ShowBriefing) {

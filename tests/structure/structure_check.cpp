@@ -43,6 +43,7 @@ const std::vector<ModuleRule>& moduleRules() {
       {"audio", {"core", "audio"}},
       {"render", {"core", "world", "hud", "render"}, {"rcvsim/vehicle/vehicle_settings.h"}},
       {"records", {"core", "records"}},
+      {"station", {"core", "station"}},
       {"app", {}, {}, true},
   };
   return rules;
@@ -124,6 +125,8 @@ const std::vector<LibraryRule>& libraryRules() {
       {"SQLite", {"records"}, {"sqlite3.h"}, {}, {"PkgConfig::SQLITE3"}},
       {"libpq", {"records"}, {"libpq-fe.h", "postgresql/"}, {}, {"PkgConfig::LIBPQ"}},
       {"assimp", {"render"}, {"assimp/"}, {}, {"PkgConfig::ASSIMP"}},
+      // the station's HTTP server stays behind StationServer
+      {"cpp-httplib", {"station"}, {"httplib.h"}, {}, {"PkgConfig::HTTPLIB"}},
       // the hud fills ImGui's draw lists; render owns its GL back end; app feeds it input
       {"Dear ImGui",
        {"hud", "render", "app"},

@@ -81,6 +81,7 @@ struct SessionInfo {
   std::string quit_label = "Quit";      ///< the menus' last entry ("Back to the exercises")
   bool quit_closes_app = true;          ///< Quit closes rcvsim; false: back to the launcher
   bool can_take_notes = false;          ///< the end screen takes the instructor's notes
+  std::string station;  ///< the instructor's station's address and token (the pause screen's)
 };
 
 /// What the end screen shows of an attempt beside its objectives.
@@ -160,6 +161,8 @@ class TrainingUi {
   const SessionInfo& info() const { return info_; }
   /// Whether the instructor's notes are open: the keyboard types into them.
   bool typingNotes() const { return overlay_ == Overlay::Notes; }
+  /// The instructor's station's line for the pause screen ("" when none is served).
+  void setStation(std::string line) { info_.station = std::move(line); }
   /// Updates the device shown (a gamepad plugged in or out).
   void setDevice(std::string device, std::vector<LegendRow> controls);
 
@@ -168,6 +171,7 @@ class TrainingUi {
     std::string text;  ///< what it says
     double time = 0;   ///< when
     bool bad = false;  ///< a refusal or a failure: drawn in the warning colour
+    double seconds = 5.0;  ///< how long it shows (an instructor's message: long enough to read)
   };
   /// The messages shown now.
   const std::vector<Message>& messages() const { return messages_; }
