@@ -6,6 +6,7 @@
 #include "app_paths.h"
 #include "check.h"
 #include "interrupt.h"
+#include "lobby_command.h"
 #include "options.h"
 #include "rcvsim/core/log.h"
 #include "records_command.h"
@@ -43,6 +44,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args.front() == "score")
     return scoreRecordings({args.begin() + 1, args.end()}, findAppPaths());
+  if (!args.empty() && args.front() == "station-lobby")
+    return stationLobbyCommand({args.begin() + 1, args.end()}, findAppPaths());
   if (!args.empty() && args.front() == "records")
     return recordsCommand({args.begin() + 1, args.end()}, findAppPaths());
   Result<AppOptions> options = parseAppOptions(args);

@@ -7,7 +7,7 @@ if(NOT TARGET PkgConfig::TURBOJPEG)
 endif()
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_library(rcvsim_station STATIC station_server.cpp station_command.cpp)
+add_library(rcvsim_station STATIC station_server.cpp station_command.cpp station_lobby.cpp http_listen.cpp)
 target_link_libraries(rcvsim_station PUBLIC rcvsim_core PRIVATE PkgConfig::HTTPLIB
                       PkgConfig::TURBOJPEG nlohmann_json::nlohmann_json Threads::Threads
                       rcvsim_warnings)

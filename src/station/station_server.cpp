@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "http_listen.h"
 #include "rcvsim/core/quote.h"
 
 namespace rcvsim {
@@ -290,12 +291,13 @@ Result<std::unique_ptr<StationServer>> StationServer::start(const StationSetting
   const auto micro = std::chrono::duration_cast<std::chrono::microseconds>(timeout);
   s.server.set_read_timeout(micro);
   s.server.set_write_timeout(micro);
-  s.server.set_keep_alive_timeout(std::max<time_t>(1, time_t(settings.request_timeout_s)));
+  // one request a connection: a connection kept alive holds a thread while it idles, and a
+  // client whose idle connection was closed under it loses its next request (50 clients at once
+  // lost 4 of 500 so)
+  s.server.set_keep_alive_max_count(1);
   s.server.set_payload_max_length(kMaxBodyBytes);
   s.routes();
-  s.port = settings.port == 0 ? s.server.bind_to_any_port(settings.host)
-           : s.server.bind_to_port(settings.host, settings.port) ? settings.port
-                                                                 : -1;
+  s.port = bindServer(s.server, settings.host, settings.port);
   if (s.port <= 0)
     return Error{"", 0, 0, "--station",
                  "cannot listen on " + settings.host + ":" + std::to_string(settings.port) +

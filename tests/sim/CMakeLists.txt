@@ -1,6 +1,6 @@
 add_executable(rcvsim_sim_tests determinism_test.cpp recording_test.cpp interactions_test.cpp objectives_test.cpp assessment_test.cpp
                                 dust_test.cpp surface_test.cpp world_bodies_test.cpp guard_test.cpp
-                                radio_link_test.cpp spawn_test.cpp)
+                                radio_link_test.cpp spawn_test.cpp instructor_test.cpp)
 target_link_libraries(rcvsim_sim_tests PRIVATE rcvsim_sim rcvsim_scenario GTest::gtest_main
                       rcvsim_warnings)
 target_include_directories(rcvsim_sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
