@@ -130,19 +130,19 @@ std::string stationMapJson(const Simulation& sim, const Scenario& scenario,
                          {"name", o.name}});
   Json props = Json::array();
   for (const PropDef& p : sim.def().props)
-    props.push_back({{"name", p.name},
-                     {"kind", propKindName(p.kind)},
-                     {"size", xy(p.size.x(), p.size.y())}});
+    props.push_back(
+        {{"name", p.name}, {"kind", propKindName(p.kind)}, {"size", xy(p.size.x(), p.size.y())}});
   Json plants = Json::array();
   for (const Plant& p : sim.plants()) {
     if (plants.size() >= kMaxMapPlants) break;
     if (p.kind == PlantKind::Tree || p.kind == PlantKind::Rock)
-      plants.push_back({{"at", xy(p.position.x(), p.position.y())}, {"kind", plantKindName(p.kind)}});
+      plants.push_back(
+          {{"at", xy(p.position.x(), p.position.y())}, {"kind", plantKindName(p.kind)}});
   }
   Json map = {{"scenario", scenario.name},
-              {"area", {{"min", xy(terrain.minX(), terrain.minY())},
-                        {"max", xy(terrain.minX() + terrain.width(),
-                                   terrain.minY() + terrain.depth())}}},
+              {"area",
+               {{"min", xy(terrain.minX(), terrain.minY())},
+                {"max", xy(terrain.minX() + terrain.width(), terrain.minY() + terrain.depth())}}},
               {"obstacles", obstacles},
               {"props", props},
               {"plants", plants},
@@ -155,8 +155,7 @@ std::string stationMapJson(const Simulation& sim, const Scenario& scenario,
 }
 
 Result<std::unique_ptr<StationBridge>> StationBridge::start(const std::string& address,
-                                                            int max_clients,
-                                                            const AppPaths& paths,
+                                                            int max_clients, const AppPaths& paths,
                                                             const Scenario& scenario) {
   Result<std::pair<std::string, int>> where = parseHostPort(address, "--station");
   if (!where) return where.errors();
@@ -169,7 +168,8 @@ Result<std::unique_ptr<StationBridge>> StationBridge::start(const std::string& a
     settings.cameras.push_back(camera.name);
   Result<std::unique_ptr<StationServer>> server = StationServer::start(settings);
   if (!server) return server.errors();
-  auto bridge = std::unique_ptr<StationBridge>(new StationBridge(std::move(server).value(), scenario));
+  auto bridge =
+      std::unique_ptr<StationBridge>(new StationBridge(std::move(server).value(), scenario));
   const std::string& token = bridge->token();
   std::printf("station      %s%s\n", bridge->server_->url().c_str(),
               token.empty() ? "" : ("?token=" + token).c_str());
@@ -186,8 +186,8 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
   const SimSnapshot snapshot = sim.snapshot();
   const Pose& chassis = snapshot.vehicle.chassis;
   const Vec3& at = chassis.position;
-  if (path_.empty() || std::hypot(at.x() - path_.back().first, at.y() - path_.back().second) >=
-                           kPathStep) {
+  if (path_.empty() ||
+      std::hypot(at.x() - path_.back().first, at.y() - path_.back().second) >= kPathStep) {
     path_.emplace_back(at.x(), at.y());
     if (path_.size() > kMaxPathPoints) path_.erase(path_.begin());
   }
@@ -197,8 +197,8 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
   }
   if (!now_anyway && now - last_state_ < kStateInterval) return;
   last_state_ = now;
-  const Tilt tilt = tiltOf(chassis, sim.def().vehicle.tipOverRollDeg(),
-                           sim.def().vehicle.tipOverPitchDeg());
+  const Tilt tilt =
+      tiltOf(chassis, sim.def().vehicle.tipOverRollDeg(), sim.def().vehicle.tipOverPitchDeg());
   const LinkSnapshot& link = snapshot.link;
   Json path = Json::array();
   for (const auto& [x, y] : path_) path.push_back(xy(x, y));

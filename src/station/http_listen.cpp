@@ -19,7 +19,7 @@ int bindServer(httplib::Server& server, const std::string& host, int port) {
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     listening = sock;
   });
-  const int bound = port == 0 ? server.bind_to_any_port(host)
+  const int bound = port == 0                         ? server.bind_to_any_port(host)
                     : server.bind_to_port(host, port) ? port
                                                       : -1;
   if (bound > 0 && listening >= 0) ::listen(listening, kListenBacklog);

@@ -64,8 +64,9 @@ Result<InstructorCommand> linkFault(Fields& f, const std::vector<std::string>& c
   if (!kind) return kind.errors();
   const auto it = kKinds.find(kind.value());
   if (it == kKinds.end())
-    return fieldError("kind", quote(kind.value()) +
-                                  " is no fault kind (dropout, camera_fail, bandwidth, dust_storm)");
+    return fieldError(
+        "kind",
+        quote(kind.value()) + " is no fault kind (dropout, camera_fail, bandwidth, dust_storm)");
   LinkFault fault;
   fault.kind = it->second;
   Result<double> duration = f.number("duration_s", 5.0);

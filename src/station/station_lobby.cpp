@@ -13,7 +13,6 @@
 #include <sstream>
 #include <thread>
 
-
 namespace rcvsim {
 
 namespace {

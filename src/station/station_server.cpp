@@ -64,9 +64,8 @@ std::string encodeJpeg(const StationPicture& picture) {
   unsigned char* buffer = nullptr;
   unsigned long size = 0;
   std::string out;
-  if (tjCompress2(compressor, picture.rgba.data(), picture.width, picture.width * 4,
-                  picture.height, TJPF_RGBX, &buffer, &size, TJSAMP_420, kJpegQuality,
-                  TJFLAG_FASTDCT) == 0)
+  if (tjCompress2(compressor, picture.rgba.data(), picture.width, picture.width * 4, picture.height,
+                  TJPF_RGBX, &buffer, &size, TJSAMP_420, kJpegQuality, TJFLAG_FASTDCT) == 0)
     out.assign(reinterpret_cast<const char*>(buffer), size);
   tjFree(buffer);
   tjDestroy(compressor);
@@ -167,9 +166,8 @@ void StationServer::Impl::routes() {
     std::lock_guard lock(mutex);
     res.set_content(map, "application/json");
   });
-  server.Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) {
-    serveStream(res);
-  });
+  server.Get("/api/stream",
+             [this](const httplib::Request&, httplib::Response& res) { serveStream(res); });
   server.Get(R"(/api/feed/([A-Za-z0-9_-]{1,40})\.jpg)",
              [this](const httplib::Request& req, httplib::Response& res) {
                serveFeed(req.matches[1], res);
@@ -189,8 +187,9 @@ void StationServer::Impl::serveStream(httplib::Response& res) {
   {
     std::lock_guard lock(mutex);
     if (counts.streams >= settings.max_clients) {
-      answerError(res, 503, "", "the station serves at most " +
-                                    std::to_string(settings.max_clients) + " clients at once");
+      answerError(res, 503, "",
+                  "the station serves at most " + std::to_string(settings.max_clients) +
+                      " clients at once");
       return;
     }
     ++counts.streams;

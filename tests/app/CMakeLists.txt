@@ -2,9 +2,11 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp score_test.cpp report_page_test.cpp
                                 review_test.cpp hostile_input_test.cpp one_verdict_test.cpp records_app_test.cpp
-                                launcher_settings_test.cpp)
+                                launcher_settings_test.cpp station_session_test.cpp)
+pkg_check_modules(HTTPLIB_APP_TESTS REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
-                                               nlohmann_json::nlohmann_json)
+                                               nlohmann_json::nlohmann_json
+                                               PkgConfig::HTTPLIB_APP_TESTS)
 target_include_directories(rcvsim_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
 target_compile_definitions(rcvsim_app_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            RCVSIM_APP="$<TARGET_FILE:rcvsim>"

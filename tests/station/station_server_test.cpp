@@ -59,19 +59,20 @@ TEST(StationCommand, EveryKindReadsToItsValues) {
       *std::get<LinkCommand>(read(R"({"command":"fault","kind":"dropout","duration_s":2})")).fault;
   EXPECT_EQ(dropout.kind, LinkFaultKind::Dropout);
   EXPECT_EQ(dropout.duration_s, 2.0);
-  const LinkFault camera = *std::get<LinkCommand>(
-                                read(R"({"command":"fault","kind":"camera_fail","camera":"rear_left"})"))
-                                .fault;
+  const LinkFault camera =
+      *std::get<LinkCommand>(
+           read(R"({"command":"fault","kind":"camera_fail","camera":"rear_left"})"))
+           .fault;
   EXPECT_EQ(camera.camera, 1);
   const VehicleFault power = std::get<VehicleFault>(
       read(R"({"command":"vehicle_fault","kind":"power","fraction":0.25,"duration_s":10})"));
   EXPECT_EQ(power.kind, VehicleFaultKind::Power);
   EXPECT_EQ(power.fraction, 0.25);
-  const VehicleFault track =
-      std::get<VehicleFault>(read(R"({"command":"vehicle_fault","kind":"track_drive","side":"right"})"));
+  const VehicleFault track = std::get<VehicleFault>(
+      read(R"({"command":"vehicle_fault","kind":"track_drive","side":"right"})"));
   EXPECT_EQ(track.side, 1);
-  const WeatherChange weather =
-      std::get<WeatherChange>(read(R"({"command":"weather","fog_density":0.03,"time_of_day_h":17.5})"));
+  const WeatherChange weather = std::get<WeatherChange>(
+      read(R"({"command":"weather","fog_density":0.03,"time_of_day_h":17.5})"));
   EXPECT_EQ(weather.time_of_day_h, 17.5);
   const InstructorText note = std::get<InstructorText>(read(R"({"command":"note","text":"Good"})"));
   EXPECT_TRUE(note.note);
@@ -185,13 +186,16 @@ TEST(StationServer, CommandsAreQueuedInOrderAndBadOnesAnswer400NamingTheField) {
                          "application/json");
   EXPECT_EQ(bad->status, 400);
   EXPECT_EQ(Json::parse(bad->body)["field"], "duration_s");
-  EXPECT_EQ(client.Post("/api/command", R"({"command":"note","text":"one"})", "application/json")->status,
-            202);
-  EXPECT_EQ(client.Post("/api/command", R"({"command":"note","text":"two"})", "application/json")->status,
-            202);
+  EXPECT_EQ(
+      client.Post("/api/command", R"({"command":"note","text":"one"})", "application/json")->status,
+      202);
+  EXPECT_EQ(
+      client.Post("/api/command", R"({"command":"note","text":"two"})", "application/json")->status,
+      202);
   // the run has not taken them: a fourth waits in no queue
-  EXPECT_EQ(client.Post("/api/command", R"({"command":"note","text":"3"})", "application/json")->status,
-            503);
+  EXPECT_EQ(
+      client.Post("/api/command", R"({"command":"note","text":"3"})", "application/json")->status,
+      503);
   const std::vector<InstructorCommand> taken = station->takeCommands();
   ASSERT_EQ(taken.size(), 3u);
   EXPECT_EQ(std::get<InstructorOrder>(taken[0]), InstructorOrder::Pause);
@@ -266,8 +270,8 @@ TEST(StationServer, ClientsAreBoundedAndOneThatNeverReadsIsDroppedWithoutSlowing
   while (Clock::now() < until && station->counts().streams > 0) {
     const auto start = Clock::now();
     station->publishState(big);
-    slowest_ms = std::max(
-        slowest_ms, std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    slowest_ms = std::max(slowest_ms,
+                          std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   EXPECT_EQ(station->counts().streams, 0) << "the silent clients were not dropped in time";
@@ -324,9 +328,9 @@ TEST(StationLobby, ListsEachStationWithItsStateAndOneThatIsDownAsUnreachable) {
       "link":{"kind":"off"}})");
   b->publishState(R"({"trainee":"Ben","exercise":"Breach","phase":"paused","result":"running",
       "time_s":40,"score":55,"objectives":[],"link":{"kind":"digital","connected":false}})");
-  Result<std::vector<LobbyStation>> stations = parseLobbyStations(
-      "127.0.0.1:" + std::to_string(a->port()) + ",127.0.0.1:" + std::to_string(b->port()) +
-      ",127.0.0.1:1");
+  Result<std::vector<LobbyStation>> stations =
+      parseLobbyStations("127.0.0.1:" + std::to_string(a->port()) +
+                         ",127.0.0.1:" + std::to_string(b->port()) + ",127.0.0.1:1");
   ASSERT_TRUE(stations.ok()) << stations.describeErrors();
   LobbySettings settings;
   settings.port = 0;

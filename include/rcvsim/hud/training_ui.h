@@ -168,9 +168,9 @@ class TrainingUi {
 
   /// A message and when it was given (simulation time, s).
   struct Message {
-    std::string text;  ///< what it says
-    double time = 0;   ///< when
-    bool bad = false;  ///< a refusal or a failure: drawn in the warning colour
+    std::string text;      ///< what it says
+    double time = 0;       ///< when
+    bool bad = false;      ///< a refusal or a failure: drawn in the warning colour
     double seconds = 5.0;  ///< how long it shows (an instructor's message: long enough to read)
   };
   /// The messages shown now.

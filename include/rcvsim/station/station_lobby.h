@@ -24,11 +24,11 @@ Result<std::vector<LobbyStation>> parseLobbyStations(const std::string& list);
 
 /// How a lobby serves.
 struct LobbySettings {
-  std::string host = "127.0.0.1";     ///< address to listen on
-  int port = 8750;                    ///< port; 0 takes a free one (tests)
+  std::string host = "127.0.0.1";      ///< address to listen on
+  int port = 8750;                     ///< port; 0 takes a free one (tests)
   std::vector<LobbyStation> stations;  ///< the stations it lists, in this order
-  std::string page_dir;               ///< the folder with lobby.html (assets/station)
-  double poll_s = 1.0;                ///< how often each station is asked for its state
+  std::string page_dir;                ///< the folder with lobby.html (assets/station)
+  double poll_s = 1.0;                 ///< how often each station is asked for its state
 };
 
 /// A running lobby: a poller and a server. Stops when destroyed.

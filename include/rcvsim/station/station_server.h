@@ -17,11 +17,11 @@ namespace rcvsim {
 
 /// How a station serves.
 struct StationSettings {
-  std::string host = "127.0.0.1";  ///< address to listen on; any other than loopback needs a token
-  int port = 8740;                 ///< port; 0 takes a free one (tests)
-  int max_clients = 8;             ///< requests served at once (live streams included); more: 503
-  std::string page_dir;            ///< the folder with the page's own files (assets/station)
-  double request_timeout_s = 2.0;  ///< a client that sends or reads nothing this long is dropped
+  std::string host = "127.0.0.1";   ///< address to listen on; any other than loopback needs a token
+  int port = 8740;                  ///< port; 0 takes a free one (tests)
+  int max_clients = 8;              ///< requests served at once (live streams included); more: 503
+  std::string page_dir;             ///< the folder with the page's own files (assets/station)
+  double request_timeout_s = 2.0;   ///< a client that sends or reads nothing this long is dropped
   size_t max_queued_commands = 64;  ///< commands waiting for the run; more: 503
   std::vector<std::string> cameras;  ///< the vehicle's cameras, in mount order (faults name them)
 };
@@ -35,10 +35,10 @@ struct StationPicture {
 
 /// What a station's clients did so far (for the terminal, tests and the bench).
 struct StationCounts {
-  uint64_t requests = 0;   ///< requests answered
-  uint64_t refused = 0;    ///< answered 401, 4xx or 503
-  uint64_t commands = 0;   ///< commands accepted
-  int streams = 0;         ///< live streams open now
+  uint64_t requests = 0;  ///< requests answered
+  uint64_t refused = 0;   ///< answered 401, 4xx or 503
+  uint64_t commands = 0;  ///< commands accepted
+  int streams = 0;        ///< live streams open now
 };
 
 /// Whether `host` is a loopback address (127.0.0.0/8, ::1, localhost).
