@@ -41,11 +41,13 @@ async function loadMap() {
   canvas.height = Math.round(canvas.width * Math.min(1.5, Math.max(0.4, (y1 - y0) / (x1 - x0))));
   const select = document.getElementById("camera");
   const thumbs = document.getElementById("thumbs");
+  // the cameras arrive side by side in one picture; their names under it, in the same order
   for (const name of map.cameras || []) {
     select.add(new Option(name, name));
-    const figure = document.createElement("figure");
-    figure.innerHTML = `<img data-feed="${name}" alt="${name}"><figcaption>${name}</figcaption>`;
-    thumbs.appendChild(figure);
+    const caption = document.createElement("span");
+    caption.dataset.camera = name;
+    caption.textContent = name;
+    thumbs.appendChild(caption);
   }
   if (state) drawMap();
 }
@@ -144,9 +146,8 @@ function show() {
     li.textContent = `${e.time_s.toFixed(2)} s  ${e.source}: ${e.text}`;
     return li;
   }));
-  for (const figure of document.querySelectorAll("#thumbs figure"))
-    figure.querySelector("figcaption").textContent =
-      figure.querySelector("img").dataset.feed + (figure.querySelector("img").dataset.feed === s.main_view ? " (on the main view)" : "");
+  for (const caption of document.querySelectorAll("#thumbs span"))
+    caption.textContent = caption.dataset.camera + (caption.dataset.camera === s.main_view ? " (on the main view)" : "");
   for (const button of document.querySelectorAll("#controls button")) button.disabled = !s.takes_commands || s.phase === "ended";
   mark({ time: s.time_s, phase: s.phase, objectives: s.objectives.length, failsafe: link.failsafe,
          connected: link.connected, speed: s.speed_kmh, events: s.events.length });
@@ -224,7 +225,7 @@ async function refreshFeeds() {
     } catch (e) { /* the next update tries again */ }
   };
   await load(document.getElementById("main-feed"), "main");
-  for (const img of document.querySelectorAll("#thumbs img")) await load(img, img.dataset.feed);
+  if ((map.cameras || []).length) await load(document.getElementById("cameras-feed"), "cameras");
   feedsBusy = false;
 }
 document.getElementById("main-feed").addEventListener("load", (e) => mark({ feed: e.target.naturalWidth }));

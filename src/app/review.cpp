@@ -117,9 +117,13 @@ void Review::build(std::optional<double> frame_dt, const ReviewSettings& setting
   track.assessment = attempt_->assessment();
   for (const Event& e : attempt_->events()) {
     const EventKindInfo& kind = eventKindInfo(e.kind());
+    // the instructor's doing is said to be theirs, beside the trainee's own
+    const std::string by = e.source == EventSource::Instructor ? "instructor: " : "";
     if (kind.role != EventRole::Control)
       track.marks.push_back(
-          {e.time, describeEvent(e, attempt_->scenario().sim), kind.tone == EventTone::Bad});
+          {e.time, by + describeEvent(e, attempt_->scenario().sim), kind.tone == EventTone::Bad});
+    if (const auto* changed = e.get<WeatherChangedData>())
+      track.weather.emplace_back(e.time, changed->weather);
   }
 }
 
@@ -231,6 +235,11 @@ void Review::present(bool with_controls) {
     pose.forward = (target - pose.eye).normalized();
     free = pose;
   }
+  // the weather the instructor had set by then
+  std::optional<WeatherChange> weather;
+  for (const auto& [time, change] : t.weather)
+    if (time <= snap.time) weather = change;
+  screens_.showWeather(weather);
   Renderer& renderer = *screens_.renderer();
   renderer.setFreeCamera(free);
   UiInput& input = screens_.uiInput();

@@ -24,12 +24,14 @@ struct ReviewTrack {
   std::vector<SimSnapshot> frames;  ///< the run, every dt
   std::vector<int> views;           ///< the trainee's main view at each frame
   std::vector<ReviewMark> marks;    ///< the run's events
-  Assessment assessment;            ///< the whole run's metrics, for the figures at the cursor
-  double cursor = 0.0;              ///< the reviewer's time (s)
-  bool playing = false;             ///< whether time runs
-  size_t speed = 2;                 ///< index into reviewSpeeds()
-  int view = -1;                    ///< the reviewer's camera; -1: the trainee's
-  bool free_camera = false;         ///< the orbiting camera on the main view
+  /// the instructor's weather changes and when (s), in order
+  std::vector<std::pair<double, WeatherChange>> weather;
+  Assessment assessment;     ///< the whole run's metrics, for the figures at the cursor
+  double cursor = 0.0;       ///< the reviewer's time (s)
+  bool playing = false;      ///< whether time runs
+  size_t speed = 2;          ///< index into reviewSpeeds()
+  int view = -1;             ///< the reviewer's camera; -1: the trainee's
+  bool free_camera = false;  ///< the orbiting camera on the main view
   double orbit_yaw = 3.6, orbit_pitch = 0.5, orbit_distance = 14.0;  ///< the free camera
 };
 

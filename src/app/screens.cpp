@@ -20,18 +20,23 @@ double secondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-// the scenario's light, fog and camera resolution; north is +y, east +x
-void applyScenarioLook(const Scenario& scenario, RendererSettings& settings) {
-  const EnvironmentSettings& env = scenario.environment;
-  const Daylight light = daylightFor(env);
-  settings.sun_direction = light.sun_direction;
-  settings.sun_colour = light.sun_colour;
-  settings.sky_colour = light.sky_colour;
-  settings.fog_colour = light.fog_colour;
+// the light and fog of an environment; north is +y, east +x
+SceneLight lightOf(const EnvironmentSettings& env) {
+  const Daylight day = daylightFor(env);
+  SceneLight light;
+  light.sun_direction = day.sun_direction;
+  light.sun_colour = day.sun_colour;
+  light.sky_colour = day.sky_colour;
+  light.fog_colour = day.fog_colour;
   // exponential fog hides 98 % of a surface where exp(-density d) = 0.02; a scenario's fog
   // only ever thickens the renderer's own haze
-  if (env.fog_density > 0)
-    settings.fog_distance = std::min(settings.fog_distance, 3.9 / env.fog_density);
+  if (env.fog_density > 0) light.fog_distance = std::min(light.fog_distance, 3.9 / env.fog_density);
+  return light;
+}
+
+// the scenario's light, fog and camera resolution
+void applyScenarioLook(const Scenario& scenario, RendererSettings& settings) {
+  settings.light = lightOf(scenario.environment);
   settings.camera_width =
       settings.width / (kCameraSlotsAcross * scenario.cameras.resolution_divisor);
   settings.camera_height = settings.camera_width * settings.height / settings.width;
@@ -151,6 +156,7 @@ void Screens::deviceChanged() {
 
 void Screens::newAttempt() {
   audio_time_ = 0;
+  showWeather(std::nullopt);
   hud_.active_view = startView(scenario_);
   if (training_) training_->reset();
 }
@@ -230,8 +236,28 @@ void Screens::trackPointer(const SDL_Event& event) {
   rcvsim::trackPointer(event, context_.get(), options_.width, options_.height, ui_input_);
 }
 
+void Screens::showWeather(const std::optional<WeatherChange>& weather) {
+  if (!renderer_) return;
+  const auto same = [](const std::optional<WeatherChange>& a,
+                       const std::optional<WeatherChange>& b) {
+    return a.has_value() == b.has_value() &&
+           (!a || (a->fog_density == b->fog_density && a->time_of_day_h == b->time_of_day_h));
+  };
+  if (same(weather, weather_shown_)) return;
+  weather_shown_ = weather;
+  EnvironmentSettings env = scenario_.environment;
+  if (weather) {
+    env.fog_density = weather->fog_density;
+    env.time_of_day_h = weather->time_of_day_h;
+  }
+  if (Status lit = renderer_->setLight(lightOf(env)); !lit)
+    logWarning("the new weather cannot be shown: " + lit.describeErrors());
+}
+
 void Screens::hear(const SimSnapshot& snapshot, std::span<const Event> events, uint32_t buttons,
                    double time, const TrackedVehicleSettings& vehicle) {
+  for (const Event& e : events)
+    if (const auto* changed = e.get<WeatherChangedData>()) showWeather(changed->weather);
   if (training_) training_->takeEvents({events.begin(), events.end()}, snapshot);
   if (!audio_) return;
   const double dt = time - audio_time_;

@@ -86,7 +86,11 @@ class Screens {
 
   /// Takes the pointer out of a window event (in HUD pixels).
   void trackPointer(const SDL_Event& event);
-  /// The sound heard since the last call: `buttons` (mute), `events`, the listener at the view.
+  /// Shows the scenario's light and fog, changed by `weather` when given (an instructor's
+  /// weather); showing what is shown already costs nothing.
+  void showWeather(const std::optional<WeatherChange>& weather);
+  /// The sound heard since the last call: `buttons` (mute), `events`, the listener at the view;
+  /// a weather change among the events is shown.
   void hear(const SimSnapshot& snapshot, std::span<const Event> events, uint32_t buttons,
             double time, const TrackedVehicleSettings& vehicle);
   /// One frame of the training layer over the HUD; returns what the trainee chose and, from
@@ -145,6 +149,8 @@ class Screens {
   HudState hud_;
   UiInput ui_input_;
   double operator_ground_ = 0.0;
+  std::optional<WeatherChange>
+      weather_shown_;  ///< the instructor's weather shown; none: the scenario's
   double audio_time_ = 0.0;
   std::chrono::steady_clock::time_point last_frame_clock_;
   RunTimings timings_;

@@ -1,5 +1,6 @@
 #include "station_bridge.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -16,10 +17,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// the state ten times a second: the issue asks for five at least, and a map's vehicle moving
-// in tenths reads as motion
 constexpr auto kStateInterval = std::chrono::milliseconds(100);
-// the feeds five times a second: each is a read-back of the frame, which the run pays for
+// the trainee's view as the station shows it (px): some 600 px wide on the page, and a quarter
+// of a 720p frame's pixels to read back (a full one cost the frame 9 ms in five)
+constexpr int kFeedWidth = 640;
 constexpr auto kPictureInterval = std::chrono::milliseconds(200);
 // a point of the path each half metre travelled; the newest thousands are kept
 constexpr double kPathStep = 0.5;
@@ -191,12 +192,9 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
     path_.emplace_back(at.x(), at.y());
     if (path_.size() > kMaxPathPoints) path_.erase(path_.begin());
   }
-  if (renderer && now - last_pictures_ >= kPictureInterval && server_->feedsWatched()) {
-    last_pictures_ = now;
-    publishPictures(*renderer);
-  }
-  if (!now_anyway && now - last_state_ < kStateInterval) return;
-  last_state_ = now;
+  if (renderer && cadence_.picturesDue(now, server_->feedsWatched()))
+    publishFeedPictures(*server_, *renderer, scenario_.sim.vehicle.cameras.size());
+  if (!cadence_.stateDue(now) && !now_anyway) return;
   const Tilt tilt =
       tiltOf(chassis, sim.def().vehicle.tipOverRollDeg(), sim.def().vehicle.tipOverPitchDeg());
   const LinkSnapshot& link = snapshot.link;
@@ -246,15 +244,44 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
   server_->publishState(state.dump());
 }
 
-// the HUD as the trainee sees it, and each camera's window as it arrived over the link
-void StationBridge::publishPictures(Renderer& renderer) {
+bool PublishCadence::stateDue(Clock::time_point now) {
+  if (now - last_state_ < kStateInterval) return false;
+  last_state_ = now;
+  return true;
+}
+
+bool PublishCadence::picturesDue(Clock::time_point now, bool watched) {
+  if (!watched || now - last_pictures_ < kPictureInterval) return false;
+  last_pictures_ = now;
+  return true;
+}
+
+void publishFeedPictures(StationServer& server, Renderer& renderer, size_t cameras) {
   const auto toPicture = [](Image image) {
     return StationPicture{image.width, image.height, std::move(image.rgba)};
   };
-  server_->publishPicture("main", toPicture(renderer.readFramebuffer()));
+  server.publishPicture("main", toPicture(renderer.readFramebuffer(kFeedWidth)));
   const std::vector<std::string>& names = renderer.viewNames();
-  for (size_t i = 0; i < scenario_.sim.vehicle.cameras.size() && i < names.size(); ++i)
-    server_->publishPicture(names[i], toPicture(renderer.readSlotImage(int(i))));
+  std::vector<int> views;
+  for (size_t i = 0; i < cameras && i < names.size(); ++i) views.push_back(int(i));
+  std::vector<Image> slots = renderer.readSlotImages(views);
+  // every camera side by side as well: a page fetches one picture for all of them, not one each
+  StationPicture strip;
+  for (const Image& slot : slots) {
+    strip.width += slot.width;
+    strip.height = std::max(strip.height, slot.height);
+  }
+  strip.rgba.assign(size_t(strip.width) * size_t(strip.height) * 4, 0);
+  int x = 0;
+  for (const Image& slot : slots) {
+    for (int y = 0; y < slot.height; ++y)
+      std::copy_n(slot.at(0, y), size_t(slot.width) * 4,
+                  strip.rgba.data() + (size_t(y) * size_t(strip.width) + size_t(x)) * 4);
+    x += slot.width;
+  }
+  if (!slots.empty()) server.publishPicture("cameras", std::move(strip));
+  for (size_t i = 0; i < slots.size(); ++i)
+    server.publishPicture(names[i], toPicture(std::move(slots[i])));
 }
 
 }  // namespace rcvsim

@@ -25,6 +25,26 @@ struct StationScene {
   std::string main_view;                        ///< the view on the trainee's main screen
 };
 
+/// When a run publishes to its station: the state ten times a second (the issue asks for five
+/// at least, and a map's vehicle moving in tenths reads as motion), the feeds' pictures five
+/// times a second while somebody watches (each is a read-back of the frame, which the run pays).
+class PublishCadence {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// Whether the state is due at `now` (then it is taken as sent).
+  bool stateDue(Clock::time_point now);
+  /// Whether the pictures are due at `now`, given whether a client watches the feeds.
+  bool picturesDue(Clock::time_point now, bool watched);
+
+ private:
+  Clock::time_point last_state_{};
+  Clock::time_point last_pictures_{};
+};
+
+/// Publishes the HUD as the trainee sees it ("main"), each of the first `cameras` views' windows
+/// as they arrived over the link (by name), and all of them side by side ("cameras").
+void publishFeedPictures(StationServer& server, Renderer& renderer, size_t cameras);
+
 /// A session's station: the server and what it was last sent.
 class StationBridge {
  public:
@@ -49,13 +69,10 @@ class StationBridge {
   using Clock = std::chrono::steady_clock;
   StationBridge(std::unique_ptr<StationServer> server, const Scenario& scenario)
       : server_(std::move(server)), scenario_(scenario) {}
-  void publishPictures(Renderer& renderer);
-
   std::unique_ptr<StationServer> server_;
   const Scenario& scenario_;
   std::vector<std::pair<double, double>> path_;  ///< the vehicle's ground track so far
-  Clock::time_point last_state_{};
-  Clock::time_point last_pictures_{};
+  PublishCadence cadence_;
 };
 
 /// The map's JSON: the area, obstacles, props, zones, trees and rocks, the link's station.

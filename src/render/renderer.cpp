@@ -180,6 +180,7 @@ struct Renderer::Impl {
   std::unique_ptr<render::FeedScreen> feeds;
   bool feeds_failed = false;
   Target main_capture;  // the active camera at the link's capture size
+  Target preview;       // the HUD frame made smaller for a reader that wants less (a station)
   struct Capture {
     int feed = -1;      // the camera; -1: nothing captured
     double time = 0.0;  // simulation time of the picture
@@ -193,6 +194,7 @@ struct Renderer::Impl {
     for (Target& t : atlas) destroyTarget(t);
     feeds.reset();
     if (main_capture.fbo) destroyTarget(main_capture);
+    if (preview.fbo) destroyTarget(preview);
     for (GLuint p : {lit, plant, sky, quad, image, feed}) glDeleteProgram(p);
     glDeleteVertexArrays(1, &quad_vao);
     glDeleteVertexArrays(1, &empty_vao);
@@ -204,6 +206,7 @@ struct Renderer::Impl {
   void buildScene(const Heightfield& ground, const Scenery& scenery);
   void buildTargets();
   Status setLight(const Scenery& scenery);
+  Status applyLight();
   ViewCamera cameraFor(int view, const SimSnapshot& snap, int w, int h, bool small) const;
   void placeScene(const SimSnapshot& snap);
   const PropModel* propModel(MeshId mesh);
@@ -255,11 +258,12 @@ std::vector<Error> validate(const RendererSettings& s) {
   check(s.width > 0 && s.height > 0, "renderer.size", "frame size must be positive");
   check(s.camera_width >= 0 && s.camera_height >= 0, "renderer.camera_size",
         "camera window size must not be negative");
-  check(s.sun_direction.allFinite() && s.sun_direction.norm() > 1e-6, "renderer.sun_direction",
+  const SceneLight& l = s.light;
+  check(l.sun_direction.allFinite() && l.sun_direction.norm() > 1e-6, "renderer.sun_direction",
         "must be a finite, non-zero direction");
-  check(s.sun_colour.allFinite() && s.sky_colour.allFinite() && s.fog_colour.allFinite(),
+  check(l.sun_colour.allFinite() && l.sky_colour.allFinite() && l.fog_colour.allFinite(),
         "renderer.colours", "must be finite");
-  check(s.fog_distance > 0 && std::isfinite(s.fog_distance), "renderer.fog_distance",
+  check(l.fog_distance > 0 && std::isfinite(l.fog_distance), "renderer.fog_distance",
         "must be positive and finite");
   check(s.terrain_pixel_error > 0 && std::isfinite(s.terrain_pixel_error),
         "renderer.terrain_pixel_error", "must be positive and finite");
@@ -372,14 +376,25 @@ void Renderer::Impl::buildTargets() {
   glVertexArrayAttribBinding(quad_vao, 1, 0);
 }
 
-// sun, sky and fog for every lit program, the wind for the plants, the dust's light
+// the wind for the plants; then the light
 Status Renderer::Impl::setLight(const Scenery& scenery) {
-  const Eigen::Vector3f sun = settings.sun_direction.normalized().cast<float>();
-  const Eigen::Vector3f sun_colour = toVector(settings.sun_colour);
-  const Eigen::Vector3f sky_colour = toVector(settings.sky_colour);
-  const Eigen::Vector3f fog = toVector(settings.fog_colour);
+  const Eigen::Vector2f wind = scenery.wind.head<2>().cast<float>();
+  glProgramUniform2fv(plant, glGetUniformLocation(plant, "u_wind"), 1, wind.data());
+  for (GLuint p : {quad, image})
+    glProgramUniform2f(p, glGetUniformLocation(p, "u_screen"), float(settings.width),
+                       float(settings.height));
+  return applyLight();
+}
+
+// sun, sky and fog for every lit program, the dust's light and the markers' fog
+Status Renderer::Impl::applyLight() {
+  const SceneLight& light = settings.light;
+  const Eigen::Vector3f sun = light.sun_direction.normalized().cast<float>();
+  const Eigen::Vector3f sun_colour = toVector(light.sun_colour);
+  const Eigen::Vector3f sky_colour = toVector(light.sky_colour);
+  const Eigen::Vector3f fog = toVector(light.fog_colour);
   // exp(-(d k)^2) = 2 % at the fog distance
-  const float density = 1.978f / float(std::max(1.0, settings.fog_distance));
+  const float density = 1.978f / float(std::max(1.0, light.fog_distance));
   for (GLuint p : {lit, plant, sky}) {
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_sun_dir"), 1, sun.data());
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_sun_color"), 1, sun_colour.data());
@@ -387,19 +402,13 @@ Status Renderer::Impl::setLight(const Scenery& scenery) {
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_fog_color"), 1, fog.data());
     glProgramUniform1f(p, glGetUniformLocation(p, "u_fog_density"), density);
   }
-  const Eigen::Vector2f wind = scenery.wind.head<2>().cast<float>();
-  glProgramUniform2fv(plant, glGetUniformLocation(plant, "u_wind"), 1, wind.data());
   // dust scatters: lit like an upward surface half turned to the sun, plus the sky
   const Eigen::Vector3f dust_light =
       sun_colour * (0.5f + 0.5f * std::max(sun.z(), 0.0f)) + sky_colour * 0.7f;
   auto made = render::DustRenderer::create(dust_light, fog, density);
   if (!made) return made.errors();
   dust = std::move(made.value());
-  if (Status built = markers.build(density); !built) return built.errors();
-  for (GLuint p : {quad, image})
-    glProgramUniform2f(p, glGetUniformLocation(p, "u_screen"), float(settings.width),
-                       float(settings.height));
-  return Ok{};
+  return markers.build(density);
 }
 
 ViewCamera Renderer::Impl::cameraFor(int view, const SimSnapshot& snap, int w, int h,
@@ -914,6 +923,11 @@ void Renderer::finish() {
   glFinish();
 }
 
+Status Renderer::setLight(const SceneLight& light) {
+  impl_->settings.light = light;
+  return impl_->applyLight();
+}
+
 void Renderer::setFreeCamera(std::optional<ViewPose> pose) {
   impl_->free_camera = std::move(pose);
 }
@@ -922,11 +936,32 @@ Image Renderer::readFramebuffer() {
   return readTexture(impl_->screen.color, impl_->settings.width, impl_->settings.height);
 }
 
+Image Renderer::readFramebuffer(int max_width) {
+  Impl& m = *impl_;
+  const int w = m.settings.width, h = m.settings.height;
+  if (w <= max_width) return readFramebuffer();
+  // scaled by the rasteriser, so that a quarter of the pixels is read and copied
+  const int small_h = std::max(1, max_width * h / w);
+  if (m.preview.width != max_width || m.preview.height != small_h) {
+    if (m.preview.fbo) destroyTarget(m.preview);
+    m.preview = makeTarget(max_width, small_h);
+  }
+  glBlitNamedFramebuffer(m.screen.fbo, m.preview.fbo, 0, 0, w, h, 0, 0, max_width, small_h,
+                         GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  return readTexture(m.preview.color, max_width, small_h);
+}
+
 Image Renderer::readSlotImage(int view) {
+  return readSlotImages({&view, 1}).front();
+}
+
+std::vector<Image> Renderer::readSlotImages(std::span<const int> views) {
   const Impl& m = *impl_;
   const Target& atlas = m.atlas[m.frame % 2];  // the one the last frame showed
-  return m.atlasSlot(readTexture(atlas.color, atlas.width, atlas.height),
-                     cycleView(view, 0, viewCount(m.cameras)));
+  const Image all = readTexture(atlas.color, atlas.width, atlas.height);
+  std::vector<Image> out;
+  for (int view : views) out.push_back(m.atlasSlot(all, cycleView(view, 0, viewCount(m.cameras))));
+  return out;
 }
 
 const VideoLink* Renderer::videoLink() const {

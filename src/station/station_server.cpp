@@ -58,14 +58,39 @@ void answerError(httplib::Response& res, int status, const std::string& field,
   res.set_content(body.dump(), "application/json");
 }
 
-std::string encodeJpeg(const StationPicture& picture) {
+// a picture wider than this is halved (each 2x2 block averaged) until it is not: the page shows
+// the trainee's view some 600 px wide, and a quarter of the pixels is a quarter of the encoding
+constexpr int kMaxFeedWidth = 640;
+
+StationPicture halved(const StationPicture& in) {
+  StationPicture out{in.width / 2, in.height / 2, {}};
+  out.rgba.resize(size_t(out.width) * size_t(out.height) * 4);
+  const size_t row = size_t(in.width) * 4;
+  for (int y = 0; y < out.height; ++y) {
+    const uint8_t* a = in.rgba.data() + size_t(2 * y) * row;
+    const uint8_t* b = a + row;
+    uint8_t* o = out.rgba.data() + size_t(y) * size_t(out.width) * 4;
+    for (int x = 0; x < out.width; ++x, a += 8, b += 8, o += 4)
+      for (int c = 0; c < 4; ++c) o[c] = uint8_t((a[c] + a[c + 4] + b[c] + b[c + 4] + 2) / 4);
+  }
+  return out;
+}
+
+std::string encodeJpeg(const StationPicture& full) {
+  StationPicture small;
+  const StationPicture* picture = &full;
+  while (picture->width > kMaxFeedWidth) {
+    small = halved(*picture);
+    picture = &small;
+  }
   tjhandle compressor = tjInitCompress();
   if (!compressor) return "";
   unsigned char* buffer = nullptr;
   unsigned long size = 0;
   std::string out;
-  if (tjCompress2(compressor, picture.rgba.data(), picture.width, picture.width * 4, picture.height,
-                  TJPF_RGBX, &buffer, &size, TJSAMP_420, kJpegQuality, TJFLAG_FASTDCT) == 0)
+  if (tjCompress2(compressor, picture->rgba.data(), picture->width, picture->width * 4,
+                  picture->height, TJPF_RGBX, &buffer, &size, TJSAMP_420, kJpegQuality,
+                  TJFLAG_FASTDCT) == 0)
     out.assign(reinterpret_cast<const char*>(buffer), size);
   tjFree(buffer);
   tjDestroy(compressor);
@@ -74,7 +99,7 @@ std::string encodeJpeg(const StationPicture& picture) {
 
 // a feed's latest picture and its JPEG, encoded by the first client that asks for it
 struct Feed {
-  StationPicture picture;
+  std::shared_ptr<const StationPicture> picture;  // shared, so a client encodes it unlocked
   uint64_t serial = 0;
   std::string jpeg;
   uint64_t jpeg_serial = 0;
@@ -223,10 +248,12 @@ void StationServer::Impl::serveFeed(const std::string& name, httplib::Response& 
   feeds_wanted_until = Clock::now() + kFeedInterest;
   const auto it = feeds.find(name);
   if (it == feeds.end() || it->second.serial == 0) {
-    const bool known = name == "main" || std::find(settings.cameras.begin(), settings.cameras.end(),
-                                                   name) != settings.cameras.end();
+    const bool known =
+        name == "main" || name == "cameras" ||
+        std::find(settings.cameras.begin(), settings.cameras.end(), name) != settings.cameras.end();
     if (!known) {
-      answerError(res, 404, "feed", "no feed " + quote(name) + ": main or a camera's name");
+      answerError(res, 404, "feed",
+                  "no feed " + quote(name) + ": main, cameras or a camera's name");
       return;
     }
     // the run reads the feeds back from the next frame on, now that somebody watches
@@ -236,11 +263,11 @@ void StationServer::Impl::serveFeed(const std::string& name, httplib::Response& 
   }
   Feed& feed = it->second;
   if (feed.jpeg_serial != feed.serial) {
-    // encoded outside the lock on a copy: the run may publish the next picture meanwhile
-    const StationPicture picture = feed.picture;
+    // encoded outside the lock: the run may publish the next picture meanwhile
+    const std::shared_ptr<const StationPicture> picture = feed.picture;
     const uint64_t serial = feed.serial;
     lock.unlock();
-    std::string jpeg = encodeJpeg(picture);
+    std::string jpeg = encodeJpeg(*picture);
     lock.lock();
     Feed& now = feeds[name];
     if (now.jpeg_serial < serial) {
@@ -346,9 +373,10 @@ void StationServer::publishMap(std::string json) {
 }
 
 void StationServer::publishPicture(const std::string& feed, StationPicture picture) {
+  auto shared = std::make_shared<const StationPicture>(std::move(picture));
   std::lock_guard lock(impl_->mutex);
   Feed& f = impl_->feeds[feed];
-  f.picture = std::move(picture);
+  f.picture = std::move(shared);
   ++f.serial;
 }
 

@@ -296,7 +296,7 @@ TEST(StationSession, ThePageShowsTheLiveRunAndItsDropoutButtonStopsTheVehicleByT
   EXPECT_GT(std::stod(status["time"].empty() ? "0" : status["time"]), 1.0);
   EXPECT_EQ(status["objectives"], "2");
   EXPECT_EQ(status["map"], "drawn");
-  EXPECT_EQ(status["feed"], "960") << "the trainee's view arrived";
+  EXPECT_EQ(status["feed"], "640") << "the trainee's view arrived, at the station's width";
   EXPECT_EQ(status["accepted"], "1");
   EXPECT_EQ(status["failsafe"], "true");
   // the dropout was the instructor's, and the failsafe stopped the vehicle after it

@@ -152,6 +152,31 @@ TEST(HudFrame, SetupsRenderOnePassPerVisibleView) {
   }
 }
 
+TEST(HudFrame, ReadBackSmallerAndTogetherTheFramesAreTheSamePictures) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto renderer = makeRenderer(terrain, {}, {}, scene->model);
+  ASSERT_TRUE(renderer);
+  HudState hud;
+  for (int i = 0; i < 2; ++i) renderer->render(scene->snapshot, hud);
+  // a station's view of the frame: half as wide, and like the whole one shrunk
+  const Image whole = renderer->readFramebuffer();
+  const Image half = renderer->readFramebuffer(whole.width / 2);
+  ASSERT_EQ(half.width, whole.width / 2);
+  ASSERT_EQ(half.height, whole.height / 2);
+  EXPECT_EQ(renderer->readFramebuffer(whole.width * 2).width, whole.width) << "never larger";
+  const Image shrunk = shrink(whole, 2);
+  double difference = 0;
+  for (size_t i = 0; i < half.rgba.size(); ++i)
+    difference += std::abs(int(half.rgba[i]) - int(shrunk.rgba[i]));
+  EXPECT_LT(difference / double(half.rgba.size()), 6.0) << "mean difference per channel";
+  // the windows read together are the windows read one by one
+  const std::vector<int> views = {0, 1, 2, 3, 4};
+  const std::vector<Image> together = renderer->readSlotImages(views);
+  ASSERT_EQ(together.size(), views.size());
+  for (int v : views) EXPECT_EQ(together[size_t(v)].rgba, renderer->readSlotImage(v).rgba) << v;
+}
+
 TEST(HudFrame, CyclingChangesTheFullScreenViewAndTheMarkedSlot) {
   const Heightfield terrain = test::testTerrain();
   auto scene = test::testScene();
@@ -352,7 +377,7 @@ TEST(Golden, ChangedLightingFailsTheComparison) {
   if (std::getenv("RCVSIM_UPDATE_GOLDEN")) GTEST_SKIP();
   auto scene = test::testScene();
   RendererSettings settings = goldenSettings();
-  settings.sun_direction = {-0.45, 0.35, 0.82};
+  settings.light.sun_direction = {-0.45, 0.35, 0.82};
   EXPECT_LT(psnr(renderGolden({}, settings, *scene), golden()), kGoldenPsnr);
 }
 

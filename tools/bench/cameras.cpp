@@ -24,6 +24,8 @@
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
+#include "station_bridge.h"
+#include "station_watchers.h"
 
 namespace rcvsim::bench {
 
@@ -43,6 +45,7 @@ struct Config {
   std::string link = "off";             // the radio link the feeds cross
   // per frame put on and taken off the link: [0] the main view's camera, [1] the small ones
   std::array<std::vector<double>, 2> encode_ms{}, decode_ms{};
+  int watchers = -1;  // a station's clients watching it; -1: no station
 };
 
 // the radio link of a --link mode, as a snapshot carries it: a clear signal, so what is
@@ -159,7 +162,10 @@ void usage() {
       "  --link MODE  adds rows at 1280x720 with 256x144 cameras whose feeds cross a radio\n"
       "               link: digital (motion JPEG, 4 Mbit/s), analogue (a half-strength\n"
       "               signal's noise), single (digital, one feed) or all three; the rows\n"
-      "               give the encode and decode time per frame and camera\n");
+      "               give the encode and decode time per frame and camera\n"
+      "  --station N  adds two rows at 1280x720 with 256x144 cameras and the third-person\n"
+      "               view, publishing to an instructor's station as a run does: with no\n"
+      "               client and with N clients watching as its page does, side by side\n");
 }
 
 // ---- synthetic dust: the simulation may not emit any yet ----
@@ -212,7 +218,7 @@ int runCamerasBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
   if (flags.has("help")) return usage(), 0;
   if (!flags.check({"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "dust",
-                    "vegetation", "link", "help"}))
+                    "vegetation", "link", "station", "help"}))
     return usage(), 2;
   const bool quick = flags.has("quick");
   const int frames = std::max(1, int(flags.number("frames", quick ? 30 : 40)));
@@ -304,6 +310,49 @@ int runCamerasBench(int argc, char** argv) {
       configs.push_back(std::move(c));
     }
 
+  // the station rows: the same frame with a run's publishing, watched by none and by N
+  const int watchers = int(flags.number("station", 0));
+  std::unique_ptr<StationServer> station;
+  std::unique_ptr<StationWatchers> clients;
+  PublishCadence cadence;
+  if (watchers > 0) {
+    StationSettings ss;
+    ss.port = 0;
+    ss.page_dir = std::string(RCVSIM_SOURCE_DIR) + "/assets/station";
+    Result<std::unique_ptr<StationServer>> started = StationServer::start(ss);
+    if (!started) return std::fprintf(stderr, "%s", started.describeErrors().c_str()), 1;
+    station = std::move(started).value();
+    for (int n : {0, watchers}) {
+      RendererSettings rs;
+      rs.width = 1280, rs.height = 720, rs.camera_width = 256, rs.camera_height = 144;
+      rs.assets_dir = assets;
+      auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
+                                {s.model(), def.surfaces, s.plants(), def.wind});
+      if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
+      renderers.push_back(std::move(r.value()));
+      Config c{{1280, 720}, {256, 144}, "5+third", renderers.back().get(), 0, {}};
+      c.watchers = n;
+      configs.push_back(std::move(c));
+    }
+    // the page's two pictures: the trainee's view and the cameras side by side
+    clients = std::make_unique<StationWatchers>(station->port(), watchers,
+                                                std::vector<std::string>{"main", "cameras"});
+  }
+  // what a run with a station does after its frame: the state, and the pictures while watched
+  // (the row without clients reads nothing back, though the last watcher's interest lingers)
+  auto publish = [&](const Config& c, const SimSnapshot& snap) {
+    const auto now = std::chrono::steady_clock::now();
+    Renderer& renderer = *c.renderer;
+    if (cadence.picturesDue(now, c.watchers > 0 && station->feedsWatched()))
+      publishFeedPictures(*station, renderer, def.vehicle.cameras.size());
+    if (!cadence.stateDue(now)) return;
+    std::string state = "{\"time_s\":" + std::to_string(snap.time) + ",\"bodies\":[";
+    for (const BodySnapshot& b : snap.bodies)
+      state += "[" + std::to_string(b.pose.position.x()) + "," +
+               std::to_string(b.pose.position.y()) + "],";
+    station->publishState(state + "[]]}");
+  };
+
   FlipFlopAutopilot driver;
   std::vector<PathPoint> path;  // the chassis track for the synthetic dust
   auto step = [&] {
@@ -352,12 +401,14 @@ int runCamerasBench(int argc, char** argv) {
       for (size_t k = 0; k < configs.size(); ++k) {
         Config& c = configs[(k + size_t(r) * 7) % configs.size()];  // rotate the order per rep
         const HudState hud = hudFor(c);
+        if (clients) clients->watch(c.watchers > 0);
         for (int f = first; f < std::min(frames, first + block); ++f) {
           const SimSnapshot snap = shown(c, size_t(f), r);
           const auto t0 = std::chrono::steady_clock::now();
           // a link renders only the cameras that are due: the most passes of a frame
           c.passes = std::max(c.passes, c.renderer->render(snap, hud).passes);
           c.renderer->finish();
+          if (c.watchers >= 0) publish(c, snap);
           c.ms[r].push_back(
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                   .count());
@@ -365,22 +416,24 @@ int runCamerasBench(int argc, char** argv) {
         }
       }
     }
+    if (clients) clients->watch(false);
     std::printf("repetition %d of %d done\n", r + 1, reps);
     std::fflush(stdout);
   }
 
   std::filesystem::create_directories(out_dir);
   std::ostringstream csv;
-  csv << "main,setup,camera,link,repetition,median_ms,p90_ms,passes,main_encode_ms,"
-         "main_decode_ms,camera_encode_ms,camera_decode_ms\n";
+  csv << "main,setup,camera,link,station_clients,repetition,median_ms,p90_ms,passes,"
+         "main_encode_ms,main_decode_ms,camera_encode_ms,camera_decode_ms\n";
   std::vector<double> medians, p90s;
   for (const Config& c : configs) {
     std::vector<double> all;
     for (int r = 0; r < reps; ++r) {
-      csv << c.main.text() << ',' << c.setup << ',' << c.camera.text() << ',' << c.link << ',' << r
-          << ',' << median(c.ms[r]) << ',' << percentile(c.ms[r], 0.9) << ',' << c.passes << ','
-          << ',' << median(c.encode_ms[0]) << ',' << median(c.decode_ms[0]) << ','
-          << median(c.encode_ms[1]) << ',' << median(c.decode_ms[1]) << '\n';
+      csv << c.main.text() << ',' << c.setup << ',' << c.camera.text() << ',' << c.link << ','
+          << c.watchers << ',' << r << ',' << median(c.ms[r]) << ',' << percentile(c.ms[r], 0.9)
+          << ',' << c.passes << ',' << ',' << median(c.encode_ms[0]) << ','
+          << median(c.decode_ms[0]) << ',' << median(c.encode_ms[1]) << ','
+          << median(c.decode_ms[1]) << '\n';
       all.insert(all.end(), c.ms[r].begin(), c.ms[r].end());
     }
     medians.push_back(median(all));
@@ -419,8 +472,9 @@ int runCamerasBench(int argc, char** argv) {
   for (size_t i = 0; i < configs.size(); ++i) {
     const Config& c = configs[i];
     const bool linked = c.link != "off";
+    const std::string link = c.watchers >= 0 ? "station" + std::to_string(c.watchers) : c.link;
     std::printf("%-10s %-8s %-8s %-9s %8d %10.2f %8.2f", c.main.text().c_str(), c.setup.c_str(),
-                c.camera.text().c_str(), c.link.c_str(), c.passes, medians[i], p90s[i]);
+                c.camera.text().c_str(), link.c_str(), c.passes, medians[i], p90s[i]);
     if (linked)
       std::printf(" %8.3f %8.3f %8.3f %8.3f", median(c.encode_ms[0]), median(c.decode_ms[0]),
                   median(c.encode_ms[1]), median(c.decode_ms[1]));
@@ -428,6 +482,14 @@ int runCamerasBench(int argc, char** argv) {
   }
   std::printf("\nstart to first frame: %.0f ms; %d frames x %d reps per configuration\n",
               startup_ms, frames, reps);
+  if (clients) {
+    const double none = medians[configs.size() - 2], watched = medians.back();
+    std::printf(
+        "station: %d clients watching cost %+.2f ms a frame (%+.1f %%), %llu pictures "
+        "sent\n",
+        watchers, watched - none, 100 * (watched - none) / none,
+        static_cast<unsigned long long>(clients->pictures()));
+  }
 
   const Status png = writePng(out_dir + "/cameras.png", plot(configs, mains, cameras, medians));
   if (!png) std::fprintf(stderr, "%s", png.describeErrors().c_str());
@@ -443,8 +505,10 @@ int runCamerasBench(int argc, char** argv) {
     for (size_t i = 0; i < configs.size(); ++i)
       json << "    {\"main\": \"" << configs[i].main.text() << "\", \"setup\": \""
            << configs[i].setup << "\", \"camera\": \"" << configs[i].camera.text()
-           << "\", \"link\": \"" << configs[i].link << "\", \"median_ms\": " << medians[i]
-           << ", \"p90_ms\": " << p90s[i] << ", \"passes\": " << configs[i].passes
+           << "\", \"link\": \"" << configs[i].link
+           << "\", \"station_clients\": " << configs[i].watchers
+           << ", \"median_ms\": " << medians[i] << ", \"p90_ms\": " << p90s[i]
+           << ", \"passes\": " << configs[i].passes
            << ", \"main_encode_ms\": " << median(configs[i].encode_ms[0])
            << ", \"main_decode_ms\": " << median(configs[i].decode_ms[0])
            << ", \"camera_encode_ms\": " << median(configs[i].encode_ms[1])

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,20 +27,25 @@
 
 namespace rcvsim {
 
-/// How the renderer looks and how much it may spend.
-struct RendererSettings {
-  int width = 1280;                      ///< HUD frame width (px)
-  int height = 720;                      ///< HUD frame height (px)
-  int camera_width = 0;                  ///< small-window width (px); 0 = width / 5
-  int camera_height = 0;                 ///< small-window height (px); 0 = screen aspect
-  std::string assets_dir;                ///< folder with vehicle.gltf, operator.gltf; empty = boxes
+/// The light and fog of a time of day.
+struct SceneLight {
   Vec3 sun_direction{0.45, 0.35, 0.82};  ///< towards the sun (world frame, normalised on use)
   Vec3 sun_colour{0.80, 0.76, 0.68};     ///< light of the sun on a surface facing it
   Vec3 sky_colour{0.56, 0.60, 0.68};     ///< light of the sky on a surface facing up
   Vec3 fog_colour{0.72, 0.78, 0.84};     ///< colour of fog and of the horizon
   double fog_distance = 150.0;           ///< distance at which fog hides 98 % of a surface (m)
-  double terrain_pixel_error = 1.0;      ///< terrain height error allowed on screen (px), sets LOD
-  double small_view_far = 80.0;  ///< far plane of the small windows (m); their pixels are big
+};
+
+/// How the renderer looks and how much it may spend.
+struct RendererSettings {
+  int width = 1280;                  ///< HUD frame width (px)
+  int height = 720;                  ///< HUD frame height (px)
+  int camera_width = 0;              ///< small-window width (px); 0 = width / 5
+  int camera_height = 0;             ///< small-window height (px); 0 = screen aspect
+  std::string assets_dir;            ///< folder with vehicle.gltf, operator.gltf; empty = boxes
+  SceneLight light;                  ///< the sun, the sky and the fog
+  double terrain_pixel_error = 1.0;  ///< terrain height error allowed on screen (px), sets LOD
+  double small_view_far = 80.0;      ///< far plane of the small windows (m); their pixels are big
   /// Dust fragments blended per view, in viewport areas: a denser cloud is drawn with fewer,
   /// more opaque sprites (blending costs about 4 ms per million fragments on llvmpipe); 0 draws
   /// no dust.
@@ -101,8 +107,12 @@ class Renderer {
   void finish();
   /// The last HUD frame.
   Image readFramebuffer();
+  /// The last HUD frame, scaled down to `max_width` when it is wider (a station's view of it).
+  Image readFramebuffer(int max_width);
   /// The image the HUD currently shows in `view`'s small window.
   Image readSlotImage(int view);
+  /// The images of several small windows, read back together (one read of their atlas).
+  std::vector<Image> readSlotImages(std::span<const int> views);
   /// Display name of every view, index as in hud.h.
   const std::vector<std::string>& viewNames() const;
   /// Where each view appears on screen.
@@ -110,6 +120,8 @@ class Renderer {
   /// Makes the main view look from `pose` instead of the active view's camera (a free camera,
   /// for reviewing a run); none goes back to the active view.
   void setFreeCamera(std::optional<ViewPose> pose);
+  /// Changes the light and the fog from the next frame on (an instructor's weather).
+  Status setLight(const SceneLight& light);
   /// The video link the cameras' feeds cross; null until a snapshot with a link was drawn.
   const VideoLink* videoLink() const;
 
