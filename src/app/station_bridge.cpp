@@ -211,7 +211,7 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
       {"time_s", std::round(sim.time() * 100) / 100},
       {"step", sim.stepCount()},
       {"phase", phaseName(scene.phase)},
-      {"result", attempt.resultName()},
+      {"result", attempt.over() ? attempt.resultName() : "running"},
       {"attempt", attempt.number()},
       {"trainee", scene.trainee},
       {"exercise", scene.exercise},
