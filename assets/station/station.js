@@ -11,7 +11,8 @@ window.addEventListener("error", (e) => { errors.push(String(e.message)); mark({
 let map = null;        // what stands still: the area, obstacles, props, zones, plants
 let state = null;      // the latest state
 let accepted = 0;      // commands the station took
-let clicked = false;   // the test hook's clicks are done
+let acted = false;     // the address's steps (#click=..., #do=...) have started
+let scripting = false; // they are being taken: a button asks for no confirmation then
 
 function mark(values) {
   for (const [key, value] of Object.entries(values)) status.dataset[key] = String(value);
@@ -95,10 +96,28 @@ function take(next) {
   show();
   if (map) drawMap();
   refreshFeeds();
-  if (!clicked && hash.has("click")) {
-    clicked = true;
-    for (const id of hash.get("click").split(",")) document.getElementById(id).click();
+  if (!acted && (hash.has("click") || hash.has("do"))) {
+    acted = true;
+    act();
   }
+}
+
+// Steps an address may carry, for scripted sessions and tests: #click=ID,ID clicks buttons;
+// #do=fill:ID:TEXT,click:ID,... fills fields and clicks, a third of a second apart, as a
+// person would. They run once, after the first state.
+async function act() {
+  const steps = hash.has("do") ? hash.get("do").split(",")
+                               : hash.get("click").split(",").map((id) => "click:" + id);
+  scripting = true;
+  for (const step of steps) {
+    const [verb, id, ...rest] = step.split(":");
+    const element = document.getElementById(id);
+    if (verb === "fill") element.value = rest.join(":");
+    if (verb === "click") element.click();
+    await new Promise((r) => setTimeout(r, 300));
+  }
+  scripting = false;
+  mark({ acted: steps.length });
 }
 
 // ---- the page ----
@@ -250,7 +269,7 @@ async function send(command) {
 const seconds = () => Number(document.getElementById("fault-seconds").value);
 for (const button of document.querySelectorAll("[data-command]"))
   button.addEventListener("click", () => {
-    if (button.dataset.confirm && !hash.has("click") && !confirm(button.dataset.confirm)) return;
+    if (button.dataset.confirm && !scripting && !confirm(button.dataset.confirm)) return;
     send(JSON.parse(button.dataset.command));
   });
 for (const button of document.querySelectorAll("[data-fault]"))

@@ -14,13 +14,17 @@
 
 #include <httplib.h>
 
+#include "../support/headless_chromium.h"
+
 #include <chrono>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 namespace rcvsim {
 namespace {
 
+namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
@@ -361,7 +365,26 @@ TEST(StationLobby, ListsEachStationWithItsStateAndOneThatIsDownAsUnreachable) {
     rows = Json::parse(client.Get("/api/stations")->body);
   } while (rows[1]["phase"] != "ended" && Clock::now() < later);
   EXPECT_EQ(rows[1]["result"], "success");
-  EXPECT_EQ(client.Get("/")->status, 200);
+  // the page shows the rows as a browser draws them
+  const fs::path dir = fs::path(testing::TempDir()) / "rcvsim_lobby_page";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string command = "timeout 60 " + test::kChromium +
+                              " --headless --no-sandbox --disable-gpu --virtual-time-budget=3000"
+                              " --user-data-dir='" +
+                              (dir / "profile").string() + "' --dump-dom 'http://127.0.0.1:" +
+                              std::string(std::to_string(lobby.value()->port())) + "/' 2>/dev/null";
+  std::string dom;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[65536];
+  for (size_t n; pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) dom.append(buffer, n);
+  if (pipe) pclose(pipe);
+  std::map<std::string, std::string> status = test::pageStatus(dom);
+  EXPECT_EQ(status["errors"], "0");
+  EXPECT_EQ(status["rows"], "3");
+  EXPECT_EQ(status["reachable"], "2");
+  EXPECT_EQ(status["phases"], "driving,ended,-");
+  EXPECT_NE(dom.find("Ana"), std::string::npos);
   for (const char* bad : {"", "host", "a@", "127.0.0.1:99999"})
     EXPECT_FALSE(parseLobbyStations(bad).ok()) << bad;
   Result<std::vector<LobbyStation>> with_token = parseLobbyStations("abc@10.0.0.5:8740");
