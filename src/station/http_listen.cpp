@@ -3,6 +3,8 @@
 #include <httplib.h>
 #include <sys/socket.h>
 
+#include <chrono>
+
 namespace rcvsim {
 
 namespace {
@@ -24,6 +26,14 @@ int bindServer(httplib::Server& server, const std::string& host, int port) {
                                                       : -1;
   if (bound > 0 && listening >= 0) ::listen(listening, kListenBacklog);
   return bound > 0 ? bound : -1;
+}
+
+std::thread serveInBackground(httplib::Server& server) {
+  std::thread serving([&server] { server.listen_after_bind(); });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!server.is_running() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return serving;
 }
 
 }  // namespace rcvsim

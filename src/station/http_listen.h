@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <thread>
 
 namespace httplib {
 class Server;
@@ -14,5 +15,9 @@ namespace rcvsim {
 /// share its clients. Debian's library listens with a backlog of 5, so a burst of new
 /// connections (a classroom opening its pages) lost requests; the socket listens again, deeper.
 int bindServer(httplib::Server& server, const std::string& host, int port);
+/// Serves a bound `server` on a thread of its own, returned once it is serving: a server stopped
+/// before its loop began would start the loop after and never end (a run that ended at once
+/// hung in its station's destructor).
+std::thread serveInBackground(httplib::Server& server);
 
 }  // namespace rcvsim

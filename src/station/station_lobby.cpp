@@ -136,7 +136,7 @@ Result<std::unique_ptr<StationLobby>> StationLobby::start(const LobbySettings& s
     return Error{"", 0, 0, "--listen",
                  "cannot listen on " + settings.host + ":" + std::to_string(settings.port) +
                      " (in use, or not an address of this machine)"};
-  s.listener = std::thread([&s] { s.server.listen_after_bind(); });
+  s.listener = serveInBackground(s.server);
   s.poller = std::thread([&s] { s.poll(); });
   return std::unique_ptr<StationLobby>(new StationLobby(std::move(impl)));
 }

@@ -328,7 +328,7 @@ Result<std::unique_ptr<StationServer>> StationServer::start(const StationSetting
     return Error{"", 0, 0, "--station",
                  "cannot listen on " + settings.host + ":" + std::to_string(settings.port) +
                      " (in use, or not an address of this machine)"};
-  s.listener = std::thread([&s] { s.server.listen_after_bind(); });
+  s.listener = serveInBackground(s.server);
   return std::unique_ptr<StationServer>(new StationServer(std::move(impl)));
 }
 

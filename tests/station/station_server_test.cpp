@@ -223,7 +223,7 @@ TEST(StationServer, BeyondLoopbackEveryRequestNeedsTheToken) {
   EXPECT_EQ(client.Post("/api/command", R"({"command":"pause"})", "application/json")->status, 401);
   EXPECT_TRUE(station->takeCommands().empty());
   httplib::Client wrong = clientOf(*station);
-  wrong.set_bearer_token_auth("0" + token.substr(1));
+  wrong.set_bearer_token_auth(std::string(1, token[0] == '0' ? '1' : '0') + token.substr(1));
   EXPECT_EQ(wrong.Get("/api/state")->status, 401);
   // the page opens from the address the terminal prints; its calls send the header
   EXPECT_EQ(client.Get(("/?token=" + token).c_str())->status, 200);
