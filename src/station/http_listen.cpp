@@ -36,4 +36,9 @@ std::thread serveInBackground(httplib::Server& server) {
   return serving;
 }
 
+void stopServing(httplib::Server& server, std::thread& serving) {
+  server.stop();
+  if (serving.joinable()) serving.join();
+}
+
 }  // namespace rcvsim

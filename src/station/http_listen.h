@@ -19,5 +19,7 @@ int bindServer(httplib::Server& server, const std::string& host, int port);
 /// before its loop began would start the loop after and never end (a run that ended at once
 /// hung in its station's destructor).
 std::thread serveInBackground(httplib::Server& server);
+/// Stops `server` and waits for its thread `serving` to end.
+void stopServing(httplib::Server& server, std::thread& serving);
 
 }  // namespace rcvsim

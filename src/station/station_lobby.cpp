@@ -149,8 +149,7 @@ StationLobby::~StationLobby() {
     impl_->stopping = true;
   }
   impl_->wake.notify_all();
-  impl_->server.stop();
-  if (impl_->listener.joinable()) impl_->listener.join();
+  stopServing(impl_->server, impl_->listener);
   if (impl_->poller.joinable()) impl_->poller.join();
 }
 

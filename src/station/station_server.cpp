@@ -340,8 +340,7 @@ StationServer::~StationServer() {
     impl_->stopping = true;
   }
   impl_->state_changed.notify_all();
-  impl_->server.stop();
-  if (impl_->listener.joinable()) impl_->listener.join();
+  stopServing(impl_->server, impl_->listener);
 }
 
 std::string StationServer::url() const {

@@ -3,18 +3,12 @@
 // same hash; a pause holds the run; fifty clients and one that never reads leave the run's
 // state hash as it is without them; the page in headless Chromium shows the live run, and a
 // click on its dropout button stops the vehicle by the failsafe.
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 // the project's headers before httplib.h, whose OpenSSL headers define names Eigen uses
 #include "rcvsim/sim/recording.h"
 #include "rcvsim/sim/simulation.h"
 #include "training_session.h"
-
-#include <httplib.h>
 
 #include <atomic>
 #include <filesystem>
@@ -25,6 +19,8 @@
 #include <thread>
 
 #include "../support/headless_chromium.h"
+#include "../support/simulation_fixture.h"
+#include "../support/station_client.h"
 
 namespace rcvsim {
 namespace {
@@ -89,9 +85,7 @@ class SessionThread {
 };
 
 httplib::Client client(int port) {
-  httplib::Client c("127.0.0.1", port);
-  c.set_read_timeout(15, 0);
-  return c;
+  return test::stationClient(port);
 }
 
 double stateTime(httplib::Client& c) {
@@ -121,16 +115,8 @@ uint64_t replayedHash(const Recording& recording, const Scenario& scenario) {
   EXPECT_TRUE(parsed.ok()) << parsed.describeErrors() << "\n"
                            << text.substr(text.rfind("# the instructor"));
   if (!parsed) return 0;
-  Result<std::unique_ptr<Simulation>> sim = Simulation::create(scenario.sim);
-  EXPECT_TRUE(sim.ok()) << sim.describeErrors();
-  if (!sim) return 0;
-  ReplayAutopilot replay(parsed.value());
-  for (uint64_t i = 0; i < parsed->frame_count; ++i) {
-    const ControlFrame frame = replay.next(sim.value()->time());
-    for (const InstructorCommand& c : replay.commands()) sim.value()->command(c);
-    sim.value()->step(frame);
-  }
-  return sim.value()->stateHash();
+  std::unique_ptr<Simulation> sim = test::buildSimulation(scenario);
+  return sim ? test::replayThrough(*sim, parsed.value()) : 0;
 }
 
 TEST(StationSession, CommandsGoIntoTheRecordingAndTheReportAsTheInstructorsAndReplayAlike) {
@@ -197,21 +183,6 @@ TEST(StationSession, CommandsGoIntoTheRecordingAndTheReportAsTheInstructorsAndRe
   EXPECT_EQ(kept->commands.size(), 8u);
 }
 
-// a raw connection that asks for the live stream and never reads what comes
-int openSilentStream(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(uint16_t(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  int small = 4096;
-  setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) return -1;
-  const std::string request = "GET /api/stream HTTP/1.1\r\nHost: x\r\n\r\n";
-  if (write(fd, request.data(), request.size()) != ssize_t(request.size())) return -1;
-  return fd;
-}
-
 TEST(StationSession, FiftyClientsAndOneThatNeverReadsLeaveTheRunAsWithoutThem) {
   const std::vector<std::string> base = {"--headless", "--scenario", kLinked,  "--seconds",
                                          "4",          "--quiet",    "--size", "640x360"};
@@ -225,7 +196,7 @@ TEST(StationSession, FiftyClientsAndOneThatNeverReadsLeaveTheRunAsWithoutThem) {
   });
   const int port = run.port();
   ASSERT_GT(port, 0) << run.error();
-  const int silent = openSilentStream(port);
+  const int silent = test::openSilentStream(port);
   ASSERT_GE(silent, 0);
   std::atomic<bool> done = false;
   std::atomic<int> answers = 0;
@@ -273,19 +244,9 @@ TEST(StationSession, ThePageShowsTheLiveRunAndItsDropoutButtonStopsTheVehicleByT
   waitForTime(c, 1.0);
   // the page follows the state by polling (#poll), as a headless browser's virtual clock stands
   // still while a stream is open, and clicks its own dropout button once it has a state
-  const fs::path profile = dir / "profile";
-  const std::string command =
-      "timeout 90 " + test::kChromium +
-      " --headless --no-sandbox --disable-gpu --hide-scrollbars"
-      " --window-size=1600,1000 --virtual-time-budget=8000"
-      " --user-data-dir='" +
-      profile.string() + "' --dump-dom 'http://127.0.0.1:" + std::string(std::to_string(port)) +
-      "/#poll&click=dropout' 2>'" + (dir / "chromium.log").string() + "'";
-  std::string dom;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[65536];
-  for (size_t n; pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) dom.append(buffer, n);
-  if (pipe) pclose(pipe);
+  const std::string dom =
+      test::chromiumDom("http://127.0.0.1:" + std::to_string(port) + "/#poll&click=dropout",
+                        (dir / "profile").string(), 8000);
   EXPECT_EQ(post(c, R"({"command":"end"})"), 202);
   run.join();
   ASSERT_TRUE(run.error().empty()) << run.error();

@@ -132,13 +132,7 @@ TEST(InstructorCommands, EveryKindSurvivesTheRecordingAndReplaysToTheSameHash) {
   ASSERT_TRUE(scenario);
   auto sim = buildSimulation(*scenario);
   ASSERT_TRUE(sim);
-  ReplayAutopilot replay(parsed.value());
-  for (uint64_t i = 0; i < parsed->frame_count; ++i) {
-    const ControlFrame frame = replay.next(sim->time());
-    for (const InstructorCommand& c : replay.commands()) sim->command(c);
-    sim->step(frame);
-  }
-  EXPECT_EQ(sim->stateHash(), recording.final_hash);
+  EXPECT_EQ(test::replayThrough(*sim, parsed.value()), recording.final_hash);
 }
 
 TEST(InstructorCommands, BadCommandLinesAreRefusedNamingTheirField) {

@@ -311,13 +311,7 @@ TEST(RadioLink, ARecordedRunWithTheLinkOnReplaysBitForBit) {
   ASSERT_TRUE(scenario);
   auto sim = buildSimulation(*scenario);
   ASSERT_TRUE(sim);
-  ReplayAutopilot replay(parsed.value());
-  for (uint64_t i = 0; i < parsed->frame_count; ++i) {
-    const ControlFrame frame = replay.next(sim->time());
-    for (const InstructorCommand& c : replay.commands()) sim->command(c);
-    sim->step(frame);
-  }
-  EXPECT_EQ(sim->stateHash(), original.final_hash);
+  EXPECT_EQ(test::replayThrough(*sim, parsed.value()), original.final_hash);
   // the loss draws come from the seed: another seed is another run
   EXPECT_NE(recordLinkedRun(8).final_hash, original.final_hash);
 }

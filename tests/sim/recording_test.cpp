@@ -267,7 +267,8 @@ TEST(Recording, CommandsPastTheLimitAreRefusedAtTheFirstOneOver) {
   Result<Recording> over = parseRecording(withLinkLines(limit + 1), "links.rec");
   ASSERT_FALSE(over.ok());
   EXPECT_EQ(over.errors()[0].field, "link");
-  EXPECT_NE(over.errors()[0].message.find("more than 100000 instructor's commands"), std::string::npos)
+  EXPECT_NE(over.errors()[0].message.find("more than 100000 instructor's commands"),
+            std::string::npos)
       << over.describeErrors();
   Result<Recording> within = parseRecording(withLinkLines(1000), "links.rec");
   ASSERT_TRUE(within.ok()) << within.describeErrors();

@@ -2,19 +2,14 @@
 // refuses, the token beyond loopback, commands read strictly with the field named, clients
 // bounded in number and time (a client that never reads is dropped, and publishing never waits
 // for it), and the lobby's rows of two stations.
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 // the project's headers before httplib.h, whose OpenSSL headers define names Eigen uses
 #include "rcvsim/station/station_lobby.h"
 #include "rcvsim/station/station_server.h"
 
-#include <httplib.h>
-
 #include "../support/headless_chromium.h"
+#include "../support/station_client.h"
 
 #include <chrono>
 #include <filesystem>
@@ -40,13 +35,8 @@ std::unique_ptr<StationServer> startStation(StationSettings settings = {}) {
   return server ? std::move(server).value() : nullptr;
 }
 
-// Debian's cpp-httplib listens with a backlog of 5: in a burst of new connections the kernel
-// drops the rest's last handshake and sends it again after 1 s and 3 s more, so a client of
-// fifty at once may wait that long for its answer, as a browser does
 httplib::Client clientOf(const StationServer& server) {
-  httplib::Client client("127.0.0.1", server.port());
-  client.set_read_timeout(15, 0);
-  return client;
+  return test::stationClient(server.port());
 }
 
 // ---- commands ----
@@ -234,29 +224,14 @@ TEST(StationServer, BeyondLoopbackEveryRequestNeedsTheToken) {
   EXPECT_EQ(right.Post("/api/command", R"({"command":"pause"})", "application/json")->status, 202);
 }
 
-// a raw connection that asks for the live stream and never reads what comes
-int openSilentStream(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(uint16_t(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  int small = 4096;  // a small receive buffer fills at once
-  setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) return -1;
-  const std::string request = "GET /api/stream HTTP/1.1\r\nHost: x\r\n\r\n";
-  if (write(fd, request.data(), request.size()) != ssize_t(request.size())) return -1;
-  return fd;
-}
-
 TEST(StationServer, ClientsAreBoundedAndOneThatNeverReadsIsDroppedWithoutSlowingTheRun) {
   StationSettings settings;
   settings.max_clients = 2;
   settings.request_timeout_s = 0.5;
   auto station = startStation(settings);
   ASSERT_TRUE(station);
-  const int first = openSilentStream(station->port());
-  const int second = openSilentStream(station->port());
+  const int first = test::openSilentStream(station->port());
+  const int second = test::openSilentStream(station->port());
   ASSERT_GE(first, 0);
   ASSERT_GE(second, 0);
   const auto deadline = Clock::now() + std::chrono::seconds(5);
@@ -369,16 +344,9 @@ TEST(StationLobby, ListsEachStationWithItsStateAndOneThatIsDownAsUnreachable) {
   const fs::path dir = fs::path(testing::TempDir()) / "rcvsim_lobby_page";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string command = "timeout 60 " + test::kChromium +
-                              " --headless --no-sandbox --disable-gpu --virtual-time-budget=3000"
-                              " --user-data-dir='" +
-                              (dir / "profile").string() + "' --dump-dom 'http://127.0.0.1:" +
-                              std::string(std::to_string(lobby.value()->port())) + "/' 2>/dev/null";
-  std::string dom;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[65536];
-  for (size_t n; pipe && (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) dom.append(buffer, n);
-  if (pipe) pclose(pipe);
+  const std::string dom =
+      test::chromiumDom("http://127.0.0.1:" + std::to_string(lobby.value()->port()) + "/",
+                        (dir / "profile").string());
   std::map<std::string, std::string> status = test::pageStatus(dom);
   EXPECT_EQ(status["errors"], "0");
   EXPECT_EQ(status["rows"], "3");

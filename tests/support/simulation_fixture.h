@@ -8,6 +8,7 @@
 #include <string>
 
 #include "rcvsim/scenario/scenario.h"
+#include "rcvsim/sim/recording.h"
 #include "rcvsim/sim/simulation.h"
 
 namespace rcvsim::test {
@@ -40,6 +41,18 @@ inline std::unique_ptr<Simulation> buildSimulation(const Scenario& scenario) {
   Result<std::unique_ptr<Simulation>> sim = Simulation::create(scenario.sim);
   EXPECT_TRUE(sim.ok()) << sim.describeErrors();
   return sim ? std::move(sim).value() : nullptr;
+}
+
+/// Replays `recording` (its frames and the instructor's commands at their steps) through
+/// `sim`, a fresh simulation of its scenario; returns the state hash it ends on.
+inline uint64_t replayThrough(Simulation& sim, const Recording& recording) {
+  ReplayAutopilot replay(recording);
+  for (uint64_t i = 0; i < recording.frame_count; ++i) {
+    const ControlFrame frame = replay.next(sim.time());
+    for (const InstructorCommand& c : replay.commands()) sim.command(c);
+    sim.step(frame);
+  }
+  return sim.stateHash();
 }
 
 /// A control frame with only the throttle set.

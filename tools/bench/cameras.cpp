@@ -295,19 +295,25 @@ int runCamerasBench(int argc, char** argv) {
       for (const char* setup : kSetups)
         configs.push_back({m, c, setup, renderers.back().get(), 0, {}});
     }
-  // the linked rows: one renderer per link and setup, as each keeps its link's state
+  // a config of its own renderer at 1280x720 with 256x144 cameras (a link keeps its state in
+  // its renderer); null when the renderer could not be made
+  auto ownRenderer = [&](const char* setup) -> Config* {
+    RendererSettings rs;
+    rs.width = 1280, rs.height = 720, rs.camera_width = 256, rs.camera_height = 144;
+    rs.assets_dir = assets;
+    auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
+                              {s.model(), def.surfaces, s.plants(), def.wind});
+    if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), nullptr;
+    renderers.push_back(std::move(r.value()));
+    configs.push_back({{1280, 720}, {256, 144}, setup, renderers.back().get(), 0, {}});
+    return &configs.back();
+  };
+  // the linked rows: one renderer per link and setup
   for (const std::string& mode : links)
     for (const char* setup : kSetups) {
-      RendererSettings rs;
-      rs.width = 1280, rs.height = 720, rs.camera_width = 256, rs.camera_height = 144;
-      rs.assets_dir = assets;
-      auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
-                                {s.model(), def.surfaces, s.plants(), def.wind});
-      if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
-      renderers.push_back(std::move(r.value()));
-      Config c{{1280, 720}, {256, 144}, setup, renderers.back().get(), 0, {}};
-      c.link = mode;
-      configs.push_back(std::move(c));
+      Config* c = ownRenderer(setup);
+      if (!c) return 1;
+      c->link = mode;
     }
 
   // the station rows: the same frame with a run's publishing, watched by none and by N
@@ -323,16 +329,9 @@ int runCamerasBench(int argc, char** argv) {
     if (!started) return std::fprintf(stderr, "%s", started.describeErrors().c_str()), 1;
     station = std::move(started).value();
     for (int n : {0, watchers}) {
-      RendererSettings rs;
-      rs.width = 1280, rs.height = 720, rs.camera_width = 256, rs.camera_height = 144;
-      rs.assets_dir = assets;
-      auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
-                                {s.model(), def.surfaces, s.plants(), def.wind});
-      if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
-      renderers.push_back(std::move(r.value()));
-      Config c{{1280, 720}, {256, 144}, "5+third", renderers.back().get(), 0, {}};
-      c.watchers = n;
-      configs.push_back(std::move(c));
+      Config* c = ownRenderer("5+third");
+      if (!c) return 1;
+      c->watchers = n;
     }
     // the page's two pictures: the trainee's view and the cameras side by side
     clients = std::make_unique<StationWatchers>(station->port(), watchers,
