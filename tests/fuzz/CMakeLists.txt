@@ -10,6 +10,8 @@
 #                   steps with an Assessor: the link, faults, objectives and criteria execute
 #   score_fuzz      recordings through `rcvsim score`'s scoring (scoreRecording, scoresCsv), in
 #                   process, replayed when short and cheap
+#   station_command_fuzz  the instructor's station's commands (parseStationCommand): what any
+#                   client on the network may send
 # NAME_fuzz has its seeds in corpus/NAME, its dictionary in NAME.dict and the minimised inputs
 # of past findings in regressions/NAME, replayed before every run. The project is built with g++,
 # which has no libFuzzer, so the fuzzers are built by a sub-build of this same source tree
@@ -29,8 +31,10 @@
 # dictionaries fuzz_NAME_dicts lists, with long_names.dict after them (fuzz_text_targets).
 option(RCVSIM_FUZZ_INNER "Internal: this tree is the clang sub-build that builds the fuzzers" OFF)
 
-set(fuzz_names scenario vehicle autopilot bindings recording model heightmap simulation score)
-set(fuzz_text_targets scenario vehicle autopilot bindings recording model simulation score)
+set(fuzz_names scenario vehicle autopilot bindings recording model heightmap simulation score
+               station_command)
+set(fuzz_text_targets scenario vehicle autopilot bindings recording model simulation score
+                      station_command)
 set(fuzz_scenario_library rcvsim_scenario)
 set(fuzz_vehicle_library rcvsim_vehicle_settings)
 set(fuzz_autopilot_library rcvsim_sim)
@@ -40,6 +44,7 @@ set(fuzz_model_library rcvsim_render)
 set(fuzz_heightmap_library rcvsim_world)
 set(fuzz_simulation_library rcvsim_sim rcvsim_scenario)
 set(fuzz_score_library rcvsim_app)
+set(fuzz_station_command_library rcvsim_station)
 # the new targets read what two others read: their dictionaries together
 set(fuzz_simulation_dicts scenario autopilot simulation)
 set(fuzz_score_dicts recording scenario)
