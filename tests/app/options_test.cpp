@@ -95,6 +95,21 @@ TEST(AppOptions, QualityAndTheTraineesFlags) {
             std::string::npos);
 }
 
+TEST(AppOptions, TheStationsAddressAndClientsAreReadStrictly) {
+  const Result<AppOptions> r = parse({"--station", "0.0.0.0:8740", "--station-clients", "4"});
+  ASSERT_TRUE(r.ok()) << r.describeErrors();
+  EXPECT_EQ(r->station, "0.0.0.0:8740");
+  EXPECT_EQ(r->station_clients, 4);
+  EXPECT_EQ(parse({})->station_clients, 8);
+  EXPECT_FALSE(parse({})->station.has_value());
+  EXPECT_NE(errorFor(parse({"--station", "8740"}), "--station").find("HOST:PORT"), std::string::npos);
+  EXPECT_NE(errorFor(parse({"--station-clients", "0"}), "--station-clients").find("[1, 64]"),
+            std::string::npos);
+  EXPECT_NE(errorFor(parse({"--review", "x.rec", "--station", "127.0.0.1:8740"}), "--station")
+                .find("a review has its own window"),
+            std::string::npos);
+}
+
 TEST(AppOptions, AHugeValueOrFlagIsEchoedByItsStartOnly) {
   const std::string huge(100000, '9');
   const Result<AppOptions> r = parse({"--seconds", huge, "--" + huge});
