@@ -91,6 +91,13 @@ async function follow() {
 }
 
 function take(next) {
+  // the launcher's next exercise is another scenario on the same address: its own map
+  if (map && next.scenario && next.scenario !== map.scenario) {
+    map = null;
+    document.getElementById("camera").replaceChildren();
+    document.getElementById("thumbs").replaceChildren();
+    loadMap();
+  }
   state = next;
   mark({ states: Number(status.dataset.states) + 1 });
   show();

@@ -215,6 +215,7 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
       {"attempt", attempt.number()},
       {"trainee", scene.trainee},
       {"exercise", scene.exercise},
+      {"scenario", scenario_.name},
       {"takes_commands", scene.takes_commands},
       {"main_view", scene.main_view},
       {"pose",
