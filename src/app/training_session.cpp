@@ -135,7 +135,7 @@ Status TrainingSession::prepare(const AppPaths& paths, Display* display) {
     station_->server().publishMap(stationMapJson(attempt_->simulation(), scenario_, cameras));
     if (TrainingUi* training = screens_->training())
       training->setStation("Instructor's station: " + station_->server().url() +
-                           (station_->token().empty() ? "" : "   token " + station_->token()));
+                           (station_->token().empty() ? "" : "\ntoken " + station_->token()));
   }
   enterPhase(brief ? SessionPhase::Briefing : SessionPhase::Driving);
   return Ok{};

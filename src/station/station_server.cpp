@@ -1,6 +1,9 @@
 #include "rcvsim/station/station_server.h"
 
+#include <arpa/inet.h>
 #include <httplib.h>
+#include <ifaddrs.h>
+#include <net/if.h>
 #include <turbojpeg.h>
 
 #include <chrono>
@@ -343,8 +346,33 @@ StationServer::~StationServer() {
   stopServing(impl_->server, impl_->listener);
 }
 
+namespace {
+
+// what a browser on another machine opens for a server listening on every address: this
+// machine's first address beyond loopback (0.0.0.0 is no address to open)
+std::string reachableHost(const std::string& host) {
+  if (host != "0.0.0.0" && host != "::") return host;
+  std::string found = host;
+  ifaddrs* all = nullptr;
+  if (getifaddrs(&all) != 0) return found;
+  for (const ifaddrs* i = all; i; i = i->ifa_next) {
+    if (!i->ifa_addr || i->ifa_addr->sa_family != AF_INET || (i->ifa_flags & IFF_LOOPBACK))
+      continue;
+    char text[INET_ADDRSTRLEN];
+    const auto* address = reinterpret_cast<const sockaddr_in*>(i->ifa_addr);
+    if (inet_ntop(AF_INET, &address->sin_addr, text, sizeof text)) {
+      found = text;
+      break;
+    }
+  }
+  freeifaddrs(all);
+  return found;
+}
+
+}  // namespace
+
 std::string StationServer::url() const {
-  const std::string& host = impl_->settings.host;
+  const std::string host = reachableHost(impl_->settings.host);
   const bool v6 = host.find(':') != std::string::npos;
   return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(impl_->port) + "/";
 }

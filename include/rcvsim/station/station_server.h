@@ -56,7 +56,8 @@ class StationServer {
   StationServer(const StationServer&) = delete;
   StationServer& operator=(const StationServer&) = delete;
 
-  /// The address clients open ("http://127.0.0.1:8740/").
+  /// The address clients open ("http://127.0.0.1:8740/"; listening on every address, this
+  /// machine's first address beyond loopback).
   std::string url() const;
   /// The port it listens on (the one taken when port 0 was asked for).
   int port() const;
