@@ -126,11 +126,11 @@ class TrainingSession : public Session {
   std::unique_ptr<StationBridge> station_;
 
   SessionPhase phase_ = SessionPhase::Loading;
-  uint32_t pending_buttons_ = 0;                  ///< chosen in a menu, applied with the next step
-  std::optional<ControlFrame> held_control_;      ///< the frame a pause press came with
+  uint32_t pending_buttons_ = 0;              ///< chosen in a menu, applied with the next step
+  std::optional<ControlFrame> held_control_;  ///< the frame a pause press came with
   std::vector<InstructorCommand> instructor_commands_;  ///< given, for the next step
-  std::vector<Event> frame_events_;               ///< events of the steps since the last frame
-  uint32_t frame_buttons_ = 0;                    ///< buttons pressed since the last frame
+  std::vector<Event> frame_events_;  ///< events of the steps since the last frame
+  uint32_t frame_buttons_ = 0;       ///< buttons pressed since the last frame
   bool muted_before_pause_ = false;
   bool quit_ = false;
   int restarts_ = 0;

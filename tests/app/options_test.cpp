@@ -102,7 +102,8 @@ TEST(AppOptions, TheStationsAddressAndClientsAreReadStrictly) {
   EXPECT_EQ(r->station_clients, 4);
   EXPECT_EQ(parse({})->station_clients, 8);
   EXPECT_FALSE(parse({})->station.has_value());
-  EXPECT_NE(errorFor(parse({"--station", "8740"}), "--station").find("HOST:PORT"), std::string::npos);
+  EXPECT_NE(errorFor(parse({"--station", "8740"}), "--station").find("HOST:PORT"),
+            std::string::npos);
   EXPECT_NE(errorFor(parse({"--station-clients", "0"}), "--station-clients").find("[1, 64]"),
             std::string::npos);
   EXPECT_NE(errorFor(parse({"--review", "x.rec", "--station", "127.0.0.1:8740"}), "--station")

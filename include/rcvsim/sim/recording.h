@@ -37,11 +37,11 @@ struct Recording {
   /// the recording, inside its folder or the assets (recordingScenarioFolder); writeRecording
   /// takes an absolute folder here and writes it relative to where the recording goes
   std::string scenario_folder;
-  std::string scenario_text;                       ///< the scenario file, as it was
-  std::string vehicle_text;                        ///< the vehicle file the run used, as it was
-  std::vector<ControlChange> changes;              ///< the control stream, one entry per change
+  std::string scenario_text;              ///< the scenario file, as it was
+  std::string vehicle_text;               ///< the vehicle file the run used, as it was
+  std::vector<ControlChange> changes;     ///< the control stream, one entry per change
   std::vector<RecordedCommand> commands;  ///< the instructor's commands, in order
-  uint64_t final_hash = 0;                         ///< state hash after the last step
+  uint64_t final_hash = 0;                ///< state hash after the last step
 
   /// Adds the next step's frame (stored only where it differs from the last or has buttons).
   void append(const ControlFrame& frame);
