@@ -10,6 +10,7 @@
 #include "rcvsim/core/tilt.h"
 #include "rcvsim/hud/hud.h"
 #include "rcvsim/sim/simulation.h"
+#include "rcvsim/vehicle/tracked_vehicle.h"
 
 namespace rcvsim {
 
@@ -118,10 +119,9 @@ Json eventsJson(const std::vector<Event>& events, const SimulationDef& def) {
   return out;
 }
 
-}  // namespace
-
-std::string stationMapJson(const Simulation& sim, const Scenario& scenario,
-                           const std::vector<std::string>& cameras) {
+// the map's JSON: the area, obstacles, props, zones, trees and rocks, the link's station
+std::string mapJson(const Simulation& sim, const Scenario& scenario,
+                    const std::vector<std::string>& cameras) {
   const Heightfield& terrain = sim.terrain();
   Json obstacles = Json::array();
   for (const ObstacleDef& o : sim.def().world.obstacles)
@@ -155,9 +155,12 @@ std::string stationMapJson(const Simulation& sim, const Scenario& scenario,
   return map.dump();
 }
 
+}  // namespace
+
 Result<std::unique_ptr<StationBridge>> StationBridge::start(const std::string& address,
                                                             int max_clients, const AppPaths& paths,
-                                                            const Scenario& scenario) {
+                                                            const Scenario& scenario,
+                                                            const Simulation& simulation) {
   Result<std::pair<std::string, int>> where = parseHostPort(address, "--station");
   if (!where) return where.errors();
   StationSettings settings;
@@ -171,6 +174,7 @@ Result<std::unique_ptr<StationBridge>> StationBridge::start(const std::string& a
   if (!server) return server.errors();
   auto bridge =
       std::unique_ptr<StationBridge>(new StationBridge(std::move(server).value(), scenario));
+  bridge->server_->publishMap(mapJson(simulation, scenario, settings.cameras));
   const std::string& token = bridge->token();
   std::printf("station      %s%s\n", bridge->server_->url().c_str(),
               token.empty() ? "" : ("?token=" + token).c_str());
@@ -184,9 +188,8 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
                             bool now_anyway) {
   const Clock::time_point now = Clock::now();
   const Simulation& sim = attempt.simulation();
-  const SimSnapshot snapshot = sim.snapshot();
-  const Pose& chassis = snapshot.vehicle.chassis;
-  const Vec3& at = chassis.position;
+  // each frame only the chassis, for the path; the whole snapshot when the state is due
+  const Vec3 at = sim.vehicle().chassisPose().position;
   if (path_.empty() ||
       std::hypot(at.x() - path_.back().first, at.y() - path_.back().second) >= kPathStep) {
     path_.emplace_back(at.x(), at.y());
@@ -195,6 +198,8 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
   if (renderer && cadence_.picturesDue(now, server_->feedsWatched()))
     publishFeedPictures(*server_, *renderer, scenario_.sim.vehicle.cameras.size());
   if (!cadence_.stateDue(now) && !now_anyway) return;
+  const SimSnapshot snapshot = sim.snapshot();
+  const Pose& chassis = snapshot.vehicle.chassis;
   const Tilt tilt =
       tiltOf(chassis, sim.def().vehicle.tipOverRollDeg(), sim.def().vehicle.tipOverPitchDeg());
   const LinkSnapshot& link = snapshot.link;
@@ -219,7 +224,7 @@ void StationBridge::publish(const Attempt& attempt, const StationScene& scene, R
       {"takes_commands", scene.takes_commands},
       {"main_view", scene.main_view},
       {"pose",
-       {{"at", xy(at.x(), at.y())},
+       {{"at", xy(chassis.position.x(), chassis.position.y())},
         {"heading_deg", std::round(headingDeg(chassis) * 10) / 10},
         {"roll_deg", finiteJson(std::round(tilt.roll_deg * 10) / 10)},
         {"pitch_deg", finiteJson(std::round(tilt.pitch_deg * 10) / 10)}}},

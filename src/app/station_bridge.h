@@ -48,10 +48,12 @@ void publishFeedPictures(StationServer& server, Renderer& renderer, size_t camer
 /// A session's station: the server and what it was last sent.
 class StationBridge {
  public:
-  /// Serves the station at `address` ("HOST:PORT") for runs of `scenario`; prints where.
+  /// Serves the station at `address` ("HOST:PORT") for runs of `scenario`, with the map of
+  /// `simulation` (one of its runs); prints where.
   static Result<std::unique_ptr<StationBridge>> start(const std::string& address, int max_clients,
                                                       const AppPaths& paths,
-                                                      const Scenario& scenario);
+                                                      const Scenario& scenario,
+                                                      const Simulation& simulation);
   /// Publishes the attempt's state when a tenth of a second has passed since the last time
   /// (always when `now_anyway`), and the feeds' pictures five times a second while watched.
   void publish(const Attempt& attempt, const StationScene& scene, Renderer* renderer,
@@ -74,9 +76,5 @@ class StationBridge {
   std::vector<std::pair<double, double>> path_;  ///< the vehicle's ground track so far
   PublishCadence cadence_;
 };
-
-/// The map's JSON: the area, obstacles, props, zones, trees and rocks, the link's station.
-std::string stationMapJson(const Simulation& simulation, const Scenario& scenario,
-                           const std::vector<std::string>& cameras);
 
 }  // namespace rcvsim

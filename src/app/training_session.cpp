@@ -126,13 +126,10 @@ Status TrainingSession::prepare(const AppPaths& paths, Display* display) {
   const bool brief = windowed_ && !replay_ && !options_.skip_briefing;
   muted_before_pause_ = options_.mute;
   if (options_.station) {
-    Result<std::unique_ptr<StationBridge>> station =
-        StationBridge::start(*options_.station, options_.station_clients, paths, scenario_);
+    Result<std::unique_ptr<StationBridge>> station = StationBridge::start(
+        *options_.station, options_.station_clients, paths, scenario_, attempt_->simulation());
     if (!station) return station.errors();
     station_ = std::move(station).value();
-    std::vector<std::string> cameras;
-    for (const CameraMount& camera : scenario_.sim.vehicle.cameras) cameras.push_back(camera.name);
-    station_->server().publishMap(stationMapJson(attempt_->simulation(), scenario_, cameras));
     if (TrainingUi* training = screens_->training())
       training->setStation("Instructor's station: " + station_->server().url() +
                            (station_->token().empty() ? "" : "\ntoken " + station_->token()));
