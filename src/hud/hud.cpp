@@ -96,6 +96,32 @@ int readoutPanelHeight(const HudLayout& layout) {
   return 17 * scale;  // 7 px letters, 4 px padding above and below, 2 px off the edge
 }
 
+namespace {
+
+// One line above the readout, centred on `centre_x` and ending at `bottom`: each pass's CPU
+// time and, where the driver keeps one, its GPU time after a slash ("MAIN VIEW 3.1/5.2").
+void appendPassTimes(std::vector<HudQuad>& out, const std::vector<PassTime>& passes, float centre_x,
+                     float bottom, float scale) {
+  std::string text = "CPU/GPU MS";
+  char part[64];
+  for (const PassTime& p : passes) {
+    if (std::isnan(p.gpu_ms))
+      std::snprintf(part, sizeof part, "   %s %.1f", upper(p.name).c_str(), p.cpu_ms);
+    else
+      std::snprintf(part, sizeof part, "   %s %.1f/%.1f", upper(p.name).c_str(), p.cpu_ms,
+                    p.gpu_ms);
+    text += part;
+  }
+  const float pad = 4 * scale;
+  const float w = textWidth(text, scale) + 2 * pad;
+  const float h = 7 * scale + 2 * pad;
+  const float x = centre_x - 0.5f * w, y = bottom - h - 2 * scale;
+  out.push_back({x, y, x + w, y + h, kPanel});
+  appendText(out, text, x + pad, y + pad, scale, kText);
+}
+
+}  // namespace
+
 std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& state,
                                      const std::vector<std::string>& names,
                                      const HudReadout& readout) {
@@ -147,6 +173,8 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
   appendText(out, text, x + pad, y + pad, scale, kText);
   if (!brake.empty())
     appendText(out, brake, x + pad + textWidth(text, scale), y + pad, scale, kWarning);
+  if (state.show_frame_time && !readout.passes.empty())
+    appendPassTimes(out, readout.passes, 0.5f * layout.screen.w, y, scale);
   return out;
 }
 

@@ -24,6 +24,8 @@ class FeedScreen {
 
   /// The link the pictures cross.
   VideoLink& link() { return *link_; }
+  /// The link the pictures cross.
+  const VideoLink& link() const { return *link_; }
   /// Delivers what has arrived by `time` and uploads the pictures that changed.
   void update(double time, const LinkSnapshot& link, int active_feed);
   /// Draws `feed`'s picture over the GL viewport `gl_rect` of the bound framebuffer; false when

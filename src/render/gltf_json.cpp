@@ -268,4 +268,97 @@ void locateField(std::string_view text, Error& error) {
   std::tie(error.line, error.column) = lineAndColumn(text, *locator.at);
 }
 
+// a JSON value for a message: scalars as written (shortened), containers by kind
+std::string shown(const Json& value) {
+  if (value.is_string()) return quote(value.get_ref<const std::string&>());
+  if (value.is_array()) return "an array";
+  if (value.is_object()) return "an object";
+  return shortened(value.dump());
+}
+
+std::string plural(size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+namespace {
+
+uint32_t littleEndian32(std::string_view bytes, size_t offset) {
+  uint32_t value = 0;
+  for (size_t i = 4; i-- > 0;) value = value << 8 | uint8_t(bytes[offset + i]);
+  return value;
+}
+
+}  // namespace
+
+Result<GlbChunks> splitGlb(std::string_view bytes, const std::string& path) {
+  constexpr uint32_t kMagic = 0x46546C67, kJsonChunk = 0x4E4F534A, kBinChunk = 0x004E4942;
+  constexpr size_t kHeader = 12, kChunkHeader = 8;
+  auto fail = [&](const std::string& what) {
+    return Error{path, 0, 0, "", "not a valid .glb: " + what};
+  };
+  if (bytes.size() < kHeader + kChunkHeader) return fail("shorter than its header");
+  if (littleEndian32(bytes, 0) != kMagic) return fail("it does not start with \"glTF\"");
+  if (const uint32_t version = littleEndian32(bytes, 4); version != 2)
+    return fail("version " + std::to_string(version) + " (only 2 is supported)");
+  if (littleEndian32(bytes, 8) != bytes.size())
+    return fail("its header gives a length of " + std::to_string(littleEndian32(bytes, 8)) +
+                " bytes, the file has " + std::to_string(bytes.size()));
+  const size_t json_length = littleEndian32(bytes, kHeader);
+  if (littleEndian32(bytes, kHeader + 4) != kJsonChunk) return fail("the first chunk is not JSON");
+  if (json_length == 0 || json_length % 4 || json_length > bytes.size() - kHeader - kChunkHeader)
+    return fail("the JSON chunk's length (" + std::to_string(json_length) +
+                ") is not a multiple of 4 inside the file");
+  GlbChunks chunks{bytes.substr(kHeader + kChunkHeader, json_length), std::nullopt};
+  const size_t bin = kHeader + kChunkHeader + json_length;
+  if (bin == bytes.size()) return chunks;
+  if (bytes.size() - bin < kChunkHeader || littleEndian32(bytes, bin + 4) != kBinChunk)
+    return fail("the second chunk is not BIN");
+  const size_t bin_length = littleEndian32(bytes, bin);
+  if (bin_length % 4 || bin_length != bytes.size() - bin - kChunkHeader)
+    return fail("the BIN chunk's length (" + std::to_string(bin_length) +
+                ") is not a multiple of 4 that ends the file");
+  chunks.bin_length = bin_length;
+  return chunks;
+}
+
+// bytes per component of a glTF componentType, 0 for none
+uint64_t componentBytes(uint64_t component_type) {
+  switch (component_type) {
+    case 5120:  // BYTE
+    case 5121:  // UNSIGNED_BYTE
+      return 1;
+    case 5122:  // SHORT
+    case 5123:  // UNSIGNED_SHORT
+      return 2;
+    case 5125:  // UNSIGNED_INT
+    case 5126:  // FLOAT
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+uint64_t componentsOfType(const std::string& type) {
+  static const std::map<std::string, uint64_t> kComponents = {
+      {"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}, {"MAT2", 4}, {"MAT3", 9}, {"MAT4", 16}};
+  const auto it = kComponents.find(type);
+  return it == kComponents.end() ? 0 : it->second;
+}
+
+const char* primitiveModeName(uint64_t mode) {
+  static const char* const kNames[] = {"points",    "lines",          "line loop",   "line strip",
+                                       "triangles", "triangle strip", "triangle fan"};
+  return mode < std::size(kNames) ? kNames[mode] : "not a glTF mode";
+}
+
+// The decoded size of base64 text, or nothing when it is not base64.
+std::optional<uint64_t> base64Bytes(std::string_view text) {
+  if (text.size() % 4) return std::nullopt;
+  size_t padding = 0;
+  while (padding < 2 && padding < text.size() && text[text.size() - 1 - padding] == '=') ++padding;
+  const auto is_digit = [](char c) { return std::isalnum(uint8_t(c)) || c == '+' || c == '/'; };
+  if (!std::all_of(text.begin(), text.end() - ptrdiff_t(padding), is_digit)) return std::nullopt;
+  return text.size() / 4 * 3 - padding;
+}
+
 }  // namespace rcvsim::gltf

@@ -12,6 +12,7 @@ uniform vec3 u_eye;
 uniform vec3 u_sun_dir;
 uniform vec3 u_sun_color;
 uniform vec3 u_sky_color;
+uniform vec3 u_fog_color;
 uniform float u_fog_density;
 vec3 lit(vec3 base, vec3 n) {
   float sun = max(dot(n, u_sun_dir), 0.0);
@@ -42,6 +43,19 @@ void main() {
 }
 )";
 
+// The ground: lit and fogged per vertex, so that its fragments, most of every view, only copy
+// one colour (the belts' stripes are for the moving things alone).
+inline constexpr const char* kGroundVertex = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+out vec3 v_color;
+void main() {
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+  v_color = mix(lit(a_color.rgb, normalize(a_normal)), u_fog_color, fogAt(a_position));
+}
+)";
+
 // Plants: one shared mesh per kind, instanced. The wind bends each plant by the square of the
 // height up its model, with gusts that run across the ground, so the foot stays put.
 inline constexpr const char* kPlantVertex = R"(
@@ -58,9 +72,6 @@ uniform float u_fade;    // distance where the kind is scaled away (m); 0: never
 uniform float u_thin;    // distance past which the kind thins out (m); 0: never
 uniform float u_thin_growth;  // how much larger the thinned survivors may grow, at most
 out vec3 v_color;
-out float v_fog;
-out float v_belt;
-out float v_is_belt;
 void main() {
   float c = cos(i_place.w), s = sin(i_place.w);
   vec3 local = a_position * i_shape.x;
@@ -81,10 +92,7 @@ void main() {
   vec3 world = i_place.xyz + p * size;
   gl_Position = u_view_proj * vec4(world, 1.0);
   vec3 n = vec3(c * a_normal.x - s * a_normal.y, s * a_normal.x + c * a_normal.y, a_normal.z);
-  v_color = lit(a_color.rgb * i_shape.y, normalize(n));
-  v_fog = fogAt(world);
-  v_belt = 0.0;
-  v_is_belt = 0.0;
+  v_color = mix(lit(a_color.rgb * i_shape.y, normalize(n)), u_fog_color, fogAt(world));
 }
 )";
 
@@ -103,35 +111,64 @@ void main() {
 }
 )";
 
+// The sky: a dome of directions around the eye, coloured per vertex (fog at the horizon and
+// below, a deeper blue towards the zenith). Shaded per pixel over a full-screen triangle it cost
+// 4.8 ms of a 1920x1080 frame on llvmpipe; its rings are close near the horizon, where the
+// gradient (the square root of the height) changes fastest.
 inline constexpr const char* kSkyVertex = R"(#version 450 core
-uniform mat4 u_inverse_view_proj;
-out vec3 v_direction;
-void main() {
-  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2) * 2.0 - 1.0;  // full-screen triangle
-  vec4 far_point = u_inverse_view_proj * vec4(p, 1.0, 1.0);
-  vec4 near_point = u_inverse_view_proj * vec4(p, -1.0, 1.0);
-  v_direction = far_point.xyz / far_point.w - near_point.xyz / near_point.w;
-  gl_Position = vec4(p, 1.0, 1.0);
-}
-)";
-
-inline constexpr const char* kSkyFragment = R"(#version 450 core
-in vec3 v_direction;
-uniform vec3 u_sun_dir;
+layout(location = 0) in vec3 a_direction;  // unit, world frame
+uniform mat4 u_view_proj;
 uniform vec3 u_sun_color;
 uniform vec3 u_sky_color;
 uniform vec3 u_fog_color;
-out vec4 o_color;
+out vec3 v_color;
 void main() {
-  vec3 d = normalize(v_direction);
   vec3 zenith = u_sky_color * vec3(0.45, 0.75, 1.18);  // deep blue under a noon sky
-  vec3 c = mix(u_fog_color, zenith, sqrt(clamp(d.z, 0.0, 1.0)));
-  c += u_sun_color * 1.3 * pow(max(dot(d, u_sun_dir), 0.0), 600.0);
-  o_color = vec4(c, 1.0);
+  v_color = mix(u_fog_color, zenith, sqrt(clamp(a_direction.z, 0.0, 1.0)));
+  // a direction (w = 0) has no position: the dome stays around the eye, just inside the far
+  // plane, behind everything drawn
+  gl_Position = u_view_proj * vec4(a_direction, 0.0);
+  gl_Position.z = 0.999999 * gl_Position.w;
 }
 )";
 
-// HUD: quads in screen pixels (top-left origin); images are copied texel for texel.
+// the sky's, the ground's and the plants' fragments: the colour their vertices gave
+inline constexpr const char* kColourFragment = R"(#version 450 core
+in vec3 v_color;
+out vec4 o_color;
+void main() { o_color = vec4(v_color, 1.0); }
+)";
+
+// The sun's glow, added over the sky: a square of directions around the sun out to where the
+// glow, pow(cos, 600), falls under a grey level (8 degrees), so only its pixels are shaded.
+inline constexpr const char* kSunVertex = R"(#version 450 core
+uniform mat4 u_view_proj;
+uniform vec3 u_sun_dir;
+out vec3 v_direction;
+void main() {
+  vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * 2.0 - 1.0;  // strip
+  vec3 side = abs(u_sun_dir.z) < 0.99 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
+  vec3 right = normalize(cross(u_sun_dir, side));
+  vec3 up = cross(right, u_sun_dir);
+  v_direction = u_sun_dir + 0.1405 * (corner.x * right + corner.y * up);  // tan 8 degrees
+  gl_Position = u_view_proj * vec4(v_direction, 0.0);
+  gl_Position.z = 0.999999 * gl_Position.w;
+}
+)";
+
+inline constexpr const char* kSunFragment = R"(#version 450 core
+in vec3 v_direction;
+uniform vec3 u_sun_dir;
+uniform vec3 u_sun_color;
+out vec4 o_color;
+void main() {
+  float glow = 1.3 * pow(max(dot(normalize(v_direction), u_sun_dir), 0.0), 600.0);
+  o_color = vec4(u_sun_color * glow, 1.0);  // added to the sky
+}
+)";
+
+// HUD: quads in screen pixels (top-left origin); images are copied texel for texel. Quads lie
+// at depth 0, so that a view drawn after a picture was copied into its slot draws around it.
 inline constexpr const char* kQuadVertex = R"(#version 450 core
 layout(location = 0) in vec2 a_position;
 layout(location = 1) in vec4 a_color;
@@ -139,7 +176,7 @@ uniform vec2 u_screen;
 out vec4 v_color;
 void main() {
   gl_Position = vec4(a_position.x / u_screen.x * 2.0 - 1.0, 1.0 - a_position.y / u_screen.y * 2.0,
-                     0.0, 1.0);
+                     -1.0, 1.0);
   v_color = a_color;
 }
 )";

@@ -26,7 +26,7 @@ class TerrainMesh {
   TerrainMesh& operator=(const TerrainMesh&) = delete;
 
   /// Draws the chunks `view` sees, each at the coarsest level whose height error stays under
-  /// `pixel_error` on screen. Expects the lit program to be bound.
+  /// `pixel_error` on screen. Expects the ground program to be bound.
   void draw(const ViewCamera& view, float pixel_error, DrawCounters& counters) const;
 
  private:

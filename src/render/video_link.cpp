@@ -1,7 +1,5 @@
 #include "rcvsim/render/video_link.h"
 
-#include <turbojpeg.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -12,10 +10,17 @@
 #include <optional>
 #include <string>
 
+#include "jpeg_codec.h"
+#include "link_picture.h"
 #include "rcvsim/core/hash.h"
 #include "rcvsim/core/random.h"
 
 namespace rcvsim {
+
+using link::boxDownscale;
+using link::degradeAnalogue;
+using link::greyOut;
+using link::widenRow;
 
 namespace {
 
@@ -32,7 +37,7 @@ constexpr size_t kMaxInFlight = 16;
 // the main view's part of the budget when other feeds share it
 constexpr double kActiveShare = 0.6;
 // larger camera images and more feeds are refused, not allocated
-constexpr int kMaxSide = 8192;
+constexpr int kMaxSide = link::JpegCodec::kMaxSide;
 constexpr int kMaxFeeds = 64;
 constexpr int kFailedCameraBits = kMaxLinkCameras;
 
@@ -78,149 +83,6 @@ SplitMix64 frameRandom(uint64_t seed, int feed, int64_t slot) {
   hasher.add(uint64_t(feed));
   hasher.add(uint64_t(slot));
   return SplitMix64(hasher.value());
-}
-
-// Rec. 601 luma in 0..255
-int luma(const uint8_t* pixel) {
-  return (77 * pixel[0] + 150 * pixel[1] + 29 * pixel[2]) >> 8;
-}
-
-// a feed that is not carried: its last frame desaturated and darkened to 60 %
-void greyOut(Image& image) {
-  for (size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
-    const uint8_t grey = uint8_t(luma(&image.rgba[i]) * 154 >> 8);
-    image.rgba[i] = image.rgba[i + 1] = image.rgba[i + 2] = grey;
-  }
-}
-
-// the image at 1/divisor of its size, each pixel the mean of its box
-void boxDownscale(const Image& image, int divisor, int width, int height,
-                  std::vector<uint8_t>& out) {
-  out.resize(size_t(width) * height * 4);
-  for (int y = 0; y < height; ++y) {
-    const int y0 = y * divisor, y1 = std::min(y0 + divisor, image.height);
-    for (int x = 0; x < width; ++x) {
-      const int x0 = x * divisor, x1 = std::min(x0 + divisor, image.width);
-      int sum[3] = {0, 0, 0};
-      for (int sy = y0; sy < y1; ++sy) {
-        for (int sx = x0; sx < x1; ++sx) {
-          const uint8_t* pixel = image.at(sx, sy);
-          for (int c = 0; c < 3; ++c) sum[c] += pixel[c];
-        }
-      }
-      const int count = (y1 - y0) * (x1 - x0);
-      uint8_t* target = out.data() + (size_t(y) * width + x) * 4;
-      for (int c = 0; c < 3; ++c) target[c] = uint8_t((sum[c] + count / 2) / count);
-      target[3] = 255;
-    }
-  }
-}
-
-// one decoded row widened to the camera's width by repeating pixels (blocky, as a real
-// receiver's scaler is)
-void widenRow(const uint8_t* row, int row_width, uint8_t* out, int width) {
-  if (row_width == width) {
-    std::memcpy(out, row, size_t(width) * 4);
-    return;
-  }
-  for (int x = 0; x < width; ++x) {
-    std::memcpy(out + size_t(x) * 4, row + size_t(int64_t(x) * row_width / width) * 4, 4);
-  }
-}
-
-// where the entropy-coded data starts: after the start-of-scan segment (0 when not found)
-size_t scanStart(const std::vector<uint8_t>& jpeg) {
-  for (size_t at = 2; at + 4 <= jpeg.size();) {
-    if (jpeg[at] != 0xFF) return 0;
-    const uint8_t marker = jpeg[at + 1];
-    at += 2 + (size_t(jpeg[at + 2]) << 8 | jpeg[at + 3]);
-    if (marker == 0xDA) return std::min(at, jpeg.size());
-  }
-  return 0;
-}
-
-// How an analogue picture fades as the signal weakens.
-struct AnalogueFade {
-  double noise;       // amplitude of the added noise (grey levels)
-  double snow;        // share of pixels that are bright speckles
-  double saturation;  // 1: full colour, 0: grey
-  double tear;        // 0..1: rows torn sideways and the picture rolling
-};
-
-AnalogueFade analogueFade(double quality) {
-  const double fade = 1.0 - quality;
-  const double snow = quality < 0.6 ? (0.6 - quality) / 0.6 : 0.0;
-  return {64.0 * fade * std::sqrt(fade), 0.6 * snow * snow, std::min(quality / 0.5, 1.0),
-          quality < 0.3 ? (0.3 - quality) / 0.3 : 0.0};
-}
-
-// no picture at all: every pixel a random grey
-void fillSnow(SplitMix64& random, Image& out) {
-  for (size_t i = 0; i + 3 < out.rgba.size(); i += 4) {
-    const uint8_t level = uint8_t(random.next() >> 56);
-    out.rgba[i] = out.rgba[i + 1] = out.rgba[i + 2] = level;
-    out.rgba[i + 3] = 255;
-  }
-}
-
-// the fade in integers, for the per-pixel loop: saturation in 1/256, noise in grey levels, the
-// snow threshold against 16 random bits
-struct PixelFade {
-  int saturation;
-  int noise;
-  uint32_t snow;
-};
-
-// one pixel through the faded signal; `bits` are its random draws
-inline void fadePixel(const uint8_t* pixel, const PixelFade& fade, uint64_t bits, uint8_t* out) {
-  out[3] = pixel[3];
-  if ((bits & 0xFFFF) < fade.snow) {
-    out[0] = out[1] = out[2] = uint8_t(192 + (bits >> 16 & 63));
-    return;
-  }
-  const int grey = luma(pixel);
-  // noise uniform in [-noise, noise]
-  const int noise = int(((bits >> 32 & 0xFFFF) * uint64_t(2 * fade.noise + 1)) >> 16) - fade.noise;
-  for (int c = 0; c < 3; ++c)
-    out[c] =
-        uint8_t(std::clamp(grey + (((pixel[c] - grey) * fade.saturation) >> 8) + noise, 0, 255));
-}
-
-// The picture an analogue receiver shows at `quality` (0..1): noise, snow, colour lost and at
-// last a torn, rolling picture; at 0 snow alone.
-void degradeAnalogue(const Image& image, double time, double quality, SplitMix64& random,
-                     Image& out) {
-  out.width = image.width;
-  out.height = image.height;
-  out.rgba.resize(image.rgba.size());
-  if (quality >= 1.0) {
-    std::copy(image.rgba.begin(), image.rgba.end(), out.rgba.begin());
-    return;
-  }
-  if (!(quality > 0.0)) {
-    fillSnow(random, out);
-    return;
-  }
-  const AnalogueFade fade = analogueFade(quality);
-  // the picture rolls by up to half its height a second, rows tear by up to a tenth of its width
-  const double turns = time * fade.tear * 0.5;
-  const int roll = int((turns - std::floor(turns)) * image.height) % image.height;
-  const double phase = random.uniform(0.0, 2.0 * std::numbers::pi);
-  const PixelFade pixel_fade{int(std::lround(256 * fade.saturation)), int(std::lround(fade.noise)),
-                             uint32_t(std::lround(65536 * fade.snow))};
-  for (int y = 0; y < image.height; ++y) {
-    const int source_y = (y + roll) % image.height;
-    const double wave = std::sin(0.07 * y + 9.0 * time + phase);
-    const int shift = int(std::lround(fade.tear * 0.1 * image.width * wave));
-    // a torn row wraps around: the source column runs on from `start` without a modulo
-    int source_x = ((shift % image.width) + image.width) % image.width;
-    const uint8_t* row = image.at(0, source_y);
-    uint8_t* to = out.at(0, y);
-    for (int x = 0; x < image.width; ++x, to += 4) {
-      fadePixel(row + size_t(source_x) * 4, pixel_fade, random.next(), to);
-      if (++source_x == image.width) source_x = 0;
-    }
-  }
 }
 
 // A frame on the air.
@@ -271,25 +133,13 @@ void adjustRate(Feed& feed, size_t bytes, double target_bytes) {
 }  // namespace
 
 struct VideoLink::Impl {
-  tjhandle compressor = nullptr;
-  tjhandle decompressor = nullptr;
+  link::JpegCodec codec;
   std::vector<Feed> feeds;
   std::optional<int> tracked_active;  // the active feed as last seen
   // buffers every frame reuses
-  unsigned char* jpeg_buffer = nullptr;
-  unsigned long jpeg_capacity = 0;
-  std::vector<uint8_t> scaled, encoded, lost_packets, decoded, lost_rows;
-  int decoded_width = 0;
-  int decoded_height = 0;
+  std::vector<uint8_t> encoded, lost_packets, lost_rows;
 
-  Impl() = default;
-  Impl(const Impl&) = delete;
-  Impl& operator=(const Impl&) = delete;
-  ~Impl() {
-    if (compressor) tjDestroy(compressor);
-    if (decompressor) tjDestroy(decompressor);
-    tjFree(jpeg_buffer);
-  }
+  explicit Impl(link::JpegCodec jpeg) : codec(std::move(jpeg)) {}
 
   bool valid(int feed) const { return feed >= 0 && feed < int(feeds.size()); }
   double share(const LinkSnapshot& link, int feed, int active) const;
@@ -301,10 +151,8 @@ struct VideoLink::Impl {
                     int64_t slot);
   void sendDigital(int index, const Image& image, double time, const LinkSnapshot& link, int active,
                    int64_t slot);
-  bool encode(const Image& image, int divisor, int quality);
   void deliverArrived(Feed& feed, double time);
   void deliver(Feed& feed, const InFlight& frame);
-  bool decode(const std::vector<uint8_t>& jpeg);
   void markLostRows(const InFlight& frame);
   void compose(Feed& feed, const InFlight& frame);
   void refreshState(int index, double time, const LinkSnapshot& link, int active);
@@ -411,7 +259,7 @@ void VideoLink::Impl::sendDigital(int index, const Image& image, double time,
     return;
   }
   const Clock::time_point start = Clock::now();
-  const bool encoded_ok = encode(image, feed.divisor, feed.quality);
+  const bool encoded_ok = codec.encode(image, feed.divisor, feed.quality, encoded);
   stats.encode_ms = millisecondsSince(start);
   stats.quality = feed.quality;
   stats.scale_divisor = feed.divisor;
@@ -449,33 +297,6 @@ void VideoLink::Impl::sendDigital(int index, const Image& image, double time,
   frame->lost_packets.swap(lost_packets);
 }
 
-// The camera image at 1/divisor of its size as a 4:2:0 JPEG, in `encoded`; false when
-// TurboJPEG fails.
-bool VideoLink::Impl::encode(const Image& image, int divisor, int quality) {
-  const int width = std::max(1, image.width / divisor);
-  const int height = std::max(1, image.height / divisor);
-  const unsigned char* pixels = image.rgba.data();
-  if (divisor > 1) {
-    boxDownscale(image, divisor, width, height, scaled);
-    pixels = scaled.data();
-  }
-  const unsigned long capacity = tjBufSize(width, height, TJSAMP_420);
-  if (capacity == static_cast<unsigned long>(-1)) return false;
-  if (capacity > jpeg_capacity) {
-    tjFree(jpeg_buffer);
-    jpeg_buffer = tjAlloc(int(capacity));
-    jpeg_capacity = jpeg_buffer ? capacity : 0;
-    if (!jpeg_buffer) return false;
-  }
-  unsigned long size = jpeg_capacity;
-  if (tjCompress2(compressor, pixels, width, width * 4, height, TJPF_RGBX, &jpeg_buffer, &size,
-                  TJSAMP_420, quality, TJFLAG_FASTDCT | TJFLAG_NOREALLOC) != 0) {
-    return false;
-  }
-  encoded.assign(jpeg_buffer, jpeg_buffer + size);
-  return true;
-}
-
 // Shows the frames that have arrived by `time` in the order they were captured; one that
 // arrives after a newer frame was shown is dropped.
 void VideoLink::Impl::deliverArrived(Feed& feed, double time) {
@@ -498,7 +319,7 @@ void VideoLink::Impl::deliverArrived(Feed& feed, double time) {
 
 void VideoLink::Impl::deliver(Feed& feed, const InFlight& frame) {
   const Clock::time_point start = Clock::now();
-  const bool decoded_ok = decode(frame.jpeg);
+  const bool decoded_ok = codec.decode(frame.jpeg);
   if (decoded_ok) compose(feed, frame);
   feed.stats.decode_ms = millisecondsSince(start);
   if (!decoded_ok) {
@@ -511,28 +332,11 @@ void VideoLink::Impl::deliver(Feed& feed, const InFlight& frame) {
   showFrame(feed, frame.capture_time, frame.arrival_time, true);
 }
 
-// The JPEG as RGBA in `decoded`; false when TurboJPEG fails.
-bool VideoLink::Impl::decode(const std::vector<uint8_t>& jpeg) {
-  int width = 0, height = 0, subsampling = 0, colorspace = 0;
-  if (tjDecompressHeader3(decompressor, jpeg.data(), jpeg.size(), &width, &height, &subsampling,
-                          &colorspace) != 0 ||
-      width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide) {
-    return false;
-  }
-  decoded.resize(size_t(width) * height * 4);
-  if (tjDecompress2(decompressor, jpeg.data(), jpeg.size(), decoded.data(), width, width * 4,
-                    height, TJPF_RGBA, TJFLAG_FASTDCT) != 0) {
-    return false;
-  }
-  decoded_width = width;
-  decoded_height = height;
-  return true;
-}
-
 // The decoded rows each lost packet carried: its share of the scan, widened to whole MCU rows.
 void VideoLink::Impl::markLostRows(const InFlight& frame) {
+  const int decoded_height = codec.decodedHeight();
   lost_rows.assign(size_t(decoded_height), 0);
-  const size_t scan_begin = scanStart(frame.jpeg);
+  const size_t scan_begin = link::scanStart(frame.jpeg);
   const size_t scan_bytes = std::max<size_t>(frame.jpeg.size() - scan_begin, 1);
   const auto row_of = [&](size_t byte) {
     return byte <= scan_begin ? 0.0
@@ -562,11 +366,11 @@ void VideoLink::Impl::compose(Feed& feed, const InFlight& frame) {
   shown.rgba.resize(size_t(frame.width) * frame.height * 4);
   const size_t row_bytes = size_t(frame.width) * 4;
   for (int y = 0; y < frame.height; ++y) {
-    const int source_y = int(int64_t(y) * decoded_height / frame.height);
+    const int source_y = int(int64_t(y) * codec.decodedHeight() / frame.height);
     uint8_t* row = shown.at(0, y);
     if (!lost_rows[size_t(source_y)]) {
-      widenRow(decoded.data() + size_t(source_y) * decoded_width * 4, decoded_width, row,
-               frame.width);
+      widenRow(codec.decoded().data() + size_t(source_y) * codec.decodedWidth() * 4,
+               codec.decodedWidth(), row, frame.width);
     } else if (!has_previous && y > 0) {
       std::memcpy(row, row - row_bytes, row_bytes);
     } else if (!has_previous) {
@@ -604,14 +408,9 @@ Result<std::unique_ptr<VideoLink>> VideoLink::create(int feeds) {
     message += std::to_string(feeds);
     return Error{"", 0, 0, "feeds", message};
   }
-  auto impl = std::make_unique<Impl>();
-  impl->compressor = tjInitCompress();
-  impl->decompressor = tjInitDecompress();
-  if (!impl->compressor || !impl->decompressor) {
-    std::string message = "cannot set up the JPEG codec: ";
-    message += tjGetErrorStr2(nullptr);
-    return Error{"", 0, 0, "", message};
-  }
+  Result<link::JpegCodec> codec = link::JpegCodec::create();
+  if (!codec) return codec.errors();
+  auto impl = std::make_unique<Impl>(std::move(codec).value());
   impl->feeds.resize(size_t(feeds));
   return std::unique_ptr<VideoLink>(new VideoLink(std::move(impl)));
 }

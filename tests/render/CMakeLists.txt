@@ -1,4 +1,5 @@
 add_executable(rcvsim_render_tests render_tests.cpp marker_test.cpp model_file_test.cpp png_file_test.cpp
+                                   render_passes_test.cpp
                                    link_render_test.cpp)
 target_link_libraries(rcvsim_render_tests PRIVATE rcvsim_render rcvsim_world rcvsim_warnings
                                                   GTest::gtest_main)

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,6 +47,21 @@ struct Config {
   // per frame put on and taken off the link: [0] the main view's camera, [1] the small ones
   std::array<std::vector<double>, 2> encode_ms{}, decode_ms{};
   int watchers = -1;  // a station's clients watching it; -1: no station
+  // per pass, in the order the renderer runs them: CPU and GPU times of every timed frame
+  struct PassSamples {
+    std::string name;
+    std::vector<double> cpu_ms, gpu_ms;
+  };
+  std::vector<PassSamples> passes_ms;
+  void samplePasses(const std::vector<PassTime>& times) {
+    for (const PassTime& t : times) {
+      auto it = std::find_if(passes_ms.begin(), passes_ms.end(),
+                             [&](const PassSamples& p) { return p.name == t.name; });
+      if (it == passes_ms.end()) it = passes_ms.insert(passes_ms.end(), {t.name, {}, {}});
+      it->cpu_ms.push_back(t.cpu_ms);
+      if (!std::isnan(t.gpu_ms)) it->gpu_ms.push_back(t.gpu_ms);
+    }
+  }
 };
 
 // the radio link of a --link mode, as a snapshot carries it: a clear signal, so what is
@@ -78,6 +94,25 @@ void sampleCodec(Config& c, int active_view, std::vector<FeedStats>& last) {
   }
 }
 
+// the median CPU and GPU time of each pass: {"scene": {"cpu": 0.4, "gpu": 0.1}, ...}; a GPU
+// time is null where the driver keeps none
+std::string passesJson(const Config& c) {
+  std::ostringstream out;
+  out << "{";
+  for (size_t i = 0; i < c.passes_ms.size(); ++i) {
+    const Config::PassSamples& p = c.passes_ms[i];
+    out << (i ? ", " : "") << "\"" << p.name << "\": {\"cpu\": " << median(p.cpu_ms)
+        << ", \"gpu\": ";
+    if (p.gpu_ms.empty())
+      out << "null";
+    else
+      out << median(p.gpu_ms);
+    out << "}";
+  }
+  out << "}";
+  return out.str();
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -85,6 +120,23 @@ double percentile(std::vector<double> v, double p) {
 }
 
 const char* kSetups[] = {"1", "3", "5", "5+third"};
+
+// "WxH[,WxH...]" as sizes; none when a part is not two positive integers
+std::optional<std::vector<Size>> sizesOf(const std::string& text) {
+  std::vector<Size> sizes;
+  std::istringstream parts(text);
+  for (std::string part; std::getline(parts, part, ',');) {
+    Size size{0, 0};
+    char x = 0, rest = 0;
+    std::istringstream in(part);
+    if (!(in >> size.w >> x >> size.h) || x != 'x' || in >> rest || size.w <= 0 || size.h <= 0 ||
+        size.w > 8192 || size.h > 8192)
+      return std::nullopt;
+    sizes.push_back(size);
+  }
+  if (sizes.empty()) return std::nullopt;
+  return sizes;
+}
 
 // ---- plot ----
 
@@ -144,6 +196,7 @@ void usage() {
       "                            [--out DIR] [--json FILE] [--quick] [--assets DIR]\n"
       "                            [--dust none|off|on|dense] [--vegetation on|off]\n"
       "                            [--link off|digital|analogue|single|all]\n"
+      "                            [--main WxH[,WxH]] [--camera WxH[,WxH]] [--serial-passes]\n"
       "  --frames N   timed frames per configuration and repetition (default 40; paper 1000)\n"
       "  --warmup S   simulated seconds driven before recording (default 5, as the paper)\n"
       "  --reps R     repetitions (default 3; paper 5)\n"
@@ -151,6 +204,10 @@ void usage() {
       "  --out DIR    writes cameras.csv and cameras.png there (default out/bench)\n"
       "  --json FILE  rows and marginal_fraction as JSON\n"
       "  --quick      1280x720 only, 30 frames, 2 repetitions: about 10 s here\n"
+      "  --main S     main view sizes instead of 1280x720,1920x1080 (e.g. 1920x1080)\n"
+      "  --camera S   camera window sizes instead of 128x72 to 512x288 (e.g. 384x216)\n"
+      "  --serial-passes  finishes each pass before the next, so that each pass's time\n"
+      "               includes its rasterisation (where a frame goes; frames take longer)\n"
       "  --assets DIR models folder (default assets/models; 'none' draws boxes)\n"
       "  --dust MODE  off (default: the simulation's own dust only), on (about 150 sprites)\n"
       "               or dense (about 600): synthetic dust around and behind the vehicle\n"
@@ -218,7 +275,7 @@ int runCamerasBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
   if (flags.has("help")) return usage(), 0;
   if (!flags.check({"frames", "warmup", "reps", "block", "out", "json", "quick", "assets", "dust",
-                    "vegetation", "link", "station", "help"}))
+                    "vegetation", "link", "station", "main", "camera", "serial-passes", "help"}))
     return usage(), 2;
   const bool quick = flags.has("quick");
   const int frames = std::max(1, int(flags.number("frames", quick ? 30 : 40)));
@@ -233,9 +290,11 @@ int runCamerasBench(int argc, char** argv) {
   const int dust_sprites = dust == "dense" ? 600 : dust == "on" ? 150 : 0;
   const std::string vegetation = flags.text("vegetation", "on");
   if (vegetation != "on" && vegetation != "off") return usage(), 2;
-  const std::vector<Size> mains =
-      quick ? std::vector<Size>{{1280, 720}} : std::vector<Size>{{1280, 720}, {1920, 1080}};
-  const std::vector<Size> cameras = {{128, 72}, {256, 144}, {384, 216}, {512, 288}};
+  const std::optional<std::vector<Size>> mains =
+      sizesOf(flags.text("main", quick ? "1280x720" : "1280x720,1920x1080"));
+  const std::optional<std::vector<Size>> cameras =
+      sizesOf(flags.text("camera", "128x72,256x144,384x216,512x288"));
+  if (!mains || !cameras) return usage(), 2;
   const std::string link_mode = flags.text("link", "off");
   std::vector<std::string> links;
   if (link_mode == "all")
@@ -276,11 +335,12 @@ int runCamerasBench(int argc, char** argv) {
   std::vector<std::unique_ptr<Renderer>> renderers;
   std::vector<Config> configs;
   double startup_ms = 0;
-  for (const Size& m : mains)
-    for (const Size& c : cameras) {
+  for (const Size& m : *mains)
+    for (const Size& c : *cameras) {
       RendererSettings rs;
       rs.width = m.w, rs.height = m.h, rs.camera_width = c.w, rs.camera_height = c.h;
       rs.assets_dir = assets;
+      rs.serial_pass_timing = flags.has("serial-passes");
       auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
                                 {s.model(), def.surfaces, s.plants(), def.wind});
       if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), 1;
@@ -293,7 +353,7 @@ int runCamerasBench(int argc, char** argv) {
       }
       renderers.push_back(std::move(r.value()));
       for (const char* setup : kSetups)
-        configs.push_back({m, c, setup, renderers.back().get(), 0, {}});
+        configs.push_back({m, c, setup, renderers.back().get(), 0, {}, "off", {}, {}, -1, {}});
     }
   // a config of its own renderer at 1280x720 with 256x144 cameras (a link keeps its state in
   // its renderer); null when the renderer could not be made
@@ -301,11 +361,13 @@ int runCamerasBench(int argc, char** argv) {
     RendererSettings rs;
     rs.width = 1280, rs.height = 720, rs.camera_width = 256, rs.camera_height = 144;
     rs.assets_dir = assets;
+    rs.serial_pass_timing = flags.has("serial-passes");
     auto r = Renderer::create(*context.value(), rs, s.terrain(), def.vehicle,
                               {s.model(), def.surfaces, s.plants(), def.wind});
     if (!r) return std::fprintf(stderr, "%s", r.describeErrors().c_str()), nullptr;
     renderers.push_back(std::move(r.value()));
-    configs.push_back({{1280, 720}, {256, 144}, setup, renderers.back().get(), 0, {}});
+    configs.push_back(
+        {{1280, 720}, {256, 144}, setup, renderers.back().get(), 0, {}, "off", {}, {}, -1, {}});
     return &configs.back();
   };
   // the linked rows: one renderer per link and setup
@@ -405,7 +467,9 @@ int runCamerasBench(int argc, char** argv) {
           const SimSnapshot snap = shown(c, size_t(f), r);
           const auto t0 = std::chrono::steady_clock::now();
           // a link renders only the cameras that are due: the most passes of a frame
-          c.passes = std::max(c.passes, c.renderer->render(snap, hud).passes);
+          const FrameStats frame = c.renderer->render(snap, hud);
+          c.passes = std::max(c.passes, frame.passes);
+          c.samplePasses(frame.pass_times);
           c.renderer->finish();
           if (c.watchers >= 0) publish(c, snap);
           c.ms[r].push_back(
@@ -479,6 +543,18 @@ int runCamerasBench(int argc, char** argv) {
                   median(c.encode_ms[1]), median(c.decode_ms[1]));
     std::printf("\n");
   }
+  std::printf("\nmedian time per pass, CPU/GPU ms (GPU: the driver's timer queries, '-' none):\n");
+  for (const Config& c : configs) {
+    std::printf("%-10s %-8s %-8s %-9s", c.main.text().c_str(), c.setup.c_str(),
+                c.camera.text().c_str(), c.watchers >= 0 ? "station" : c.link.c_str());
+    for (const Config::PassSamples& p : c.passes_ms) {
+      if (p.gpu_ms.empty())
+        std::printf("  %s %.2f/-", p.name.c_str(), median(p.cpu_ms));
+      else
+        std::printf("  %s %.2f/%.2f", p.name.c_str(), median(p.cpu_ms), median(p.gpu_ms));
+    }
+    std::printf("\n");
+  }
   std::printf("\nstart to first frame: %.0f ms; %d frames x %d reps per configuration\n",
               startup_ms, frames, reps);
   if (clients) {
@@ -490,7 +566,7 @@ int runCamerasBench(int argc, char** argv) {
         static_cast<unsigned long long>(clients->pictures()));
   }
 
-  const Status png = writePng(out_dir + "/cameras.png", plot(configs, mains, cameras, medians));
+  const Status png = writePng(out_dir + "/cameras.png", plot(configs, *mains, *cameras, medians));
   if (!png) std::fprintf(stderr, "%s", png.describeErrors().c_str());
   if (flags.has("json")) {
     std::ostringstream json;
@@ -511,7 +587,8 @@ int runCamerasBench(int argc, char** argv) {
            << ", \"main_encode_ms\": " << median(configs[i].encode_ms[0])
            << ", \"main_decode_ms\": " << median(configs[i].decode_ms[0])
            << ", \"camera_encode_ms\": " << median(configs[i].encode_ms[1])
-           << ", \"camera_decode_ms\": " << median(configs[i].decode_ms[1]) << "}"
+           << ", \"camera_decode_ms\": " << median(configs[i].decode_ms[1])
+           << ", \"passes_ms\": " << passesJson(configs[i]) << "}"
            << (i + 1 < configs.size() ? ",\n" : "\n");
     json << "  ]\n}\n";
     if (!writeOutput(flags.text("json"), json.str())) return 1;

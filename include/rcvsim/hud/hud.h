@@ -2,6 +2,7 @@
 // rectangles and text, so the renderer only has to fill quads and the logic stays testable.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -75,13 +76,23 @@ constexpr uint32_t kActiveSlotBorder = 0xff20d0ffu;
 /// Height (px) of the label strip at the bottom of each slot.
 constexpr int kSlotLabelHeight = 12;
 
+/// What one of the renderer's passes took; the frame-time readout (F3) lists them.
+struct PassTime {
+  std::string name;     ///< "scene", "main view", "cameras", ...
+  double cpu_ms = 0.0;  ///< wall time this thread spent submitting it
+  /// GPU time from the driver's timer queries (llvmpipe: its rasteriser threads'), a few frames
+  /// old; NaN where the driver keeps none
+  double gpu_ms = std::nan("");
+};
+
 /// Everything the overlay prints; the renderer fills it from the snapshot and its own timing.
 struct HudReadout {
-  double time_s = 0.0;       ///< simulation clock
-  double speed_mps = 0.0;    ///< ground speed along the chassis
-  Gear gear = Gear::Normal;  ///< engaged gear
-  bool handbrake = false;    ///< handbrake set
-  double frame_ms = 0.0;     ///< wall time of the last frame
+  double time_s = 0.0;           ///< simulation clock
+  double speed_mps = 0.0;        ///< ground speed along the chassis
+  Gear gear = Gear::Normal;      ///< engaged gear
+  bool handbrake = false;        ///< handbrake set
+  double frame_ms = 0.0;         ///< wall time of the last frame
+  std::vector<PassTime> passes;  ///< the last frame's passes, listed above the readout by F3
 };
 
 /// Overlay quads (drawn after the view images): slot borders and labels, the active slot's

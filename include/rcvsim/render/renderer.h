@@ -54,6 +54,12 @@ struct RendererSettings {
   /// Width (px) the active camera is captured at for a radio link (the HUD's aspect); the link
   /// may send it smaller still when its budget is short.
   int feed_width = 640;
+  /// Times each pass on the GPU too where the driver has timer queries (FrameStats, F3);
+  /// llvmpipe's span the whole frame and are not used.
+  bool gpu_timers = true;
+  /// Finishes each pass before the next starts, so that a pass's CPU time includes its
+  /// rasterisation on llvmpipe (profiling only: it removes the overlap between passes).
+  bool serial_pass_timing = false;
 };
 
 /// Sets the settings' terrain detail, dust and small windows' reach for `quality`.
@@ -83,7 +89,10 @@ struct FrameStats {
   int draw_calls = 0;            ///< all GL draw calls, HUD included
   int64_t triangles = 0;         ///< all triangles, HUD included
   double submit_ms = 0.0;        ///< wall time of render() (without waiting for the rasteriser)
-  std::vector<ViewStats> views;  ///< one entry per pass, the main view first
+  std::vector<ViewStats> views;  ///< one entry per view drawn, the main view first
+  /// The frame's passes (scene, feeds, slots, main view, overlay, cameras, ui, present: those
+  /// that ran) with their CPU and GPU times
+  std::vector<PassTime> pass_times;
 };
 
 /// The renderer. Create it with a current context; one per context.
