@@ -20,7 +20,19 @@ struct Placement {
   uint32_t rgba = 0;         ///< colour, red in the lowest byte; 0 keeps the mesh's own colour
   bool belt = false;         ///< striped track belt, scrolled by belt_offset
   float belt_offset = 0.0f;  ///< how far the belt's stripes have moved (m)
+  /// A prop's model parts (or a hull) and the box that stands in for them share a group (-1:
+  /// none): a view draws the box where the group's bounds are under kDetailPixels in radius on
+  /// its screen
+  int detail_group = -1;
+  bool stand_in = false;  ///< true for the box, false for the model's parts
 };
+
+/// Radius on screen (px) under which a prop or a hull is drawn as its box: a barrel's 368
+/// triangles make a 16 px disc then, and a small window sees most props and debris that small.
+inline constexpr float kDetailPixels = 8.0f;
+/// Radius on screen (px) under which a placement is not drawn at all: a stone of the rubble
+/// 40 m from a small window.
+inline constexpr float kLeastPixels = 0.25f;
 
 /// A simulation vector as the renderer's single precision.
 inline Eigen::Vector3f toFloat(const Vec3& v) {

@@ -17,7 +17,6 @@ Result<DustRenderer> DustRenderer::create(const Eigen::Vector3f& light,
   d.view_proj_ = glGetUniformLocation(d.program_, "u_view_proj");
   d.eye_ = glGetUniformLocation(d.program_, "u_eye");
   d.near_ = glGetUniformLocation(d.program_, "u_near");
-  d.stack_ = glGetUniformLocation(d.program_, "u_stack");
   glProgramUniform3fv(d.program_, glGetUniformLocation(d.program_, "u_light"), 1, light.data());
   glProgramUniform3fv(d.program_, glGetUniformLocation(d.program_, "u_fog_color"), 1,
                       fog_color.data());
@@ -39,7 +38,7 @@ DustRenderer& DustRenderer::operator=(DustRenderer&& other) noexcept {
   std::swap(program_, other.program_);
   std::swap(vao_, other.vao_);
   std::swap(vbo_, other.vbo_);
-  view_proj_ = other.view_proj_, eye_ = other.eye_, near_ = other.near_, stack_ = other.stack_;
+  view_proj_ = other.view_proj_, eye_ = other.eye_, near_ = other.near_;
   return *this;
 }
 
@@ -79,6 +78,37 @@ float cellHash(const float* p) {
 
 }  // namespace
 
+// Every sprite whose disc holds the eye covers the whole view, and a camera inside a cloud has
+// several of them: one veil, as opaque as they are together, stands for them (drawn as the
+// nearest of them), so the view blends one screenful of them instead of one each.
+void DustRenderer::mergeAroundTheEye() {
+  auto around = [&](const Candidate& c) {
+    return c.sprite >= 0 && c.distance < sprites_[size_t(c.sprite)].radius;
+  };
+  if (std::count_if(order_.begin(), order_.end(), around) < 2) return;
+  float through = 1.0f;                              // light let through the sprites so far
+  Eigen::Vector3f colour = Eigen::Vector3f::Zero();  // premultiplied, composited back to front
+  const Candidate* nearest = nullptr;
+  for (const Candidate& c : order_) {
+    if (!around(c)) continue;
+    const Sprite& s = sprites_[size_t(c.sprite)];
+    const float a = s.color[3];
+    colour = Eigen::Vector3f(s.color[0], s.color[1], s.color[2]) * a + (1.0f - a) * colour;
+    through *= 1.0f - a;
+    nearest = &c;  // sorted far to near: the last is the nearest
+  }
+  veil_ = sprites_[size_t(nearest->sprite)];
+  const float alpha = 1.0f - through;
+  for (int k = 0; k < 3; ++k) veil_.color[k] = colour[k] / std::max(alpha, 1e-6f);
+  veil_.color[3] = alpha;
+  const Candidate merged{nearest->distance, -1, nearest->pixels};
+  order_.erase(std::remove_if(order_.begin(), order_.end(), around), order_.end());
+  // the veil goes where its nearest sprite was: in front of every other sprite about the eye
+  const auto at = std::find_if(order_.begin(), order_.end(),
+                               [&](const Candidate& c) { return c.distance < merged.distance; });
+  order_.insert(at, merged);
+}
+
 void DustRenderer::draw(const ViewCamera& camera, int viewport_w, int viewport_h, float overdraw,
                         DrawCounters& counters) {
   if (sprites_.empty()) return;
@@ -102,6 +132,11 @@ void DustRenderer::draw(const ViewCamera& camera, int viewport_w, int viewport_h
     order_.push_back({distance, i, std::min(3.31f * r_px * r_px, area)});
   }
   if (order_.empty()) return;
+  // back to front: "over" blending needs the far sprites first
+  std::sort(order_.begin(), order_.end(), [](const Candidate& a, const Candidate& b) {
+    return a.distance > b.distance || (a.distance == b.distance && a.sprite < b.sprite);
+  });
+  mergeAroundTheEye();
   float fragments = 0;
   for (const Candidate& c : order_) fragments += c.pixels;
   const float budget = overdraw * float(viewport_w) * float(viewport_h);
@@ -110,14 +145,17 @@ void DustRenderer::draw(const ViewCamera& camera, int viewport_w, int viewport_h
   // kPixelsPerSprite of its area (a 256x144 window: 180), thinned the same way
   const float sprite_budget = float(viewport_w) * float(viewport_h) / kPixelsPerSprite;
   const float keep = std::min({1.0f, budget / fragments, sprite_budget / float(order_.size())});
-  // back to front: "over" blending needs the far sprites first
-  std::sort(order_.begin(), order_.end(), [](const Candidate& a, const Candidate& b) {
-    return a.distance > b.distance || (a.distance == b.distance && a.sprite < b.sprite);
-  });
   visible_.clear();
   for (const Candidate& c : order_) {
+    if (c.sprite < 0) {  // the veil stands for sprites already: never thinned
+      visible_.push_back(veil_);
+      continue;
+    }
     Sprite s = sprites_[c.sprite];
     if (keep < 1.0f && cellHash(s.position) >= keep) continue;
+    // n sprites of opacity a let through (1 - a)^n; each of the n keep kept ones stands for
+    // 1 / keep of them, at its centre exactly, within 0.02 at half its falloff
+    if (keep < 1.0f) s.color[3] = 1.0f - std::pow(1.0f - s.color[3], 1.0f / keep);
     visible_.push_back(s);
   }
   if (visible_.empty()) return;
@@ -135,8 +173,6 @@ void DustRenderer::draw(const ViewCamera& camera, int viewport_w, int viewport_h
   glUniformMatrix4fv(view_proj_, 1, GL_FALSE, camera.view_proj.data());
   glUniform3fv(eye_, 1, camera.eye.data());
   glUniform1f(near_, camera.near_plane);
-  // n sprites of opacity a let through (1 - a)^n; the n keep kept ones must do the same
-  glUniform1f(stack_, 1.0f / keep);
   glBindVertexArray(vao_);
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 8, GLsizei(visible_.size()));
   counters.draw_calls += 1;

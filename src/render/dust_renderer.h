@@ -42,13 +42,15 @@ class DustRenderer {
   std::vector<Sprite> sprites_;
   struct Candidate {
     float distance;
-    int sprite;
+    int sprite;    // -1: veil_
     float pixels;  // estimated fragments
   };
+  void mergeAroundTheEye();
   std::vector<Candidate> order_;  // per pass
+  Sprite veil_{};                 // per pass: the sprites around the eye as one
   std::vector<Sprite> visible_;
   GLuint program_ = 0, vao_ = 0, vbo_ = 0;
-  GLint view_proj_ = -1, eye_ = -1, near_ = -1, stack_ = -1;
+  GLint view_proj_ = -1, eye_ = -1, near_ = -1;
 };
 
 }  // namespace rcvsim::render

@@ -252,11 +252,14 @@ void Renderer::Impl::composeOverlay(const HudState& hud, const SimSnapshot& snap
 // the active camera at the link's capture size when it is
 void Renderer::Impl::drawCameras(const HudState& hud, const SimSnapshot& snap, bool linked,
                                  int active_feed, FrameStats& stats) {
-  glBindFramebuffer(GL_FRAMEBUFFER, atlas.drawnIn(frame).framebuffer());
+  const RenderTarget& target = atlas.drawnIn(frame);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
+  // one clear of the whole atlas, which llvmpipe does tile by tile as it rasterises; a region
+  // at a time went through a drawn quad each (a region not drawn this frame is never shown)
+  view_pass->clear({0, 0, target.width(), target.height()});
   for (int v = 0; v < int(layout.slots.size()); ++v) {
     if (!hasSlot(hud, v) || (linked && v < cameras && !feeds->captureDue(v, snap, active_feed)))
       continue;
-    view_pass->clear(atlas.region(v));
     drawView(v, false, atlas.region(v), snap, stats);
     atlas.markDrawn(frame, v);
   }

@@ -22,9 +22,10 @@ void SceneBatch::upload(const DrawList& placements) {
   vertices_.clear();
   indices_.clear();
   ranges_.clear();
+  groups_.clear();
   for (const Placement& p : placements) {
     if (!p.mesh || p.mesh->indices.empty()) continue;
-    ranges_.push_back({Box3{}, GLsizei(indices_.size()), 0});
+    ranges_.push_back({Box3{}, GLsizei(indices_.size()), 0, p.detail_group, p.stand_in});
     Range& range = ranges_.back();
     const ModelPart& mesh = *p.mesh;
     const Eigen::Vector4f color =
@@ -53,6 +54,10 @@ void SceneBatch::upload(const DrawList& placements) {
     }
     for (uint32_t i : mesh.indices) indices_.push_back(base + i);
     range.count = GLsizei(indices_.size()) - range.first;
+    if (p.stand_in) {
+      if (groups_.size() <= size_t(p.detail_group)) groups_.resize(size_t(p.detail_group) + 1);
+      groups_[size_t(p.detail_group)] = range.bounds;
+    }
   }
   // orphan and refill: the previous frame's draws may still read the old storage
   glNamedBufferData(vbo_, GLsizeiptr(vertices_.size() * sizeof(Vertex)), vertices_.data(),
@@ -64,8 +69,24 @@ void SceneBatch::upload(const DrawList& placements) {
 void SceneBatch::draw(const ViewCamera& view, DrawCounters& counters) const {
   std::vector<GLsizei> counts;
   std::vector<const void*> offsets;
+  // the radius (px) of a box's bounding sphere on this view's screen
+  auto pixels = [&](const Box3& b) {
+    const float distance = std::max((0.5f * (b.min + b.max) - view.eye).norm(), view.near_plane);
+    return 0.5f * (b.max - b.min).norm() * view.pixels_per_radian / distance;
+  };
+  // a group small on this view's screen shows its stand-in, a larger one its model
+  std::vector<int8_t> shows_stand_in(groups_.size(), -1);
+  auto standIn = [&](int group) {
+    int8_t& known = shows_stand_in[size_t(group)];
+    if (known < 0) known = pixels(groups_[size_t(group)]) < kDetailPixels;
+    return known == 1;
+  };
   for (const Range& c : ranges_) {
-    if (!view.sees(c.bounds)) continue;
+    if (c.detail_group >= 0 && size_t(c.detail_group) < groups_.size() &&
+        standIn(c.detail_group) != c.stand_in)
+      continue;
+    // under half a pixel across, a piece would light a pixel now and then: it is left out
+    if (!view.sees(c.bounds) || pixels(c.bounds) < kLeastPixels) continue;
     const GLsizei end_of_last =
         counts.empty() ? -1
                        : GLsizei(reinterpret_cast<uintptr_t>(offsets.back()) / 4) + counts.back();

@@ -29,8 +29,11 @@ class SceneBatch {
     Box3 bounds;
     GLsizei first = 0;  // index of the first index
     GLsizei count = 0;
+    int detail_group = -1;
+    bool stand_in = false;
   };
   std::vector<Range> ranges_;
+  std::vector<Box3> groups_;  // by detail group: the bounds of its stand-in
   std::vector<Vertex> vertices_;
   std::vector<uint32_t> indices_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;

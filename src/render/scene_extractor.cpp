@@ -45,6 +45,7 @@ void SceneExtractor::extract(const SimSnapshot& snap, DrawList& out) {
   belt_left_ += float(snap.vehicle.left_track_speed * dt);
   belt_right_ += float(snap.vehicle.right_track_speed * dt);
   out.clear();
+  detail_groups_ = 0;
   placeVehicle(snap.vehicle, out);
   placeOperator(toFloat(snap.vehicle.chassis.position), out);
   for (const BodySnapshot& body : snap.bodies) placeBody(body, out);
@@ -192,7 +193,22 @@ void SceneExtractor::placeBody(const BodySnapshot& body, DrawList& out) {
     p.mesh = &sphere_;
     p.scale = Eigen::Vector3f::Constant(float(shape.radius));
   } else if (shape.kind == ShapeKind::ConvexHull) {
+    // a hull of a few dozen faces small on screen (debris, fragments) stands in as its box
     p.mesh = &hullMesh(body.shape);
+    p.detail_group = detail_groups_++;
+    Eigen::Vector3f low = Eigen::Vector3f::Constant(1e30f), high = -low;
+    for (const Eigen::Vector3f& q : p.mesh->positions) {
+      low = low.cwiseMin(q);
+      high = high.cwiseMax(q);
+    }
+    Placement box = p;
+    box.mesh = &cube_;
+    box.translation += box.rotation * (0.5f * (low + high));
+    box.scale = (high - low).cwiseMax(1e-3f);
+    box.stand_in = true;
+    out.push_back(p);
+    out.push_back(box);
+    return;
   } else {
     return;
   }
@@ -211,11 +227,17 @@ const SceneExtractor::PropModel* SceneExtractor::propModel(MeshId mesh) {
     auto loaded = loadModel(*path);
     if (loaded) {
       PropModel m{std::move(loaded.value())};
-      for (const ModelPart& part : m.model.parts)
+      size_t largest = 0;
+      for (const ModelPart& part : m.model.parts) {
         for (const Eigen::Vector3f& q : part.positions) {
           m.min = m.min.cwiseMin(q);
           m.max = m.max.cwiseMax(q);
         }
+        if (part.indices.size() < largest) continue;
+        largest = part.indices.size();
+        const Eigen::Vector4f c = part.color.cwiseMax(0.0f).cwiseMin(1.0f) * 255.0f;
+        m.stand_in_rgba = rgba(int(c.x()), int(c.y()), int(c.z()));
+      }
       prop_models_[mesh.index] = std::move(m);
     } else {
       logWarning("prop model " + *path +
@@ -240,8 +262,16 @@ bool SceneExtractor::placeProp(const BodySnapshot& body, DrawList& out) {
   // the lowest point of the model rests on the bottom of the box
   const Eigen::Vector3f offset(0, 0, -0.5f * size.z() - scale.z() * prop->min.z());
   const Eigen::Vector3f translation = toFloat(body.pose.position) + rotation * offset;
-  for (const ModelPart& part : prop->model.parts)
-    out.push_back({&part, rotation, translation, scale});
+  const int group = detail_groups_++;
+  for (const ModelPart& part : prop->model.parts) {
+    Placement p{&part, rotation, translation, scale};
+    p.detail_group = group;
+    out.push_back(p);
+  }
+  Placement box{&cube_, rotation, toFloat(body.pose.position), size, prop->stand_in_rgba};
+  box.detail_group = group;
+  box.stand_in = true;
+  out.push_back(box);
   return true;
 }
 

@@ -50,6 +50,7 @@ class SceneExtractor {
     ModelData model;
     Eigen::Vector3f min = Eigen::Vector3f::Constant(1e30f);  // bounds in the model frame
     Eigen::Vector3f max = Eigen::Vector3f::Constant(-1e30f);
+    uint32_t stand_in_rgba = 0;  // the box's colour: its largest part's
   };
 
   explicit SceneExtractor(SceneExtractorSettings settings) : settings_(std::move(settings)) {}
@@ -72,6 +73,7 @@ class SceneExtractor {
   // its box
   std::vector<std::optional<PropModel>> prop_models_;
   std::vector<bool> prop_model_tried_;
+  int detail_groups_ = 0;  // this frame's
   double last_time_ = std::nan("");
   float belt_left_ = 0, belt_right_ = 0;  // how far each belt has run (m)
 };

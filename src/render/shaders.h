@@ -213,9 +213,10 @@ void main() { o_color = vec4(texture(u_image, v_uv).rgb, 1.0); }
 )";
 
 // Dust: one camera-facing octagon per sprite instance (a triangle strip of 8 corners from
-// gl_VertexID), which covers its disc with 17 % fewer fragments than a square.
-// The disc's opacity falls off as 1 - r^2; a thinned cloud (see dust.h) draws each kept sprite
-// as u_stack of them stacked, 1 - (1 - a)^u_stack, so it lets through as much light.
+// gl_VertexID), which covers its disc with 17 % fewer fragments than a square. The disc's
+// opacity falls off as 1 - r^2. A thinned cloud's sprites (see dust_renderer.h) come with the
+// opacity of the several each stands for, set on the CPU: a pow per fragment cost more than the
+// blend on llvmpipe.
 inline constexpr const char* kDustVertex = R"(#version 450 core
 layout(location = 0) in vec4 a_sphere;  // centre (world), radius
 layout(location = 1) in vec4 a_color;   // linear rgb, opacity at the centre
@@ -252,13 +253,11 @@ void main() {
 inline constexpr const char* kDustFragment = R"(#version 450 core
 in vec2 v_uv;
 in vec4 v_color;
-uniform float u_stack;
 out vec4 o_color;
 void main() {
   float falloff = 1.0 - dot(v_uv, v_uv);
   if (falloff <= 0.0) discard;
   float a = v_color.a * falloff;
-  if (u_stack != 1.0) a = 1.0 - pow(1.0 - a, u_stack);  // uniform: no pow unless thinned
   o_color = vec4(v_color.rgb * a, a);  // premultiplied
 }
 )";

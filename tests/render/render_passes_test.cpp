@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -137,6 +138,46 @@ TEST(RenderPasses, AViewCullsEachPlacementByItsOwnBounds) {
   const int64_t bare = mainTriangles(none.snapshot);
   EXPECT_EQ(mainTriangles(ahead.snapshot), bare + 12);
   EXPECT_EQ(mainTriangles(behind.snapshot), bare);
+}
+
+// a hull small on a view's screen is drawn as its box, and one under a quarter of a pixel in
+// radius not at all; near, its own faces
+TEST(RenderPasses, APieceSmallOnScreenStandsInAsItsBox) {
+  const Heightfield terrain = test::testTerrain();
+  const double z = terrain.heightAt(0, 0);
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0, 0, z};
+  auto stone = [](double size) {  // ten points around a sphere of `size`
+    ShapeInfo hull;
+    hull.kind = ShapeKind::ConvexHull;
+    for (int i = 0; i < 10; ++i) {
+      const double u = i * 2.399963, v = std::acos(1.0 - 2.0 * (i + 0.5) / 10);
+      hull.hull_points.push_back(
+          size * Vec3(std::sin(v) * std::cos(u), std::sin(v) * std::sin(u), std::cos(v)));
+    }
+    return hull;
+  };
+  const ShapeId stone_id = scene.addShape(stone(0.2)), grain_id = scene.addShape(stone(0.01));
+  auto renderer = passRenderer(terrain, {}, scene.model);
+  ASSERT_TRUE(renderer);
+  auto mainTriangles = [&](std::optional<ShapeId> shape, double x) {
+    SimSnapshot snap = scene.snapshot;
+    if (shape) {
+      test::TestScene with = scene;
+      with.place(BodyRole::Debris, *shape, {x, 0.0, z + 1.2}, 0.0);
+      snap = with.snapshot;
+    }
+    renderer->render(snap, HudState{});
+    return renderer->render(snap, HudState{}).views.front().triangles;
+  };
+  const int64_t bare = mainTriangles(std::nullopt, 0.0);
+  std::vector<Eigen::Vector3f> points;
+  for (const Vec3& q : scene.model.shape(stone_id).hull_points) points.push_back(q.cast<float>());
+  const int64_t faces = int64_t(render::makeConvexHull(points).indices.size() / 3);
+  ASSERT_GT(faces, 12);
+  EXPECT_EQ(mainTriangles(stone_id, 4.0), bare + faces);
+  EXPECT_EQ(mainTriangles(stone_id, 40.0), bare + 12);
+  EXPECT_EQ(mainTriangles(grain_id, 40.0), bare);
 }
 
 // F3 shows the frame time, and a line of every pass's time above the readout

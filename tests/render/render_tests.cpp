@@ -737,6 +737,52 @@ TEST(Dust, SpritesBehindAWallAreHidden) {
   EXPECT_GT(meanDifference(region(bare), region(shown)), 5.0);
 }
 
+// A camera inside a cloud is veiled by every sprite around it, each a screenful of blending:
+// one veil, as opaque as they are together, stands for them.
+TEST(Dust, SpritesAroundTheCameraVeilAsOne) {
+  const Heightfield terrain = test::testTerrain();
+  auto renderer = makeRenderer(terrain);
+  ASSERT_TRUE(renderer);
+  test::TestScene scene;
+  scene.snapshot.vehicle.chassis.position = {0.0, 0.0, terrain.heightAt(0, 0)};
+  const Pose& chassis = scene.snapshot.vehicle.chassis;
+  const CameraMount front = TrackedVehicleSettings{}.cameras[2];
+  // just ahead of the front camera, on its axis: each sprite is as opaque as it is at the
+  // screen's centre
+  const Vec3 eye = chassis.transformPoint(front.position);
+  const Vec3 ahead = chassis.orientation *
+                     Quat(Eigen::AngleAxisd(-front.yaw_deg * M_PI / 180.0, Vec3::UnitZ())) *
+                     Vec3::UnitX();
+  auto cloud = [&](int sprites) {
+    SimSnapshot snap = scene.snapshot;
+    for (int i = 0; i < sprites; ++i) {
+      DustSnapshot d;
+      d.position = eye + ahead * (0.02 + 0.01 * i);
+      d.radius = 2.0;
+      d.opacity = 0.3;
+      snap.dust.push_back(d);
+    }
+    return snap;
+  };
+  auto centre = [&](const SimSnapshot& snap) {
+    const Image image = renderTwice(*renderer, snap);
+    return Eigen::Vector3d(image.at(kWidth / 2, kHeight / 2)[0],
+                           image.at(kWidth / 2, kHeight / 2)[1],
+                           image.at(kWidth / 2, kHeight / 2)[2]);
+  };
+  const Eigen::Vector3d bare = centre(cloud(0)), one = centre(cloud(1)), four = centre(cloud(4));
+  // over blending: one = dust a + bare (1 - a); four sprites let (1 - a)^4 of the scene through
+  const Eigen::Vector3d dust = (one - 0.7 * bare) / 0.3;
+  const Eigen::Vector3d expected = dust * (1.0 - std::pow(0.7, 4)) + bare * std::pow(0.7, 4);
+  EXPECT_LT((four - expected).cwiseAbs().maxCoeff(), 4.0)
+      << four.transpose() << " against " << expected.transpose();
+  EXPECT_GT((four - bare).norm(), 20.0);  // the veil shows
+  // and costs the main view one sprite's triangles, not four
+  const SimSnapshot four_sprites = cloud(4);
+  const int64_t without = renderer->render(cloud(0), HudState{}).views.front().triangles;
+  EXPECT_EQ(renderer->render(four_sprites, HudState{}).views.front().triangles, without + 6);
+}
+
 TEST(Dust, EmptyOrTransparentDustDrawsNothing) {
   const Heightfield terrain = test::testTerrain();
   auto renderer = makeRenderer(terrain);
