@@ -99,9 +99,12 @@ int readoutPanelHeight(const HudLayout& layout) {
 namespace {
 
 // One line above the readout, centred on `centre_x` and ending at `bottom`: each pass's CPU
-// time and, where the driver keeps one, its GPU time after a slash ("MAIN VIEW 3.1/5.2").
+// time and, where the driver keeps one, its GPU time after a slash ("MAIN VIEW 3.1/5.2"). Its
+// letters a size under the readout's, so that it fits between the third person's window and
+// the map.
 void appendPassTimes(std::vector<HudQuad>& out, const std::vector<PassTime>& passes, float centre_x,
-                     float bottom, float scale) {
+                     float bottom, float readout_scale) {
+  const float scale = std::max(1.0f, readout_scale - 1.0f);
   std::string text = "CPU/GPU MS";
   char part[64];
   for (const PassTime& p : passes) {

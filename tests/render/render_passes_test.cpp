@@ -185,7 +185,9 @@ TEST(RenderPasses, TheFrameTimeReadoutListsThePasses) {
   const HudLayout layout = layoutHud(1280, 720, 256, 144, 5);
   const std::vector<std::string> names = {"a", "b", "c", "d", "e", "third_person", "operator"};
   HudReadout readout;
-  readout.passes = {{"scene", 0.4, std::nan("")}, {"main view", 3.1, 5.2}};
+  readout.passes = {{"scene", 0.4, std::nan("")}, {"slots", 0.1, 0.2},    {"main view", 3.1, 5.2},
+                    {"cameras", 1.9, 2.0},        {"overlay", 12.2, 1.0}, {"ui", 0.3, 0.4},
+                    {"present", 25.1, 3.0}};
   HudState shown;
   shown.show_frame_time = true;
   HudState hidden;
@@ -195,7 +197,12 @@ TEST(RenderPasses, TheFrameTimeReadoutListsThePasses) {
   const auto without = buildHudOverlay(layout, shown, names, no_passes);
   EXPECT_GT(with.size(), without.size() + 20);  // a panel and its letters
   const float readout_top = float(720 - readoutPanelHeight(layout));
-  for (size_t i = without.size(); i < with.size(); ++i) EXPECT_LT(with[i].y1, readout_top);
+  // above the readout, clear of the third person's window in the corner
+  const Rect& third = layout.slots[size_t(thirdPersonView(5))];
+  for (size_t i = without.size(); i < with.size(); ++i) {
+    EXPECT_LT(with[i].y1, readout_top);
+    EXPECT_GT(with[i].x0, float(third.x + third.w));
+  }
   // without F3 the passes are not shown
   EXPECT_EQ(buildHudOverlay(layout, hidden, names, readout).size(),
             buildHudOverlay(layout, hidden, names, no_passes).size());
