@@ -122,22 +122,26 @@ void ViewPass::prepare(const DrawList& scene, const SimSnapshot& snapshot, doubl
   time_ = float(time);
 }
 
+// binds `program` with this camera's view-projection and eye (a program without an eye ignores it)
+void ViewPass::useCamera(GLuint program, const ViewCamera& camera) const {
+  glUseProgram(program);
+  glUniformMatrix4fv(glGetUniformLocation(program, "u_view_proj"), 1, GL_FALSE,
+                     camera.view_proj.data());
+  glUniform3fv(glGetUniformLocation(program, "u_eye"), 1, camera.eye.data());
+}
+
 // where nothing else was drawn (depth still 1) above the horizon: the dome; then the sun's glow
 // added. Below the horizon the sky is the fog's colour, which clear() left.
 void ViewPass::drawSky(const ViewCamera& camera, DrawCounters& counters) const {
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
-  glUseProgram(sky_);
-  glUniformMatrix4fv(glGetUniformLocation(sky_, "u_view_proj"), 1, GL_FALSE,
-                     camera.view_proj.data());
+  useCamera(sky_, camera);
   glBindVertexArray(dome_vao_);
   glDrawElements(GL_TRIANGLES, dome_indices_, GL_UNSIGNED_INT, nullptr);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
-  glUseProgram(sun_);
-  glUniformMatrix4fv(glGetUniformLocation(sun_, "u_view_proj"), 1, GL_FALSE,
-                     camera.view_proj.data());
+  useCamera(sun_, camera);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   glDisable(GL_BLEND);
@@ -165,23 +169,14 @@ void ViewPass::draw(const ViewCamera& camera, bool small, const Rect& viewport,
   glEnable(GL_CULL_FACE);
   glDisable(GL_BLEND);
 
-  glUseProgram(lit_);
-  glUniformMatrix4fv(glGetUniformLocation(lit_, "u_view_proj"), 1, GL_FALSE,
-                     camera.view_proj.data());
-  glUniform3fv(glGetUniformLocation(lit_, "u_eye"), 1, camera.eye.data());
+  useCamera(lit_, camera);
   batch_->draw(camera, counters);  // the vehicle first: it hides much of the ground behind it
 
-  glUseProgram(plant_);
-  glUniformMatrix4fv(glGetUniformLocation(plant_, "u_view_proj"), 1, GL_FALSE,
-                     camera.view_proj.data());
-  glUniform3fv(glGetUniformLocation(plant_, "u_eye"), 1, camera.eye.data());
+  useCamera(plant_, camera);
   glUniform1f(glGetUniformLocation(plant_, "u_time"), time_);
   vegetation_->draw(camera, small, counters);
 
-  glUseProgram(ground_);
-  glUniformMatrix4fv(glGetUniformLocation(ground_, "u_view_proj"), 1, GL_FALSE,
-                     camera.view_proj.data());
-  glUniform3fv(glGetUniformLocation(ground_, "u_eye"), 1, camera.eye.data());
+  useCamera(ground_, camera);
   terrain_->draw(camera, float(pixel_error_), counters);
 
   drawSky(camera, counters);

@@ -42,6 +42,7 @@ class ViewPass {
   ViewPass(const RendererSettings& settings, const Heightfield& ground, const Scenery& scenery);
   Status buildPrograms();
   void buildSkyDome();
+  void useCamera(GLuint program, const ViewCamera& camera) const;
   void drawSky(const ViewCamera& camera, DrawCounters& counters) const;
 
   double pixel_error_;
