@@ -168,10 +168,12 @@ TEST(AppRun, ASignalStopsTheRunAndKeepsItsOutputs) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    // a long headless run of the rubble field
+    // a long headless run of the rubble field, standing still: the flip-flop driver breaks its
+    // speed limit at 0.3 s and ended the run by itself before the signal came, unless the
+    // machine was slow enough to start it after the 3 s
     if (chdir(dir.c_str()) != 0) _exit(99);
     const std::string scenario_file = scenario("rubble_field");
-    execl(RCVSIM_APP, RCVSIM_APP, "--headless", "--quiet", "--autopilot", "flipflop", "--seconds",
+    execl(RCVSIM_APP, RCVSIM_APP, "--headless", "--quiet", "--autopilot", "none", "--seconds",
           "600", "--scenario", scenario_file.c_str(), "--json", "run.json", "--report", "report",
           "--record", "run.rec", static_cast<char*>(nullptr));
     _exit(98);
