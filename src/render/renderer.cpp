@@ -90,7 +90,8 @@ struct Renderer::Impl {
 
   std::optional<Clock::time_point> last_start;
   double frame_ms = 0.0;
-  std::vector<PassTime> pass_times;     // the last frame's, for the readout
+  std::vector<PassTime> pass_times;  // the last frame's, for the readout
+  bool last_linked = false;          // the last frame showed the cameras as the link delivered them
   std::optional<ViewPose> free_camera;  // the main view's camera while reviewing
 
   void buildLayout();
@@ -254,8 +255,9 @@ void Renderer::Impl::drawCameras(const HudState& hud, const SimSnapshot& snap, b
                                  int active_feed, FrameStats& stats) {
   const RenderTarget& target = atlas.drawnIn(frame);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
-  // one clear of the whole atlas, which llvmpipe does tile by tile as it rasterises; a region
-  // at a time went through a drawn quad each (a region not drawn this frame is never shown)
+  // one clear of the whole atlas, which llvmpipe does tile by tile as it rasterises (a region at
+  // a time went through a drawn quad each); a region not drawn this frame is never read: on a
+  // link a camera's window shows, and readSlotImages gives, what the link delivered
   view_pass->clear({0, 0, target.width(), target.height()});
   for (int v = 0; v < int(layout.slots.size()); ++v) {
     if (!hasSlot(hud, v) || (linked && v < cameras && !feeds->captureDue(v, snap, active_feed)))
@@ -294,6 +296,7 @@ FrameStats Renderer::render(const SimSnapshot& snap, const HudState& hud_in, UiL
   const bool linked =
       m.cameras > 0 && snap.link.settings.kind != LinkKind::Off && !m.free_camera && m.startLink();
   const int active_feed = hud.active_view < m.cameras ? hud.active_view : -1;
+  m.last_linked = linked;
   if (linked) {
     timer.start(Pass::Feeds);  // last frame's captures are rasterised by now
     m.feeds->exchange(snap, active_feed, m.atlas, m.atlas.drawnIn(m.frame - 1));
@@ -383,13 +386,37 @@ Image Renderer::readSlotImage(int view) {
   return readSlotImages({&view, 1}).front();
 }
 
+namespace {
+
+// `image` resized to `width` x `height` by nearest pixels; black where there is none yet
+Image resized(const Image& image, int width, int height) {
+  Image out{width, height, std::vector<uint8_t>(size_t(width) * height * 4, 0)};
+  for (size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 255;
+  if (image.width <= 0 || image.height <= 0) return out;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      std::copy_n(
+          image.at(int(int64_t(x) * image.width / width), int(int64_t(y) * image.height / height)),
+          4, out.at(x, y));
+  return out;
+}
+
+}  // namespace
+
 std::vector<Image> Renderer::readSlotImages(std::span<const int> views) {
   const Impl& m = *impl_;
   // the atlas the last frame showed, which the frame before it drew
   const Image all = m.atlas.drawnIn(m.frame).read();
   std::vector<Image> out;
-  for (int view : views)
-    out.push_back(m.atlas.picture(all, cycleView(view, 0, viewCount(m.cameras))));
+  for (int requested : views) {
+    const int view = cycleView(requested, 0, viewCount(m.cameras));
+    // over a link a camera's window shows what the link delivered, not what was drawn (a camera
+    // not due was not drawn that frame)
+    if (m.last_linked && m.feeds && view < m.cameras)
+      out.push_back(resized(m.feeds->link().view(view).image, m.atlas.width(), m.atlas.height()));
+    else
+      out.push_back(m.atlas.picture(all, view));
+  }
   return out;
 }
 

@@ -84,6 +84,28 @@ TEST(LinkedHud, EachSlotShowsItsOwnCamerasFeed) {
   }
 }
 
+// a camera whose link sends 5 pictures a second is drawn on one frame in six at 30 Hz, always
+// into the same one of the two atlases: what a station reads of its window (readSlotImage) is
+// the picture the link delivered, every frame, not a region of the other atlas left black
+TEST(LinkedHud, AStationReadsACamerasWindowAsTheLinkDeliveredIt) {
+  auto scene = test::testScene();
+  auto direct = makeRenderer(*scene), linked = makeRenderer(*scene);
+  ASSERT_TRUE(direct && linked);
+  mainViewAfter(*direct, *scene, LinkSnapshot{}, 4);
+  const Image truth = direct->readSlotImage(0);
+  LinkSnapshot link = digital(8000);
+  link.settings.frame_rate = 5;
+  SimSnapshot snap = scene->snapshot;
+  snap.link = link;
+  for (int i = 0; i < 24; ++i) {
+    snap.time = scene->snapshot.time + i / 30.0;
+    linked->render(snap, HudState{});
+    if (i < 12) continue;  // pictures have arrived by now
+    SCOPED_TRACE(i);
+    EXPECT_GT(psnr(truth, linked->readSlotImage(0)), 22.0);
+  }
+}
+
 TEST(LinkedHud, TheSameSnapshotsGiveTheSameArtefactsBitForBit) {
   auto scene = test::testScene();
   auto a = makeRenderer(*scene), b = makeRenderer(*scene);

@@ -118,7 +118,8 @@ class Renderer {
   Image readFramebuffer();
   /// The last HUD frame, scaled down to `max_width` when it is wider (a station's view of it).
   Image readFramebuffer(int max_width);
-  /// The image the HUD currently shows in `view`'s small window.
+  /// The image the HUD currently shows in `view`'s small window: on a radio link a camera's
+  /// is the picture the link delivered, at the window's size.
   Image readSlotImage(int view);
   /// The images of several small windows, read back together (one read of their atlas).
   std::vector<Image> readSlotImages(std::span<const int> views);
