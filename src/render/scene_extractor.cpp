@@ -156,13 +156,19 @@ void SceneExtractor::placeOperator(const Eigen::Vector3f& vehicle_at, DrawList& 
                  Eigen::Vector3f::Constant(0.12f), rgba(220, 180, 150)});
 }
 
-const ModelPart& SceneExtractor::hullMesh(ShapeId id) {
+const SceneExtractor::Hull& SceneExtractor::hull(ShapeId id) {
   if (hulls_.size() < settings_.model.shapes.size()) hulls_.resize(settings_.model.shapes.size());
-  std::optional<ModelPart>& hull = hulls_[id.index];
+  std::optional<Hull>& hull = hulls_[id.index];
   if (!hull) {
     std::vector<Eigen::Vector3f> points;
     for (const Vec3& q : settings_.model.shape(id).hull_points) points.push_back(toFloat(q));
-    hull = render::makeConvexHull(points);
+    ModelPart mesh = render::makeConvexHull(points);
+    Eigen::Vector3f low = Eigen::Vector3f::Constant(1e30f), high = -low;
+    for (const Eigen::Vector3f& q : mesh.positions) {
+      low = low.cwiseMin(q);
+      high = high.cwiseMax(q);
+    }
+    hull = Hull{std::move(mesh), 0.5f * (low + high), (high - low).cwiseMax(1e-3f)};
   }
   return *hull;
 }
@@ -194,17 +200,13 @@ void SceneExtractor::placeBody(const BodySnapshot& body, DrawList& out) {
     p.scale = Eigen::Vector3f::Constant(float(shape.radius));
   } else if (shape.kind == ShapeKind::ConvexHull) {
     // a hull of a few dozen faces small on screen (debris, fragments) stands in as its box
-    p.mesh = &hullMesh(body.shape);
+    const Hull& h = hull(body.shape);
+    p.mesh = &h.mesh;
     p.detail_group = detail_groups_++;
-    Eigen::Vector3f low = Eigen::Vector3f::Constant(1e30f), high = -low;
-    for (const Eigen::Vector3f& q : p.mesh->positions) {
-      low = low.cwiseMin(q);
-      high = high.cwiseMax(q);
-    }
     Placement box = p;
     box.mesh = &cube_;
-    box.translation += box.rotation * (0.5f * (low + high));
-    box.scale = (high - low).cwiseMax(1e-3f);
+    box.translation += box.rotation * h.centre;
+    box.scale = h.size;
     box.stand_in = true;
     out.push_back(p);
     out.push_back(box);

@@ -46,6 +46,10 @@ class SceneExtractor {
     int side = 0;  // 0 left, 1 right
     int road = 0;  // road wheel from the front; -1 front idler, road_wheels_per_side rear idler
   };
+  struct Hull {
+    ModelPart mesh;
+    Eigen::Vector3f centre, size;  // its box, the stand-in, in the shape's frame
+  };
   struct PropModel {
     ModelData model;
     Eigen::Vector3f min = Eigen::Vector3f::Constant(1e30f);  // bounds in the model frame
@@ -61,14 +65,14 @@ class SceneExtractor {
   bool placeProp(const BodySnapshot& body, DrawList& out);
   void placeRope(const RopeSnapshot& rope, DrawList& out) const;
   const PropModel* propModel(MeshId mesh);
-  const ModelPart& hullMesh(ShapeId id);
+  const Hull& hull(ShapeId id);
 
   SceneExtractorSettings settings_;
   ModelPart cube_ = makeCube();
   ModelPart sphere_ = makeSphere();
   std::vector<BoundPart> vehicle_parts_;  // empty: boxes from the settings
   std::optional<ModelData> operator_model_;
-  std::vector<std::optional<ModelPart>> hulls_;  // by ShapeId, built when first drawn
+  std::vector<std::optional<Hull>> hulls_;  // by ShapeId, built when first drawn
   // by MeshId, loaded on first use; a model that fails to load is warned of once and drawn as
   // its box
   std::vector<std::optional<PropModel>> prop_models_;
