@@ -41,6 +41,7 @@ add_subdirectory(src/audio)
 add_subdirectory(src/input)
 add_subdirectory(src/records)
 add_subdirectory(src/station)
+add_subdirectory(src/editor)
 add_subdirectory(src/app)
 add_subdirectory(tools)
 

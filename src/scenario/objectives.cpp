@@ -52,6 +52,26 @@ KindNeeds needsOf(ObjectiveKind kind) {
   return {};
 }
 
+// a key only some kinds take: whether `kind` needs it, or allows it without needing it
+struct KeyRule {
+  const char* key;
+  bool needed, allowed;
+};
+
+std::vector<KeyRule> keyRules(ObjectiveKind kind) {
+  const KindNeeds needs = needsOf(kind);
+  const bool lane = kind == ObjectiveKind::KeepInLane || kind == ObjectiveKind::RepeatLane;
+  const bool repeat = kind == ObjectiveKind::RepeatLane;
+  const bool speed = kind == ObjectiveKind::MaxSpeed;
+  const bool avoid = kind == ObjectiveKind::AvoidHit;
+  return {{"zone", needs.zone, speed},    {"target", needs.target, false},
+          {"speed", needs.speed, false},  {"hold_s", needs.hold, false},
+          {"lane", needs.lane, false},    {"grace_s", false, lane},
+          {"repetitions", false, repeat}, {"out_and_back", false, repeat},
+          {"applies", false, speed},      {"avoid", false, avoid},
+          {"avoid_tag", false, avoid}};
+}
+
 Region readLane(Reader& l) {
   Region lane;
   lane.shape = Region::Shape::Lane;
@@ -89,28 +109,16 @@ void checkTarget(Reader& t, const Objective& o, const Scenario& s, const Names& 
 }
 
 // every key a kind does not take is an error; every key it needs must be there
-void checkKeys(Reader& t, const Objective& o, const KindNeeds& needs) {
+void checkKeys(Reader& t, const Objective& o) {
   const std::string kind = objectiveKindName(o.kind);
-  auto only = [&](bool needed, bool allowed, const char* key) {
-    if (needed) {
-      t.require(key);
-    } else if (!allowed && t.has(key)) {
-      t.fail(key, "not used by " + kind);
+  for (const KeyRule& rule : keyRules(o.kind)) {
+    if (rule.needed) {
+      t.require(rule.key);
+    } else if (!rule.allowed && t.has(rule.key)) {
+      t.fail(rule.key, "not used by " + kind);
     }
-  };
+  }
   const bool speed_zone = o.kind == ObjectiveKind::MaxSpeed;
-  only(needs.zone, speed_zone, "zone");
-  only(needs.target, false, "target");
-  only(needs.speed, false, "speed");
-  only(needs.hold, false, "hold_s");
-  only(needs.lane, false, "lane");
-  const bool lane = o.kind == ObjectiveKind::KeepInLane || o.kind == ObjectiveKind::RepeatLane;
-  only(false, lane, "grace_s");
-  only(false, o.kind == ObjectiveKind::RepeatLane, "repetitions");
-  only(false, o.kind == ObjectiveKind::RepeatLane, "out_and_back");
-  only(false, o.kind == ObjectiveKind::MaxSpeed, "applies");
-  only(false, o.kind == ObjectiveKind::AvoidHit, "avoid");
-  only(false, o.kind == ObjectiveKind::AvoidHit, "avoid_tag");
   if (speed_zone && (o.applies == SpeedApplies::InZone) != o.zone.has_value())
     t.fail(o.zone ? "zone" : "applies",
            "a speed limit with a zone applies \"in_zone\", and one that applies \"in_zone\" "
@@ -145,7 +153,7 @@ void readObjective(Reader& t, Scenario& s, const Names& names) {
   t.string("after", o.after);
   t.boolean("optional", o.optional);
   if (!t.schema() && has_kind) {
-    checkKeys(t, o, needsOf(o.kind));
+    checkKeys(t, o);
     if (!o.target.empty()) checkTarget(t, o, s, names);
     for (const std::string& avoided : o.avoid) checkAvoided(t, avoided, names);
     if (!o.name.empty() && std::count(names.objectives.begin(), names.objectives.end(), o.name))
@@ -222,6 +230,20 @@ namespace rcvsim {
 
 const char* objectiveKindName(ObjectiveKind kind) {
   return scenario_reading::objectiveKindNameOf(kind);
+}
+
+std::vector<std::string> objectiveKeys(ObjectiveKind kind) {
+  std::vector<std::string> keys = {"kind", "name", "description"};
+  for (const scenario_reading::KeyRule& rule : scenario_reading::keyRules(kind))
+    if (rule.needed || rule.allowed) keys.push_back(rule.key);
+  keys.insert(keys.end(), {"after", "optional"});
+  return keys;
+}
+
+std::vector<std::string> objectiveKindNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : scenario_reading::kObjectiveKinds) names.push_back(name);
+  return names;
 }
 
 std::string describeObjective(const Objective& o) {

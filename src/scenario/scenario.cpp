@@ -109,6 +109,12 @@ const std::initializer_list<std::pair<const char*, PropKind>> kPropKinds = {
     {"rock", PropKind::Rock},           {"tree", PropKind::Tree},   {"car", PropKind::Car},
     {"stretcher", PropKind::Stretcher}, {"post", PropKind::Post}};
 
+const std::initializer_list<std::pair<const char*, ObstacleKind>> kObstacleKinds = {
+    {"step", ObstacleKind::Step},
+    {"bar", ObstacleKind::Bar},
+    {"ramp", ObstacleKind::Ramp},
+    {"block", ObstacleKind::Block}};
+
 void readTerrain(Reader& root, Scenario& s, const Context& ctx) {
   TerrainDef& terrain = s.sim.world.terrain;
   root.table("terrain", [&](Reader& t) {
@@ -216,11 +222,7 @@ void readObstacles(Reader& root, Scenario& s) {
     s.locations.obstacles.push_back(t.where());
     ObstacleDef o;
     t.require("kind");
-    t.choice("kind", o.kind,
-             {{"step", ObstacleKind::Step},
-              {"bar", ObstacleKind::Bar},
-              {"ramp", ObstacleKind::Ramp},
-              {"block", ObstacleKind::Block}});
+    t.choice("kind", o.kind, kObstacleKinds);
     double x = 0, y = 0, yaw_deg = 0;
     t.number("x", x, -kWorld, kWorld);
     t.number("y", y, -kWorld, kWorld);
@@ -464,6 +466,18 @@ const PropDef* Scenario::findProp(const std::string& prop_name) const {
   for (const PropDef& p : sim.props)
     if (p.name == prop_name) return &p;
   return nullptr;
+}
+
+std::vector<std::string> propKindNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : kPropKinds) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> obstacleKindNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : kObstacleKinds) names.push_back(name);
+  return names;
 }
 
 const char* propKindName(PropKind kind) {

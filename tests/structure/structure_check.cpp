@@ -44,6 +44,7 @@ const std::vector<ModuleRule>& moduleRules() {
       {"render", {"core", "world", "hud", "render"}, {"rcvsim/vehicle/vehicle_settings.h"}},
       {"records", {"core", "records"}},
       {"station", {"core", "station"}},
+      {"editor", {"core", "world", "vehicle", "scenario", "editor"}},
       {"app", {}, {}, true},
   };
   return rules;

@@ -88,6 +88,15 @@ Result<Scenario> parseScenario(const std::string& text, const std::string& sourc
                                const std::string& base_dir, const std::string& assets_dir);
 /// Every key path the loader reads, e.g. "props[].breakable.threshold", sorted.
 std::vector<std::string> scenarioKeyPaths();
+/// Every prop kind's name as written in scenario files, in the reference's order.
+std::vector<std::string> propKindNames();
+/// Every obstacle kind's name as written in scenario files ("step", "bar", "ramp", "block").
+std::vector<std::string> obstacleKindNames();
+/// Every objective kind's name as written in scenario files, in the reference's order.
+std::vector<std::string> objectiveKindNames();
+/// The keys an objective of `kind` takes: its kind's own and those every objective takes. The
+/// loader refuses the others; the editor's form offers only these.
+std::vector<std::string> objectiveKeys(ObjectiveKind kind);
 /// Name of a prop kind as written in scenario files ("barrel").
 const char* propKindName(PropKind kind);
 /// What an objective asks, for the trainee: its description, or one made from its kind.
