@@ -196,6 +196,7 @@ bool LauncherSession::frame() {
   input.pointer_y = pointer_.pointer_y;
   input.pointer_down = pointer_.pointer_down;
   display_.ui->beginFrame(options_.width, options_.height, kFrameMs / 1000.0, input);
+  pointerFramed(pointer_);
   const LauncherAction action = ui_.draw(view(), input, options_.width, options_.height);
   display_.ui->present(*display_.context);
   apply(action);

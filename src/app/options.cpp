@@ -31,6 +31,8 @@ const char* appUsage() {
          "              [--station HOST:PORT [--station-clients N]]\n"
          "       rcvsim --review FILE.rec [--headless --frames DIR [--fps N]]   after-action "
          "review\n"
+         "       rcvsim --edit FILE.toml [--from yard|SCENARIO] [--size WxH]   the scenario "
+         "editor\n"
          "       rcvsim --check FILE...     validate files and exit: scenarios, courses, vehicle\n"
          "                                  files, bindings, autopilot scripts and recordings\n"
          "       rcvsim score [--out PREFIX] [--jobs N] FILE.rec...   re-score recordings\n"
@@ -66,6 +68,10 @@ const char* appUsage() {
          "  camera (C) or a free one (F, drag to orbit, wheel to zoom); with --headless\n"
          "  --frames DIR it writes the run as PNG frames at --fps (and DIR/run.mp4 where ffmpeg\n"
          "  is installed).\n"
+         "  --edit opens a scenario in the editor's window (a new file starts from --from: the\n"
+         "  empty yard, the default, or a copy of a scenario): click to select, drag to move,\n"
+         "  the handles turn and resize, the Add menu places things, Ctrl+Z/Ctrl+Y undo and redo,\n"
+         "  Ctrl+S saves, F5 test-drives it; with --headless --screenshot it draws one frame.\n"
          "  Exit status: 0 success (or a matching replay), 3 an objective failed, 4 time-out,\n"
          "  5 stopped before the end (quit, or --seconds ran out), 6 the vehicle could not be\n"
          "  kept stable, 2 bad input (a flag, scenario, vehicle, bindings, script or recording;\n"
@@ -171,6 +177,10 @@ const Flag kFlags[] = {
      [](AppOptions& o, const std::string& v) { return o.frames_dir = v, std::string(); }},
     {"--scenario", true,
      [](AppOptions& o, const std::string& v) { return o.scenario_path = v, std::string(); }},
+    {"--edit", true,
+     [](AppOptions& o, const std::string& v) { return o.edit_path = v, std::string(); }},
+    {"--from", true,
+     [](AppOptions& o, const std::string& v) { return o.edit_from = v, std::string(); }},
     {"--trainee", true,
      [](AppOptions& o, const std::string& v) {
        o.trainee = v;
@@ -225,6 +235,18 @@ void checkCombinations(const AppOptions& options, std::vector<Error>& errors) {
     fail("--review", "shows the run: it cannot be combined with --no-render");
   if (options.review && options.station)
     fail("--station", "serves live runs and replays (--replay); a review has its own window");
+  if (options.edit_from && !options.edit_path)
+    fail("--from", "names what a new scenario starts from: it needs --edit FILE.toml");
+  if (options.edit_path) {
+    const std::pair<bool, const char*> running[] = {{!options.scenario_path.empty(), "--scenario"},
+                                                    {options.replay_path.has_value(), "--replay"},
+                                                    {options.no_render, "--no-render"},
+                                                    {!options.trainee.empty(), "--trainee"},
+                                                    {options.station.has_value(), "--station"},
+                                                    {options.course_path.has_value(), "--course"}};
+    for (const auto& [given, flag] : running)
+      if (given) fail(flag, "cannot be combined with --edit: the editor runs its own test drives");
+  }
   // a replay runs what was recorded; a flag it would ignore is a mistake worth saying
   if (options.replay_path) {
     const std::pair<bool, const char*> ignored[] = {{!options.scenario_path.empty(), "--scenario"},

@@ -32,6 +32,8 @@ struct AppOptions {
   std::string vehicle_path;                     ///< vehicle file; empty: the scenario's
   std::string scenario_path;                    ///< scenario file; empty: the training yard
   std::vector<std::string> check_paths;         ///< only validate these files
+  std::optional<std::string> edit_path;         ///< open this scenario in the editor
+  std::optional<std::string> edit_from;         ///< a new one's template: "yard" or a scenario
   std::optional<std::string> bindings_path;     ///< input bindings instead of the shipped ones
   std::optional<std::string> audio_wav_path;    ///< write what the listener heard (headless)
   double volume = 1.0;                          ///< master volume 0..1

@@ -244,6 +244,7 @@ void Review::present(bool with_controls) {
   renderer.setFreeCamera(free);
   UiInput& input = screens_.uiInput();
   screens_.ui()->beginFrame(screens_.width(), screens_.height(), 1.0 / 60, input);
+  pointerFramed(input);
   (void)screens_.training()->draw(SessionPhase::Driving, snap, renderer.layout(), input);
   ReviewCommand command;
   if (with_controls) {

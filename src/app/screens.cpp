@@ -60,6 +60,20 @@ std::string controlOf(const InputConfig& config, ControlDevice device, Action ac
 
 }  // namespace
 
+Result<std::unique_ptr<Renderer>> openRenderer(GlContext& context, const AppOptions& options,
+                                               const AppPaths& paths, const Scenario& scenario,
+                                               const Simulation& sim) {
+  RendererSettings settings;
+  settings.width = options.width;
+  settings.height = options.height;
+  settings.assets_dir = paths.assets + "/models";
+  applyScenarioLook(scenario, settings);
+  applyQuality(settings, options.quality);
+  const SimulationDef& def = sim.def();
+  return Renderer::create(context, settings, sim.terrain(), def.vehicle,
+                          {sim.model(), def.surfaces, sim.plants(), def.wind});
+}
+
 Result<Display> openDisplay(const AppOptions& options, const AppPaths& paths, bool windowed,
                             const std::optional<InputConfig>& bindings, const std::string& title) {
   Display display;
@@ -105,6 +119,7 @@ void Screens::take(Display display) {
   ui_ = std::move(display.ui);
   input_ = std::move(display.input);
   launcher_ = display.launcher;
+  back_label_ = display.back_label;
   training_ = std::make_unique<TrainingUi>(sessionInfo());
 }
 
@@ -114,7 +129,7 @@ Display Screens::release() {
   training_.reset();
   wav_.reset();
   audio_.reset();
-  return {std::move(context_), std::move(ui_), std::move(input_), launcher_};
+  return {std::move(context_), std::move(ui_), std::move(input_), launcher_, back_label_};
 }
 
 Screens::~Screens() {
@@ -132,7 +147,7 @@ SessionInfo Screens::sessionInfo() const {
   info.tip_roll_deg = def.vehicle.tipOverRollDeg();
   info.tip_pitch_deg = def.vehicle.tipOverPitchDeg();
   info.device = driver_.empty() ? "keyboard" : driver_;
-  if (launcher_) info.quit_label = "Back to the exercises", info.quit_closes_app = false;
+  if (launcher_) info.quit_label = back_label_, info.quit_closes_app = false;
   // a window's attempts keep their reports, and the notes go with them; a replay's are not new
   info.can_take_notes = bindings_.has_value() && driver_ != "replay";
   if (bindings_) {
@@ -175,16 +190,8 @@ Status Screens::openViews(const AppPaths& paths, const Simulation& sim) {
   operator_ground_ = sim.terrain().heightAt(op.x(), op.y());
   if (!context_) return Ok{};
   drawLoading("the views", 0.95);
-  RendererSettings settings;
-  settings.width = options_.width;
-  settings.height = options_.height;
-  settings.assets_dir = paths.assets + "/models";
-  applyScenarioLook(scenario_, settings);
-  applyQuality(settings, options_.quality);
-  const SimulationDef& def = sim.def();
   Result<std::unique_ptr<Renderer>> built =
-      Renderer::create(*context_, settings, sim.terrain(), def.vehicle,
-                       {sim.model(), def.surfaces, sim.plants(), def.wind});
+      openRenderer(*context_, options_, paths, scenario_, sim);
   if (!built) return built.errors();
   renderer_ = std::move(built).value();
   if (!options_.quiet) std::printf("rendering with %s\n", context_->rendererName().c_str());
@@ -227,9 +234,21 @@ void trackPointer(const SDL_Event& event, const GlContext* context, int width, i
   } else if (event.type == SDL_MOUSEBUTTONDOWN || event.type == SDL_MOUSEBUTTONUP) {
     input.pointer_x = float(event.button.x) * sx;
     input.pointer_y = float(event.button.y) * sy;
-    if (event.button.button == SDL_BUTTON_LEFT)
-      input.pointer_down = event.type == SDL_MOUSEBUTTONDOWN;
+    if (event.button.button != SDL_BUTTON_LEFT) return;
+    if (event.type == SDL_MOUSEBUTTONDOWN) {
+      input.pointer_down = input.pressed_this_frame = true;
+    } else if (input.pressed_this_frame) {
+      // a click quicker than a frame (a tap, xdotool's click): held for the next UI frame
+      input.release_pending = true;
+    } else {
+      input.pointer_down = false;
+    }
   }
+}
+
+void pointerFramed(UiInput& input) {
+  input.pressed_this_frame = false;
+  if (input.release_pending) input.pointer_down = input.release_pending = false;
 }
 
 void Screens::trackPointer(const SDL_Event& event) {
@@ -279,6 +298,7 @@ UiChoice Screens::present(SessionPhase phase, const SimSnapshot& snapshot,
     const double dt =
         timings_.frame_ms.empty() ? 1.0 / 60 : secondsBetween(last_frame_clock_, start);
     ui_->beginFrame(options_.width, options_.height, dt, ui_input_);
+    pointerFramed(ui_input_);
     choice = training_->draw(phase, snapshot, renderer_->layout(), ui_input_, figures);
     // the vehicle's cameras lead the renderer's view names (hud.h)
     const auto cameras =

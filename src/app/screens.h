@@ -41,6 +41,7 @@ struct Display {
   std::unique_ptr<UiLayer> ui;          ///< Dear ImGui over it
   std::unique_ptr<ControlInput> input;  ///< the trainee's keyboard and gamepads (a window only)
   bool launcher = false;  ///< a launcher's: leaving an exercise goes back to it, not out of rcvsim
+  std::string back_label = "Back to the exercises";  ///< the menus' entry that goes back to it
 };
 
 /// Opens a window titled `title` (or a headless context), its UI layer and, with bindings, the
@@ -48,10 +49,21 @@ struct Display {
 Result<Display> openDisplay(const AppOptions& options, const AppPaths& paths, bool windowed,
                             const std::optional<InputConfig>& bindings, const std::string& title);
 
+/// The views of a scenario's simulation in `context`, at the options' size and quality, in the
+/// scenario's light.
+Result<std::unique_ptr<Renderer>> openRenderer(GlContext& context, const AppOptions& options,
+                                               const AppPaths& paths, const Scenario& scenario,
+                                               const Simulation& sim);
+
 /// Follows the pointer of a window event into `input`, in the pixels of a `width` x `height`
 /// HUD frame stretched over `context`'s drawable.
 void trackPointer(const SDL_Event& event, const GlContext* context, int width, int height,
                   UiInput& input);
+
+/// After a UI frame began with `input`: a release that came with its press before that frame
+/// takes effect now. ImGui 1.86 reads the button's state once a frame, so a click quicker than
+/// a frame would otherwise never reach it.
+void pointerFramed(UiInput& input);
 
 /// The presentation of a session.
 class Screens {
@@ -132,7 +144,8 @@ class Screens {
   Screens(const AppOptions& options, const Scenario& scenario, std::string driver)
       : options_(options), scenario_(scenario), driver_(std::move(driver)) {}
   void take(Display display);
-  bool launcher_ = false;  ///< the window is a launcher's
+  bool launcher_ = false;   ///< the window is a launcher's
+  std::string back_label_;  ///< its menus' way back to it
 
   AppOptions options_;
   const Scenario& scenario_;

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "editor_session.h"
 #include "launcher_session.h"
 #include "review.h"
 #include "run_inputs.h"
@@ -61,6 +62,11 @@ Result<std::unique_ptr<Session>> Session::create(const AppOptions& options, cons
     Result<std::unique_ptr<ReviewSession>> review = ReviewSession::create(options, paths);
     if (!review) return review.errors();
     return std::unique_ptr<Session>(std::move(review).value());
+  }
+  if (options.edit_path) {
+    Result<std::unique_ptr<EditorSession>> editor = EditorSession::create(options, paths);
+    if (!editor) return editor.errors();
+    return std::unique_ptr<Session>(std::move(editor).value());
   }
   // a window without a scenario opens on the launcher
   const bool windowed = !options.headless && !options.no_render;

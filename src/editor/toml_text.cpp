@@ -428,6 +428,16 @@ std::string tomlString(std::string_view value) {
   return out + "\"";
 }
 
+std::string tomlLiteral(std::string_view typed) {
+  const std::string document = "v = " + std::string(typed) + "\n";
+  try {
+    const toml::table table = toml::parse(std::string_view(document));
+    if (table.size() == 1) return std::string(typed);
+  } catch (const toml::parse_error&) {
+  }
+  return tomlString(typed);
+}
+
 std::string tomlNumbers(const std::vector<double>& values) {
   std::string out = "[";
   for (size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + tomlNumber(values[i]);

@@ -151,6 +151,7 @@ std::vector<HudQuad> buildHudOverlay(const HudLayout& layout, const HudState& st
     appendText(out, label, float(r.x + 3), label_y + 2, 1, kText);
   }
 
+  if (!state.readout) return out;
   // readout panel, bottom centre: camera | speed | gear | brake | clock (+ frame time)
   const float scale = float(std::max(1, int(std::lround(layout.screen.h / 360.0))));
   char line[160];

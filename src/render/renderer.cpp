@@ -116,7 +116,13 @@ struct Renderer::Impl {
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+  // none of its programs stays bound: one deleted while bound lives on as the current program,
+  // and the UI layer, which puts back the program it found, then binds a name that is gone
+  // (GL_INVALID_VALUE, seen as a failed renderer build in the editor's window)
+  glUseProgram(0);
+  glBindVertexArray(0);
+}
 
 Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context,
                                                    const RendererSettings& settings,

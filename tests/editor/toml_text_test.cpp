@@ -133,6 +133,13 @@ TEST(TomlText, NumbersReadBackAsTheSameFloat) {
   EXPECT_EQ(tomlNumber(1e-5), "0.0");
   EXPECT_EQ(tomlNumbers({1, 2.5}), "[1.0, 2.5]");
   EXPECT_EQ(tomlString("a \"b\"\n"), "\"a \\\"b\\\"\\n\"");
+  // what an instructor types: a value as it is, a bare word as a string
+  EXPECT_EQ(tomlLiteral("2.5"), "2.5");
+  EXPECT_EQ(tomlLiteral("[1, 2]"), "[1, 2]");
+  EXPECT_EQ(tomlLiteral("{}"), "{}");
+  EXPECT_EQ(tomlLiteral("glass"), "\"glass\"");
+  EXPECT_EQ(tomlLiteral("1 2"), "\"1 2\"");
+  EXPECT_EQ(tomlLiteral("x\ny = 3"), "\"x\\ny = 3\"");
 }
 
 }  // namespace

@@ -45,6 +45,9 @@ Result<std::string> removeTomlEntry(const std::string& text, std::string_view ar
 std::string tomlNumber(double value);
 /// A basic string, quoted and escaped.
 std::string tomlString(std::string_view value);
+/// What was typed into a field, as a TOML value: itself where it reads as one ("2.5",
+/// "[1, 2]", "true", "\"glass\"", "{}"), else a string of it ("glass" reads "\"glass\"").
+std::string tomlLiteral(std::string_view typed);
 /// An array of numbers ("[1.0, 2.5, 0.3]").
 std::string tomlNumbers(const std::vector<double>& values);
 

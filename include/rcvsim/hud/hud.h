@@ -46,6 +46,7 @@ struct HudState {
   int active_view = 2;           ///< view filling the screen (2 = front in the default mounts)
   uint32_t slot_mask = 0x3f;     ///< bit per view that has a small window (default: 5 cams + third)
   bool show_frame_time = false;  ///< frame-time readout visible
+  bool readout = true;           ///< the readout panel along the bottom (the editor shows none)
 };
 
 /// The view `step` places after `active` (negative steps go back), wrapping over `views`.

@@ -48,13 +48,15 @@ inline constexpr int kUiFontCount = 3;
 
 /// The UI's input for one frame: the pointer, and menu keys or buttons that went down.
 struct UiInput {
-  float pointer_x = -1.0f;    ///< pointer position in the HUD frame (px); negative: none
-  float pointer_y = -1.0f;    ///< pointer position, from the top (px)
-  bool pointer_down = false;  ///< left button held
-  bool up = false;            ///< menu: previous entry
-  bool down = false;          ///< menu: next entry
-  bool confirm = false;       ///< menu: choose the entry
-  bool back = false;          ///< menu: leave it (resume from pause)
+  float pointer_x = -1.0f;          ///< pointer position in the HUD frame (px); negative: none
+  float pointer_y = -1.0f;          ///< pointer position, from the top (px)
+  bool pointer_down = false;        ///< left button held
+  bool pressed_this_frame = false;  ///< the left button went down since the last UI frame
+  bool release_pending = false;     ///< and up again: the UI sees the click, then the release
+  bool up = false;                  ///< menu: previous entry
+  bool down = false;                ///< menu: next entry
+  bool confirm = false;             ///< menu: choose the entry
+  bool back = false;                ///< menu: leave it (resume from pause)
 };
 
 /// One row of the controls legend.
