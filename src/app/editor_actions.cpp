@@ -50,6 +50,7 @@ void EditorSession::apply(const EditorAction& action) {
       // a string is typed without its quotes; tomlLiteral quotes it again
       if (typed_.size() >= 2 && typed_.front() == '"' && typed_.back() == '"')
         typed_ = typed_.substr(1, typed_.size() - 2);
+      typed_whole_ = true;
       errors_.clear();
       break;
     case Kind::Place:
@@ -162,6 +163,7 @@ void EditorSession::startNew(size_t template_index) {
   new_template_ = template_index;
   naming_new_ = true;
   typed_ = "new_exercise.toml";
+  typed_whole_ = true;
 }
 
 // the new scenario, in the current one's folder under the typed name, saved at once

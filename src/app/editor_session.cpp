@@ -64,6 +64,7 @@ Result<std::unique_ptr<EditorSession>> EditorSession::create(const AppOptions& o
   std::unique_ptr<EditorSession> s(new EditorSession(options, paths, std::move(model).value()));
   if (display) {
     s->display_ = std::move(*display);
+    SDL_SetWindowTitle(SDL_GL_GetCurrentWindow(), editorTitle(s->model_).c_str());
   } else {
     const bool windowed = !options.headless;
     Result<std::optional<InputConfig>> bindings = windowBindings(options, paths, windowed);
@@ -189,6 +190,10 @@ void EditorSession::pollEvents() {
 }
 
 void EditorSession::typed(const SDL_Event& event) {
+  // the value comes up whole, as a spreadsheet's cell does: the first character typed replaces
+  // it, Backspace edits it
+  if (typed_whole_ && event.type == SDL_TEXTINPUT) typed_.clear();
+  if (event.type == SDL_TEXTINPUT || event.type == SDL_KEYDOWN) typed_whole_ = false;
   const TextEntryKeys keys = typeInto(event, typed_, kMaxTypedBytes);
   if (keys.back) {
     editing_.clear();

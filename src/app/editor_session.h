@@ -16,10 +16,9 @@
 #include "rcvsim/hud/editor_ui.h"
 #include "screens.h"
 #include "session.h"
+#include "training_session.h"
 
 namespace rcvsim {
-
-class TrainingSession;
 
 /// The table the scene selects for an entity: its own, or for a zone its objective's or its
 /// surface's whole entry ("objectives[1]").
@@ -56,6 +55,14 @@ class EditorSession : public Session {
   const std::string& selected() const { return selected_; }
   /// Whether a test drive runs now.
   bool driving() const { return drive_ != nullptr; }
+  /// Where the test drive stands; Loading when none runs.
+  SessionPhase drivingPhase() const { return drive_ ? drive_->phase() : SessionPhase::Loading; }
+  /// The frame on screen.
+  Image picture() { return renderer_ ? renderer_->readFramebuffer() : Image{}; }
+  /// The loader's messages on the last refused edit.
+  const std::vector<std::string>& errors() const { return errors_; }
+  /// Where a ground point shows in the picture now; none behind the eye.
+  std::optional<ScreenPoint> screenPointOf(GroundPoint point) const;
   /// Whether the window was closed (not left for the launcher).
   bool windowClosed() const { return window_closed_; }
 
@@ -104,11 +111,12 @@ class EditorSession : public Session {
   UiInput view_pointer_;                ///< the view's, as its events are taken
   std::vector<SDL_Event> view_events_;  ///< the pointer's events since the last frame
   std::string selected_ = "-";
-  std::string editing_;      ///< the field typed into; empty: none
-  std::string typed_;        ///< what was typed
-  bool naming_new_ = false;  ///< typing a new scenario's file name
-  size_t new_template_ = 0;  ///< the template it starts from
-  std::string placing_;      ///< armed placement: "prop barrel", ...; empty: none
+  std::string editing_;       ///< the field typed into; empty: none
+  std::string typed_;         ///< what was typed
+  bool typed_whole_ = false;  ///< the value as it was: the first character typed replaces it
+  bool naming_new_ = false;   ///< typing a new scenario's file name
+  size_t new_template_ = 0;   ///< the template it starts from
+  std::string placing_;       ///< armed placement: "prop barrel", ...; empty: none
   std::string placing_target_;
   std::vector<std::string> errors_;
   std::string message_;

@@ -78,14 +78,14 @@ std::optional<EntityShape> EditorSession::selectedShape() const {
   return std::nullopt;
 }
 
+std::optional<ScreenPoint> EditorSession::screenPointOf(GroundPoint p) const {
+  const double z = preview_->terrain().heightAt(p.x(), p.y()) + kLift;
+  return projectToScreen(camera_.pose(), options_.width, options_.height, Vec3(p.x(), p.y(), z));
+}
+
 std::vector<EditorOutline> EditorSession::outlines() const {
   std::vector<EditorOutline> out;
-  const ViewPose pose = camera_.pose();
-  const Heightfield& ground = preview_->terrain();
-  const int w = options_.width, h = options_.height;
-  auto project = [&](GroundPoint p) {
-    return projectToScreen(pose, w, h, Vec3(p.x(), p.y(), ground.heightAt(p.x(), p.y()) + kLift));
-  };
+  auto project = [&](GroundPoint p) { return screenPointOf(p); };
   const std::optional<EntityShape> selected = selectedShape();
   for (EntityShape e : model_.entities()) {
     const bool is_selected = selected && selected->id == e.id;
@@ -187,6 +187,7 @@ EditorView EditorSession::view() const {
           {key, model_.valueOf(selected_.empty() ? key : selected_ + "." + key).value_or("")});
   v.editing = naming_new_ ? "" : editing_;
   v.typed = typed_;
+  v.typed_whole = typed_whole_;
   if (naming_new_)
     v.typing_title =
         "The new scenario's file name, beside " + fs::path(model_.path()).filename().string();

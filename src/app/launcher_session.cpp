@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "editor_session.h"
 #include "interrupt.h"
 #include "rcvsim/core/log.h"
 #include "rcvsim/render/ui_layer.h"
@@ -97,8 +98,9 @@ Result<std::unique_ptr<LauncherSession>> LauncherSession::create(const AppOption
 }
 
 LauncherSession::~LauncherSession() {
-  // an exercise's screens hold the window: they go first
+  // an exercise's screens and the editor hold the window: they go first
   exercise_.reset();
+  editor_.reset();
 }
 
 void LauncherSession::run() {
@@ -107,9 +109,35 @@ void LauncherSession::run() {
     if (!exercise_) SDL_Delay(kFrameMs);
 }
 
+// the editor on `scenario` in the launcher's window; back to the launcher when it closes
+void LauncherSession::startEditor(const std::string& scenario) {
+  AppOptions options = options_;
+  options.edit_path = scenario;
+  Result<std::unique_ptr<EditorSession>> made = EditorSession::create(options, paths_, &display_);
+  if (made) {
+    editor_ = std::move(made).value();
+    return;
+  }
+  message_ = made.describeErrors();
+  logWarning(message_);
+  // a scenario that does not load leaves the window with the launcher
+  if (!display_.context) quit_ = true;
+}
+
+void LauncherSession::endEditor() {
+  editor_->finish(paths_);
+  quit_ |= editor_->windowClosed() || stopRequested();
+  display_ = editor_->release();
+  editor_.reset();
+  SDL_SetWindowTitle(SDL_GL_GetCurrentWindow(), "rcvsim");
+  if (display_.input) display_.input->armMenu();
+  ui_.open(trainee_.empty() ? LauncherUi::Screen::SignIn : LauncherUi::Screen::Home);
+}
+
 int LauncherSession::finish(const AppPaths&) {
   quit_ = true;
   if (exercise_) endExercise();  // a signal stopped it: kept as stopped
+  if (editor_) endEditor();
   std::printf("launcher     %d attempt%s recorded\n", attempts_, attempts_ == 1 ? "" : "s");
   return kExitSuccess;
 }
@@ -188,6 +216,10 @@ bool LauncherSession::frame() {
     if (!exercise_->frame()) endExercise();
     return !quit_;
   }
+  if (editor_) {
+    if (!editor_->frame()) endEditor();
+    return !quit_;
+  }
   UiInput input;
   pollEvents(input);
   quit_ |= stopRequested();
@@ -235,6 +267,9 @@ void LauncherSession::apply(const LauncherAction& action) {
     }
     case Kind::StartScenario:
       startExercise(nullptr, nullptr, scenario_files_.at(action.scenario));
+      break;
+    case Kind::EditScenario:
+      startEditor(scenario_files_.at(action.scenario));
       break;
     case Kind::SignOut:
       trainee_.clear();

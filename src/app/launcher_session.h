@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "editor_session.h"
 #include "launcher_settings.h"
 #include "rcvsim/hud/launcher_ui.h"
 #include "screens.h"
@@ -34,6 +35,8 @@ class LauncherSession : public Session {
   /// The exercise running now in the launcher's window; none on the launcher's screens.
   TrainingSession* exercise() { return exercise_.get(); }
 
+  /// The editor open in the launcher's window; none on the launcher's screens.
+  EditorSession* editor() { return editor_.get(); }
   /// The launcher's screens.
   const LauncherUi& ui() const { return ui_; }
   /// What it shows now.
@@ -49,6 +52,8 @@ class LauncherSession : public Session {
   void signIn(const std::string& name);
   void startExercise(const Course* course, const Exercise* exercise, const std::string& scenario);
   void endExercise();
+  void startEditor(const std::string& scenario);
+  void endEditor();
   std::vector<AttemptRecord> attemptsOf(const std::string& trainee) const;
   void readRecords();
 
@@ -65,6 +70,7 @@ class LauncherSession : public Session {
   std::optional<InputConfig> bindings_;
   Display display_;
   std::unique_ptr<TrainingSession> exercise_;  ///< running in the window, when one is
+  std::unique_ptr<EditorSession> editor_;      ///< the editor in the window, when it is open
   const Course* exercise_course_ = nullptr;    ///< its course, for the next exercise
   LauncherUi ui_;
   std::string trainee_;

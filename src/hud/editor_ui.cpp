@@ -138,11 +138,22 @@ void scenePanel(const EditorView& view, float top, int width, int height, Editor
   ImGui::End();
 }
 
+// what is being typed, with a caret; the whole value marked while typing replaces it
+void typedText(const EditorView& view) {
+  if (view.typed_whole && !view.typed.empty()) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const ImVec2 size = ImGui::CalcTextSize(view.typed.c_str());
+    ImGui::GetWindowDrawList()->AddRectFilled(at, ImVec2(at.x + size.x, at.y + size.y),
+                                              IM_COL32(60, 110, 180, 255));
+  }
+  const std::string typed = view.typed + "_";
+  ImGui::TextColored(ImColor(ui::kWarning), "%s", typed.c_str());
+}
+
 // a field's value, or what is being typed into it with a caret
 void fieldValue(const EditorView& view, const EditorField& field, EditorAction& action) {
   if (view.editing == field.key && view.typing_title.empty()) {
-    const std::string typed = view.typed + "_";
-    ImGui::TextColored(ImColor(ui::kWarning), "%s", typed.c_str());
+    typedText(view);
     return;
   }
   const std::string shown = field.value.empty() ? "(default)" : field.value;
@@ -202,7 +213,7 @@ void typingPrompt(const EditorView& view, int width, int height) {
   ImGui::SetNextWindowBgAlpha(0.95f);
   if (ImGui::Begin("##prompt", nullptr, ui::kPanelFlags)) {
     ImGui::Text("%s", view.typing_title.c_str());
-    ImGui::TextColored(ImColor(ui::kWarning), "%s_", view.typed.c_str());
+    typedText(view);
     ImGui::TextColored(ImColor(ui::kDim), "Enter to make it, Escape to leave it");
   }
   ImGui::End();
@@ -224,7 +235,11 @@ void outlines(const EditorView& view) {
     if (o.scale_x >= 0)
       draw->AddRectFilled(ImVec2(o.scale_x - r, o.scale_y - r),
                           ImVec2(o.scale_x + r, o.scale_y + r), ui::kGood);
-    draw->AddText(ImVec2(ring.front().x + r, ring.front().y - 2.5f * r), ui::kText,
+    // the label above the outline's topmost corner, where the handles are not
+    const ImVec2 top = *std::min_element(
+        ring.begin(), ring.end(), [](const ImVec2& a, const ImVec2& b) { return a.y < b.y; });
+    const ImVec2 size = ImGui::CalcTextSize(o.label.c_str());
+    draw->AddText(ImVec2(top.x - 0.5f * size.x, top.y - size.y - 1.5f * r), ui::kText,
                   o.label.c_str());
   }
 }
@@ -240,9 +255,10 @@ EditorUiResult drawEditorUi(const EditorView& view, int width, int height) {
   formPanel(view, top, width, height, result.action);
   statusLine(view, width, height);
   typingPrompt(view, width, height);
-  result.pointer_on_ui = ImGui::GetIO().WantCaptureMouse ||
-                         ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) ||
-                         ImGui::IsAnyItemHovered();
+  // not IsAnyItemHovered: it holds the last frame's hover too, so a click that jumped from a
+  // menu onto the view would be the menu's
+  result.pointer_on_ui =
+      ImGui::GetIO().WantCaptureMouse || ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow);
   return result;
 }
 

@@ -84,6 +84,9 @@ LauncherAction LauncherUi::draw(const LauncherView& view, const UiInput& input, 
       case Screen::FreePractice:
         action = drawFreePractice(view, input);
         break;
+      case Screen::EditScenario:
+        action = drawEditScenario(view, input);
+        break;
       case Screen::Settings:
         action = drawSettings(view, input);
         break;
@@ -104,6 +107,7 @@ LauncherAction LauncherUi::drawSignIn(const LauncherView& view, const UiInput& i
   if (view.roster.empty()) labels.push_back("Add a trainee");
   for (const std::string& name : view.roster) labels.push_back(name);
   if (!view.roster.empty()) labels.push_back("Add a trainee");
+  labels.push_back("Edit a scenario (instructor)");
   labels.push_back("Quit");
   const int chosen = ui::menuButtons(cursor_, labels, input);
   if (chosen < 0) {
@@ -111,12 +115,17 @@ LauncherAction LauncherUi::drawSignIn(const LauncherView& view, const UiInput& i
     return {};
   }
   const std::string& label = labels[size_t(chosen)];
-  if (label == "Quit" && size_t(chosen) == labels.size() - 1) {
+  if (size_t(chosen) == labels.size() - 1) {
     open(Screen::ConfirmQuit);
     return {};
   }
+  if (size_t(chosen) == labels.size() - 2) {
+    before_edit_ = Screen::SignIn;
+    open(Screen::EditScenario);
+    return {};
+  }
   if (label == "Add a trainee" &&
-      (view.roster.empty() ? chosen == 0 : size_t(chosen) == labels.size() - 2)) {
+      (view.roster.empty() ? chosen == 0 : size_t(chosen) == labels.size() - 3)) {
     open(Screen::AddTrainee);
     return {};
   }
@@ -213,6 +222,26 @@ LauncherAction LauncherUi::drawFreePractice(const LauncherView& view, const UiIn
   if (chosen < 0) return {};
   LauncherAction action;
   action.kind = Kind::StartScenario;
+  action.scenario = size_t(chosen);
+  return action;
+}
+
+LauncherAction LauncherUi::drawEditScenario(const LauncherView& view, const UiInput& input) {
+  ui::heading("Edit a scenario");
+  ImGui::TextWrapped(
+      "Opens it in the scenario editor: place and shape what it holds, test-drive it (F5), "
+      "save it (Ctrl+S). The same as rcvsim --edit FILE.");
+  std::vector<std::string> labels;
+  for (const LauncherScenario& s : view.scenarios) labels.push_back(s.name + "   (" + s.file + ")");
+  labels.push_back("Back");
+  const int chosen = ui::menuButtons(cursor_, labels, input);
+  if (input.back || chosen == int(labels.size()) - 1) {
+    open(before_edit_);
+    return {};
+  }
+  if (chosen < 0) return {};
+  LauncherAction action;
+  action.kind = Kind::EditScenario;
   action.scenario = size_t(chosen);
   return action;
 }

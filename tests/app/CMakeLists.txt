@@ -2,12 +2,13 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp score_test.cpp report_page_test.cpp
                                 review_test.cpp hostile_input_test.cpp one_verdict_test.cpp records_app_test.cpp
-                                launcher_settings_test.cpp station_session_test.cpp)
+                                launcher_settings_test.cpp station_session_test.cpp pointer_test.cpp
+                                editor_app_test.cpp)
 pkg_check_modules(HTTPLIB_APP_TESTS REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
                                                nlohmann_json::nlohmann_json
                                                PkgConfig::HTTPLIB_APP_TESTS)
-target_include_directories(rcvsim_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
+target_include_directories(rcvsim_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_definitions(rcvsim_app_tests PRIVATE RCVSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            RCVSIM_APP="$<TARGET_FILE:rcvsim>"
                            RCVSIM_CHART_JS="/usr/share/javascript/chart.js/chart.min.js"
@@ -18,7 +19,8 @@ gtest_discover_tests(rcvsim_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 30
 # the training session in a window, driven with synthetic SDL events: it needs an X server, so
 # it runs inside a virtual one (xvfb-run, which tools/setup installs)
 find_program(XVFB_RUN xvfb-run REQUIRED)
-add_executable(rcvsim_window_tests window_session_test.cpp window_attempts_test.cpp)
+add_executable(rcvsim_window_tests window_session_test.cpp window_attempts_test.cpp
+                                   editor_window_test.cpp)
 target_link_libraries(rcvsim_window_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
                                                   nlohmann_json::nlohmann_json)
 target_include_directories(rcvsim_window_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/app)

@@ -32,6 +32,46 @@ inline void tap(SDL_Scancode code) {
   key(code, false);
 }
 
+/// A key pressed and let go with modifiers held (KMOD_LCTRL for Ctrl+S).
+inline void chord(SDL_Scancode code, Uint16 mod) {
+  for (const bool down : {true, false}) {
+    SDL_Event e{};
+    e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
+    e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
+    e.key.keysym.scancode = code;
+    e.key.keysym.sym = SDL_GetKeyFromScancode(code);
+    e.key.keysym.mod = mod;
+    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+  }
+}
+
+/// The pointer moved to (x, y) in window pixels.
+inline void pointTo(float x, float y) {
+  SDL_Event e{};
+  e.type = SDL_MOUSEMOTION;
+  e.motion.x = int(x);
+  e.motion.y = int(y);
+  ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+}
+
+/// The left button pressed or let go at (x, y).
+inline void button(float x, float y, bool down) {
+  SDL_Event e{};
+  e.type = down ? SDL_MOUSEBUTTONDOWN : SDL_MOUSEBUTTONUP;
+  e.button.button = SDL_BUTTON_LEFT;
+  e.button.state = down ? SDL_PRESSED : SDL_RELEASED;
+  e.button.x = int(x);
+  e.button.y = int(y);
+  ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+}
+
+/// A click at (x, y), quicker than a frame, as xdotool and a quick finger make it.
+inline void click(float x, float y) {
+  pointTo(x, y);
+  button(x, y, true);
+  button(x, y, false);
+}
+
 /// Text typed into the window, as SDL delivers it from the keyboard and the input method.
 inline void type(const std::string& text) {
   SDL_Event e{};

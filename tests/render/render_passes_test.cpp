@@ -206,6 +206,13 @@ TEST(RenderPasses, TheFrameTimeReadoutListsThePasses) {
   // without F3 the passes are not shown
   EXPECT_EQ(buildHudOverlay(layout, hidden, names, readout).size(),
             buildHudOverlay(layout, hidden, names, no_passes).size());
+  // the editor's view: no windows and no readout, so nothing of the HUD at all
+  HudState editor;
+  editor.slot_mask = 0;
+  editor.readout = false;
+  EXPECT_TRUE(buildHudOverlay(layout, editor, names, readout).empty());
+  editor.readout = true;
+  EXPECT_FALSE(buildHudOverlay(layout, editor, names, readout).empty());
 }
 
 }  // namespace

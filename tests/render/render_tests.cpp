@@ -920,3 +920,33 @@ TEST(Golden, SceneryWithoutPlantsOrDustOrPaintFailsTheComparison) {
 
 }  // namespace
 }  // namespace rcvsim
+
+namespace rcvsim {
+namespace {
+
+// The editor closes its views before a test drive opens its own, and the drive's loading screen
+// draws the UI layer in between. The UI layer puts back the program it found bound: a program
+// of the closed views would be a deleted name by then, its restore a GL error, and the drive's
+// views would fail to build ("OpenGL error while creating GPU resources").
+TEST(RendererTeardown, ViewsClosedUnderTheUiLayerLeaveTheNextViewsBuildable) {
+  const Heightfield terrain = test::testTerrain();
+  auto scene = test::testScene();
+  auto first = makeRenderer(terrain, {}, {}, scene->model);  // makes the context current
+  ASSERT_TRUE(first);
+  UiLayerSettings look;
+  look.height = kHeight;
+  auto ui = UiLayer::create(look);
+  ASSERT_TRUE(ui.ok()) << ui.describeErrors();
+  TrainingUi training(SessionInfo{});
+  (void)renderWithUi(*first, *ui.value(), training, SessionPhase::Driving, scene->snapshot);
+  first.reset();
+  // a loading screen: the UI layer alone
+  ui.value()->beginFrame(kWidth, kHeight, 1.0 / 60.0, UiInput{});
+  (void)training.draw(SessionPhase::Loading, scene->snapshot, HudLayout{}, UiInput{});
+  ui.value()->draw();
+  auto next = makeRenderer(terrain, {}, {}, scene->model);
+  EXPECT_TRUE(next) << "the next views could not be built after the first were closed";
+}
+
+}  // namespace
+}  // namespace rcvsim

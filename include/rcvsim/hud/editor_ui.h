@@ -65,6 +65,7 @@ struct EditorView {
   std::vector<EditorField> fields;      ///< its keys
   std::string editing;                  ///< the field being typed into; empty: none
   std::string typed;                    ///< what was typed into it
+  bool typed_whole = false;             ///< it is the value as it was: typing replaces it
   std::string typing_title;             ///< a typed name's prompt ("new file name"); empty: a field
   std::vector<std::string> errors;      ///< the loader's messages on the last refused edit
   std::string message;                  ///< what happened last, or what a click will do

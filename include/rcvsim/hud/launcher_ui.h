@@ -64,6 +64,7 @@ struct LauncherAction {
     AddTrainee,     ///< `name` typed in: added to the roster and signed in
     StartExercise,  ///< exercise `exercise` of course `course` (an index into the courses)
     StartScenario,  ///< free practice on scenario `scenario` (an index)
+    EditScenario,   ///< the instructor's editor on scenario `scenario` (an index)
     SignOut,        ///< back to the roster
     SaveSettings,   ///< keep `settings`
     Quit,           ///< close the window
@@ -80,7 +81,15 @@ struct LauncherAction {
 class LauncherUi {
  public:
   /// Which screen is open.
-  enum class Screen : uint8_t { SignIn, AddTrainee, Home, FreePractice, Settings, ConfirmQuit };
+  enum class Screen : uint8_t {
+    SignIn,
+    AddTrainee,
+    Home,
+    FreePractice,
+    EditScenario,
+    Settings,
+    ConfirmQuit
+  };
 
   /// Draws the open screen into a `width` x `height` frame (an ImGui frame must be open);
   /// returns what was chosen this frame.
@@ -97,11 +106,13 @@ class LauncherUi {
   LauncherAction drawAddTrainee(const LauncherView& view, const UiInput& input);
   LauncherAction drawHome(const LauncherView& view, const UiInput& input);
   LauncherAction drawFreePractice(const LauncherView& view, const UiInput& input);
+  LauncherAction drawEditScenario(const LauncherView& view, const UiInput& input);
   LauncherAction drawSettings(const LauncherView& view, const UiInput& input);
   LauncherAction drawConfirmQuit(const UiInput& input);
 
   Screen screen_ = Screen::SignIn;
   Screen before_quit_ = Screen::SignIn;
+  Screen before_edit_ = Screen::SignIn;  ///< where the scenario list goes back to
   MenuCursor cursor_;
   LauncherSettings editing_;  ///< the settings as the settings screen changes them
 };
