@@ -97,6 +97,9 @@ void EditorSession::apply(const EditorAction& action) {
     case Kind::ToggleSnap:
       snap_ = !snap_;
       break;
+    case Kind::ToggleGround:
+      snap_ground_ = !snap_ground_;
+      break;
     case Kind::ToggleTopDown:
       camera_.top_down = !camera_.top_down;
       break;

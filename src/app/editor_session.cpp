@@ -315,7 +315,7 @@ void EditorSession::pointerReleased() {
   dragged_.reset();
   if (!dragged || !dragged_far_) return;
   if (drag == Drag::Move)
-    report(model_.move(dragged->id, dragged->centre), "moved " + dragged->label);
+    report(model_.move(dragged->id, dragged->centre, snap_ground_), "moved " + dragged->label);
   if (drag == Drag::Turn)
     report(model_.turn(dragged->id, dragged->yaw_deg), "turned " + dragged->label);
   if (drag == Drag::Resize)

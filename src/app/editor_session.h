@@ -121,6 +121,7 @@ class EditorSession : public Session {
   std::vector<std::string> errors_;
   std::string message_;
   bool snap_ = true;
+  bool snap_ground_ = true;  ///< a moved prop comes down onto the ground
   double grid_m_ = 0.5;
   Drag drag_ = Drag::None;
   std::optional<EntityShape> dragged_;  ///< the selected entity as the drag has it so far

@@ -205,6 +205,7 @@ EditorView EditorSession::view() const {
   }
   v.catalogue = catalogue_;
   v.snap = snap_;
+  v.snap_ground = snap_ground_;
   v.grid_m = grid_m_;
   v.top_down = camera_.top_down;
   v.can_record_expert = drive_succeeded_ && drive_text_ == model_.text();

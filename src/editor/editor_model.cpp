@@ -23,6 +23,10 @@ constexpr size_t kMaxCopiedBytes = 256u << 20;
 // a new zone's radius and a new lane's length (m): room for the vehicle to stand in and turn
 constexpr double kNewZoneRadius = 3.0;
 constexpr double kNewLaneLength = 20.0;
+// a new speed limit: a walk, 4.5 km/h (m/s), between the MV-3's low and normal gears' top
+// speeds, so it asks for care without being unmeetable; a new stop is held 3 s
+constexpr double kNewSpeedLimit = 1.25;
+constexpr double kNewHold = 3.0;
 
 std::string entryPath(const char* array, size_t index) {
   return std::string(array) + "[" + std::to_string(index) + "]";
@@ -319,7 +323,7 @@ std::optional<EntityId> EditorModel::pick(GroundPoint point, double slack) const
   return best;
 }
 
-Status EditorModel::move(EntityId id, GroundPoint at) {
+Status EditorModel::move(EntityId id, GroundPoint at, bool onto_ground) {
   const std::optional<EntityShape> e = shapeOf(id);
   if (!e) return Error{path_, 0, 0, "", "nothing to move"};
   if (id.kind == EntityKind::LinkStation) {
@@ -327,8 +331,11 @@ Status EditorModel::move(EntityId id, GroundPoint at) {
     return edit("move the link station",
                 {{"link.station", tomlNumbers({at.x(), at.y(), station.z()})}});
   }
-  return edit("move " + e->table,
-              {{e->table + ".x", tomlNumber(at.x())}, {e->table + ".y", tomlNumber(at.y())}});
+  std::vector<KeyChange> changes = {{e->table + ".x", tomlNumber(at.x())},
+                                    {e->table + ".y", tomlNumber(at.y())}};
+  if (onto_ground && id.kind == EntityKind::Prop)
+    changes.push_back({e->table + ".z", std::nullopt});
+  return edit("move " + e->table, changes);
 }
 
 Status EditorModel::turn(EntityId id, double yaw_deg) {
@@ -420,10 +427,11 @@ Result<size_t> EditorModel::addObjective(const std::string& kind, GroundPoint at
     keys.push_back({"lane", "{ points = [" + tomlNumbers({at.x(), at.y()}) + ", " +
                                 tomlNumbers({at.x() + kNewLaneLength, at.y()}) + "] }"});
   } else if (takes_key("zone") && *parsed != ObjectiveKind::MaxSpeed) {
+    // a speed limit may take a zone too, but applies everywhere until one is given
     keys.push_back({"zone", zoneLiteral(at)});
   }
-  if (takes_key("speed")) keys.push_back({"speed", "1.25"});
-  if (takes_key("hold_s")) keys.push_back({"hold_s", "3.0"});
+  if (takes_key("speed")) keys.push_back({"speed", tomlNumber(kNewSpeedLimit)});
+  if (takes_key("hold_s")) keys.push_back({"hold_s", tomlNumber(kNewHold)});
   Result<std::string> text = appendTomlEntry(text_, "objectives", keys);
   if (!text) return text.errors();
   if (Status made = commit("add a " + kind + " objective", std::move(text).value()); !made)
@@ -485,23 +493,21 @@ std::optional<std::string> EditorModel::valueOf(const std::string& path) const {
 }
 
 bool EditorModel::undo() {
-  if (undo_.empty()) return false;
-  Step step = std::move(undo_.back());
-  undo_.pop_back();
-  redo_.push_back({step.what, text_});
-  text_ = std::move(step.text);
-  // it read before: it reads again
-  scenario_ = read(text_).value();
-  ++revision_;
-  return true;
+  return travel(undo_, redo_);
 }
 
 bool EditorModel::redo() {
-  if (redo_.empty()) return false;
-  Step step = std::move(redo_.back());
-  redo_.pop_back();
-  undo_.push_back({step.what, text_});
+  return travel(redo_, undo_);
+}
+
+// the last step of `from` taken: its text back, and the text it replaces onto `to`
+bool EditorModel::travel(std::vector<Step>& from, std::vector<Step>& to) {
+  if (from.empty()) return false;
+  Step step = std::move(from.back());
+  from.pop_back();
+  to.push_back({step.what, std::move(text_)});
   text_ = std::move(step.text);
+  // it read before: it reads again
   scenario_ = read(text_).value();
   ++revision_;
   return true;

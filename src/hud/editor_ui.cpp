@@ -30,7 +30,7 @@ void fileMenu(const EditorView& view, EditorAction& action) {
   }
   if (ImGui::MenuItem("Save", "Ctrl+S")) action.kind = Kind::Save;
   ImGui::Separator();
-  if (ImGui::MenuItem("Quit", "Ctrl+Q")) action.kind = Kind::Quit;
+  if (ImGui::MenuItem("Close the editor", "Ctrl+Q")) action.kind = Kind::Quit;
   ImGui::EndMenu();
 }
 
@@ -103,6 +103,8 @@ void menuBar(const EditorView& view, EditorAction& action) {
     char grid[48];
     std::snprintf(grid, sizeof grid, "Snap to a %.2g m grid", view.grid_m);
     if (ImGui::MenuItem(grid, "G", view.snap)) action.kind = Kind::ToggleSnap;
+    if (ImGui::MenuItem("Set moved props on the ground", nullptr, view.snap_ground))
+      action.kind = Kind::ToggleGround;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Test")) {

@@ -164,6 +164,14 @@ TEST(EditorWindow, APropDraggedMovesAndCtrlZPutsItBack) {
   chord(SDL_SCANCODE_Y, KMOD_LCTRL);
   frames(*s, 2);
   EXPECT_NEAR(s->model().scenario().sim.props[1].pose.position.x(), barrel.x() + 3.0, 0.26);
+  // closing the window with the move not saved warns once; the second close closes
+  SDL_Event close{};
+  close.type = SDL_QUIT;
+  ASSERT_EQ(SDL_PushEvent(&close), 1);
+  EXPECT_TRUE(s->frame()) << "a stray close lost the edits without a word";
+  ASSERT_EQ(SDL_PushEvent(&close), 1);
+  EXPECT_FALSE(s->frame());
+  EXPECT_TRUE(s->windowClosed());
 }
 
 }  // namespace

@@ -70,6 +70,12 @@ TEST_F(EditorModelTest, APropAddedMovedUndoneAndSavedLoadsAsLeft) {
   EXPECT_DOUBLE_EQ(saved->sim.props[0].pose.position.x(), 6.5);
   EXPECT_DOUBLE_EQ(saved->sim.props[0].pose.position.y(), -1.0);
   EXPECT_DOUBLE_EQ(saved->sim.props[0].size.x(), 2.0);
+  // a stacked crate moved with the ground snap comes down; without it, it stays lifted
+  ASSERT_TRUE(model.edit("stack", {{"props[0].z", "1.0"}}));
+  ASSERT_TRUE(model.move(crate.value(), {6.5, 0.0}));
+  EXPECT_EQ(model.valueOf("props[0].z"), "1.0");
+  ASSERT_TRUE(model.move(crate.value(), {6.5, -1.0}, true));
+  EXPECT_EQ(model.valueOf("props[0].z"), std::nullopt);
   // picking finds it where it now stands, not where it was
   EXPECT_EQ(model.pick({6.5, -1.0}), crate.value());
   EXPECT_NE(model.pick({4.0, 2.0}), crate.value());

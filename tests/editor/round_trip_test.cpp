@@ -12,6 +12,7 @@
 #include "rcvsim/editor/editor_model.h"
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
+#include "solution_hashes.h"
 
 namespace rcvsim {
 namespace {
@@ -66,17 +67,6 @@ uint64_t solutionHash(const Scenario& scenario, const std::string& script_path) 
   return sim.stateHash();
 }
 
-std::string expectedHash(const std::string& name) {
-  std::ifstream table(kSource + "/tests/scenario/solutions/state_hashes.txt");
-  std::string line;
-  while (std::getline(table, line)) {
-    std::istringstream fields(line);
-    std::string scenario, hash;
-    if (fields >> scenario >> hash && scenario == name) return hash;
-  }
-  return "(no hash recorded)";
-}
-
 class RoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RoundTrip, LoadSaveLoadKeepsTheWorldAndTheSolutionsHash) {
@@ -105,7 +95,7 @@ TEST_P(RoundTrip, LoadSaveLoadKeepsTheWorldAndTheSolutionsHash) {
   const std::string name = fs::path(file).stem().string();
   const std::string solution = kSource + "/tests/scenario/solutions/" + name + ".toml";
   if (file.find('/') == std::string::npos && fs::exists(solution)) {
-    EXPECT_EQ(hashToHex(solutionHash(b, solution)), expectedHash(name));
+    EXPECT_EQ(hashToHex(solutionHash(b, solution)), test::expectedSolutionHash(kSource, name));
   }
 }
 

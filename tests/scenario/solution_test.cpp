@@ -13,6 +13,7 @@
 #include "rcvsim/sim/autopilot.h"
 #include "rcvsim/sim/simulation.h"
 #include "rcvsim/vehicle/tracked_vehicle.h"
+#include "solution_hashes.h"
 
 namespace rcvsim {
 namespace {
@@ -54,18 +55,6 @@ RunResult drive(const SimulationDef& def, Autopilot& autopilot) {
   return result;
 }
 
-// the golden hash of a scenario's solution run, from the committed table
-std::string expectedHash(const std::string& name) {
-  std::ifstream table(kSource + "/tests/scenario/solutions/state_hashes.txt");
-  std::string line;
-  while (std::getline(table, line)) {
-    std::istringstream fields(line);
-    std::string scenario, hash;
-    if (fields >> scenario >> hash && scenario == name) return hash;
-  }
-  return "(no hash recorded)";
-}
-
 class ScenarioSolution : public ::testing::TestWithParam<std::string> {};
 class ScenarioIdle : public ::testing::TestWithParam<std::string> {};
 
@@ -79,7 +68,7 @@ TEST_P(ScenarioSolution, ScriptedRunMeetsTheObjectives) {
   SCOPED_TRACE(run.log);
   EXPECT_EQ(runStateName(run.state), std::string("success"));
   // bit for bit the run it was recorded as: any change to what the simulation does shows here
-  EXPECT_EQ(hashToHex(run.hash), expectedHash(name));
+  EXPECT_EQ(hashToHex(run.hash), test::expectedSolutionHash(kSource, name));
 }
 
 TEST_P(ScenarioIdle, IdleRunDoesNotSucceed) {

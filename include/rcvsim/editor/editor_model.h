@@ -96,8 +96,9 @@ class EditorModel {
   /// Applies changes as one edit (one undo step) named `what`; when the loader refuses the
   /// result, nothing changes and its errors are returned.
   Status edit(const std::string& what, const std::vector<KeyChange>& changes);
-  /// Moves an entity's footprint centre to `at`.
-  Status move(EntityId id, GroundPoint at);
+  /// Moves an entity's footprint centre to `at`; `onto_ground` also sets a lifted prop (one
+  /// with a `z`, stacked on another) down on the ground.
+  Status move(EntityId id, GroundPoint at, bool onto_ground = false);
   /// Turns an entity to `yaw_deg`.
   Status turn(EntityId id, double yaw_deg);
   /// Sets a footprint's length and width (a round one's diameter is extent.x), keeping height.
@@ -152,6 +153,7 @@ class EditorModel {
   EditorModel() = default;
   Result<Scenario> read(const std::string& text) const;
   Status commit(const std::string& what, std::string text);
+  bool travel(std::vector<Step>& from, std::vector<Step>& to);
   Result<EntityId> added(EntityKind kind, size_t count_before, const Status& made);
 
   std::string path_;

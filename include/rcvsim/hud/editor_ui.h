@@ -73,6 +73,7 @@ struct EditorView {
   std::vector<EditorTargets> targets;   ///< for each kind that takes one, its possible targets
   EditorCatalogue catalogue;            ///< what the menus offer
   bool snap = true;                     ///< moves snap to the grid
+  bool snap_ground = true;              ///< a moved prop comes down onto the ground
   double grid_m = 0.5;                  ///< the grid
   bool top_down = false;                ///< looking straight down
   bool can_record_expert = false;       ///< the last test drive succeeded on this very text
@@ -97,6 +98,7 @@ struct EditorAction {
     TestDrive,       ///< F5
     RecordExpert,    ///< keep the last test drive as the scenario's expert run
     ToggleSnap,      ///< snap to the grid or not
+    ToggleGround,    ///< set moved props down on the ground or keep their height
     ToggleTopDown,   ///< look straight down or orbit
     Quit,            ///< close the editor
   };
