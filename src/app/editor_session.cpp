@@ -28,6 +28,8 @@ constexpr float kHandlePixels = 12.0f;
 // a turn snaps to this when snapping (deg)
 constexpr double kTurnSnapDeg = 15.0;
 constexpr double kDeg = M_PI / 180.0;
+// the share of the frame's width the world shows in between the scene's and the form's panels
+constexpr double kViewShare = 0.53;
 
 float distance(ScreenPoint a, float x, float y) {
   return std::hypot(a.x - x, a.y - y);
@@ -76,9 +78,7 @@ Result<std::unique_ptr<EditorSession>> EditorSession::create(const AppOptions& o
   }
   s->catalogue_ = editorCatalogue(paths, s->template_sources_);
   if (Status built = s->rebuildView(); !built) return built.errors();
-  const Vec3 spawn = s->model_.scenario().sim.spawn.position;
-  s->camera_.target =
-      Vec3(spawn.x(), spawn.y(), s->preview_->terrain().heightAt(spawn.x(), spawn.y()));
+  s->frameAll(false);
   std::printf("editor       %s%s\n", s->model_.path().c_str(),
               s->model_.dirty() ? " (new, not saved yet)" : "");
   std::fflush(stdout);
@@ -104,7 +104,7 @@ Status EditorSession::rebuildView() {
   preview_ = std::move(made).value();
   renderer_.reset();
   Result<std::unique_ptr<Renderer>> built =
-      openRenderer(*display_.context, options_, paths_, model_.scenario(), *preview_);
+      openRenderer(*display_.context, options_, paths_, model_.scenario(), *preview_, true);
   if (!built) return built.errors();
   renderer_ = std::move(built).value();
   built_revision_ = model_.revision();
@@ -219,6 +219,7 @@ void EditorSession::handleKey(const SDL_Event& event) {
   if (key == SDLK_F5) action.kind = Kind::TestDrive;
   if (!ctrl && key == SDLK_t) action.kind = Kind::ToggleTopDown;
   if (!ctrl && key == SDLK_g) action.kind = Kind::ToggleSnap;
+  if (key == SDLK_HOME) frameAll(true);
   if (!ctrl && key == SDLK_f)
     if (const std::optional<EntityShape> shape = selectedShape())
       camera_.target.head<2>() = shape->centre;
@@ -320,6 +321,34 @@ void EditorSession::pointerReleased() {
     report(model_.turn(dragged->id, dragged->yaw_deg), "turned " + dragged->label);
   if (drag == Drag::Resize)
     report(model_.resize(dragged->id, dragged->extent), "resized " + dragged->label);
+}
+
+// The view over the spawn, or, where the scenario reaches beyond what that shows (or `always`),
+// over all of it: its footprints' box fills the picture between the panels.
+void EditorSession::frameAll(bool always) {
+  const GroundPoint spawn = model_.scenario().sim.spawn.position.head<2>();
+  GroundPoint lo = spawn, hi = spawn;
+  for (const EntityShape& e : model_.entities()) {
+    const double reach = 0.5 * e.extent.norm();
+    lo = lo.cwiseMin(e.centre - GroundPoint(reach, reach));
+    hi = hi.cwiseMax(e.centre + GroundPoint(reach, reach));
+  }
+  camera_ = EditorCamera{};
+  const double tan_half = std::tan(0.5 * camera_.pose().fov_deg * kDeg);
+  // the picture between the side panels: a little over half the frame's width
+  const double half_high = camera_.distance * tan_half;
+  const double half_wide = kViewShare * half_high * options_.width / options_.height;
+  const GroundPoint reach = (hi - spawn).cwiseMax(spawn - lo);
+  GroundPoint centre = spawn;
+  if (always || reach.x() > half_wide || reach.y() > half_high) {
+    centre = 0.5 * (lo + hi);
+    const GroundPoint half = 0.5 * (hi - lo);
+    const double needed =
+        std::max(half.y(), half.x() * options_.height / (kViewShare * options_.width));
+    camera_.distance = std::clamp(1.15 * needed / tan_half, 10.0, 800.0);
+  }
+  camera_.target =
+      Vec3(centre.x(), centre.y(), preview_->terrain().heightAt(centre.x(), centre.y()));
 }
 
 std::optional<GroundPoint> EditorSession::groundAt(ScreenPoint pixel) const {

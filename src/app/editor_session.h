@@ -94,6 +94,7 @@ class EditorSession : public Session {
   EditorView view() const;
   std::vector<EditorOutline> outlines() const;
   std::optional<GroundPoint> groundAt(ScreenPoint pixel) const;
+  void frameAll(bool always);
   std::optional<EntityShape> selectedShape() const;
 
   AppOptions options_;

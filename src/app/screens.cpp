@@ -34,6 +34,9 @@ SceneLight lightOf(const EnvironmentSettings& env) {
   return light;
 }
 
+// how far a plan of the ground sees (m): the largest scenario's ground and then some
+constexpr double kClearAirM = 5000.0;
+
 // the scenario's light, fog and camera resolution
 void applyScenarioLook(const Scenario& scenario, RendererSettings& settings) {
   settings.light = lightOf(scenario.environment);
@@ -62,12 +65,13 @@ std::string controlOf(const InputConfig& config, ControlDevice device, Action ac
 
 Result<std::unique_ptr<Renderer>> openRenderer(GlContext& context, const AppOptions& options,
                                                const AppPaths& paths, const Scenario& scenario,
-                                               const Simulation& sim) {
+                                               const Simulation& sim, bool clear_air) {
   RendererSettings settings;
   settings.width = options.width;
   settings.height = options.height;
   settings.assets_dir = paths.assets + "/models";
   applyScenarioLook(scenario, settings);
+  if (clear_air) settings.light.fog_distance = settings.main_view_far = kClearAirM;
   applyQuality(settings, options.quality);
   const SimulationDef& def = sim.def();
   return Renderer::create(context, settings, sim.terrain(), def.vehicle,

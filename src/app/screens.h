@@ -50,10 +50,11 @@ Result<Display> openDisplay(const AppOptions& options, const AppPaths& paths, bo
                             const std::optional<InputConfig>& bindings, const std::string& title);
 
 /// The views of a scenario's simulation in `context`, at the options' size and quality, in the
-/// scenario's light.
+/// scenario's light; `clear_air` leaves out its fog and the haze (the editor's plan of it,
+/// seen from far above).
 Result<std::unique_ptr<Renderer>> openRenderer(GlContext& context, const AppOptions& options,
                                                const AppPaths& paths, const Scenario& scenario,
-                                               const Simulation& sim);
+                                               const Simulation& sim, bool clear_air = false);
 
 /// Follows the pointer of a window event into `input`, in the pixels of a `width` x `height`
 /// HUD frame stretched over `context`'s drawable.

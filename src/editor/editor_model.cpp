@@ -1,6 +1,7 @@
 #include "rcvsim/editor/editor_model.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -170,6 +171,16 @@ Status copyNamedFiles(const std::string& text, const fs::path& from, const fs::p
   return Ok{};
 }
 
+// a new scenario's name from its file's: "night_breach.toml" is "Night breach"
+std::string titleFromFileName(const std::string& path) {
+  std::string title = fs::path(path).stem().string();
+  std::replace(title.begin(), title.end(), '_', ' ');
+  std::replace(title.begin(), title.end(), '-', ' ');
+  if (title.empty()) return "New exercise";
+  title[0] = char(std::toupper(static_cast<unsigned char>(title[0])));
+  return title;
+}
+
 constexpr const char* kEmptyYard =
     R"(# A new exercise: flat ground, the vehicle and a zone to reach. Edit it in the editor
 # (rcvsim --edit) or by hand; scenarios/REFERENCE.md lists every key.
@@ -195,7 +206,8 @@ zone = { x = 12.0, y = 0.0, radius = 3.0 }
 
 Result<std::string> scenarioFromTemplate(ScenarioTemplate kind, const std::string& source,
                                          const std::string& destination) {
-  if (kind == ScenarioTemplate::EmptyYard) return std::string(kEmptyYard);
+  if (kind == ScenarioTemplate::EmptyYard)
+    return setTomlValue(kEmptyYard, "name", tomlString(titleFromFileName(destination)));
   Result<std::string> text = readFileLimited(source, kMaxFileBytes, "scenario file");
   if (!text) return text.errors();
   const fs::path from = fs::path(source).parent_path();

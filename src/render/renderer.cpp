@@ -52,6 +52,8 @@ std::vector<Error> validate(const RendererSettings& s) {
         "must lie in [16, 4096] px");
   check(s.small_view_far > 1 && std::isfinite(s.small_view_far), "renderer.small_view_far",
         "must be finite and over 1 m");
+  check(s.main_view_far > 1 && std::isfinite(s.main_view_far), "renderer.main_view_far",
+        "must be finite and over 1 m");
   check(s.dust_overdraw >= 0 && std::isfinite(s.dust_overdraw), "renderer.dust_overdraw",
         "must be finite and not negative");
   check(s.views.third_person_offset.allFinite() && s.views.operator_position.allFinite() &&
@@ -179,7 +181,7 @@ ViewCamera Renderer::Impl::cameraFor(int view, const SimSnapshot& snap, int w, i
       free_camera && !small
           ? *free_camera
           : viewPose(view, snap.vehicle.chassis, vehicle.cameras, settings.views, operator_ground);
-  const float far_plane = small ? float(settings.small_view_far) : 400.0f;
+  const float far_plane = float(small ? settings.small_view_far : settings.main_view_far);
   return ViewCamera::look(render::toFloat(pose.eye), render::toFloat(pose.forward),
                           render::toFloat(pose.up), float(pose.fov_deg), float(w) / float(h),
                           float(pose.near_plane), far_plane, h);

@@ -174,7 +174,14 @@ TEST(EditorTemplates, EveryTemplateLoadsWhereItIsSaved) {
   const std::string yard = dir->path() + "/yard.toml";
   Result<std::string> text = scenarioFromTemplate(ScenarioTemplate::EmptyYard, "", yard);
   ASSERT_TRUE(text);
-  EXPECT_TRUE(EditorModel::create(yard, text.value(), kAssets));
+  Result<EditorModel> empty = EditorModel::create(yard, text.value(), kAssets);
+  ASSERT_TRUE(empty) << empty.describeErrors();
+  // named after its file, for the trainee's briefing and the records
+  EXPECT_EQ(empty->scenario().name, "Yard");
+  Result<std::string> named =
+      scenarioFromTemplate(ScenarioTemplate::EmptyYard, "", "night_breach-2.toml");
+  ASSERT_TRUE(named);
+  EXPECT_NE(named->find("name = \"Night breach 2\""), std::string::npos) << named.value();
   // a lane with a heightmap beside it: the copy names the heightmap from its own folder
   const std::string lane = kSource + "/scenarios/proving_ground/side_slope_20.toml";
   const std::string copy = dir->path() + "/lane.toml";

@@ -46,6 +46,7 @@ struct RendererSettings {
   SceneLight light;                  ///< the sun, the sky and the fog
   double terrain_pixel_error = 1.0;  ///< terrain height error allowed on screen (px), sets LOD
   double small_view_far = 80.0;      ///< far plane of the small windows (m); their pixels are big
+  double main_view_far = 400.0;      ///< far plane of the main view (m); the editor looks farther
   /// Dust fragments blended per view, in viewport areas: a denser cloud is drawn with fewer,
   /// more opaque sprites (blending costs about 4 ms per million fragments on llvmpipe); 0 draws
   /// no dust.
