@@ -29,10 +29,6 @@ std::optional<std::pair<std::string, size_t>> entryOf(const std::string& table) 
   return std::pair{table.substr(0, open), size_t(std::stoul(table.substr(open + 1)))};
 }
 
-std::string entryName(const char* array, size_t index) {
-  return std::string(array) + "[" + std::to_string(index) + "]";
-}
-
 }  // namespace
 
 void EditorSession::apply(const EditorAction& action) {
@@ -45,8 +41,7 @@ void EditorSession::apply(const EditorAction& action) {
       break;
     case Kind::EditField:
       editing_ = action.name;
-      typed_ = model_.valueOf(selected_.empty() ? action.name : selected_ + "." + action.name)
-                   .value_or("");
+      typed_ = model_.valueOf(keyPath(selected_, action.name)).value_or("");
       // a string is typed without its quotes; tomlLiteral quotes it again
       if (typed_.size() >= 2 && typed_.front() == '"' && typed_.back() == '"')
         typed_ = typed_.substr(1, typed_.size() - 2);
@@ -61,14 +56,14 @@ void EditorSession::apply(const EditorAction& action) {
       Result<size_t> added =
           model_.addObjective(action.detail, camera_.target.head<2>(), action.target);
       report(added ? Status(Ok{}) : Status(added.errors()), "added a " + action.detail);
-      if (added) select(entryName("objectives", added.value()));
+      if (added) select(entryPath("objectives", added.value()));
       break;
     }
     case Kind::AddCriterion: {
       Result<size_t> added = model_.addCriterion(action.detail);
       report(added ? Status(Ok{}) : Status(added.errors()),
              "added a criterion on " + action.detail);
-      if (added) select(entryName("criteria", added.value()));
+      if (added) select(entryPath("criteria", added.value()));
       break;
     }
     case Kind::RemoveSelected:
@@ -128,7 +123,7 @@ void EditorSession::place(GroundPoint at) {
   if (what == "objective") {
     Result<size_t> added = model_.addObjective(kind, at, placing_target_);
     made = added ? Status(Ok{}) : Status(added.errors());
-    if (added) table = entryName("objectives", added.value());
+    if (added) table = entryPath("objectives", added.value());
   }
   if (what == "station") {
     std::vector<KeyChange> changes = {{"link.station", tomlNumbers({at.x(), at.y(), kMastHeight})}};

@@ -102,6 +102,7 @@ Status EditorSession::rebuildView() {
   Result<std::unique_ptr<Simulation>> made = Simulation::create(model_.scenario().sim);
   if (!made) return made.errors();
   preview_ = std::move(made).value();
+  snapshot_ = preview_->snapshot();
   renderer_.reset();
   Result<std::unique_ptr<Renderer>> built =
       openRenderer(*display_.context, options_, paths_, model_.scenario(), *preview_, true);
@@ -161,7 +162,7 @@ void EditorSession::present() {
   display_.ui->beginFrame(options_.width, options_.height, kFrameMs / 1000.0, pointer_);
   pointerFramed(pointer_);
   last_ui_ = drawEditorUi(view(), options_.width, options_.height);
-  renderer_->render(preview_->snapshot(), hud, display_.ui.get());
+  renderer_->render(snapshot_, hud, display_.ui.get());
   for (const SDL_Event& event : view_events_) handlePointer(event);
   view_events_.clear();
   apply(last_ui_.action);
@@ -270,9 +271,8 @@ void EditorSession::dragTo(ScreenPoint at) {
     dragged_->yaw_deg = snap_ ? kTurnSnapDeg * std::round(yaw / kTurnSnapDeg) : yaw;
   }
   if (drag_ != Drag::Resize) return;
-  const double c = std::cos(dragged_->yaw_deg * kDeg), s = std::sin(dragged_->yaw_deg * kDeg);
   // the handle sits on a corner: the footprint is twice the corner's offset in its own frame
-  GroundPoint extent(2 * std::abs(c * d.x() + s * d.y()), 2 * std::abs(-s * d.x() + c * d.y()));
+  GroundPoint extent = 2 * intoFootprint(*dragged_, *ground).cwiseAbs();
   if (dragged_->round) extent = GroundPoint(2 * d.norm(), 2 * d.norm());
   if (snap_) extent = snapToGrid(extent, grid_m_).cwiseMax(GroundPoint(grid_m_, grid_m_));
   dragged_->extent = extent.cwiseMax(GroundPoint(0.05, 0.05));
@@ -377,7 +377,7 @@ void EditorSession::select(const std::string& table) {
 }
 
 void EditorSession::applyField() {
-  const std::string path = selected_.empty() ? editing_ : selected_ + "." + editing_;
+  const std::string path = keyPath(selected_, editing_);
   const std::optional<std::string> literal =
       typed_.empty() ? std::nullopt : std::optional<std::string>(tomlLiteral(typed_));
   const Status changed = model_.edit("set " + path, {{path, literal}});

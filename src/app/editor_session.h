@@ -92,6 +92,7 @@ class EditorSession : public Session {
   void quit();
   void present();
   EditorView view() const;
+  const std::vector<EditorField>& formFields() const;
   std::vector<EditorOutline> outlines() const;
   std::optional<GroundPoint> groundAt(ScreenPoint pixel) const;
   void frameAll(bool always);
@@ -103,6 +104,14 @@ class EditorSession : public Session {
   Display display_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<Simulation> preview_;  ///< the scenario at its start, for the views and picking
+  SimSnapshot snapshot_;                 ///< what the views draw of it: it stands still
+  /// The form as last read, for the model's revision and the table it was read for.
+  struct Form {
+    uint64_t revision = ~0ull;
+    std::string table;
+    std::vector<EditorField> fields;
+  };
+  mutable Form form_;
   uint64_t built_revision_ = ~0ull;
   EditorCamera camera_;
   EditorCatalogue catalogue_;

@@ -1,5 +1,6 @@
 // What the editor's panels show: the scene's lists, the selected table's form, and the outlines
 // and handles of what is on the ground, projected into the picture.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -15,7 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kDeg = M_PI / 180.0;
 // a round outline's corners
 constexpr int kRingSegments = 32;
 // outlines float this far above the ground so the ground never hides them (m)
@@ -55,12 +55,8 @@ std::vector<GroundPoint> ringOf(const EntityShape& e) {
     }
     return ring;
   }
-  const double c = std::cos(e.yaw_deg * kDeg), s = std::sin(e.yaw_deg * kDeg);
-  for (const auto& [u, v] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
-    const GroundPoint local(0.5 * u * e.extent.x(), 0.5 * v * e.extent.y());
-    ring.push_back(e.centre +
-                   GroundPoint(c * local.x() - s * local.y(), s * local.x() + c * local.y()));
-  }
+  for (const auto& [u, v] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}})
+    ring.push_back(outOfFootprint(e, GroundPoint(0.5 * u * e.extent.x(), 0.5 * v * e.extent.y())));
   return ring;
 }
 
@@ -85,7 +81,6 @@ std::optional<ScreenPoint> EditorSession::screenPointOf(GroundPoint p) const {
 
 std::vector<EditorOutline> EditorSession::outlines() const {
   std::vector<EditorOutline> out;
-  auto project = [&](GroundPoint p) { return screenPointOf(p); };
   const std::optional<EntityShape> selected = selectedShape();
   for (EntityShape e : model_.entities()) {
     const bool is_selected = selected && selected->id == e.id;
@@ -95,7 +90,7 @@ std::vector<EditorOutline> EditorSession::outlines() const {
     o.selected = is_selected;
     o.label = e.label;
     for (const GroundPoint& p : ringOf(e)) {
-      const std::optional<ScreenPoint> s = project(p);
+      const std::optional<ScreenPoint> s = screenPointOf(p);
       if (!s) {
         o.points.clear();
         break;
@@ -103,14 +98,12 @@ std::vector<EditorOutline> EditorSession::outlines() const {
       o.points.insert(o.points.end(), {s->x, s->y});
     }
     if (is_selected && !o.points.empty()) {
-      const double a = e.yaw_deg * kDeg;
-      const GroundPoint heading(std::cos(a), std::sin(a));
+      const GroundPoint front(0.5 * e.extent.x() + kTurnReach, 0);
       if (e.turns)
-        if (auto s = project(e.centre + (0.5 * e.extent.x() + kTurnReach) * heading))
-          o.turn_x = s->x, o.turn_y = s->y;
+        if (auto s = screenPointOf(outOfFootprint(e, front))) o.turn_x = s->x, o.turn_y = s->y;
       if (e.resizes)
-        if (auto s =
-                project(e.round ? e.centre + 0.5 * e.extent.x() * GroundPoint(0, 1) : ringOf(e)[0]))
+        if (auto s = screenPointOf(e.round ? e.centre + 0.5 * e.extent.x() * GroundPoint(0, 1)
+                                           : ringOf(e)[0]))
           o.scale_x = s->x, o.scale_y = s->y;
     }
     out.push_back(std::move(o));
@@ -129,16 +122,16 @@ std::vector<EditorEntry> tablesOf(const Scenario& s) {
   for (size_t i = 0; i < s.sim.objectives.size(); ++i) {
     const Objective& o = s.sim.objectives[i];
     tables.push_back({"objective " + std::to_string(i + 1) + ": " + objectiveKindName(o.kind),
-                      "objectives[" + std::to_string(i) + "]"});
+                      entryPath("objectives", i)});
   }
   for (size_t i = 0; i < s.criteria.size(); ++i)
     tables.push_back(
         {"criterion " + std::to_string(i + 1) + ": " + metricName(s.criteria[i].metric),
-         "criteria[" + std::to_string(i) + "]"});
+         entryPath("criteria", i)});
   for (size_t i = 0; i < s.sim.surfaces.size(); ++i)
-    tables.push_back({"surface " + s.sim.surfaces[i].name, "surfaces[" + std::to_string(i) + "]"});
+    tables.push_back({"surface " + s.sim.surfaces[i].name, entryPath("surfaces", i)});
   for (size_t i = 0; i < s.sim.faults.size(); ++i)
-    tables.push_back({"link fault " + std::to_string(i + 1), "faults[" + std::to_string(i) + "]"});
+    tables.push_back({"link fault " + std::to_string(i + 1), entryPath("faults", i)});
   return tables;
 }
 
@@ -171,6 +164,17 @@ EditorCatalogue editorCatalogue(const AppPaths& paths, std::vector<std::string>&
   return c;
 }
 
+// the selected table's keys and values; read again only when the text or the selection changes,
+// not every frame (each value is found by reading the file's text)
+const std::vector<EditorField>& EditorSession::formFields() const {
+  if (form_.revision == model_.revision() && form_.table == selected_) return form_.fields;
+  form_ = {model_.revision(), selected_, {}};
+  if (selected_ != "-")
+    for (const std::string& key : model_.keysOf(selected_))
+      form_.fields.push_back({key, model_.valueOf(keyPath(selected_, key)).value_or("")});
+  return form_.fields;
+}
+
 EditorView EditorSession::view() const {
   EditorView v;
   v.file = model_.path();
@@ -181,10 +185,7 @@ EditorView EditorSession::view() const {
   for (const EntityShape& e : model_.entities()) v.entities.push_back({e.label, selectionOf(e)});
   v.tables = tablesOf(s);
   v.selected = selected_;
-  if (selected_ != "-")
-    for (const std::string& key : model_.keysOf(selected_))
-      v.fields.push_back(
-          {key, model_.valueOf(selected_.empty() ? key : selected_ + "." + key).value_or("")});
+  v.fields = formFields();
   v.editing = naming_new_ ? "" : editing_;
   v.typed = typed_;
   v.typed_whole = typed_whole_;

@@ -29,10 +29,6 @@ constexpr double kNewLaneLength = 20.0;
 constexpr double kNewSpeedLimit = 1.25;
 constexpr double kNewHold = 3.0;
 
-std::string entryPath(const char* array, size_t index) {
-  return std::string(array) + "[" + std::to_string(index) + "]";
-}
-
 const char* arrayOf(EntityKind kind) {
   switch (kind) {
     case EntityKind::Prop:
@@ -52,11 +48,6 @@ const char* arrayOf(EntityKind kind) {
   return "";
 }
 
-double yawDegOf(const Quat& orientation) {
-  const Vec3 x = orientation * Vec3::UnitX();
-  return std::atan2(x.y(), x.x()) / kDeg;
-}
-
 EntityShape boxShape(EntityId id, std::string table, std::string label, const Pose& pose,
                      const Vec3& size) {
   EntityShape e;
@@ -64,7 +55,7 @@ EntityShape boxShape(EntityId id, std::string table, std::string label, const Po
   e.table = std::move(table);
   e.label = std::move(label);
   e.centre = pose.position.head<2>();
-  e.yaw_deg = yawDegOf(pose.orientation);
+  e.yaw_deg = pose.yaw() / kDeg;
   e.extent = size.head<2>();
   e.height = size.z();
   e.turns = e.resizes = true;
@@ -106,10 +97,8 @@ void addObjectiveZones(const Scenario& s, std::vector<EntityShape>& out) {
 
 // whether a ground point lies in a shape's footprint, `slack` metres around it included
 bool holds(const EntityShape& e, GroundPoint p, double slack) {
-  const GroundPoint d = p - e.centre;
-  if (e.round) return d.norm() <= 0.5 * e.extent.x() + slack;
-  const double c = std::cos(e.yaw_deg * kDeg), s = std::sin(e.yaw_deg * kDeg);
-  const GroundPoint local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  const GroundPoint local = intoFootprint(e, p);
+  if (e.round) return local.norm() <= 0.5 * e.extent.x() + slack;
   return std::abs(local.x()) <= 0.5 * e.extent.x() + slack &&
          std::abs(local.y()) <= 0.5 * e.extent.y() + slack;
 }
@@ -370,6 +359,13 @@ Status EditorModel::resize(EntityId id, GroundPoint extent) {
               {{e->table + ".size", tomlNumbers({extent.x(), extent.y(), e->height})}});
 }
 
+Status EditorModel::append(const std::string& what, const std::string& array,
+                           const std::vector<TomlKeyValue>& keys) {
+  Result<std::string> text = appendTomlEntry(text_, array, keys);
+  if (!text) return text.errors();
+  return commit(what, std::move(text).value());
+}
+
 Result<EntityId> EditorModel::added(EntityKind kind, size_t count_before, const Status& made) {
   if (!made) return made.errors();
   return EntityId{kind, count_before};
@@ -377,34 +373,33 @@ Result<EntityId> EditorModel::added(EntityKind kind, size_t count_before, const 
 
 Result<EntityId> EditorModel::addProp(const std::string& kind, GroundPoint at) {
   const size_t before = scenario_.sim.props.size();
-  Result<std::string> text = appendTomlEntry(text_, "props",
-                                             {{"name", tomlString(freshName(scenario_, kind))},
-                                              {"kind", tomlString(kind)},
-                                              {"x", tomlNumber(at.x())},
-                                              {"y", tomlNumber(at.y())}});
-  if (!text) return text.errors();
-  return added(EntityKind::Prop, before, commit("add a " + kind, std::move(text).value()));
+  return added(EntityKind::Prop, before,
+               append("add a " + kind, "props",
+                      {{"name", tomlString(freshName(scenario_, kind))},
+                       {"kind", tomlString(kind)},
+                       {"x", tomlNumber(at.x())},
+                       {"y", tomlNumber(at.y())}}));
 }
 
 Result<EntityId> EditorModel::addObstacle(const std::string& kind, GroundPoint at) {
   const size_t before = scenario_.sim.world.obstacles.size();
   const Vec3 size = newObstacleSize(kind);
-  Result<std::string> text = appendTomlEntry(text_, "obstacles",
-                                             {{"kind", tomlString(kind)},
-                                              {"x", tomlNumber(at.x())},
-                                              {"y", tomlNumber(at.y())},
-                                              {"size", tomlNumbers(xyz(size))}});
-  if (!text) return text.errors();
-  return added(EntityKind::Obstacle, before, commit("add a " + kind, std::move(text).value()));
+  return added(EntityKind::Obstacle, before,
+               append("add a " + kind, "obstacles",
+                      {{"kind", tomlString(kind)},
+                       {"x", tomlNumber(at.x())},
+                       {"y", tomlNumber(at.y())},
+                       {"size", tomlNumbers(xyz(size))}}));
 }
 
 Result<EntityId> EditorModel::addDebris(GroundPoint at) {
   const size_t before = scenario_.sim.world.debris.size();
-  Result<std::string> text = appendTomlEntry(
-      text_, "debris",
-      {{"count", "100"}, {"x", tomlNumber(at.x())}, {"y", tomlNumber(at.y())}, {"radius", "3.0"}});
-  if (!text) return text.errors();
-  return added(EntityKind::Debris, before, commit("add rubble", std::move(text).value()));
+  return added(EntityKind::Debris, before,
+               append("add rubble", "debris",
+                      {{"count", "100"},
+                       {"x", tomlNumber(at.x())},
+                       {"y", tomlNumber(at.y())},
+                       {"radius", "3.0"}}));
 }
 
 Result<EntityId> EditorModel::addSurface(const std::string& ground, GroundPoint at) {
@@ -413,12 +408,11 @@ Result<EntityId> EditorModel::addSurface(const std::string& ground, GroundPoint 
   for (const SurfaceLayer& layer : scenario_.sim.surfaces) taken.insert(layer.name);
   std::string name = ground;
   for (int n = 2; taken.count(name); ++n) name = ground + "_" + std::to_string(n);
-  Result<std::string> text = appendTomlEntry(
-      text_, "surfaces",
-      {{"name", tomlString(name)}, {"ground", tomlString(ground)}, {"zone", zoneLiteral(at)}});
-  if (!text) return text.errors();
-  return added(EntityKind::SurfaceZone, before,
-               commit("add a " + ground + " surface", std::move(text).value()));
+  return added(
+      EntityKind::SurfaceZone, before,
+      append(
+          "add a " + ground + " surface", "surfaces",
+          {{"name", tomlString(name)}, {"ground", tomlString(ground)}, {"zone", zoneLiteral(at)}}));
 }
 
 Result<size_t> EditorModel::addObjective(const std::string& kind, GroundPoint at,
@@ -444,19 +438,16 @@ Result<size_t> EditorModel::addObjective(const std::string& kind, GroundPoint at
   }
   if (takes_key("speed")) keys.push_back({"speed", tomlNumber(kNewSpeedLimit)});
   if (takes_key("hold_s")) keys.push_back({"hold_s", tomlNumber(kNewHold)});
-  Result<std::string> text = appendTomlEntry(text_, "objectives", keys);
-  if (!text) return text.errors();
-  if (Status made = commit("add a " + kind + " objective", std::move(text).value()); !made)
+  if (Status made = append("add a " + kind + " objective", "objectives", keys); !made)
     return made.errors();
   return before;
 }
 
 Result<size_t> EditorModel::addCriterion(const std::string& metric) {
   const size_t before = scenario_.criteria.size();
-  Result<std::string> text = appendTomlEntry(
-      text_, "criteria", {{"metric", tomlString(metric)}, {"success", "0"}, {"deduction", "10"}});
-  if (!text) return text.errors();
-  if (Status made = commit("add a " + metric + " criterion", std::move(text).value()); !made)
+  if (Status made = append("add a " + metric + " criterion", "criteria",
+                           {{"metric", tomlString(metric)}, {"success", "0"}, {"deduction", "10"}});
+      !made)
     return made.errors();
   return before;
 }
@@ -464,7 +455,7 @@ Result<size_t> EditorModel::addCriterion(const std::string& metric) {
 Status EditorModel::removeEntry(const std::string& array, size_t index) {
   Result<std::string> text = removeTomlEntry(text_, array, index);
   if (!text) return text.errors();
-  return commit("remove " + entryPath(array.c_str(), index), std::move(text).value());
+  return commit("remove " + entryPath(array, index), std::move(text).value());
 }
 
 Status EditorModel::remove(EntityId id) {
@@ -486,8 +477,10 @@ std::vector<std::string> EditorModel::keysOf(const std::string& table) const {
     if (index < scenario_.sim.objectives.size())
       allowed = objectiveKeys(scenario_.sim.objectives[index].kind);
   }
+  // the loader's key list is the same every time; the forms ask for it every frame
+  static const std::vector<std::string> kKeyPaths = scenarioKeyPaths();
   std::vector<std::string> keys;
-  for (const std::string& path : scenarioKeyPaths()) {
+  for (const std::string& path : kKeyPaths) {
     if (path.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string key = path.substr(prefix.size());
     // a table's own keys, its sub-tables' dotted; not an array of tables inside it
@@ -545,6 +538,25 @@ Status EditorModel::saveAs(const std::string& path) {
   }
   scenario_ = std::move(scenario).value();
   return Ok{};
+}
+
+GroundPoint intoFootprint(const EntityShape& shape, GroundPoint world) {
+  const GroundPoint d = world - shape.centre;
+  const double c = std::cos(shape.yaw_deg * kDeg), s = std::sin(shape.yaw_deg * kDeg);
+  return GroundPoint(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+}
+
+GroundPoint outOfFootprint(const EntityShape& shape, GroundPoint local) {
+  const double c = std::cos(shape.yaw_deg * kDeg), s = std::sin(shape.yaw_deg * kDeg);
+  return shape.centre + GroundPoint(c * local.x() - s * local.y(), s * local.x() + c * local.y());
+}
+
+std::string entryPath(const std::string& array, size_t index) {
+  return array + "[" + std::to_string(index) + "]";
+}
+
+std::string keyPath(const std::string& table, const std::string& key) {
+  return table.empty() ? key : table + "." + key;
 }
 
 GroundPoint snapToGrid(GroundPoint point, double grid) {

@@ -186,6 +186,12 @@ std::string insertedLine(const std::string& text, const LineIndex& lines, int af
   return spliced(text, at, at, (needs_newline ? "\n" : "") + line + "\n");
 }
 
+// `block` at the end of the text, a blank line before it
+std::string withBlockAtEnd(const std::string& text, const std::string& block) {
+  const bool needs_newline = !text.empty() && text.back() != '\n';
+  return text + (needs_newline ? "\n\n" : "\n") + block;
+}
+
 // a key added to a table that has none of that name
 std::string withKey(const std::string& text, const LineIndex& lines, const toml::table& table,
                     bool root, const std::string& key, std::string_view literal) {
@@ -323,10 +329,9 @@ Result<std::string> setTomlValue(const std::string& text, std::string_view path,
   const bool root = found->parent == &parsed.value();
   if (root && first_missing + 1 < steps.size()) {
     // a new top-level table: a [header] at the end, as a person would write it
-    const bool needs_newline = !text.empty() && text.back() != '\n';
-    return text + (needs_newline ? "\n\n[" : "\n[") + bareOrQuoted(steps[first_missing].key) +
-           "]\n" + bareOrQuoted(steps[first_missing + 1].key) + " = " + wrapped(first_missing + 1) +
-           "\n";
+    return withBlockAtEnd(text, "[" + bareOrQuoted(steps[first_missing].key) + "]\n" +
+                                    bareOrQuoted(steps[first_missing + 1].key) + " = " +
+                                    wrapped(first_missing + 1) + "\n");
   }
   return withKey(text, lines, *found->parent, root, steps[first_missing].key,
                  wrapped(first_missing));
@@ -361,10 +366,7 @@ Result<std::string> appendTomlEntry(const std::string& text, std::string_view ar
   std::string block = "[[" + std::string(array) + "]]\n";
   for (const auto& [key, value] : keys) block += bareOrQuoted(key) + " = " + value + "\n";
   const toml::node* existing = parsed->get(array);
-  if (!existing) {
-    const bool needs_newline = !text.empty() && text.back() != '\n';
-    return text + (needs_newline ? "\n\n" : "\n") + block;
-  }
+  if (!existing) return withBlockAtEnd(text, block);
   if (!headerArray(*existing))
     return Error{"", int(existing->source().begin.line), int(existing->source().begin.column),
                  std::string(array),

@@ -22,6 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::chord;
 using test::click;
+using test::frames;
+using test::framesUntil;
 using test::tap;
 using test::type;
 
@@ -54,10 +56,6 @@ std::unique_ptr<EditorSession> openEditor(const fs::path& file) {
   auto made = EditorSession::create(editorOptions(file), findAppPaths());
   EXPECT_TRUE(made) << made.describeErrors();
   return made ? std::move(made).value() : nullptr;
-}
-
-void frames(EditorSession& s, int n) {
-  for (int i = 0; i < n; ++i) ASSERT_TRUE(s.frame());
 }
 
 // a click at a ground point, where the editor's camera shows it now
@@ -180,12 +178,6 @@ TEST(EditorWindow, APropDraggedMovesAndCtrlZPutsItBack) {
 namespace rcvsim {
 namespace {
 
-// frames until `done`, or false after `seconds`
-template <typename Done>
-bool framesUntil(EditorSession& s, Done done, double seconds) {
-  return test::framesUntil(s, done, seconds);
-}
-
 TEST(EditorWindow, F5DrivesTheScenarioInTheWindowAndComesBackWhereTheEditorWas) {
   const fs::path file = freshFolder("rcvsim_editor_drive") / "yard.toml";
   std::unique_ptr<EditorSession> s = openEditor(file);
@@ -287,15 +279,15 @@ TEST(EditorWindow, TheLauncherOpensTheEditorAndTheEditorGivesTheWindowBack) {
   tap(SDL_SCANCODE_UP);
   ASSERT_TRUE(l.frame());
   tap(SDL_SCANCODE_RETURN);
-  ASSERT_TRUE(test::framesUntil(
+  ASSERT_TRUE(framesUntil(
       l, [&] { return l.ui().screen() == LauncherUi::Screen::EditScenario; }, 5));
   tap(SDL_SCANCODE_RETURN);  // the first scenario listed
-  ASSERT_TRUE(test::framesUntil(
+  ASSERT_TRUE(framesUntil(
       l, [&] { return l.editor() != nullptr; }, 10));
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(l.frame());
   EXPECT_FALSE(l.editor()->model().dirty());
   chord(SDL_SCANCODE_Q, KMOD_LCTRL);
-  ASSERT_TRUE(test::framesUntil(
+  ASSERT_TRUE(framesUntil(
       l, [&] { return l.editor() == nullptr; }, 10));
   ASSERT_TRUE(l.frame());
   EXPECT_EQ(l.ui().screen(), LauncherUi::Screen::SignIn);

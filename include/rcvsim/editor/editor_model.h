@@ -12,6 +12,7 @@
 
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
+#include "rcvsim/editor/toml_text.h"
 #include "rcvsim/scenario/scenario.h"
 
 namespace rcvsim {
@@ -154,6 +155,8 @@ class EditorModel {
   Result<Scenario> read(const std::string& text) const;
   Status commit(const std::string& what, std::string text);
   bool travel(std::vector<Step>& from, std::vector<Step>& to);
+  Status append(const std::string& what, const std::string& array,
+                const std::vector<TomlKeyValue>& keys);
   Result<EntityId> added(EntityKind kind, size_t count_before, const Status& made);
 
   std::string path_;
@@ -168,5 +171,13 @@ class EditorModel {
 
 /// The nearest multiple of `grid` (m) in x and y; a grid of 0 leaves the point as it is.
 GroundPoint snapToGrid(GroundPoint point, double grid);
+/// A ground point in an entity's own frame: from its centre, x along its heading.
+GroundPoint intoFootprint(const EntityShape& shape, GroundPoint world);
+/// A point of an entity's own frame on the ground.
+GroundPoint outOfFootprint(const EntityShape& shape, GroundPoint local);
+/// The key path of an entry of an array of tables: "props[2]".
+std::string entryPath(const std::string& array, size_t index);
+/// The key path of a table's key: "props[2].x"; the top level's ("") is the key itself.
+std::string keyPath(const std::string& table, const std::string& key);
 
 }  // namespace rcvsim
