@@ -81,11 +81,12 @@ void Attempt::interrupt(Interruption how) {
   if (interruption_ == Interruption::None && result() == RunState::Running) interruption_ = how;
 }
 
-// the expert's path is a replay of its recording: worked out again only when the run moved on
+// the expert's path is read from its recording (or replayed): worked out again only when the run
+// moved on
 const Assessment& Attempt::assessment() const {
   if (!assessment_ || assessed_at_ != sim_->stepCount()) {
     const std::optional<ExpertPath> expert =
-        plan_.expert_time_s > 0 ? replayExpert(*plan_.scenario) : std::nullopt;
+        plan_.expert_time_s > 0 ? expertPath(*plan_.scenario) : std::nullopt;
     assessment_ = assessor_->assess(*sim_, expert ? &*expert : nullptr);
     assessed_at_ = sim_->stepCount();
   }
@@ -95,6 +96,8 @@ const Assessment& Attempt::assessment() const {
 Recording Attempt::recording() const {
   Recording r = recording_;
   r.final_hash = sim_->stateHash();
+  const RunSeries& samples = assessor_->series();
+  for (size_t i = 0; i < samples.x.size(); ++i) r.path.emplace_back(samples.x[i], samples.y[i]);
   return r;
 }
 

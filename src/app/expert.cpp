@@ -60,7 +60,7 @@ std::optional<Expert> expertRecording(const Scenario& scenario) {
   return std::nullopt;
 }
 
-std::optional<ExpertPath> replayExpertOnce(const Scenario& scenario, const Expert& expert);
+std::optional<ExpertPath> expertPathOnce(const Scenario& scenario, const Expert& expert);
 
 }  // namespace
 
@@ -77,20 +77,25 @@ double expertTime(const Scenario& scenario) {
   return expert ? double(expert->recording.frame_count) / expert->recording.step_hz : 0.0;
 }
 
-std::optional<ExpertPath> replayExpert(const Scenario& scenario) {
+std::optional<ExpertPath> expertPath(const Scenario& scenario) {
   // `rcvsim score` assesses many runs of one scenario in a process: replay its expert once
   static std::map<std::string, std::optional<ExpertPath>> replayed;
   const std::optional<Expert> expert = expertRecording(scenario);
   if (!expert) return std::nullopt;
   const std::string key = expert->path + '\n' + scenario.source_text;
   if (const auto known = replayed.find(key); known != replayed.end()) return known->second;
-  return replayed[key] = replayExpertOnce(scenario, *expert);
+  return replayed[key] = expertPathOnce(scenario, *expert);
 }
 
 namespace {
 
-std::optional<ExpertPath> replayExpertOnce(const Scenario& scenario, const Expert& expert) {
+std::optional<ExpertPath> expertPathOnce(const Scenario& scenario, const Expert& expert) {
   const Recording& recording = expert.recording;
+  // A recording keeps its path: replaying the expert took as long as the run being scored, and
+  // the end screen waited for it (rubble_field: 2.4 s on this machine).
+  if (!recording.path.empty())
+    return ExpertPath{expert.path, double(recording.frame_count) / recording.step_hz,
+                      recording.path};
   SimulationDef def = scenario.sim;
   def.seed = recording.seed;
   def.step_hz = recording.step_hz;

@@ -18,8 +18,9 @@ std::string scenarioFileName(const Scenario& scenario);
 /// beside the scenario; for a scenario a recording carried (whose folder is the recording's own)
 /// also among the shipped scenarios' experts, where it is used only if it is of this scenario.
 double expertTime(const Scenario& scenario);
-/// The expert's path: its recording replayed on the scenario, the chassis sampled as an
-/// Assessor samples; none when expertTime is 0.
-std::optional<ExpertPath> replayExpert(const Scenario& scenario);
+/// The expert's path: as its recording keeps it, or, in a recording without one, the recording
+/// replayed on the scenario with the chassis sampled as an Assessor samples; none when
+/// expertTime is 0.
+std::optional<ExpertPath> expertPath(const Scenario& scenario);
 
 }  // namespace rcvsim

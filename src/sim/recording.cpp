@@ -11,6 +11,7 @@
 #include "rcvsim/core/files.h"
 #include "rcvsim/core/hash.h"
 #include "rcvsim/core/quote.h"
+#include "rcvsim/sim/assessment.h"
 
 namespace rcvsim {
 
@@ -19,6 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::string_view kMagic = "rcvsim-recording 2";
+// farthest a path's sample may lie from the origin: no terrain is wider (m)
+constexpr double kFarthestPathPoint = 1e6;
 // step rates the simulation accepts (validateSimulationDef)
 constexpr double kMinStepHz = 30, kMaxStepHz = 2000;
 // the header's lines are in a fixed order: the magic, seed, step_hz, frames, scenario, folder
@@ -347,6 +350,22 @@ Status parseWords(Cursor& in, std::string_view line, bool note, Recording& r,
   return keepCommand(in, field, step, std::move(text), r, limits);
 }
 
+// "path x y": a sample of the chassis' path, at most one per sampling interval of the frames
+Status parsePathPoint(Cursor& in, std::string_view line, Recording& r) {
+  Eigen::Vector2d p;
+  if (!parseFields(fieldsOf(line), 1, &p.x(), &p.y()) || !p.allFinite() ||
+      p.cwiseAbs().maxCoeff() > kFarthestPathPoint)
+    return in.fail("path", "expected \"path x y\", two finite numbers within " +
+                               std::to_string(int(kFarthestPathPoint)) + " m");
+  const double samples = double(r.frame_count) / (r.step_hz * RunSeries{}.dt_s) + 1;
+  if (double(r.path.size()) >= samples)
+    return in.fail("path", "more samples than " + std::to_string(r.frame_count) +
+                               " frames give at one each " + std::to_string(RunSeries{}.dt_s) +
+                               " s");
+  r.path.push_back(p);
+  return Ok{};
+}
+
 // Allocates the frames and the link commands once, at the size the body's lines ask for (a
 // control frame's line starts with its step, a link command's with "link" or "fault"): a vector
 // grown by doubling would hold up to twice that, and three times while it moves.
@@ -354,7 +373,7 @@ void reserveEntries(std::string_view body, Recording& r, const RecordingLimits& 
   size_t frames = 0, commands = 0;
   for (size_t at = 0; at < body.size();) {
     frames += body[at] >= '0' && body[at] <= '9';
-    commands += body[at] >= 'a' && body[at] <= 'z';
+    commands += body[at] >= 'a' && body[at] <= 'z' && !body.substr(at).starts_with("path ");
     const size_t end = body.find('\n', at);
     if (end == std::string_view::npos) break;
     at = end + 1;
@@ -407,6 +426,13 @@ std::string formatRecording(const Recording& r) {
   if (!r.commands.empty())
     body += "# the instructor's commands (link, fault, vfault, weather, order, message, note)\n";
   for (const RecordedCommand& c : r.commands) body += formatCommand(c);
+  if (!r.path.empty()) body += "# the chassis' path: x y (m), a line per sample\n";
+  for (const Eigen::Vector2d& p : r.path) {
+    // a tenth of a millimetre, far finer than a path is compared at, for 20 bytes a sample
+    char line[64];
+    std::snprintf(line, sizeof line, "path %.4f %.4f\n", p.x(), p.y());
+    body += line;
+  }
   body += "end " + hashToHex(r.final_hash) + " " + hashToHex(checksum(body)) + "\n";
   return body;
 }
@@ -460,6 +486,8 @@ Result<Recording> parseRecording(const std::string& text, const std::string& nam
                           : line.starts_with("order ")   ? parseOrder(in, line, r, limits)
                           : line.starts_with("message ") ? parseWords(in, line, false, r, limits)
                           : line.starts_with("note ")    ? parseWords(in, line, true, r, limits)
+                          : line.starts_with("path ")    ? parsePathPoint(in, line, r)
+                          : !r.path.empty()              ? in.fail("path", "a line after the path")
                           : !r.commands.empty()
                               ? in.fail("frame", "a control frame after the instructor's commands")
                               : parseChange(in, line, r);

@@ -3,7 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(rcvsim_app_tests options_test.cpp app_run_test.cpp outputs_test.cpp score_test.cpp report_page_test.cpp
                                 review_test.cpp hostile_input_test.cpp one_verdict_test.cpp records_app_test.cpp
                                 launcher_settings_test.cpp station_session_test.cpp pointer_test.cpp
-                                editor_app_test.cpp)
+                                editor_app_test.cpp expert_test.cpp)
 pkg_check_modules(HTTPLIB_APP_TESTS REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(rcvsim_app_tests PRIVATE rcvsim_app GTest::gtest_main rcvsim_warnings
                                                nlohmann_json::nlohmann_json

@@ -367,5 +367,35 @@ TEST(Autopilot, BadScriptNamesLineAndField) {
   EXPECT_EQ(script.errors()[1].field, "command[1].steering");
 }
 
+TEST(Recording, KeepsTheChassisPathToATenthOfAMillimetre) {
+  Recording original = sample();
+  original.path = {{0.0, 0.0}, {1.23456, -7.5}, {12.0001, 3.99996}};
+  Result<Recording> parsed = parseRecording(formatRecording(original), "mem.rec");
+  ASSERT_TRUE(parsed.ok()) << parsed.describeErrors();
+  ASSERT_EQ(parsed->path.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_LT((parsed->path[i] - original.path[i]).norm(), 1e-4) << i;
+}
+
+// a recording with one path sample, that sample's line rewritten by hand
+std::string withPathLine(const std::string& line) {
+  Recording r = sample();
+  r.path = {{1, 2}};
+  return edited(formatRecording(r), "path 1.0000 2.0000\n", line + "\n");
+}
+
+TEST(Recording, ABadPathSampleIsAnErrorAtItsLine) {
+  for (const std::string line : {"path 1", "path nan 2", "path 1 2e9", "path 1 2 3"}) {
+    Result<Recording> parsed = parseRecording(withPathLine(line), "path.rec");
+    ASSERT_FALSE(parsed.ok()) << line;
+    EXPECT_EQ(parsed.errors()[0].field, "path") << line;
+    EXPECT_GT(parsed.errors()[0].line, 5) << line;
+  }
+  Recording r = sample();
+  r.path.assign(size_t(double(r.frame_count) / (r.step_hz * 0.1)) + 5, {1, 2});
+  Result<Recording> crowded = parseRecording(formatRecording(r), "crowded.rec");
+  ASSERT_FALSE(crowded.ok());
+  EXPECT_NE(crowded.errors()[0].message.find("more samples than"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rcvsim

@@ -102,6 +102,8 @@ class Assessor {
   void observe(const Simulation& sim, const ControlFrame& control, int view);
   /// The criterion whose abort value the run reached, if any: the run should end.
   const CriterionDef* aborted() const { return aborted_; }
+  /// The samples taken so far.
+  const RunSeries& series() const { return series_; }
   /// The assessment so far, with the objectives as `sim` has them now, against the expert's
   /// path when given.
   Assessment assess(const Simulation& sim, const ExpertPath* expert = nullptr) const;

@@ -9,6 +9,7 @@
 
 #include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/instructor.h"
+#include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
 #include "rcvsim/sim/autopilot.h"
 
@@ -41,7 +42,10 @@ struct Recording {
   std::string vehicle_text;               ///< the vehicle file the run used, as it was
   std::vector<ControlChange> changes;     ///< the control stream, one entry per change
   std::vector<RecordedCommand> commands;  ///< the instructor's commands, in order
-  uint64_t final_hash = 0;                ///< state hash after the last step
+  /// The chassis on the ground (x, y in m), sampled as the assessment samples it (RunSeries):
+  /// a report compares a trainee's path with an expert's from these, without replaying it.
+  std::vector<Eigen::Vector2d> path;
+  uint64_t final_hash = 0;  ///< state hash after the last step
 
   /// Adds the next step's frame (stored only where it differs from the last or has buttons).
   void append(const ControlFrame& frame);
