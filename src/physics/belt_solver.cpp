@@ -69,6 +69,13 @@ btScalar BeltSolver::solveGroup(btCollisionObject** bodies, int body_count,
 void BeltSolver::driveBelts(btPersistentManifold** manifolds, int manifold_count, double dt) {
   forEachBeltPoint(
       belts_, manifolds, manifold_count, [dt](Belt& belt, btManifoldPoint& point, double side) {
+        // the rubber's give: the solver turns it into the row's softness and its correction of
+        // the depth, so a wheel meeting an edge is stopped over a few steps, not one
+        if (belt.contact_stiffness > 0) {
+          point.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+          point.m_combinedContactStiffness1 = belt.contact_stiffness;
+          point.m_combinedContactDamping1 = belt.contact_damping;
+        }
         // Bullet's normal points into body 0; `side` turns it into the belt's body
         const btVector3 normal = side * point.m_normalWorldOnB;
         btVector3 along = (belt.body->getWorldTransform().getBasis() * belt.axle).cross(normal);

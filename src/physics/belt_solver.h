@@ -15,8 +15,10 @@ struct Belt {
   uint32_t child_mask = 0;                  ///< the compound children it runs over
   btVector3 axle{0, 1, 0};                  ///< in the body's frame, a unit vector
   double lateral_friction_scale = 1.0;      ///< friction along the axle, as a share
-  double speed = 0.0;                       ///< surface speed for the next step (m/s)
-  double max_force = 0.0;                   ///< the most it pushes with in all (N)
+  double contact_stiffness = 0.0;  ///< of each contact (N/m); 0: as rigid as the solver makes it
+  double contact_damping = 0.0;    ///< of each contact (N s/m), with a stiffness
+  double speed = 0.0;              ///< surface speed for the next step (m/s)
+  double max_force = 0.0;          ///< the most it pushes with in all (N)
   double grip = 0.0;  ///< its contacts' friction times their normal impulse (N s), held a little
   double load = 0.0;  ///< its contacts' normal impulse, last step (N s)
 };

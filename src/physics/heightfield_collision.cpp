@@ -166,10 +166,11 @@ struct CornerTriangles : btTriangleCallback {
   btScalar margins = 0;                             ///< the hull's and the triangles' margins
   btScalar field_margin = 0;                        ///< the triangles' margin
   btScalar reach = 0;                               ///< farthest contact kept, beyond the margins
-  btVector3 first_normal{0, 0, 0};                  ///< the first triangle's
+  std::vector<btVector3>* normals = nullptr;        ///< the triangles' so far, each once
   bool folded = false;  ///< two triangles under the hull differ by more than kFlatEnough
 
   void processTriangle(btVector3* t, int part, int index) override {
+    if (folded) return;
     btVector3 normal = (t[1] - t[0]).cross(t[2] - t[0]);
     // a triangle seen edge on from above has no corner above it, and folds the ground
     if (std::abs(normal.z()) < SIMD_EPSILON) {
@@ -178,11 +179,17 @@ struct CornerTriangles : btTriangleCallback {
     }
     if (normal.z() < 0) normal = -normal;
     normal.normalize();
-    if (first_normal.isZero())
-      first_normal = normal;
-    else
-      folded |= normal.dot(first_normal) < kFlatEnough;
-    if (folded) return;
+    // against every triangle so far, not the first alone: two 0.8 degrees off the first on
+    // opposite sides fold by 1.6. The list stays short: flat ground gives one normal, and the
+    // range under a hull no wider than three cells holds some fifty triangles at most.
+    for (const btVector3& other : *normals) {
+      if (normal.dot(other) < kFlatEnough) {
+        folded = true;
+        return;
+      }
+    }
+    if (std::find(normals->begin(), normals->end(), normal) == normals->end())
+      normals->push_back(normal);
     // twice the triangle's area seen from above, signed: its corners' weights divide by it
     const btVector3 e1 = t[1] - t[0], e2 = t[2] - t[0];
     const btScalar inverse_area = 1 / (e1.x() * e2.y() - e2.x() * e1.y());
@@ -315,9 +322,10 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
     const auto* field =
         static_cast<const btHeightfieldTerrainShape*>(field_wrap->getCollisionShape());
     // scratch lists for every piece: the pool's element has no room for them
-    thread_local std::vector<btVector3> corners;
+    thread_local std::vector<btVector3> corners, normals;
     thread_local std::vector<CornerTriangles::Contact> contacts;
     corners.clear();
+    normals.clear();
     contacts.clear();
     for (int i = 0; i < hull.getNumVertices(); ++i) {
       btVector3 corner;
@@ -327,6 +335,7 @@ class ConvexHeightfieldAlgorithm : public btActivatingCollisionAlgorithm {
     CornerTriangles triangles;
     triangles.corners = &corners;
     triangles.contacts = &contacts;
+    triangles.normals = &normals;
     triangles.field_margin = field->getMargin();
     triangles.margins = convex.getMargin() + triangles.field_margin;
     triangles.reach = triangles_.m_manifoldPtr->getContactBreakingThreshold() +

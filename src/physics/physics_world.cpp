@@ -95,16 +95,19 @@ bool finiteSettings(const PhysicsSettings& s) {
 PhysicsWorld::Impl::Impl(const PhysicsSettings& s) : settings(s) {
   RCVSIM_ASSERT(finiteSettings(s), "physics settings must be finite, with 1..1000 iterations");
   gContactAddedCallback = onContactAdded;
-  dispatcher.registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, TERRAIN_SHAPE_PROXYTYPE,
-                                         &sphere_heightfield);
-  dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE,
-                                         &heightfield_sphere);
-  for (int convex : {BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE}) {
-    dispatcher.registerCollisionCreateFunc(convex, TERRAIN_SHAPE_PROXYTYPE, &convex_heightfield);
-    dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, convex, &heightfield_convex);
+  // left out, every pair takes Bullet's own algorithm (tests/physics/custom_collision_test.cpp)
+  if (s.custom_collision) {
+    dispatcher.registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, TERRAIN_SHAPE_PROXYTYPE,
+                                           &sphere_heightfield);
+    dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, SPHERE_SHAPE_PROXYTYPE,
+                                           &heightfield_sphere);
+    for (int convex : {BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE}) {
+      dispatcher.registerCollisionCreateFunc(convex, TERRAIN_SHAPE_PROXYTYPE, &convex_heightfield);
+      dispatcher.registerCollisionCreateFunc(TERRAIN_SHAPE_PROXYTYPE, convex, &heightfield_convex);
+    }
+    dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                           &hull_pair);
   }
-  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
-                                         &hull_pair);
   world.setGravity(toBt(s.gravity));
   btContactSolverInfo& solver_info = world.getSolverInfo();
   solver_info.m_numIterations = s.solver_iterations;
@@ -420,11 +423,16 @@ BeltId PhysicsWorld::createBelt(const BeltDef& def) {
   RCVSIM_ASSERT(def.axle.allFinite() && def.axle.norm() > 0, "a belt needs an axle");
   RCVSIM_ASSERT(std::isfinite(def.lateral_friction_scale) && def.lateral_friction_scale >= 0,
                 "a belt's lateral friction scale must be finite, not negative");
+  RCVSIM_ASSERT(std::isfinite(def.contact_stiffness) && def.contact_stiffness >= 0 &&
+                    std::isfinite(def.contact_damping) && def.contact_damping >= 0,
+                "a belt's contact stiffness and damping must be finite, not negative");
   Belt belt;
   belt.body = body;
   belt.child_mask = def.child_mask & 0x7fffffffu;
   belt.axle = toBt(def.axle.normalized());
   belt.lateral_friction_scale = def.lateral_friction_scale;
+  belt.contact_stiffness = def.contact_stiffness;
+  belt.contact_damping = def.contact_damping;
   const BeltId id{uint32_t(impl_->belts.size())};
   impl_->belts.push_back(belt);
   impl_->material(def.body).belts.push_back(id.index);
@@ -531,9 +539,12 @@ std::vector<ContactPoint> PhysicsWorld::contactPoints(BodyId id) const {
     const BodyId other = impl_->idOf(first ? manifold->getBody1() : manifold->getBody0());
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold->getContactPoint(p);
+      // Bullet's normal points from body 1 to body 0: it pushes body 0 along it
+      const btVector3 normal = first ? point.m_normalWorldOnB : -point.m_normalWorldOnB;
       out.push_back({other, first ? point.m_index0 : point.m_index1, point.m_combinedFriction,
                      point.getAppliedImpulse(),
-                     fromBt(first ? point.getPositionWorldOnA() : point.getPositionWorldOnB())});
+                     fromBt(first ? point.getPositionWorldOnA() : point.getPositionWorldOnB()),
+                     fromBt(normal), point.getDistance()});
     }
   }
   return out;

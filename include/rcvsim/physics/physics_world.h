@@ -63,11 +63,13 @@ struct ContactImpulse {
 
 /// One contact point of a body with another, as the solver last saw it.
 struct ContactPoint {
-  BodyId other;               ///< the body on the other side
-  int child = -1;             ///< the body's compound child at the point, -1 when not compound
-  double friction = 0.0;      ///< combined friction the solver used
-  double impulse = 0.0;       ///< normal impulse of the last step (N s)
-  Vec3 point = Vec3::Zero();  ///< on the body's surface (world)
+  BodyId other;                 ///< the body on the other side
+  int child = -1;               ///< the body's compound child at the point, -1 when not compound
+  double friction = 0.0;        ///< combined friction the solver used
+  double impulse = 0.0;         ///< normal impulse of the last step (N s)
+  Vec3 point = Vec3::Zero();    ///< on the body's surface (world)
+  Vec3 normal = Vec3::UnitZ();  ///< out of the other body: the way the contact pushes this one
+  double distance = 0.0;        ///< between the two surfaces along the normal (m); < 0: overlap
 };
 
 /// Handle to a rope (a maximum-distance constraint between two anchors).
@@ -110,6 +112,8 @@ struct BeltDef {
   uint32_t child_mask = 0;              ///< its children the belt runs over (bit i: child i < 31)
   Vec3 axle = Vec3::UnitY();            ///< in the body's frame
   double lateral_friction_scale = 1.0;  ///< friction along the axle as a share of the belt's
+  double contact_stiffness = 0.0;       ///< of each of its contacts (N/m); 0: rigid
+  double contact_damping = 0.0;         ///< of each of its contacts (N s/m), with a stiffness
 };
 
 /// A rope's state after a step.
@@ -129,6 +133,8 @@ struct PhysicsSettings {
   bool two_friction_directions = false;
   /// A seeded random constraint order each iteration (deterministic; removes order bias).
   bool randomize_constraint_order = false;
+  /// rcvsim's faster ground and hull-pair collision algorithms; false: Bullet's, to check them.
+  bool custom_collision = true;
 };
 
 /// A dynamics world owning every shape, body and constraint in it.
