@@ -1,18 +1,20 @@
 // The rig follows the paper's section III. Choices below were measured with `rcvsim-bench rig`
 // (pivot rate, straight-line drift, step and bar crossing, step time); see that tool's table.
 //
-// - Drive (DriveMode::Belt, the default): the wheel spheres are children of the chassis' compound
-//   and a belt per track runs over them (PhysicsWorld::createBelt): each contact's friction
-//   drives the chassis at the track's commanded speed along the belt, the track's force shared
-//   among its contacts by their grip, as a track's belt pushes where it is loaded. It holds the
-//   vehicle still at zero throttle like a hydrostatic drive. One rigid body carries the vehicle,
-//   so the solver has its contacts' rows and no joints.
+// - Drive (DriveMode::Belt, the default): the wheel spheres and the guards (the tracks' lower
+//   runs) are children of the chassis' compound and a belt per track runs over them
+//   (PhysicsWorld::createBelt): each contact's friction drives the chassis along the belt towards
+//   the speed the governor holds, with up to the pull the engine's torque gives the track
+//   (TrackedVehicleSettings::trackDrives), shared among its contacts by their grip, as a track's
+//   belt pushes where it is loaded. One rigid body carries the vehicle, so the solver has its
+//   contacts' rows and no joints. The contacts give as the track's rubber does
+//   (track_stiffness): rigid, the chassis took 151 m/s^2 in one step over a 10 cm step.
 // - DriveMode::HingeMotor, the paper's rig, kept for comparison: each wheel its own body on a
-//   hinge with a velocity motor and a share of the track's torque. Its 16 hinges are two thirds
-//   of the solver's rows, and at a 125:1 chassis-to-wheel mass ratio five Gauss-Seidel
-//   iterations leave a drift: it slid 0.36 m across a 10 degree slope with the handbrake on,
-//   where the belts stand on 15 degrees (their friction across holds 16), and crept downhill
-//   without it (rcvsim-bench proving-ground, --compare; docs/physics.md's tables).
+//   hinge whose motor takes a share of the track's torque, and frictionless cuboid guards. Its
+//   16 hinges are two thirds of the solver's rows, and at a 125:1 chassis-to-wheel mass ratio
+//   five Gauss-Seidel iterations leave a drift: it slid 0.36 m across a 10 degree slope with the
+//   handbrake on, where the belts stand on 15 degrees (their friction across holds 16), and crept
+//   downhill without it (rcvsim-bench proving-ground, --compare; docs/physics.md's tables).
 // - Figures (rcvsim-bench rig, defaults): 10 m straight drifts under 1 mm; a 90 degree pivot
 //   takes 1.6 s at up to 69 deg/s with the centre of mass moving 10 cm; half steering at full
 //   throttle turns at 17 deg/s; the 20 cm step takes 3.5 s, the bar field 5.0 s; 18 us a step
@@ -37,8 +39,6 @@ namespace {
 // the tanh width of the rolling resistance: smooth through zero, so it neither chatters nor
 // pushes a vehicle at rest (m/s)
 constexpr double kRollingSmoothing = 0.05;
-// slip (m/s) at which a guard's pull reaches the track's full friction: a smooth Coulomb law
-constexpr double kGuardSlipSpeed = 0.05;
 // The share of a track's drive force its wheels split evenly; the rest goes to each wheel by the
 // load it carried in the last step (its contacts' push along the chassis' up). A track's belt
 // carries the sprocket's pull to where the vehicle's weight presses it onto the ground, so the
@@ -66,16 +66,6 @@ PhysicsSettings rigPhysicsSettings(const TrackedVehicleSettings& settings) {
   return physics;
 }
 
-std::array<double, 2> trackSpeedTargets(const TrackedVehicleSettings& settings,
-                                        const ControlFrame& control) {
-  if (control.handbrake) return {0.0, 0.0};
-  const double top = settings.gear_max_speed[control.gear == Gear::Low ? 1 : 0];
-  const double throttle = std::clamp<double>(control.throttle, -1, 1);
-  const double steering = settings.steering_gain * std::clamp<double>(control.steering, -1, 1);
-  return {top * std::clamp(throttle + steering, -1.0, 1.0),
-          top * std::clamp(throttle - steering, -1.0, 1.0)};
-}
-
 Result<std::unique_ptr<TrackedVehicle>> TrackedVehicle::create(
     PhysicsWorld& physics, const TrackedVehicleSettings& settings, const Pose& spawn,
     const FittedTools& tools) {
@@ -101,7 +91,10 @@ Result<std::unique_ptr<TrackedVehicle>> TrackedVehicle::create(
       belt.body = vehicle->chassis();
       for (const Wheel& wheel : vehicle->wheels_)
         if (wheel.side == side) belt.child_mask |= 1u << wheel.child;
+      if (s.guard) belt.child_mask |= 1u << vehicle->guard_child_[int(side)];
       belt.lateral_friction_scale = s.lateral_friction_scale;
+      belt.contact_stiffness = s.track_stiffness;
+      belt.contact_damping = s.track_damping;
       vehicle->belts_[int(side)] = physics.createBelt(belt);
     }
   } else {
@@ -133,13 +126,22 @@ ShapeInfo TrackedVehicle::chassisShape(const FittedTools& tools) {
   add(std::move(hull), Vec3::Zero());
 
   if (s.guard) {
-    // one convex guard per track: flat just above the contact line between the road wheels,
-    // rising along the track line to the raised idlers so it can slide onto obstacles
+    // One guard per track. With belts it is the track's lower run: flat just above the contact
+    // line between the road wheels, rising along the track line to the raised idlers, and a
+    // part of its track's belt, so that where it carries the vehicle (over a crest, on a bar) it
+    // pulls with its share of the track's drive, as the track's own lower run would. With hinged
+    // wheels it is the paper's frictionless cuboid between the end road wheels.
     const double first_x = 0.5 * s.contactLength(), idler_x = first_x + s.idler_offset;
     const double c = s.guard->clearance, lift = s.idler_lift + c, top = lift + s.guard->height;
     const double half_width = 0.45 * s.track_width;
-    const double profile[][2] = {{-idler_x, lift}, {-first_x, c},  {first_x, c},
-                                 {idler_x, lift},  {idler_x, top}, {-idler_x, top}};
+    const std::vector<std::array<double, 2>> profile =
+        s.drive_mode == DriveMode::Belt
+            ? std::vector<std::array<double, 2>>{{-idler_x, lift}, {-first_x, c},  {first_x, c},
+                                                 {idler_x, lift},  {idler_x, top}, {-idler_x, top}}
+            : std::vector<std::array<double, 2>>{{-first_x, c},
+                                                 {first_x, c},
+                                                 {first_x, c + s.guard->height},
+                                                 {-first_x, c + s.guard->height}};
     for (double side : {0.5, -0.5}) {
       ShapeInfo guard = hullShape({}, kThinHullMargin);
       for (const auto& p : profile)
@@ -191,8 +193,10 @@ void TrackedVehicle::buildChassis(const Pose& spawn, const FittedTools& tools) {
   // inertia of the whole vehicle outline, not of the compound's bounding box
   def.inertia_box = Vec3(vehicleLength(s) / 2, (s.track_gauge + s.track_width) / 2, 0.6);
   bodies_.push_back(physics_.createBody(def, physics_.addShape(chassisShape(tools))));
-  // Bullet cannot give a compound's children their own friction: the physics sets it per contact
-  if (s.guard) physics_.setChildFriction(chassis(), guard_children_, s.guard->friction);
+  // Bullet cannot give a compound's children their own friction: the physics sets it per
+  // contact. A belt's lower run has the track's friction, within the belt's drive.
+  if (s.guard && s.drive_mode == DriveMode::HingeMotor)
+    physics_.setChildFriction(chassis(), guard_children_, s.guard->friction);
 }
 
 void TrackedVehicle::addWheelBody(Wheel& wheel, const Pose& spawn) {
@@ -217,11 +221,18 @@ void TrackedVehicle::addWheelBody(Wheel& wheel, const Pose& spawn) {
 
 void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
   const TrackedVehicleSettings& s = settings_;
-  track_target_ = trackSpeedTargets(s, control);
+  const std::array<TrackDrive, 2> drives =
+      s.trackDrives(control, {groundSpeed(Side::Left), groundSpeed(Side::Right)});
+  for (int side : {0, 1}) {
+    track_target_[side] = drives[side].speed;
+    // a track that lost its drive rolls free; the brakes keep their force
+    track_force_[side] =
+        drives[side].max_force * (control.handbrake ? 1.0 : drive_share_[size_t(side)]);
+  }
   std::array<bool, 2> grounded = {false, false};
   if (s.drive_mode == DriveMode::Belt) {
     for (int side : {0, 1}) {
-      physics_.driveBelt(belts_[side], track_target_[side], trackForce(control, side));
+      physics_.driveBelt(belts_[side], track_target_[side], track_force_[side]);
       grounded[side] = physics_.beltLoad(belts_[side]) > 0;
       belt_travel_[side] += track_target_[side] * dt;
     }
@@ -236,17 +247,17 @@ void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
     driveWheels(control, dt, loads);
     for (size_t w = 0; w < wheels_.size(); ++w) grounded[int(wheels_[w].side)] |= loads[w] > 0;
   }
-  driveGuards(dt);
   applyRollingResistance(grounded);
   last_control_ = control;
 }
 
-// the force one track may exert for `control`: half the gear's, times the drive it has left;
-// the brake's whole
-double TrackedVehicle::trackForce(const ControlFrame& control, int side) const {
-  const TrackedVehicleSettings& s = settings_;
-  if (control.handbrake) return 0.5 * s.brake_force;
-  return 0.5 * s.gear_max_force[control.gear == Gear::Low ? 1 : 0] * drive_share_[size_t(side)];
+// the chassis' speed over the ground along its forward axis where a track runs (m/s)
+double TrackedVehicle::groundSpeed(Side side) const {
+  const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
+  const Vec3 arm = physics_.toWorldDirection(
+      chassis(), Vec3(0, (side == Side::Left ? 0.5 : -0.5) * settings_.track_gauge, 0) -
+                     settings_.comOffset());
+  return physics_.velocityAt(chassis(), arm).dot(forward);
 }
 
 void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
@@ -263,7 +274,7 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
             ? std::min(kEvenDriveShare / wheels_per_side + (1 - kEvenDriveShare) * loads[w] / load,
                        kMostDriveShares / wheels_per_side)
             : 1 / wheels_per_side;
-    const double max_torque = share * trackForce(control, int(wheel.side)) * wheel.radius;
+    const double max_torque = share * track_force_[int(wheel.side)] * wheel.radius;
     // The handbrake locks each hinge at its current angle. A motor held at zero speed lets a
     // 40 kg wheel under a 5 t body creep (the solver does not converge on that mass ratio:
     // 2.5 cm/s on a 15 degree slope); a limit also corrects the position back, so it holds.
@@ -278,34 +289,6 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
   }
 }
 
-// The guards stand for the tracks' lower run between the road wheels. Where one carries the
-// vehicle (over a crest, on a bar) the real track would pull there too: it pulls towards its
-// track's commanded speed, up to the track's friction on the normal force it took in the last
-// step. The solver keeps it frictionless, so a bar cannot jam it, and without this pull a
-// vehicle balanced on a crest between a ramp and a plateau stood there with its wheels in the
-// air (rcvsim-bench proving-ground: 15 degrees climbed instead of 30).
-void TrackedVehicle::driveGuards(double dt) {
-  if (!settings_.guard || dt <= 0) return;
-  const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
-  const Vec3 centre = physics_.pose(chassis()).position;
-  const double weight = settings_.mass_kg * physics_.settings().gravity.norm();
-  for (const ContactPoint& c : physics_.contactPoints(chassis())) {
-    const int side = c.child == guard_child_[0] ? 0 : c.child == guard_child_[1] ? 1 : -1;
-    // only on fixed ground: the pull has no reaction on what it pulls on, which a loose piece of
-    // rubble would need; and never on more than the vehicle's weight, as a wedged piece can give
-    const BodyRole ground = physics_.role(c.other);
-    if (side < 0 || c.impulse <= 0 || (ground != BodyRole::Terrain && ground != BodyRole::Obstacle))
-      continue;
-    const Vec3 arm = c.point - centre;
-    const double slip = physics_.velocityAt(chassis(), arm).dot(forward) - track_target_[side];
-    const double normal = std::min(c.impulse / dt, weight);
-    // a track without drive rolls free: its guard pulls no more than its wheels push
-    const double pull = -settings_.track_friction * normal * drive_share_[size_t(side)] *
-                        std::clamp(slip / kGuardSlipSpeed, -1.0, 1.0);
-    physics_.applyForce(chassis(), forward * pull, arm);
-  }
-}
-
 // a force on each track against its ground speed while it touches ground
 void TrackedVehicle::applyRollingResistance(const std::array<bool, 2>& side_grounded) {
   const TrackedVehicleSettings& s = settings_;
@@ -315,9 +298,8 @@ void TrackedVehicle::applyRollingResistance(const std::array<bool, 2>& side_grou
     if (!side_grounded[int(side)]) continue;
     const Vec3 arm = physics_.toWorldDirection(
         chassis(), Vec3(0, (side == Side::Left ? 0.5 : -0.5) * s.track_gauge, 0) - s.comOffset());
-    const double ground_speed = physics_.velocityAt(chassis(), arm).dot(forward);
     const double force =
-        -0.5 * s.rolling_resistance * weight * std::tanh(ground_speed / kRollingSmoothing);
+        -0.5 * s.rolling_resistance * weight * std::tanh(groundSpeed(side) / kRollingSmoothing);
     physics_.applyForce(chassis(), forward * force, arm);
   }
 }

@@ -42,15 +42,22 @@ const NumberField kNumbers[] = {
     RCVSIM_FIELD("tracks", "idler_radius", 0.03, 1.5, idler_radius),
     RCVSIM_FIELD("tracks", "idler_lift", 0.0, 1.5, idler_lift),
     RCVSIM_FIELD("tracks", "idler_offset", 0.05, 3, idler_offset),
-    RCVSIM_FIELD("drive", "normal_max_speed", 0.1, 30, gear_max_speed[0]),
-    RCVSIM_FIELD("drive", "low_max_speed", 0.05, 30, gear_max_speed[1]),
-    RCVSIM_FIELD("drive", "normal_max_force", 100, 2e6, gear_max_force[0]),
-    RCVSIM_FIELD("drive", "low_max_force", 100, 2e6, gear_max_force[1]),
+    RCVSIM_FIELD("engine", "peak_torque_nm", 1, 1e5, engine.peak_torque_nm),
+    RCVSIM_FIELD("engine", "peak_torque_rpm", 100, 2e4, engine.peak_torque_rpm),
+    RCVSIM_FIELD("engine", "rated_power_kw", 0.1, 1e4, engine.rated_power_kw),
+    RCVSIM_FIELD("engine", "rated_rpm", 100, 2e4, engine.rated_rpm),
+    RCVSIM_FIELD("engine", "governed_rpm", 100, 2e4, engine.governed_rpm),
+    RCVSIM_FIELD("transmission", "normal_ratio", 1, 1e4, transmission.ratios[0]),
+    RCVSIM_FIELD("transmission", "low_ratio", 1, 1e4, transmission.ratios[1]),
+    RCVSIM_FIELD("transmission", "sprocket_radius", 0.02, 2, transmission.sprocket_radius),
+    RCVSIM_FIELD("transmission", "efficiency", 0.1, 1, transmission.efficiency),
     RCVSIM_FIELD("drive", "steering_gain", 0.05, 1.0, steering_gain),
     RCVSIM_FIELD("drive", "brake_force", 100, 5e6, brake_force),
     RCVSIM_FIELD("drive", "rolling_resistance", 0.0, 0.5, rolling_resistance),
     RCVSIM_FIELD("contact", "track_friction", 0.05, 3.0, track_friction),
     RCVSIM_FIELD("contact", "lateral_friction_scale", 0.05, 1.0, lateral_friction_scale),
+    RCVSIM_FIELD("contact", "track_stiffness", 0.0, 1e9, track_stiffness),
+    RCVSIM_FIELD("contact", "track_damping", 0.0, 1e8, track_damping),
 };
 
 #undef RCVSIM_FIELD
@@ -118,6 +125,42 @@ std::vector<WheelPlace> TrackedVehicleSettings::wheelPlaces() const {
   return wheels;
 }
 
+double EngineSettings::torqueAt(double rpm) const {
+  if (rpm <= peak_torque_rpm) return peak_torque_nm;
+  if (rpm <= rated_rpm)
+    return peak_torque_nm + (ratedTorque() - peak_torque_nm) * (rpm - peak_torque_rpm) /
+                                (rated_rpm - peak_torque_rpm);
+  if (rpm < governed_rpm) return ratedTorque() * (governed_rpm - rpm) / (governed_rpm - rated_rpm);
+  return 0.0;
+}
+
+double TrackedVehicleSettings::gearTopSpeed(Gear gear) const {
+  const double sprocket_rad_s = engine.governed_rpm * M_PI / 30 / transmission.ratios[size_t(gear)];
+  return sprocket_rad_s * transmission.sprocket_radius;
+}
+
+double TrackedVehicleSettings::gearPeakForce(Gear gear) const {
+  return engine.peak_torque_nm * transmission.ratios[size_t(gear)] * transmission.efficiency /
+         transmission.sprocket_radius;
+}
+
+std::array<TrackDrive, 2> TrackedVehicleSettings::trackDrives(
+    const ControlFrame& control, const std::array<double, 2>& ground_speeds) const {
+  if (control.handbrake) return {TrackDrive{0.0, 0.5 * brake_force}, {0.0, 0.5 * brake_force}};
+  const double ratio = transmission.ratios[size_t(control.gear)];
+  const double throttle = std::clamp<double>(control.throttle, -1, 1);
+  const double steering = steering_gain * std::clamp<double>(control.steering, -1, 1);
+  const double top = gearTopSpeed(control.gear);
+  // one engine turns both sprockets through the gear: it turns with the faster track, and each
+  // track takes half its torque
+  const double track_speed = std::max(std::abs(ground_speeds[0]), std::abs(ground_speeds[1]));
+  const double rpm = track_speed / transmission.sprocket_radius * ratio * 30 / M_PI;
+  const double force =
+      0.5 * engine.torqueAt(rpm) * ratio * transmission.efficiency / transmission.sprocket_radius;
+  return {TrackDrive{top * std::clamp(throttle + steering, -1.0, 1.0), force},
+          TrackDrive{top * std::clamp(throttle - steering, -1.0, 1.0), force}};
+}
+
 std::vector<Vec3> TrackedVehicleSettings::hullPoints() const {
   std::vector<Vec3> points;
   const double end = hull_size.x() / 2, knee = hullKnee(), rise = hullEndRise();
@@ -173,16 +216,23 @@ std::vector<Error> TrackedVehicleSettings::consistencyErrors() const {
         "centre of mass must lie within the hull's height");
   check(std::abs(com_forward) < 0.5 * contactLength(), "body.com_forward",
         "centre of mass must lie between the first and last road wheel");
-  check(gear_max_force[1] >= gear_max_force[0], "drive.low_max_force",
-        "the low gear must give at least the normal gear's force");
-  check(gear_max_speed[1] <= gear_max_speed[0], "drive.low_max_speed",
-        "the low gear must not be faster than the normal gear");
+  check(engine.rated_rpm > engine.peak_torque_rpm, "engine.rated_rpm",
+        "the rated speed must lie above the peak torque's");
+  check(engine.governed_rpm > engine.rated_rpm, "engine.governed_rpm",
+        "the governed speed must lie above the rated speed");
+  check(engine.ratedTorque() <= engine.peak_torque_nm, "engine.rated_power_kw",
+        "the rated power's torque (" + std::to_string(int(engine.ratedTorque())) +
+            " N m) is more than the peak torque");
+  check(transmission.ratios[1] >= transmission.ratios[0], "transmission.low_ratio",
+        "the low gear must reduce at least as much as the normal gear");
   const double weight = mass_kg * kGravity;
-  for (const auto& [path, force] : {std::pair{"drive.normal_max_force", gear_max_force[0]},
-                                    std::pair{"drive.low_max_force", gear_max_force[1]},
-                                    std::pair{"drive.brake_force", brake_force}})
+  for (const auto& [path, force] :
+       {std::pair{"transmission.normal_ratio", gearPeakForce(Gear::Normal)},
+        std::pair{"transmission.low_ratio", gearPeakForce(Gear::Low)},
+        std::pair{"drive.brake_force", brake_force}})
     check(force <= kMaxForceOverWeight * weight, path,
-          "more than 4 times the vehicle's weight (" + std::to_string(int(weight)) +
+          "a pull of " + std::to_string(int(force)) +
+              " N, more than 4 times the vehicle's weight (" + std::to_string(int(weight)) +
               " N): no track carries that; lower the force or raise body.mass_kg");
   return errors;
 }
@@ -196,8 +246,12 @@ std::vector<Error> TrackedVehicleSettings::validate() const {
 
 namespace {
 
+// [drive]'s speeds and forces before the engine gave them
+constexpr const char* kFormerDriveKeys[] = {"normal_max_speed", "low_max_speed", "normal_max_force",
+                                            "low_max_force"};
+
 void readNumbers(TomlTable& root, Settings& s) {
-  for (const char* section : {"body", "tracks", "drive", "contact"}) {
+  for (const char* section : {"body", "tracks", "drive", "engine", "transmission", "contact"}) {
     root.table(section, [&](TomlTable& t) {
       for (const NumberField& f : kNumbers)
         if (std::string(f.section) == section) t.number(f.key, f.get(s), f.lo, f.hi);
@@ -205,6 +259,13 @@ void readNumbers(TomlTable& root, Settings& s) {
         if (std::string(f.section) == section) t.integer(f.key, f.get(s), f.lo, f.hi);
       if (std::string(section) == "body")
         t.vec3("hull_size", s.hull_size, kHullSizeRange[0], kHullSizeRange[1]);
+      if (std::string(section) == "drive") {
+        for (const char* key : kFormerDriveKeys)
+          if (t.has(key))
+            t.fail(key,
+                   "a gear's speed and force come from [engine] and [transmission] now (the "
+                   "engine's torque curve, the gear's ratio and the sprocket); remove it");
+      }
       if (std::string(section) == "drive")
         t.choice("mode", s.drive_mode,
                  {{"hinge_motor", DriveMode::HingeMotor}, {"belt", DriveMode::Belt}});

@@ -180,6 +180,9 @@ acceptable = 2
 )");
   ASSERT_TRUE(run.sim);
   drive(run, test::throttleFrame(1.0), 4.0);  // into the wall and on against it
+  // back off a little and knock it again, within the merge window's 5 s and 5 m
+  drive(run, test::throttleFrame(-1.0), 0.5);
+  drive(run, test::throttleFrame(1.0), 1.5);
   Assessment a = run.assessor->assess(*run.sim);
   ASSERT_EQ(a.metrics.collisions.size(), 1u) << "one collision however long it pushes";
   EXPECT_EQ(a.metrics.collisions[0].target, "wall");

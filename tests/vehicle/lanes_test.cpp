@@ -141,24 +141,22 @@ INSTANTIATE_TEST_SUITE_P(
                     LaneCase{"sustained_speed", true}, LaneCase{"confined_turn", true}),
     caseName);
 
-// docs/physics.md's comparison: with belts the five-road-wheel variant crosses what the rig does
-// (hurdles, gaps, the stepfield) but stalls in the confined lane's turn; the hinged-wheel rig
-// (the paper's) passes the lanes the rig passes, its slide across slopes showing on the data
-// sheet instead; the ray-cast reference spans a 1.5 m gap but high-centres on a 20 cm hurdle
-// and at a 20 degree crest, and climbs 40 degrees, past its friction's traction limit (atan
-// 0.64 = 32.6 degrees)
+// docs/physics.md's comparison, every vehicle driven by the same engine and gears: with belts
+// the five-road-wheel variant crosses what the rig does (hurdles, the stepfield, the confined
+// lane's turn); the hinged-wheel rig (the paper's, its guard a frictionless cuboid) climbs 20
+// degrees but stops on a 20 cm hurdle and in the stepfield, its guards on the edges and its
+// wheels in the air, where the belt rig's guards are its tracks' lower runs and pull it over;
+// the ray-cast reference high-centres on a 10 degree crest, a 20 cm hurdle and over a 0.5 m gap
 INSTANTIATE_TEST_SUITE_P(Compared, Lane,
                          testing::Values(LaneCase{"hurdle_30", true, Entrant::FiveWheel},
                                          LaneCase{"stepfield", true, Entrant::FiveWheel},
-                                         LaneCase{"confined_turn", false, Entrant::FiveWheel},
-                                         LaneCase{"incline_30", true, Entrant::Hinged},
-                                         LaneCase{"incline_35", false, Entrant::Hinged},
-                                         LaneCase{"stepfield", true, Entrant::Hinged},
-                                         LaneCase{"gap_150", true, Entrant::Raycast},
+                                         LaneCase{"confined_turn", true, Entrant::FiveWheel},
+                                         LaneCase{"incline_20", true, Entrant::Hinged},
+                                         LaneCase{"hurdle_20", false, Entrant::Hinged},
+                                         LaneCase{"stepfield", false, Entrant::Hinged},
+                                         LaneCase{"gap_50", false, Entrant::Raycast},
                                          LaneCase{"hurdle_20", false, Entrant::Raycast},
-                                         LaneCase{"incline_20", false, Entrant::Raycast},
-                                         LaneCase{"incline_40", true, Entrant::Raycast},
-                                         LaneCase{"sustained_speed", true, Entrant::Raycast}),
+                                         LaneCase{"incline_10", false, Entrant::Raycast}),
                          caseName);
 
 }  // namespace

@@ -15,7 +15,7 @@ TEST(Rig, DrivesStraightTenMetresWithLittleDrift) {
   EXPECT_GE(r.distance_m, 10.0);
   EXPECT_LT(r.drift_m, 0.3);
   // it reaches the normal gear's speed rather than crawling there by luck
-  EXPECT_NEAR(r.top_speed, TrackedVehicleSettings{}.gear_max_speed[0], 0.1);
+  EXPECT_NEAR(r.top_speed, TrackedVehicleSettings{}.gearTopSpeed(Gear::Normal), 0.1);
 }
 
 TEST(Rig, PivotsNinetyDegreesInPlace) {
@@ -104,11 +104,14 @@ TEST(Rig, PullsASledUpToItsTractionAndNoHeavier) {
   EXPECT_FALSE(heavy.pulled) << heavy.moved_m << " m at " << heavy.pull_n << " N";
 }
 
-TEST(Rig, GuardContactsHaveTheGuardsFriction) {
+// The hinged rig's guard is the paper's frictionless cuboid; the belt rig's is its track's lower
+// run, a part of the belt with the track's friction.
+TEST(Rig, TheHingedRigsGuardIsFrictionlessAndTheBeltRigsIsItsTracksLowerRun) {
   // park the rig across bars so the guards carry it, then read the live contact manifolds
-  for (double friction : {0.0, 0.8}) {
+  for (DriveMode mode : {DriveMode::HingeMotor, DriveMode::Belt}) {
+    const double friction = mode == DriveMode::Belt ? 0.8 : 0.0;
     TrackedVehicleSettings vehicle;
-    vehicle.guard->friction = friction;
+    vehicle.drive_mode = mode;
     PhysicsWorld physics(rigPhysicsSettings(vehicle));
     physics.createHeightfield(makeFlatTerrain(41, 41, 0.5), 0.8);
     for (int i = 0; i < 8; ++i) {
@@ -164,7 +167,7 @@ TEST(Rig, SettingsBuiltInCodeAreCheckedWhenTheRigIsCreated) {
 
 TEST(Rig, LowGearPushesHarderAndSlower) {
   TrackedVehicleSettings v;
-  EXPECT_GT(v.gear_max_force[1], v.gear_max_force[0]);
+  EXPECT_GT(v.gearPeakForce(Gear::Low), v.gearPeakForce(Gear::Normal));
   SimulationDef def;
   def.world.terrain.procedural.amplitude = 0;
   const std::unique_ptr<Simulation> made = test::buildSimulation(def, makeFlatTerrain(81, 41, 0.5));
@@ -177,7 +180,7 @@ TEST(Rig, LowGearPushesHarderAndSlower) {
     sim.step(low);
     for (const Event& e : sim.events()) saw_gear_event |= e.kind() == EventKind::GearChanged;
   }
-  EXPECT_NEAR(sim.vehicle().forwardSpeed(), v.gear_max_speed[1], 0.05);
+  EXPECT_NEAR(sim.vehicle().forwardSpeed(), v.gearTopSpeed(Gear::Low), 0.05);
   EXPECT_TRUE(saw_gear_event);
 }
 

@@ -15,10 +15,16 @@ TEST(VehicleFile, ShippedFileLoadsAndMatchesTheDefaults) {
   EXPECT_EQ(loaded->com_forward, defaults.com_forward);
   EXPECT_EQ(loaded->road_wheels_per_side, defaults.road_wheels_per_side);
   EXPECT_EQ(loaded->idler_lift, defaults.idler_lift);
-  EXPECT_EQ(loaded->gear_max_speed, defaults.gear_max_speed);
-  EXPECT_EQ(loaded->gear_max_force, defaults.gear_max_force);
+  EXPECT_EQ(loaded->engine.peak_torque_nm, defaults.engine.peak_torque_nm);
+  EXPECT_EQ(loaded->engine.rated_power_kw, defaults.engine.rated_power_kw);
+  EXPECT_EQ(loaded->engine.governed_rpm, defaults.engine.governed_rpm);
+  EXPECT_EQ(loaded->transmission.ratios, defaults.transmission.ratios);
+  EXPECT_EQ(loaded->transmission.sprocket_radius, defaults.transmission.sprocket_radius);
+  EXPECT_EQ(loaded->transmission.efficiency, defaults.transmission.efficiency);
   EXPECT_EQ(loaded->steering_gain, defaults.steering_gain);
   EXPECT_EQ(loaded->lateral_friction_scale, defaults.lateral_friction_scale);
+  EXPECT_EQ(loaded->track_stiffness, defaults.track_stiffness);
+  EXPECT_EQ(loaded->track_damping, defaults.track_damping);
   EXPECT_EQ(loaded->solver_iterations, defaults.solver_iterations);
   ASSERT_EQ(loaded->cameras.size(), defaults.cameras.size());
   for (size_t i = 0; i < defaults.cameras.size(); ++i) {
@@ -94,13 +100,13 @@ TEST(VehicleFile, SyntaxErrorAndInconsistentValuesAreReported) {
 }
 
 TEST(VehicleFile, ForcesTheMassCannotCarryAreRefused) {
-  // in range one by one, together an endless reset loop: 100 kg pushed by 2 MN
+  // in range one by one, together an endless reset loop: 700 kg pushed by 1.6 MN
   const std::string text =
-      "[body]\nmass_kg = 700\n[tracks]\nwheel_mass_kg = 5\n[drive]\n"
-      "normal_max_force = 2000000\nlow_max_force = 2000000\n";
+      "[body]\nmass_kg = 700\n[tracks]\nwheel_mass_kg = 5\n[transmission]\n"
+      "normal_ratio = 1000\nlow_ratio = 1000\n";
   Result<TrackedVehicleSettings> parsed = parseVehicleSettings(text, "light.toml");
   ASSERT_FALSE(parsed.ok());
-  EXPECT_EQ(parsed.errors()[0].field, "drive.normal_max_force");
+  EXPECT_EQ(parsed.errors()[0].field, "transmission.normal_ratio");
   EXPECT_EQ(parsed.errors()[0].line, 6);  // where the file sets it
   EXPECT_NE(parsed.errors()[0].message.find("4 times the vehicle's weight"), std::string::npos);
   // wheels far too light for their chassis make the joints diverge
@@ -130,6 +136,57 @@ TEST(VehicleFile, CapabilitiesAreClaimedFiguresWithATolerance) {
   ASSERT_FALSE(typo.ok());
   EXPECT_EQ(typo.errors().front().line, 2) << typo.describeErrors();
   EXPECT_NE(typo.describeErrors().find("stepp_m"), std::string::npos);
+}
+
+TEST(VehicleFile, TheFormerDriveSpeedsAndForcesSayWhereTheyWent) {
+  Result<TrackedVehicleSettings> parsed =
+      parseVehicleSettings("[drive]\nsteering_gain = 0.6\nnormal_max_speed = 1.6\n", "old.toml");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.errors()[0].field, "drive.normal_max_speed");
+  EXPECT_EQ(parsed.errors()[0].line, 3);
+  EXPECT_NE(parsed.errors()[0].message.find("[engine] and [transmission]"), std::string::npos)
+      << parsed.describeErrors();
+}
+
+TEST(VehicleFile, AnEngineCurveOutOfOrderIsRefusedAtItsKey) {
+  Result<TrackedVehicleSettings> parsed =
+      parseVehicleSettings("[engine]\nrated_rpm = 2500\ngoverned_rpm = 2400\n", "curve.toml");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(parsed.errors()[0].field, "engine.governed_rpm");
+  EXPECT_EQ(parsed.errors()[0].line, 3);
+}
+
+TEST(Engine, TheTorqueCurvePassesThroughItsFigures) {
+  const EngineSettings e;
+  EXPECT_DOUBLE_EQ(e.torqueAt(900), e.peak_torque_nm);
+  EXPECT_DOUBLE_EQ(e.torqueAt(e.peak_torque_rpm), e.peak_torque_nm);
+  EXPECT_NEAR(e.torqueAt(e.rated_rpm) * e.rated_rpm * M_PI / 30, e.rated_power_kw * 1000, 1e-6);
+  EXPECT_DOUBLE_EQ(e.torqueAt(e.governed_rpm), 0.0);
+  EXPECT_DOUBLE_EQ(e.torqueAt(3000), 0.0);
+  // falling all the way from the peak torque's speed: the speed falls as the load grows
+  for (double rpm = e.peak_torque_rpm; rpm < e.governed_rpm; rpm += 50)
+    EXPECT_GT(e.torqueAt(rpm), e.torqueAt(rpm + 50)) << rpm;
+}
+
+TEST(Engine, EachTrackPullsWithHalfTheEngineTorqueThroughItsGear) {
+  const TrackedVehicleSettings v;
+  // standing: the peak torque; a pivot counter-rotates the tracks with the same pull each
+  const std::array<TrackDrive, 2> pivot = v.trackDrives(ControlFrame{0, 1}, {0, 0});
+  EXPECT_NEAR(pivot[0].max_force, 0.5 * v.gearPeakForce(Gear::Normal), 1e-6);
+  EXPECT_NEAR(pivot[0].speed, -pivot[1].speed, 1e-12);
+  EXPECT_GT(pivot[0].speed, 0);
+  // the low gear pulls harder and more slowly
+  ControlFrame low{1, 0, Gear::Low};
+  EXPECT_GT(v.trackDrives(low, {0, 0})[0].max_force, 2 * pivot[0].max_force);
+  EXPECT_NEAR(v.trackDrives(low, {0, 0})[0].speed, v.gearTopSpeed(Gear::Low), 1e-12);
+  // at the top speed of the gear the engine is at high idle: no pull is left
+  const double top = v.gearTopSpeed(Gear::Normal);
+  EXPECT_NEAR(top, 1.6, 0.01);
+  EXPECT_NEAR(v.trackDrives(ControlFrame{1, 0}, {top, top})[0].max_force, 0.0, 1e-6);
+  // the handbrake holds both tracks with the brake's force
+  ControlFrame brake{1, 0, Gear::Normal, true};
+  EXPECT_EQ(v.trackDrives(brake, {1, 1})[1].speed, 0.0);
+  EXPECT_EQ(v.trackDrives(brake, {1, 1})[1].max_force, 0.5 * v.brake_force);
 }
 
 }  // namespace

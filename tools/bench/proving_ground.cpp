@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -280,7 +281,7 @@ std::vector<Figure> measure(const TrackedVehicleSettings& v) {
       const SlopeHoldResult r = holdOnSlope(v, slope, handbrake);
       return Trial{r.slide_m < 0.05, format("slid %.3f m in %.0f s", r.slide_m, r.seconds)};
     });
-  sweep("step_m", "highest step climbed", "m", "step", range(0.10, 0.60, 0.05), [&](double h) {
+  sweep("step_m", "highest step climbed", "m", "step", range(0.10, 0.60, 0.02), [&](double h) {
     const CrossingResult r = climbStep(v, h);
     return Trial{r.crossed, format("%.1f m in %.1f s", r.progress_m, r.seconds)};
   });
@@ -293,12 +294,26 @@ std::vector<Figure> measure(const TrackedVehicleSettings& v) {
     const GapResult r = crossGap(v, w);
     return Trial{r.crossed, format("%s in %.1f s", r.fell_in ? "fell in" : "kept up", r.seconds)};
   });
+  // the speed falls with the slope and the load: the engine's torque falls as it turns faster
+  for (const auto& [slope, key, what] :
+       {std::tuple{10.0, "speed_slope_10_mps", "speed up a 10 deg slope, normal gear"},
+        std::tuple{20.0, "speed_slope_20_mps", "speed up a 20 deg slope, normal gear"},
+        std::tuple{30.0, "speed_slope_30_mps", "speed up a 30 deg slope, normal gear"}}) {
+    // a ramp 10 m long, on which the whole vehicle stands at the speed's reading
+    const double rise = 10 * std::tan(slope * M_PI / 180);
+    add(key, what, climbIncline(v, slope, 0.8, Gear::Normal, rise).ramp_speed_mps, "m/s");
+  }
   add("sled_pull_1500_n", "rope pull on a 1500 kg sled, low gear", towSled(v, 1500).pull_n, "N");
+  std::map<double, double> sled_speed;
   sweep("sled_heaviest_kg", "heaviest sled kept moving, low gear", "kg", "sled",
         range(1000, 12000, 1000), [&](double kg) {
           const SledResult r = towSled(v, kg);
-          return Trial{r.pulled, format("moved %.1f m, pull %.0f N", r.moved_m, r.pull_n)};
+          sled_speed[kg] = r.speed_mps;
+          return Trial{r.pulled, format("moved %.1f m, pull %.0f N, %.2f m/s", r.moved_m, r.pull_n,
+                                        r.speed_mps)};
         });
+  add("sled_speed_1000_mps", "speed towing a 1000 kg sled, low gear", sled_speed[1000], "m/s");
+  add("sled_speed_5000_mps", "speed towing a 5000 kg sled, low gear", sled_speed[5000], "m/s");
   sweep("side_slope_deg", "steepest side slope stood on", "deg", "side slope", range(10, 60, 5),
         [&](double slope) {
           const SideSlopeResult r = standOnSideSlope(v, slope);

@@ -1,4 +1,5 @@
 // rcvsim-bench tracks: the paper's track-collision experiment (section VII-A, Fig. 3).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -24,9 +25,13 @@ bool writeTrace(const std::filesystem::path& path, const WheelTrace& trace) {
 
 int runTracksBench(int argc, char** argv) {
   Flags flags(argc, argv, 2);
-  if (!flags.check({"out", "json", "speed", "step"})) return 2;
+  if (!flags.check({"out", "json", "speed", "step", "vehicle"})) return 2;
   const double speed = flags.number("speed", 1.5), height = flags.number("step", 0.10);
-  const TrackedVehicleSettings vehicle;
+  const std::string path =
+      flags.text("vehicle", std::string(RCVSIM_SOURCE_DIR) + "/assets/vehicles/mv3.toml");
+  const Result<TrackedVehicleSettings> loaded = loadVehicleSettings(path);
+  if (!loaded) return std::fprintf(stderr, "%s", loaded.describeErrors().c_str()), 2;
+  const TrackedVehicleSettings& vehicle = loaded.value();
   const WheelTrace sphere = traceSphereRigOverStep(vehicle, speed, height);
   const WheelTrace raycast = traceRaycastOverStep(vehicle, speed, height);
   // the jamming case: bars as tall as half a wheel radius, one per wheel gap, from a standstill
@@ -54,6 +59,10 @@ int runTracksBench(int argc, char** argv) {
       json << "  \"" << name << "\": {\"max_step_dz_mm\": " << t->max_step_dz_mm
            << ", \"peak_wheel_accel_m_s2\": " << t->peak_wheel_accel
            << ", \"peak_body_accel_m_s2\": " << t->peak_body_accel
+           << ", \"chassis_jolt_m_s2\": " << t->body_jolt
+           << ", \"chassis_jolt_25ms_m_s2\": " << t->body_jolt_25ms
+           << ", \"camera_jolt_m_s2\": " << t->camera_jolt
+           << ", \"camera_jolt_25ms_m_s2\": " << t->camera_jolt_25ms
            << ", \"crossed\": " << (t->crossed ? "true" : "false") << "},\n";
     json << "  \"jam\": {\"with_guard\": \"" << verdict(with_guard) << "\", \"without_guard\": \""
          << verdict(without_guard) << "\"}\n}\n";
@@ -66,6 +75,14 @@ int runTracksBench(int argc, char** argv) {
   for (auto [name, t] : {std::pair{"sphere", &sphere}, std::pair{"raycast", &raycast}})
     std::printf("%-10s %16.2f %18.1f %18.1f %8s\n", name, t->max_step_dz_mm, t->peak_wheel_accel,
                 t->peak_body_accel, t->crossed ? "yes" : "no");
+  std::printf("peak acceleration (m/s^2), in one step and over 25 ms:\n");
+  std::printf("%-10s %14s %14s %14s %14s\n", "model", "chassis", "chassis_25ms", "camera",
+              "camera_25ms");
+  for (auto [name, t] : {std::pair{"sphere", &sphere}, std::pair{"raycast", &raycast}})
+    std::printf("%-10s %14.1f %14.1f %14.1f %14.1f\n", name, t->body_jolt, t->body_jolt_25ms,
+                t->camera_jolt, t->camera_jolt_25ms);
+  std::printf("sphere over raycast, chassis over 25 ms: %.1fx\n",
+              sphere.body_jolt_25ms / std::max(raycast.body_jolt_25ms, 1e-9));
   std::printf(
       "jamming: %d bars %.0f mm tall at the %.2f m wheel pitch: with guard %s, without %s\n", 8,
       bar_height * 1000, vehicle.road_wheel_pitch, verdict(with_guard), verdict(without_guard));

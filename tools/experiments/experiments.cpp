@@ -101,7 +101,34 @@ double runUntil(Simulation& sim, const ControlFrame& control, double timeout,
   return sim.time();
 }
 
+// the largest change of velocity over `steps` steps, per second
+double peakAcceleration(const std::vector<Vec3>& velocity, size_t steps, double dt) {
+  double peak = 0;
+  for (size_t i = steps; i < velocity.size(); ++i)
+    peak = std::max(peak, (velocity[i] - velocity[i - steps]).norm() / (double(steps) * dt));
+  return peak;
+}
+
+// the front camera's place relative to the chassis' centre of mass, in the chassis' frame
+Vec3 frontCameraArm(const TrackedVehicleSettings& v) {
+  for (const CameraMount& c : v.cameras)
+    if (c.name == "front") return c.position - v.comOffset();
+  return v.cameras.empty() ? Vec3(-v.comOffset())
+                           : Vec3(v.cameras.front().position - v.comOffset());
+}
+
+// a step's velocities of the chassis and of its front camera
+void traceBody(WheelTrace& trace, const PhysicsWorld& physics, BodyId chassis, const Vec3& arm) {
+  trace.body_v.push_back(physics.linearVelocity(chassis));
+  trace.camera_v.push_back(physics.velocityAt(chassis, physics.toWorldDirection(chassis, arm)));
+}
+
 void fillAccelerations(WheelTrace& trace, double dt) {
+  const size_t window = std::max<size_t>(1, size_t(std::lround(0.025 / dt)));
+  trace.body_jolt = peakAcceleration(trace.body_v, 1, dt);
+  trace.body_jolt_25ms = peakAcceleration(trace.body_v, window, dt);
+  trace.camera_jolt = peakAcceleration(trace.camera_v, 1, dt);
+  trace.camera_jolt_25ms = peakAcceleration(trace.camera_v, window, dt);
   for (size_t i = 1; i < trace.z.size(); ++i)
     trace.max_step_dz_mm =
         std::max(trace.max_step_dz_mm, 1000 * std::abs(trace.z[i] - trace.z[i - 1]));
@@ -203,6 +230,8 @@ CrossingResult climbStep(const TrackedVehicleSettings& vehicle, double height, d
   CrossingResult result;
   ControlFrame control;
   control.throttle = 1;
+  // in the low gear, as a driver takes a step: its torque at a crawl
+  control.gear = Gear::Low;
   const double start = sim.vehicle().chassisPose().position.x();
   result.seconds = runUntil(sim, control, timeout, [&] {
     const Pose p = sim.vehicle().chassisPose();
@@ -279,6 +308,8 @@ InclineResult climbIncline(const TrackedVehicleSettings& vehicle, double slope_d
     result.progress_m = p.position.x() - start;
     result.top_pitch_deg = std::max(result.top_pitch_deg, tiltOf(p, 90, 90).pitch_deg);
     result.reached_crest |= p.position.x() + front > run + 0.3;
+    if (result.ramp_speed_mps == 0 && p.position.x() > 0.6 * run)
+      result.ramp_speed_mps = sim.vehicle().forwardSpeed();
     return rearmostX(vehicle, p) > run + 0.3 && p.position.z() > rise - 0.1;
   });
   result.climbed = result.seconds < timeout;
@@ -368,8 +399,10 @@ WheelTrace traceSphereRigOverStep(const TrackedVehicleSettings& vehicle, double 
   def.step_hz = step_hz;
   def.world.obstacles.push_back(box(ObstacleKind::Step, 5.0, {10.0, 6.0, height}));
   TrackedVehicleSettings v = vehicle;
-  // the experiment drives at about 1.5 m/s: cap the gear's speed there, at full throttle
-  v.gear_max_speed[0] = speed;
+  // the experiment drives at about 1.5 m/s: a normal gear whose top speed is that, at full
+  // throttle
+  v.transmission.ratios[0] =
+      v.engine.governed_rpm * M_PI / 30 * v.transmission.sprocket_radius / speed;
   def.vehicle = v;
   const std::unique_ptr<Simulation> made = build(def, flatField());
   Simulation& sim = *made;
@@ -384,6 +417,7 @@ WheelTrace traceSphereRigOverStep(const TrackedVehicleSettings& vehicle, double 
     trace.x.push_back(wheel.x());
     trace.z.push_back(wheel.z());
     trace.body_z.push_back(sim.physics().pose(sim.vehicle().chassis()).position.z());
+    traceBody(trace, sim.physics(), sim.vehicle().chassis(), frontCameraArm(v));
     if (rearmostX(v, sim.vehicle().chassisPose()) > 0.5) break;
   }
   trace.crossed = sim.time() < timeout;
@@ -404,8 +438,9 @@ WheelTrace traceRaycastOverStep(const TrackedVehicleSettings& vehicle, double sp
   const double dt = 1.0 / step_hz;
   for (double t = 0; t < 12; t += dt) {
     // a stiff proportional speed controller within the normal gear's force
-    const double force = std::clamp((speed - car.forwardSpeed()) * vehicle.mass_kg * 4.0,
-                                    -vehicle.gear_max_force[0], vehicle.gear_max_force[0]);
+    const double force =
+        std::clamp((speed - car.forwardSpeed()) * vehicle.mass_kg * 4.0,
+                   -vehicle.gearPeakForce(Gear::Normal), vehicle.gearPeakForce(Gear::Normal));
     car.setEngineForce(force / car.wheelCount());
     physics.step(dt);
     const Vec3 wheel = car.wheelPosition(0);
@@ -414,6 +449,7 @@ WheelTrace traceRaycastOverStep(const TrackedVehicleSettings& vehicle, double sp
     trace.x.push_back(wheel.x());
     trace.z.push_back(wheel.z());
     trace.body_z.push_back(chassis.position.z());
+    traceBody(trace, physics, car.chassis(), frontCameraArm(vehicle));
     if (chassis.position.x() - 0.5 * vehicle.contactLength() > 0.5) {
       trace.crossed = true;
       break;
@@ -466,7 +502,7 @@ class SphereRigOnLane : public LaneVehicle {
 
 // The ray-cast reference on the lane's ground and obstacles, scored by the simulation's own
 // objective tracker. Its tracks are the side's wheels, each side held to the speed the rig's
-// tracks are commanded (trackSpeedTargets) within the gear's force.
+// tracks are driven (TrackedVehicleSettings::trackDrives: the engine's torque through the gear).
 class RaycastOnLane : public LaneVehicle {
  public:
   explicit RaycastOnLane(const SimulationDef& def)
@@ -488,15 +524,19 @@ class RaycastOnLane : public LaneVehicle {
   double forwardSpeed() const override { return car_->forwardSpeed(); }
   void step(const ControlFrame& control) override {
     const TrackedVehicleSettings& s = def_.vehicle;
-    const std::array<double, 2> target = trackSpeedTargets(s, control);
-    const double side_force = 0.5 * s.gear_max_force[control.gear == Gear::Low ? 1 : 0];
     const Vec3 forward = physics_.toWorldDirection(car_->chassis(), Vec3::UnitX());
+    std::array<double, 2> speeds;
     for (int side = 0; side < 2; ++side) {
       const Vec3 track = physics_.toWorldDirection(
           car_->chassis(), Vec3(0, (side == 0 ? 0.5 : -0.5) * s.track_gauge, 0));
-      const double speed = physics_.velocityAt(car_->chassis(), track).dot(forward);
-      // the gear's whole force at 5 cm/s off the target, as the rig's hinge motors give it
-      const double force = side_force * std::clamp((target[side] - speed) / 0.05, -1.0, 1.0);
+      speeds[size_t(side)] = physics_.velocityAt(car_->chassis(), track).dot(forward);
+    }
+    const std::array<TrackDrive, 2> drives = s.trackDrives(control, speeds);
+    for (int side = 0; side < 2; ++side) {
+      // the drive's whole force at 5 cm/s off its speed, as the rig's hinge motors give it
+      const TrackDrive& drive = drives[size_t(side)];
+      const double force =
+          drive.max_force * std::clamp((drive.speed - speeds[size_t(side)]) / 0.05, -1.0, 1.0);
       for (int w = 0; w < car_->wheelCount(); ++w)
         if (left_[size_t(w)] == (side == 0)) car_->setWheelForce(w, force / per_side_);
     }
@@ -727,7 +767,8 @@ SledResult towSled(const TrackedVehicleSettings& vehicle, double mass_kg) {
   if (!towed || towed->broken || towed->lost) return r;
   r.moved_m = s.physics().pose(towed->body).position.x() - start;
   const double last_5s = s.physics().pose(towed->body).position.x() - at_16;
-  r.pulled = towed->towed && last_5s >= 0.5 * vehicle.gear_max_speed[1] * 5;
+  r.pulled = towed->towed && last_5s >= 0.5 * vehicle.gearTopSpeed(Gear::Low) * 5;
+  r.speed_mps = last_5s / 5;
   r.pull_n = pull_samples ? pull_sum / pull_samples : 0;
   return r;
 }

@@ -72,6 +72,7 @@ struct InclineResult {
   double progress_m = 0;       ///< forward distance covered
   double seconds = 0;          ///< time taken (timeout when it did not)
   double top_pitch_deg = 0;    ///< steepest nose-up pitch on the way
+  double ramp_speed_mps = 0;   ///< forward speed as the chassis passed 60 % of the ramp's run
 };
 /// Drives in `gear` at full throttle up a `slope_deg` ramp of `friction` rising `rise` metres,
 /// from 1 m before its foot, onto the plateau beyond.
@@ -109,9 +110,10 @@ SpeedResult accelerateAndStop(const TrackedVehicleSettings& vehicle, Gear gear);
 
 /// Towing a sled (ASTM E2830) on the flat.
 struct SledResult {
-  bool pulled = false;  ///< over the last 5 s the sled kept at least half the low gear's speed
-  double moved_m = 0;   ///< how far the sled went
-  double pull_n = 0;    ///< mean rope pull over the last 5 s (N)
+  bool pulled = false;   ///< over the last 5 s the sled kept at least half the low gear's speed
+  double moved_m = 0;    ///< how far the sled went
+  double pull_n = 0;     ///< mean rope pull over the last 5 s (N)
+  double speed_mps = 0;  ///< the sled's mean speed over the last 5 s
 };
 /// Ties the rope to a `mass_kg` sled (a 2 m by 1.2 m crate) behind the vehicle and pulls at full
 /// throttle in the low gear for 20 s.
@@ -155,10 +157,16 @@ LaneRun driveTowLane(const SimulationDef& def, double seconds);
 struct WheelTrace {
   std::vector<double> time, x, z;  ///< front wheel centre per step
   std::vector<double> body_z;      ///< chassis centre of mass height per step
+  std::vector<Vec3> body_v;        ///< chassis centre of mass velocity per step (m/s)
+  std::vector<Vec3> camera_v;      ///< the operator's front camera's velocity per step (m/s)
   double max_step_dz_mm = 0;       ///< largest height change between consecutive steps
   double peak_wheel_accel = 0;     ///< largest vertical acceleration of the wheel (m/s^2)
   double peak_body_accel = 0;      ///< largest vertical acceleration of the body (m/s^2)
-  bool crossed = false;            ///< got over the step
+  /// the largest acceleration of the chassis and of the front camera (m/s^2, the magnitude of
+  /// the change of velocity, which the camera's picture shows): over one step, and over 25 ms,
+  /// as a person or a camera's stabiliser smooths a jolt
+  double body_jolt = 0, body_jolt_25ms = 0, camera_jolt = 0, camera_jolt_25ms = 0;
+  bool crossed = false;  ///< got over the step
 };
 /// Drives the sphere rig at `speed` over a `height` step and records its front road wheel.
 WheelTrace traceSphereRigOverStep(const TrackedVehicleSettings& vehicle, double speed,

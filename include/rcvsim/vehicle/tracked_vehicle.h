@@ -1,5 +1,6 @@
-// The tracked-vehicle rig: sphere wheels under a belt per track (or each on its own hinge),
-// frictionless track guards, differential drive; built through the physics API only.
+// The tracked-vehicle rig: sphere wheels and the tracks' lower runs under a belt per track (or
+// each wheel on its own hinge, between frictionless cuboid guards), driven by the engine's torque
+// through its gears, differentially; built through the physics API only.
 #pragma once
 
 #include <array>
@@ -21,12 +22,6 @@ enum class Side { Left = 0, Right = 1 };
 /// The physics settings the rig needs from the world it is built in (solver iterations, and
 /// two friction directions with a randomised constraint order; see tracked_vehicle.cpp).
 PhysicsSettings rigPhysicsSettings(const TrackedVehicleSettings& settings);
-
-/// The speed each track (left, right) is driven towards for a control frame (m/s): steering
-/// right speeds the left track up and slows the right one, at zero throttle it pivots, and the
-/// handbrake holds both.
-std::array<double, 2> trackSpeedTargets(const TrackedVehicleSettings& settings,
-                                        const ControlFrame& control);
 
 /// A rig built in a PhysicsWorld from settings; it owns its bodies' lifetime in that world.
 class TrackedVehicle {
@@ -102,9 +97,8 @@ class TrackedVehicle {
   Pose wheelPose(const Wheel& wheel, const Pose& chassis) const;
   /// `loads`: each wheel's normal impulse in the last step, in wheels_ order
   void driveWheels(const ControlFrame& control, double dt, const std::vector<double>& loads);
-  double trackForce(const ControlFrame& control, int side) const;
+  double groundSpeed(Side side) const;
   void applyRollingResistance(const std::array<bool, 2>& side_grounded);
-  void driveGuards(double dt);
 
   PhysicsWorld& physics_;
   TrackedVehicleSettings settings_;
@@ -114,10 +108,10 @@ class TrackedVehicle {
   uint32_t guard_children_ = 0;  ///< a bit per guard child index of the chassis compound
   uint32_t wheel_children_ = 0;  ///< a bit per wheel child index, with belts
   std::array<BeltId, 2> belts_;  ///< left and right track's belt, with belts
-  std::array<double, 2> belt_travel_ = {0, 0};  ///< how far each belt has run (m)
-  int guard_child_[2] = {-1, -1};               ///< the left and right guard's child index
-  /// each track's commanded speed this step (m/s)
-  std::array<double, 2> track_target_ = {0, 0};
+  std::array<double, 2> belt_travel_ = {0, 0};   ///< how far each belt has run (m)
+  int guard_child_[2] = {-1, -1};                ///< the left and right guard's child index
+  std::array<double, 2> track_target_ = {0, 0};  ///< each track's speed, from the drive (m/s)
+  std::array<double, 2> track_force_ = {0, 0};   ///< the most each track pulls with (N)
   int spike_child_ = -1;   ///< compound child of the spike, -1 when none is fitted
   int shield_child_ = -1;  ///< compound child of the shield, -1 when none is fitted
   std::array<double, 2> drive_share_ = {1.0, 1.0};  ///< see setDriveShare

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rcvsim/core/control_frame.h"
 #include "rcvsim/core/math.h"
 #include "rcvsim/core/result.h"
 
@@ -34,13 +35,44 @@ struct FittedTools {
   bool shield = false;  ///< the armour plate on the rear deck
 };
 
-/// The hard guides along a track, modelled as one convex slide per track between the wheels.
+/// What keeps thin obstacles out from between the wheels, one convex shape per track. With
+/// belts it is the track's lower run, a part of the belt (see tracked_vehicle.cpp); with hinged
+/// wheels the paper's cuboid between the end road wheels, with no friction.
 struct TrackGuard {
   double clearance = 0.03;  ///< underside above the contact line (m)
   double height = 0.18;     ///< height of the slide (m)
-  /// Friction against what it slides on: the real guides are hard and smooth, and any grip here
-  /// would hold the vehicle on bars it must slide over (rcvsim-bench rig shows it).
+  /// Friction of the hinged rig's cuboid against what it slides on: the paper's has none, "to
+  /// reduce the energy loss" of a drive through the wheels alone.
   double friction = 0.0;
+};
+
+/// The engine's full-load torque against its speed, from the figures an engine's data sheet
+/// gives. A diesel's all-speed governor holds the speed the throttle asks for with up to this
+/// torque, and lets none through above the governed speed.
+struct EngineSettings {
+  double peak_torque_nm = 400.0;    ///< the most torque (N m) ...
+  double peak_torque_rpm = 1400.0;  ///< ... up to this speed, the drive slipping below idle (rpm)
+  double rated_power_kw = 75.0;     ///< the rated power (kW) ...
+  double rated_rpm = 2200.0;        ///< ... at this speed, the torque falling straight to it (rpm)
+  double governed_rpm = 2400.0;     ///< high idle: the torque falls straight to none here (rpm)
+
+  /// Full-load torque at `rpm` (N m).
+  double torqueAt(double rpm) const;
+  /// The torque at the rated speed (N m).
+  double ratedTorque() const { return rated_power_kw * 1000.0 / (rated_rpm * M_PI / 30.0); }
+};
+
+/// From the engine to the tracks: a ratio per gear and the sprockets that pull the tracks.
+struct TransmissionSettings {
+  std::array<double, 2> ratios = {39.3, 89.8};  ///< engine turns per sprocket turn: normal, low
+  double sprocket_radius = 0.25;                ///< to the track's pitch line (m)
+  double efficiency = 0.8;                      ///< of the whole drive, engine to track
+};
+
+/// What the drive asks of one track for the next step.
+struct TrackDrive {
+  double speed = 0.0;      ///< the track speed the governor holds (m/s)
+  double max_force = 0.0;  ///< the most the track pulls with towards it (N): T / r of its sprocket
 };
 
 /// Where a wheel of the rig sits: a road wheel or a raised idler.
@@ -101,11 +133,9 @@ struct TrackedVehicleSettings {
 
   // drive
   DriveMode drive_mode = DriveMode::Belt;  ///< how the drive reaches the ground
-  std::array<double, 2> gear_max_speed = {1.6,
-                                          0.7};  ///< track speed at full throttle per gear (m/s)
-  double steering_gain = 0.6;  ///< track-speed difference per unit steering (pivot: +-gain)
-  std::array<double, 2> gear_max_force = {60000.0,
-                                          110000.0};  ///< total tractive force limit per gear (N)
+  EngineSettings engine;                   ///< the engine's torque curve
+  TransmissionSettings transmission;       ///< gears and sprockets
+  double steering_gain = 0.6;     ///< track-speed difference per unit steering (pivot: +-gain)
   double brake_force = 150000.0;  ///< total holding force with the handbrake (N)
   double rolling_resistance =
       0.04;  ///< rolling-resistance coefficient of the tracks (force / weight)
@@ -113,7 +143,10 @@ struct TrackedVehicleSettings {
   // contact
   double track_friction = 0.8;  ///< friction of the wheels along the track (rubber on soil)
   double lateral_friction_scale = 0.45;  ///< sideways friction as a fraction of track_friction
-  int solver_iterations = 5;             ///< constraint solver iterations per step
+  double track_stiffness =
+      1e6;  ///< the track's rubber under a belt's contact point (N/m); 0: rigid
+  double track_damping = 15000;  ///< the rubber's damping at a contact point (N s/m)
+  int solver_iterations = 5;     ///< constraint solver iterations per step
 
   // cameras: rear left, front left, front, front right, rear right, in the HUD's order
   std::vector<CameraMount> cameras = {
@@ -137,6 +170,17 @@ struct TrackedVehicleSettings {
     return std::min((hull_size.x() / 2 - hullKnee()) * std::tan(kHullEndRiseDeg * M_PI / 180),
                     hull_size.z() / 2);
   }
+  /// Track speed at the governed engine speed in a gear (m/s): its top speed with no load.
+  double gearTopSpeed(Gear gear) const;
+  /// The pull of both tracks together at the engine's peak torque in a gear (N).
+  double gearPeakForce(Gear gear) const;
+  /// What the drive asks of each track (left, right) for `control` while the tracks run over
+  /// the ground at `ground_speeds` (m/s, forward +). The engine turns with the faster track; each
+  /// track gets its share of the engine's torque at that speed, steering splitting it between
+  /// them (a pivot counter-rotates them), and pulls with T / r up to the speed its share of the
+  /// throttle asks for. The handbrake holds both tracks at rest with the brake's force.
+  std::array<TrackDrive, 2> trackDrives(const ControlFrame& control,
+                                        const std::array<double, 2>& ground_speeds) const;
   /// Every wheel: the left track then the right, each from its front idler over the road wheels
   /// to its rear idler.
   std::vector<WheelPlace> wheelPlaces() const;
