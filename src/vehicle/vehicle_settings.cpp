@@ -155,10 +155,19 @@ std::array<TrackDrive, 2> TrackedVehicleSettings::trackDrives(
   // track takes half its torque
   const double track_speed = std::max(std::abs(ground_speeds[0]), std::abs(ground_speeds[1]));
   const double rpm = track_speed / transmission.sprocket_radius * ratio * 30 / M_PI;
-  const double force =
+  const double pull =
       0.5 * engine.torqueAt(rpm) * ratio * transmission.efficiency / transmission.sprocket_radius;
-  return {TrackDrive{top * std::clamp(throttle + steering, -1.0, 1.0), force},
-          TrackDrive{top * std::clamp(throttle - steering, -1.0, 1.0), force}};
+  std::array<TrackDrive, 2> drives;
+  for (size_t side : {0u, 1u}) {
+    const double speed = top * std::clamp(throttle + (side == 0 ? steering : -steering), -1.0, 1.0);
+    // A track running ahead of its speed (downhill, the throttle eased, a pivot's inner track) is
+    // held back by the engine through the gear, as firmly as it pulls at its peak: with the
+    // curve's torque there, none past high idle, a 10 degree slope ran the vehicle away to
+    // 3.9 m/s in the low gear.
+    const bool ahead = speed >= 0 ? ground_speeds[side] > speed : ground_speeds[side] < speed;
+    drives[side] = {speed, ahead ? 0.5 * gearPeakForce(control.gear) : pull};
+  }
+  return drives;
 }
 
 std::vector<Vec3> TrackedVehicleSettings::hullPoints() const {

@@ -183,6 +183,11 @@ TEST(Engine, EachTrackPullsWithHalfTheEngineTorqueThroughItsGear) {
   const double top = v.gearTopSpeed(Gear::Normal);
   EXPECT_NEAR(top, 1.6, 0.01);
   EXPECT_NEAR(v.trackDrives(ControlFrame{1, 0}, {top, top})[0].max_force, 0.0, 1e-6);
+  // a track running ahead of its speed (downhill) is held back by the engine through the gear
+  const std::array<TrackDrive, 2> downhill = v.trackDrives(low, {1.5, 1.5});
+  EXPECT_NEAR(downhill[0].max_force, 0.5 * v.gearPeakForce(Gear::Low), 1e-6);
+  EXPECT_NEAR(v.trackDrives(ControlFrame{0, 0}, {0.5, -0.5})[1].max_force,
+              0.5 * v.gearPeakForce(Gear::Normal), 1e-6);
   // the handbrake holds both tracks with the brake's force
   ControlFrame brake{1, 0, Gear::Normal, true};
   EXPECT_EQ(v.trackDrives(brake, {1, 1})[1].speed, 0.0);

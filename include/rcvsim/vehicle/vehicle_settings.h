@@ -178,7 +178,8 @@ struct TrackedVehicleSettings {
   /// the ground at `ground_speeds` (m/s, forward +). The engine turns with the faster track; each
   /// track gets its share of the engine's torque at that speed, steering splitting it between
   /// them (a pivot counter-rotates them), and pulls with T / r up to the speed its share of the
-  /// throttle asks for. The handbrake holds both tracks at rest with the brake's force.
+  /// throttle asks for; a track running ahead of that speed is held back with the peak torque's
+  /// pull. The handbrake holds both tracks at rest with the brake's force.
   std::array<TrackDrive, 2> trackDrives(const ControlFrame& control,
                                         const std::array<double, 2>& ground_speeds) const;
   /// Every wheel: the left track then the right, each from its front idler over the road wheels
