@@ -78,13 +78,13 @@ double expertTime(const Scenario& scenario) {
 }
 
 std::optional<ExpertPath> expertPath(const Scenario& scenario) {
-  // `rcvsim score` assesses many runs of one scenario in a process: replay its expert once
-  static std::map<std::string, std::optional<ExpertPath>> replayed;
+  // `rcvsim score` assesses many runs of one scenario in a process: find its expert's path once
+  static std::map<std::string, std::optional<ExpertPath>> paths;
   const std::optional<Expert> expert = expertRecording(scenario);
   if (!expert) return std::nullopt;
   const std::string key = expert->path + '\n' + scenario.source_text;
-  if (const auto known = replayed.find(key); known != replayed.end()) return known->second;
-  return replayed[key] = expertPathOnce(scenario, *expert);
+  if (const auto known = paths.find(key); known != paths.end()) return known->second;
+  return paths[key] = expertPathOnce(scenario, *expert);
 }
 
 namespace {

@@ -221,8 +221,8 @@ void TrackedVehicle::addWheelBody(Wheel& wheel, const Pose& spawn) {
 
 void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
   const TrackedVehicleSettings& s = settings_;
-  const std::array<TrackDrive, 2> drives =
-      s.trackDrives(control, {groundSpeed(Side::Left), groundSpeed(Side::Right)});
+  const std::array<double, 2> ground_speeds = {groundSpeed(Side::Left), groundSpeed(Side::Right)};
+  const std::array<TrackDrive, 2> drives = s.trackDrives(control, ground_speeds);
   for (int side : {0, 1}) {
     track_target_[side] = drives[side].speed;
     // a track that lost its drive rolls free; the brakes keep their force
@@ -247,17 +247,21 @@ void TrackedVehicle::applyControls(const ControlFrame& control, double dt) {
     driveWheels(control, dt, loads);
     for (size_t w = 0; w < wheels_.size(); ++w) grounded[int(wheels_[w].side)] |= loads[w] > 0;
   }
-  applyRollingResistance(grounded);
+  applyRollingResistance(grounded, ground_speeds);
   last_control_ = control;
+}
+
+// from the centre of mass to the middle of a track's ground line, in the world's axes
+Vec3 TrackedVehicle::trackArm(Side side) const {
+  return physics_.toWorldDirection(
+      chassis(), Vec3(0, (side == Side::Left ? 0.5 : -0.5) * settings_.track_gauge, 0) -
+                     settings_.comOffset());
 }
 
 // the chassis' speed over the ground along its forward axis where a track runs (m/s)
 double TrackedVehicle::groundSpeed(Side side) const {
   const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
-  const Vec3 arm = physics_.toWorldDirection(
-      chassis(), Vec3(0, (side == Side::Left ? 0.5 : -0.5) * settings_.track_gauge, 0) -
-                     settings_.comOffset());
-  return physics_.velocityAt(chassis(), arm).dot(forward);
+  return physics_.velocityAt(chassis(), trackArm(side)).dot(forward);
 }
 
 void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
@@ -290,17 +294,16 @@ void TrackedVehicle::driveWheels(const ControlFrame& control, double dt,
 }
 
 // a force on each track against its ground speed while it touches ground
-void TrackedVehicle::applyRollingResistance(const std::array<bool, 2>& side_grounded) {
+void TrackedVehicle::applyRollingResistance(const std::array<bool, 2>& side_grounded,
+                                            const std::array<double, 2>& ground_speeds) {
   const TrackedVehicleSettings& s = settings_;
   const Vec3 forward = physics_.toWorldDirection(chassis(), Vec3::UnitX());
   const double weight = s.mass_kg * physics_.settings().gravity.norm();
   for (Side side : {Side::Left, Side::Right}) {
     if (!side_grounded[int(side)]) continue;
-    const Vec3 arm = physics_.toWorldDirection(
-        chassis(), Vec3(0, (side == Side::Left ? 0.5 : -0.5) * s.track_gauge, 0) - s.comOffset());
-    const double force =
-        -0.5 * s.rolling_resistance * weight * std::tanh(groundSpeed(side) / kRollingSmoothing);
-    physics_.applyForce(chassis(), forward * force, arm);
+    const double force = -0.5 * s.rolling_resistance * weight *
+                         std::tanh(ground_speeds[int(side)] / kRollingSmoothing);
+    physics_.applyForce(chassis(), forward * force, trackArm(side));
   }
 }
 

@@ -274,10 +274,9 @@ void readNumbers(TomlTable& root, Settings& s) {
             t.fail(key,
                    "a gear's speed and force come from [engine] and [transmission] now (the "
                    "engine's torque curve, the gear's ratio and the sprocket); remove it");
-      }
-      if (std::string(section) == "drive")
         t.choice("mode", s.drive_mode,
                  {{"hinge_motor", DriveMode::HingeMotor}, {"belt", DriveMode::Belt}});
+      }
     });
   }
   root.table("guard", [&](TomlTable& t) {

@@ -97,8 +97,11 @@ class TrackedVehicle {
   Pose wheelPose(const Wheel& wheel, const Pose& chassis) const;
   /// `loads`: each wheel's normal impulse in the last step, in wheels_ order
   void driveWheels(const ControlFrame& control, double dt, const std::vector<double>& loads);
+  Vec3 trackArm(Side side) const;
   double groundSpeed(Side side) const;
-  void applyRollingResistance(const std::array<bool, 2>& side_grounded);
+  /// `ground_speeds`: each track's groundSpeed() this step
+  void applyRollingResistance(const std::array<bool, 2>& side_grounded,
+                              const std::array<double, 2>& ground_speeds);
 
   PhysicsWorld& physics_;
   TrackedVehicleSettings settings_;
